@@ -1,0 +1,52 @@
+# Skyglass: a Vulkan render-graph engine for camera-in-the-loop ADAS testing.
+cmake_minimum_required(VERSION 3.25)
+project(Skyglass VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(SKYGLASS_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(SKYGLASS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+# Every dependency comes from a Debian 12 package (tools/install-deps.sh).
+find_package(Vulkan 1.3 REQUIRED)
+find_package(glm REQUIRED)
+find_package(TinyGLTF REQUIRED)
+find_package(OpenEXR REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(glfw3 REQUIRED)
+find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
+find_path(STB_INCLUDE_DIR stb_image_write.h PATH_SUFFIXES stb REQUIRED)
+
+include(cmake/SkyglassWarnings.cmake)
+include(cmake/SkyglassShaders.cmake)
+
+if(SKYGLASS_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# Layers, bottom to top; nothing includes upward.
+# (Each folder is added only once it has a CMakeLists.txt, so modules can be
+# brought up one at a time.)
+foreach(dir shaders engine/core rendergraph engine/scene engine/io passes engine/renderer tools/cli samples)
+  if(EXISTS ${PROJECT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()
+
+if(SKYGLASS_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  foreach(dir rendergraph core scene io render cli)
+    if(EXISTS ${PROJECT_SOURCE_DIR}/tests/${dir}/CMakeLists.txt)
+      add_subdirectory(tests/${dir})
+    endif()
+  endforeach()
+endif()

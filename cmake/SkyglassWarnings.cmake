@@ -1,0 +1,14 @@
+# Warnings are errors on our own code (never on the third-party headers, which
+# come in as SYSTEM includes through their imported targets).
+function(skyglass_warnings target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow
+    -Wnon-virtual-dtor -Wconversion -Wno-sign-conversion -Werror)
+endfunction()
+
+# Our libraries include each other from the repository root:
+#   #include "engine/core/context.hpp", #include "rendergraph/graph.hpp".
+function(skyglass_library target)
+  add_library(${target} ${ARGN})
+  target_include_directories(${target} PUBLIC ${PROJECT_SOURCE_DIR})
+  skyglass_warnings(${target})
+endfunction()

@@ -1,0 +1,163 @@
+#pragma once
+// The declarative render graph. A pass is two-phase (Filament style):
+//   setup(PassBuilder&, Data&)        declares every resource it reads and writes,
+//   execute(const Data&, PassContext&) records commands, reaching only what setup declared.
+// setup runs immediately inside add_pass(); execute runs later in the executor.
+// This header is plain C++: PassContext is only declared here and defined by the
+// executor (rendergraph/executor.hpp), which is the layer that talks to Vulkan.
+#include "rendergraph/types.hpp"
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <source_location>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace skyglass::rg {
+
+class PassContext;  // defined by the executor
+class RenderGraph;
+
+/// What kind of queue work a pass records (informational, and picks default stages).
+enum class PassType : uint8_t { Graphics, Compute, Transfer };
+
+/// One declared access of a pass, kept for the compiler and for error messages.
+struct AccessRecord {
+  ResourceKind kind = ResourceKind::Image;
+  uint32_t resource = 0;
+  uint32_t version = 0;       ///< version read, or version produced by a write
+  Access access = Access::Sampled;
+  Stage stages = Stage::None; ///< shader stages for shader accesses
+  bool write = false;
+  std::source_location where;
+};
+
+/// Declaration-time state of one pass (owned by the graph).
+struct PassNode {
+  std::string name;
+  PassType type = PassType::Graphics;
+  std::vector<AccessRecord> accesses;
+  std::vector<std::string> run_after;  ///< explicit ordering edges (by pass name)
+  bool side_effect = false;            ///< never culled (e.g. writes to host memory)
+  bool cached = false;                 ///< runs only when cache_key changes
+  uint64_t cache_key = 0;
+  std::source_location where;
+  std::function<void(PassContext&)> execute;  ///< type-erased execute with its Data bound
+};
+
+/// Declaration-time state of one resource (owned by the graph).
+struct ResourceNode {
+  std::string name;
+  ResourceKind kind = ResourceKind::Image;
+  Lifetime lifetime = Lifetime::Transient;
+  ImageDesc image;
+  BufferDesc buffer;
+  uint32_t version = 0;          ///< latest version (number of writes so far)
+  ResourceState initial_state;   ///< imported: state on entry; persistent: set by the compile context
+  ResourceState final_state;     ///< imported only: state the graph must leave it in (layout UNDEFINED = keep last)
+  bool has_final_state = false;
+  std::source_location where;
+};
+
+/// A declaration problem found during setup (reported by compile() with the others).
+struct DeclarationError {
+  std::string pass;
+  std::string resource;
+  std::string message;
+  std::source_location where;
+};
+
+/// Handed to setup(): the only way a pass declares what it touches.
+class PassBuilder {
+ public:
+  /// A transient image that lives only in this frame; its first access must be a write.
+  ImageHandle create_image(std::string name, const ImageDesc& desc,
+                           std::source_location where = std::source_location::current());
+  BufferHandle create_buffer(std::string name, const BufferDesc& desc,
+                             std::source_location where = std::source_location::current());
+
+  /// Declares a read; returns the same handle (reads do not make versions).
+  ImageHandle read(ImageHandle h, Access access, Stage stages = Stage::None,
+                   std::source_location where = std::source_location::current());
+  BufferHandle read(BufferHandle h, Access access, Stage stages = Stage::None,
+                    std::source_location where = std::source_location::current());
+
+  /// Declares a write; the returned handle is the new version, the old one goes stale.
+  [[nodiscard]] ImageHandle write(ImageHandle h, Access access, Stage stages = Stage::None,
+                                  std::source_location where = std::source_location::current());
+  [[nodiscard]] BufferHandle write(BufferHandle h, Access access, Stage stages = Stage::None,
+                                   std::source_location where = std::source_location::current());
+
+  /// The pass must run even if nothing in the graph consumes its outputs.
+  void set_side_effect();
+  /// The pass is cached: it runs only when `key` differs from the key of its last
+  /// execution (or its persistent outputs are not valid yet); otherwise it is absent.
+  void set_cache_key(uint64_t key);
+  /// Explicit ordering edge for work the resources do not express.
+  void run_after(std::string pass_name);
+
+ private:
+  friend class RenderGraph;
+  PassBuilder(RenderGraph& graph, uint32_t pass) : graph_(graph), pass_(pass) {}
+  RenderGraph& graph_;
+  uint32_t pass_;
+};
+
+/// The declared graph of one frame.
+class RenderGraph {
+ public:
+  RenderGraph() = default;
+  RenderGraph(const RenderGraph&) = delete;
+  RenderGraph& operator=(const RenderGraph&) = delete;
+
+  /// Adds a pass: runs `setup(builder, data)` now and keeps `execute(data, ctx)` for later.
+  /// Returns the pass data so that later passes can use the handles it declared.
+  template <class Data, class Setup, class Execute>
+  const Data& add_pass(std::string name, PassType type, Setup&& setup, Execute&& execute,
+                       std::source_location where = std::source_location::current()) {
+    auto data = std::make_shared<Data>();
+    const uint32_t index = begin_pass(std::move(name), type, where);
+    PassBuilder builder(*this, index);
+    setup(builder, *data);
+    passes_[index].execute = [data, fn = std::forward<Execute>(execute)](PassContext& ctx) {
+      fn(static_cast<const Data&>(*data), ctx);
+    };
+    return *data;
+  }
+
+  /// A resource that lives across frames (LUTs). Its contents and state are
+  /// tracked by the executor and passed back through the compile context.
+  ImageHandle persistent_image(std::string name, const ImageDesc& desc,
+                               std::source_location where = std::source_location::current());
+  BufferHandle persistent_buffer(std::string name, const BufferDesc& desc,
+                                 std::source_location where = std::source_location::current());
+
+  /// A resource owned outside the graph, in `initial` state on entry. If `final`
+  /// is given, the compiler emits a last barrier that leaves it in that state.
+  ImageHandle import_image(std::string name, const ImageDesc& desc, ResourceState initial,
+                           std::optional<ResourceState> final = std::nullopt,
+                           std::source_location where = std::source_location::current());
+  BufferHandle import_buffer(std::string name, const BufferDesc& desc, ResourceState initial,
+                             std::optional<ResourceState> final = std::nullopt,
+                             std::source_location where = std::source_location::current());
+
+  const std::vector<PassNode>& passes() const { return passes_; }
+  const std::vector<ResourceNode>& resources() const { return resources_; }
+  const std::vector<DeclarationError>& declaration_errors() const { return declaration_errors_; }
+  /// Index of the resource called `name`, or Handle::k_invalid.
+  uint32_t find_resource(std::string_view name) const;
+
+ private:
+  friend class PassBuilder;
+  uint32_t begin_pass(std::string name, PassType type, std::source_location where);
+  uint32_t add_resource(ResourceNode node);
+
+  std::vector<PassNode> passes_;
+  std::vector<ResourceNode> resources_;
+  std::vector<DeclarationError> declaration_errors_;
+};
+
+}  // namespace skyglass::rg
