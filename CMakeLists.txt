@@ -34,7 +34,7 @@ endif()
 # Layers, bottom to top; nothing includes upward.
 # (Each folder is added only once it has a CMakeLists.txt, so modules can be
 # brought up one at a time.)
-foreach(dir shaders engine/core rendergraph engine/scene engine/io passes engine/renderer tools/cli samples)
+foreach(dir shaders engine/core rendergraph rendergraph/executor engine/scene engine/io passes engine/renderer tools/cli samples)
   if(EXISTS ${PROJECT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

@@ -4,6 +4,7 @@
 #include "rendergraph/types.hpp"
 
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <optional>
 #include <source_location>
@@ -15,6 +16,10 @@ namespace skyglass::rg {
 class RenderGraph;
 
 /// One synchronization2 barrier (image or buffer) recorded before a pass.
+/// src.access holds only write bits (what needs making available); a write after
+/// read has src.access NONE (an execution dependency). Buffers have both layouts
+/// UNDEFINED. A barrier with src.layout == dst.layout is a pure memory/execution
+/// dependency (e.g. storage write → storage read in GENERAL).
 struct Barrier {
   ResourceKind kind = ResourceKind::Image;
   uint32_t resource = 0;
@@ -34,34 +39,35 @@ struct CompiledPass {
 
 struct CompiledResource {
   uint32_t resource = 0;             ///< index into RenderGraph::resources()
-  bool used = false;                 ///< false if only culled passes touch it
-  uint32_t first_use = 0;            ///< position in CompiledGraph::order
+  /// False if only culled passes touch it. True when an executed pass touches it,
+  /// or (persistent/imported only) a skipped cached pass does: keep its memory.
+  bool used = false;
+  uint32_t first_use = 0;            ///< position in CompiledGraph::order (0 if no executed pass uses it)
   uint32_t last_use = 0;
-  VkImageUsageFlags image_usage = 0;   ///< union over all surviving accesses
+  /// Transients: union over the executed passes' accesses. Persistent/imported:
+  /// union over every declared access (culled and skipped included), so creation
+  /// flags stay the same from frame to frame.
+  VkImageUsageFlags image_usage = 0;
   VkBufferUsageFlags buffer_usage = 0;
   int32_t alias_group = -1;          ///< transients only; -1 = own memory
-  ResourceState final_state;         ///< state after the last access (for persistent tracking)
+  /// State after the last access (after the final barrier for imported resources).
+  /// The executor stores it for persistent resources and passes it back as
+  /// CompileContext::persistent[name].state next frame.
+  ResourceState final_state;
 };
 
 /// Transients whose lifetimes do not overlap share one memory range.
+/// Groups always have >= 2 members, all images or all buffers. Each member after
+/// the first gets an alias_handoff barrier on its first use.
 struct AliasGroup {
   std::vector<uint32_t> resources;   ///< in order of first use
   uint64_t size_estimate = 0;        ///< bytes: max over members (format size × texels)
 };
 
-enum class CompileErrorKind : uint8_t {
-  Cycle,
-  ReadBeforeWrite,     ///< a transient read before any pass wrote it
-  StaleHandle,         ///< an older version used after a newer one was written
-  IncompatibleUsage,   ///< e.g. a buffer access on an image, sampled depth as color target, two writers of one version
-  InvalidHandle,
-  UnknownPass,         ///< run_after names no pass
-  DuplicateName,
-};
-const char* to_string(CompileErrorKind k);
+// CompileErrorKind and to_string(CompileErrorKind) live in rendergraph/types.hpp.
 
 struct CompileError {
-  CompileErrorKind kind;
+  CompileErrorKind kind = CompileErrorKind::IncompatibleUsage;
   std::string pass;
   std::string resource;
   std::string access;
@@ -80,9 +86,13 @@ struct CompileContext {
 };
 
 struct CompiledGraph {
-  std::vector<CompiledPass> order;       ///< passes to execute, in order
-  std::vector<uint32_t> culled;          ///< nothing consumes their output, no side effect
-  std::vector<uint32_t> skipped_cached;  ///< cached passes whose key did not change
+  /// Passes to execute, in order. Among passes ready at once the smallest name runs
+  /// first, so the order does not depend on the declaration order.
+  std::vector<CompiledPass> order;
+  std::vector<uint32_t> culled;          ///< nothing consumes their output, no side effect (topological order)
+  /// Cached passes whose key did not change and whose persistent outputs are valid:
+  /// not executed, no barriers (topological order).
+  std::vector<uint32_t> skipped_cached;
   std::vector<CompiledResource> resources;  ///< one per RenderGraph resource, same index
   std::vector<AliasGroup> alias_groups;
   std::vector<Barrier> final_barriers;   ///< after the last pass (imported final states)

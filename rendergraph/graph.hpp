@@ -9,6 +9,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <source_location>
@@ -41,6 +42,7 @@ struct PassNode {
   PassType type = PassType::Graphics;
   std::vector<AccessRecord> accesses;
   std::vector<std::string> run_after;  ///< explicit ordering edges (by pass name)
+  std::vector<std::source_location> run_after_where;  ///< where each run_after() was declared (same index)
   bool side_effect = false;            ///< never culled (e.g. writes to host memory)
   bool cached = false;                 ///< runs only when cache_key changes
   uint64_t cache_key = 0;
@@ -60,14 +62,21 @@ struct ResourceNode {
   ResourceState final_state;     ///< imported only: state the graph must leave it in (layout UNDEFINED = keep last)
   bool has_final_state = false;
   std::source_location where;
+  /// producers[v - 1] is the pass that wrote version v (one entry per write).
+  std::vector<uint32_t> producers;
+  /// Transients: the pass whose setup called create_*(); k_no_pass for graph-level resources.
+  uint32_t created_by = k_no_pass;
+  static constexpr uint32_t k_no_pass = std::numeric_limits<uint32_t>::max();
 };
 
 /// A declaration problem found during setup (reported by compile() with the others).
 struct DeclarationError {
   std::string pass;
   std::string resource;
-  std::string message;
+  std::string message;  ///< full sentence, ends with "(file:line)"
   std::source_location where;
+  CompileErrorKind kind = CompileErrorKind::IncompatibleUsage;
+  std::string access;   ///< to_string(Access) of the offending access, or empty
 };
 
 /// Handed to setup(): the only way a pass declares what it touches.
@@ -97,7 +106,8 @@ class PassBuilder {
   /// execution (or its persistent outputs are not valid yet); otherwise it is absent.
   void set_cache_key(uint64_t key);
   /// Explicit ordering edge for work the resources do not express.
-  void run_after(std::string pass_name);
+  void run_after(std::string pass_name,
+                 std::source_location where = std::source_location::current());
 
  private:
   friend class RenderGraph;
@@ -149,11 +159,19 @@ class RenderGraph {
   const std::vector<DeclarationError>& declaration_errors() const { return declaration_errors_; }
   /// Index of the resource called `name`, or Handle::k_invalid.
   uint32_t find_resource(std::string_view name) const;
+  /// Index of the pass called `name`, or Handle::k_invalid.
+  uint32_t find_pass(std::string_view name) const;
 
  private:
   friend class PassBuilder;
   uint32_t begin_pass(std::string name, PassType type, std::source_location where);
   uint32_t add_resource(ResourceNode node);
+  /// Validates and records one access of `pass`; returns the version the returned
+  /// handle carries (the new one for a successful write).
+  uint32_t record_access(uint32_t pass, ResourceKind kind, uint32_t index, uint32_t version,
+                         Access access, Stage stages, bool write, std::source_location where);
+  void add_error(CompileErrorKind kind, std::string pass, std::string resource,
+                 std::string access, std::string text, std::source_location where);
 
   std::vector<PassNode> passes_;
   std::vector<ResourceNode> resources_;

@@ -76,6 +76,21 @@ constexpr bool is_write(Access a) {
 
 const char* to_string(Access a);
 const char* to_string(Lifetime l);
+const char* to_string(ResourceKind k);
+
+/// What went wrong in a graph declaration (DeclarationError) or compilation (CompileError).
+/// Declared here, next to the vocabulary, so that graph.hpp can record declaration
+/// errors without including the compiler's output header.
+enum class CompileErrorKind : uint8_t {
+  Cycle,
+  ReadBeforeWrite,     ///< a transient read before any pass wrote it
+  StaleHandle,         ///< an older version used after a newer one was written
+  IncompatibleUsage,   ///< e.g. a buffer access on an image, sampled depth as color target, two writers of one version
+  InvalidHandle,
+  UnknownPass,         ///< run_after names no pass
+  DuplicateName,
+};
+const char* to_string(CompileErrorKind k);
 
 struct ImageDesc {
   uint32_t width = 1;

@@ -1,0 +1,73 @@
+#include "engine/core/buffer.hpp"
+
+#include <cstdio>
+#include <stdexcept>
+#include <utility>
+
+#include "engine/core/context.hpp"
+#include "engine/core/errors.hpp"
+
+namespace skyglass::core {
+
+Buffer::Buffer(Context& ctx, VkDeviceSize size, VkBufferUsageFlags usage, MemoryUsage memory,
+               std::string name)
+    : ctx_(&ctx), size_(size), usage_(usage), name_(std::move(name)) {
+  if (size == 0) throw std::invalid_argument("buffer '" + name_ + "': size must be > 0");
+  VkBufferCreateInfo info{};
+  info.sType = VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO;
+  info.size = size;
+  info.usage = usage;
+  info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;  // one queue family
+  vk_check(vkCreateBuffer(ctx.device(), &info, nullptr, &buffer_),
+           "vkCreateBuffer '" + name_ + "' (" + format_bytes(size) + ")");
+  try {
+    VkMemoryRequirements requirements;
+    vkGetBufferMemoryRequirements(ctx.device(), buffer_, &requirements);
+    allocation_ = ctx.memory().allocate(requirements, memory, /*linear=*/true, name_);
+    vk_check(vkBindBufferMemory(ctx.device(), buffer_, allocation_.memory, allocation_.offset),
+             "vkBindBufferMemory '" + name_ + "'");
+  } catch (...) {
+    release();
+    throw;
+  }
+  ctx.set_debug_name(VK_OBJECT_TYPE_BUFFER, reinterpret_cast<uint64_t>(buffer_), name_);
+}
+
+Buffer::~Buffer() {
+  release();
+}
+
+Buffer::Buffer(Buffer&& other) noexcept
+    : ctx_(other.ctx_),
+      buffer_(std::exchange(other.buffer_, VK_NULL_HANDLE)),
+      size_(std::exchange(other.size_, 0)),
+      usage_(other.usage_),
+      allocation_(std::exchange(other.allocation_, Allocation{})),
+      name_(std::move(other.name_)) {}
+
+Buffer& Buffer::operator=(Buffer&& other) noexcept {
+  if (this != &other) {
+    release();
+    ctx_ = other.ctx_;
+    buffer_ = std::exchange(other.buffer_, VK_NULL_HANDLE);
+    size_ = std::exchange(other.size_, 0);
+    usage_ = other.usage_;
+    allocation_ = std::exchange(other.allocation_, Allocation{});
+    name_ = std::move(other.name_);
+  }
+  return *this;
+}
+
+void Buffer::release() noexcept {
+  if (!ctx_) return;
+  if (buffer_) vkDestroyBuffer(ctx_->device(), buffer_, nullptr);
+  buffer_ = VK_NULL_HANDLE;
+  try {
+    ctx_->memory().free(allocation_);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "[memory] error freeing buffer '%s': %s\n", name_.c_str(), e.what());
+  }
+  allocation_ = {};
+}
+
+}  // namespace skyglass::core

@@ -1,0 +1,49 @@
+#include "engine/core/sampler.hpp"
+
+#include <algorithm>
+#include <utility>
+
+#include "engine/core/context.hpp"
+#include "engine/core/errors.hpp"
+
+namespace skyglass::core {
+
+Sampler::Sampler(Context& ctx, VkFilter mag, VkFilter min, VkSamplerMipmapMode mipmap,
+                 VkSamplerAddressMode u, VkSamplerAddressMode v, VkSamplerAddressMode w,
+                 float max_lod, bool anisotropy)
+    : device_(ctx.device()) {
+  VkSamplerCreateInfo info{};
+  info.sType = VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO;
+  info.magFilter = mag;
+  info.minFilter = min;
+  info.mipmapMode = mipmap;
+  info.addressModeU = u;
+  info.addressModeV = v;
+  info.addressModeW = w;
+  info.minLod = 0.0f;
+  info.maxLod = max_lod;
+  info.borderColor = VK_BORDER_COLOR_FLOAT_TRANSPARENT_BLACK;
+  if (anisotropy && ctx.features().sampler_anisotropy) {
+    info.anisotropyEnable = VK_TRUE;
+    info.maxAnisotropy = std::min(16.0f, ctx.limits().maxSamplerAnisotropy);
+  }
+  vk_check(vkCreateSampler(device_, &info, nullptr, &sampler_), "vkCreateSampler");
+}
+
+Sampler::~Sampler() {
+  if (sampler_) vkDestroySampler(device_, sampler_, nullptr);
+}
+
+Sampler::Sampler(Sampler&& other) noexcept
+    : device_(other.device_), sampler_(std::exchange(other.sampler_, VK_NULL_HANDLE)) {}
+
+Sampler& Sampler::operator=(Sampler&& other) noexcept {
+  if (this != &other) {
+    if (sampler_) vkDestroySampler(device_, sampler_, nullptr);
+    device_ = other.device_;
+    sampler_ = std::exchange(other.sampler_, VK_NULL_HANDLE);
+  }
+  return *this;
+}
+
+}  // namespace skyglass::core

@@ -1,0 +1,6 @@
+# The renderer: assembles each frame's graph from passes/ for a loaded scene.
+skyglass_library(skyglass_renderer STATIC
+  gpu_scene.cpp
+  renderer.cpp
+)
+target_link_libraries(skyglass_renderer PUBLIC skyglass_passes skyglass_scene skyglass_core)

@@ -1,0 +1,136 @@
+#include "engine/renderer/renderer.hpp"
+
+#include "engine/core/context.hpp"
+#include "shaders/shared/gpu_types.hpp"
+
+#include <cstring>
+#include <stdexcept>
+
+namespace skyglass::renderer {
+namespace {
+
+// Host-written uniforms: the queue submission makes host writes visible, so the
+// graph only needs to know they arrive from the host.
+constexpr rg::ResourceState k_host_written{VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_WRITE_BIT,
+                                           VK_IMAGE_LAYOUT_UNDEFINED};
+// Scene buffers were uploaded and waited for before the frame.
+constexpr rg::ResourceState k_uploaded{VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE, VK_IMAGE_LAYOUT_UNDEFINED};
+constexpr rg::ResourceState k_host_read{VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT,
+                                        VK_IMAGE_LAYOUT_UNDEFINED};
+
+}  // namespace
+
+Renderer::Renderer(core::Context& ctx)
+    : ctx_(ctx),
+      gbuffer_(ctx),
+      lighting_(ctx),
+      tonemap_(ctx),
+      executor_(ctx),
+      camera_ubo_(ctx, sizeof(gpu::CameraUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, core::MemoryUsage::Upload,
+                  "camera"),
+      lighting_ubo_(ctx, sizeof(gpu::PlainLightingUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
+                    core::MemoryUsage::Upload, "lighting") {}
+
+void Renderer::load_scene(const scene::Scene& scene) {
+  scene_.reset();  // free the old scene's memory before uploading the new one
+  scene_ = std::make_unique<GpuScene>(ctx_, scene);
+}
+
+void Renderer::ensure_readback(uint32_t width, uint32_t height) {
+  if (width == readback_width_ && height == readback_height_) return;
+  const VkDeviceSize pixels = VkDeviceSize(width) * height;
+  readback_radiance_ = core::Buffer(ctx_, pixels * 16, VK_BUFFER_USAGE_TRANSFER_DST_BIT, core::MemoryUsage::Readback,
+                                    "readback.radiance");
+  readback_distance_ = core::Buffer(ctx_, pixels * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT, core::MemoryUsage::Readback,
+                                    "readback.distance");
+  readback_ldr_ =
+      core::Buffer(ctx_, pixels * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT, core::MemoryUsage::Readback, "readback.ldr");
+  readback_width_ = width;
+  readback_height_ = height;
+}
+
+void Renderer::declare_frame(rg::RenderGraph& graph, const FrameSettings& s) {
+  const auto buffer_desc = [](const core::Buffer& b) { return rg::BufferDesc{b.size()}; };
+  const rg::BufferHandle camera = graph.import_buffer("camera", buffer_desc(camera_ubo_), k_host_written);
+  const rg::BufferHandle lighting = graph.import_buffer("lighting", buffer_desc(lighting_ubo_), k_host_written);
+  const rg::BufferHandle vertices = graph.import_buffer("scene.vertices", buffer_desc(scene_->vertices()), k_uploaded);
+  const rg::BufferHandle indices = graph.import_buffer("scene.indices", buffer_desc(scene_->indices()), k_uploaded);
+  const rg::BufferHandle materials = graph.import_buffer("scene.materials", buffer_desc(scene_->materials()), k_uploaded);
+
+  passes::GbufferInputs in{camera, vertices, indices, materials, &scene_->opaque_draws(), s.width, s.height};
+  const passes::GbufferOutputs gbuffer = gbuffer_.add(graph, in);
+  const passes::LightingOutputs lit = lighting_.add(graph, gbuffer, camera, lighting, s.width, s.height);
+  const rg::ImageHandle ldr = tonemap_.add(graph, lit.radiance, s.exposure, s.width, s.height);
+
+  const rg::BufferHandle rb_radiance =
+      graph.import_buffer("readback.radiance", buffer_desc(readback_radiance_), k_uploaded, k_host_read);
+  const rg::BufferHandle rb_distance =
+      graph.import_buffer("readback.distance", buffer_desc(readback_distance_), k_uploaded, k_host_read);
+  const rg::BufferHandle rb_ldr = graph.import_buffer("readback.ldr", buffer_desc(readback_ldr_), k_uploaded, k_host_read);
+  readback_.add(graph, {{lit.radiance, rb_radiance}, {lit.distance, rb_distance}, {ldr, rb_ldr}});
+}
+
+rg::CompiledGraph Renderer::compile(const rg::RenderGraph& graph) {
+  rg::CompileResult result = rg::compile(graph, executor_.compile_context(graph));
+  if (!result.ok()) throw std::logic_error("frame graph does not compile:\n" + result.error_text());
+  return std::move(*result.graph);
+}
+
+Frame Renderer::render(const scene::ViewSetup& view, const FrameSettings& s) {
+  if (!scene_) throw std::logic_error("Renderer::render called before load_scene");
+  if (s.width == 0 || s.height == 0) throw std::invalid_argument("frame size must be at least 1x1");
+  ensure_readback(s.width, s.height);
+
+  gpu::CameraUniforms camera{};
+  camera.view = view.view;
+  camera.projection = view.projection;
+  camera.view_projection = view.projection * view.view;
+  camera.inverse_view_projection = glm::inverse(camera.view_projection);
+  camera.position = glm::vec4(view.position, 1.0f);
+  camera.viewport = glm::vec4(float(s.width), float(s.height), 1.0f / float(s.width), 1.0f / float(s.height));
+  std::memcpy(camera_ubo_.mapped(), &camera, sizeof(camera));
+
+  gpu::PlainLightingUniforms lighting{};
+  lighting.sun_direction = glm::vec4(glm::normalize(s.sun_direction), 0.0f);
+  lighting.sun_illuminance = glm::vec4(s.sun_illuminance, 0.0f);
+  lighting.ambient = glm::vec4(s.ambient, 0.0f);
+  lighting.sky_color = glm::vec4(s.sky_color, 0.0f);
+  std::memcpy(lighting_ubo_.mapped(), &lighting, sizeof(lighting));
+
+  rg::RenderGraph graph;
+  declare_frame(graph, s);
+  const rg::CompiledGraph compiled = compile(graph);
+
+  rg::ResourcePool& pool = executor_.pool();
+  pool.import_buffer("camera", camera_ubo_);
+  pool.import_buffer("lighting", lighting_ubo_);
+  pool.import_buffer("scene.vertices", scene_->vertices());
+  pool.import_buffer("scene.indices", scene_->indices());
+  pool.import_buffer("scene.materials", scene_->materials());
+  pool.import_buffer("readback.radiance", readback_radiance_);
+  pool.import_buffer("readback.distance", readback_distance_);
+  pool.import_buffer("readback.ldr", readback_ldr_);
+
+  Frame frame;
+  frame.stats = executor_.execute(graph, compiled, rg::ExecuteOptions{s.time_each_pass});
+  frame.width = s.width;
+  frame.height = s.height;
+  const size_t pixels = size_t(s.width) * s.height;
+  frame.radiance.resize(pixels * 4);
+  frame.distance.resize(pixels);
+  frame.ldr.resize(pixels * 4);
+  std::memcpy(frame.radiance.data(), readback_radiance_.mapped(), pixels * 16);
+  std::memcpy(frame.distance.data(), readback_distance_.mapped(), pixels * 4);
+  std::memcpy(frame.ldr.data(), readback_ldr_.mapped(), pixels * 4);
+  return frame;
+}
+
+std::string Renderer::graph_dot(const FrameSettings& settings) {
+  if (!scene_) throw std::logic_error("Renderer::graph_dot called before load_scene");
+  ensure_readback(settings.width, settings.height);
+  rg::RenderGraph graph;
+  declare_frame(graph, settings);
+  return compile(graph).to_dot(graph);
+}
+
+}  // namespace skyglass::renderer

@@ -1,0 +1,74 @@
+#pragma once
+// The renderer behind the CLI and (later) the public API: it owns the passes and
+// the graph executor, builds each frame's render graph for the loaded scene, and
+// returns the frame in host memory.
+#include "engine/core/buffer.hpp"
+#include "engine/renderer/gpu_scene.hpp"
+#include "engine/scene/scene.hpp"
+#include "passes/deferred_lighting_pass.hpp"
+#include "passes/gbuffer_pass.hpp"
+#include "passes/readback_pass.hpp"
+#include "passes/tonemap_pass.hpp"
+#include "rendergraph/compiled_graph.hpp"
+#include "rendergraph/executor/executor.hpp"
+
+#include <glm/glm.hpp>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace skyglass::renderer {
+
+struct FrameSettings {
+  uint32_t width = 1280;
+  uint32_t height = 720;
+  float exposure = 1.0f;
+  glm::vec3 sun_direction = glm::normalize(glm::vec3(0.4f, 0.8f, 0.45f));  ///< towards the sun
+  glm::vec3 sun_illuminance{3.0f};
+  glm::vec3 ambient{0.25f, 0.28f, 0.35f};
+  glm::vec3 sky_color{0.45f, 0.6f, 0.85f};
+  bool time_each_pass = false;  ///< exact per-pass wall-clock times (one submit per pass)
+};
+
+struct Frame {
+  uint32_t width = 0;
+  uint32_t height = 0;
+  std::vector<float> radiance;   ///< linear HDR RGBA, row-major, top row first
+  std::vector<float> distance;   ///< metres from the camera; +inf for sky
+  std::vector<uint8_t> ldr;      ///< tonemapped sRGB RGBA8
+  rg::FrameStats stats;
+};
+
+class Renderer {
+ public:
+  explicit Renderer(core::Context& ctx);
+
+  /// Uploads a scene; replaces the previous one.
+  void load_scene(const scene::Scene& scene);
+  /// Renders one frame from `view` and waits for it.
+  Frame render(const scene::ViewSetup& view, const FrameSettings& settings);
+  /// The compiled frame graph for these settings, as Graphviz.
+  std::string graph_dot(const FrameSettings& settings);
+
+ private:
+  void declare_frame(rg::RenderGraph& graph, const FrameSettings& settings);
+  rg::CompiledGraph compile(const rg::RenderGraph& graph);
+  void ensure_readback(uint32_t width, uint32_t height);
+
+  core::Context& ctx_;
+  passes::GbufferPass gbuffer_;
+  passes::DeferredLightingPass lighting_;
+  passes::TonemapPass tonemap_;
+  passes::ReadbackPass readback_;
+  rg::Executor executor_;
+  std::unique_ptr<GpuScene> scene_;
+  core::Buffer camera_ubo_;
+  core::Buffer lighting_ubo_;
+  core::Buffer readback_radiance_;
+  core::Buffer readback_distance_;
+  core::Buffer readback_ldr_;
+  uint32_t readback_width_ = 0, readback_height_ = 0;
+};
+
+}  // namespace skyglass::renderer

@@ -1,0 +1,15 @@
+# skyglass_scene: the CPU-side scene model and glTF loader. No Vulkan: the
+# renderer uploads what this produces.
+skyglass_library(skyglass_scene STATIC
+  aabb.cpp
+  scene.cpp
+  view.cpp
+  gltf_loader.cpp
+  gltf_accessor.cpp
+  gltf_geometry.cpp
+  gltf_material.cpp
+  gltf_image.cpp
+  gltf_nodes.cpp)
+target_link_libraries(skyglass_scene
+  PUBLIC glm::glm
+  PRIVATE TinyGLTF::TinyGLTF)

@@ -1,0 +1,84 @@
+#include "passes/deferred_lighting_pass.hpp"
+
+#include "engine/core/buffer.hpp"
+#include "engine/core/context.hpp"
+#include "engine/core/image.hpp"
+#include "passes/render_target.hpp"
+#include "rendergraph/executor/pass_context.hpp"
+
+#include <array>
+
+namespace skyglass::passes {
+
+DeferredLightingPass::DeferredLightingPass(core::Context& ctx)
+    : layout_(ctx, "deferred_lighting",
+              {{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_FRAGMENT_BIT},
+               {1, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_FRAGMENT_BIT},
+               {2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
+               {3, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
+               {4, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
+               {5, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT}}),
+      nearest_(ctx, VK_FILTER_NEAREST, VK_FILTER_NEAREST, VK_SAMPLER_MIPMAP_MODE_NEAREST,
+               VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE, VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE,
+               VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE, 0.0f) {
+  core::GraphicsPipelineDesc desc;
+  desc.name = "deferred_lighting";
+  desc.vertex_shader = "fullscreen.vert";
+  desc.fragment_shader = "deferred_lighting.frag";
+  desc.color_formats = {k_radiance_format, k_distance_format};
+  pipeline_ = core::Pipeline(ctx, layout_, desc);
+}
+
+LightingOutputs DeferredLightingPass::add(rg::RenderGraph& graph, const GbufferOutputs& gbuffer, rg::BufferHandle camera,
+                                          rg::BufferHandle lighting, uint32_t width, uint32_t height) const {
+  struct Data {
+    GbufferOutputs gbuffer;
+    rg::BufferHandle camera, lighting;
+    LightingOutputs out;
+    uint32_t width = 0, height = 0;
+  };
+  const Data& data = graph.add_pass<Data>(
+      "lighting", rg::PassType::Graphics,
+      [&](rg::PassBuilder& b, Data& d) {
+        d.width = width;
+        d.height = height;
+        d.camera = b.read(camera, rg::Access::UniformBuffer, rg::Stage::Fragment);
+        d.lighting = b.read(lighting, rg::Access::UniformBuffer, rg::Stage::Fragment);
+        d.gbuffer.albedo = b.read(gbuffer.albedo, rg::Access::Sampled, rg::Stage::Fragment);
+        d.gbuffer.normal = b.read(gbuffer.normal, rg::Access::Sampled, rg::Stage::Fragment);
+        d.gbuffer.material = b.read(gbuffer.material, rg::Access::Sampled, rg::Stage::Fragment);
+        d.gbuffer.depth = b.read(gbuffer.depth, rg::Access::Sampled, rg::Stage::Fragment);
+        const auto image = [&](VkFormat f) { return rg::ImageDesc{width, height, 1, 1, 1, f}; };
+        d.out.radiance = b.write(b.create_image("hdr", image(k_radiance_format)), rg::Access::ColorAttachmentWrite);
+        d.out.distance = b.write(b.create_image("distance", image(k_distance_format)), rg::Access::ColorAttachmentWrite);
+      },
+      [this](const Data& d, rg::PassContext& pc) {
+        VkCommandBuffer cmd = pc.cmd();
+        std::array colors{color_attachment(pc.image(d.out.radiance).view(), false),
+                          color_attachment(pc.image(d.out.distance).view(), false)};
+        VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
+        rendering.renderArea = {{0, 0}, {d.width, d.height}};
+        rendering.layerCount = 1;
+        rendering.colorAttachmentCount = static_cast<uint32_t>(colors.size());
+        rendering.pColorAttachments = colors.data();
+        vkCmdBeginRendering(cmd, &rendering);
+        set_viewport(cmd, d.width, d.height);
+        vkCmdSetCullMode(cmd, VK_CULL_MODE_NONE);
+        vkCmdSetFrontFace(cmd, VK_FRONT_FACE_COUNTER_CLOCKWISE);
+        pipeline_.bind(cmd);
+        const VkSampler s = nearest_.handle();
+        core::DescriptorWriter(layout_)
+            .buffer(0, pc.buffer(d.camera).handle())
+            .buffer(1, pc.buffer(d.lighting).handle())
+            .image(2, pc.image(d.gbuffer.albedo).view(), pc.layout(d.gbuffer.albedo), s)
+            .image(3, pc.image(d.gbuffer.normal).view(), pc.layout(d.gbuffer.normal), s)
+            .image(4, pc.image(d.gbuffer.material).view(), pc.layout(d.gbuffer.material), s)
+            .image(5, pc.image(d.gbuffer.depth).view(), pc.layout(d.gbuffer.depth), s)
+            .push(pc.context(), cmd, VK_PIPELINE_BIND_POINT_GRAPHICS);
+        vkCmdDraw(cmd, 3, 1, 0, 0);
+        vkCmdEndRendering(cmd);
+      });
+  return data.out;
+}
+
+}  // namespace skyglass::passes

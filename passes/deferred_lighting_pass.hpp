@@ -1,0 +1,35 @@
+#pragma once
+// Plain deferred lighting pass: one directional sun plus a constant ambient term.
+// Reads: the G-buffer, camera and lighting uniforms. Writes: linear HDR radiance
+// (RGBA32F) and the per-pixel distance to the camera in metres (R32F, +inf for
+// sky), which becomes the EXR's Z channel. This mode stays as the baseline the
+// atmospheric lighting's cost is measured against.
+#include "engine/core/pipeline.hpp"
+#include "engine/core/sampler.hpp"
+#include "passes/gbuffer_pass.hpp"
+#include "rendergraph/graph.hpp"
+
+namespace skyglass::passes {
+
+struct LightingOutputs {
+  rg::ImageHandle radiance;
+  rg::ImageHandle distance;
+};
+
+class DeferredLightingPass {
+ public:
+  static constexpr VkFormat k_radiance_format = VK_FORMAT_R32G32B32A32_SFLOAT;
+  static constexpr VkFormat k_distance_format = VK_FORMAT_R32_SFLOAT;
+
+  explicit DeferredLightingPass(core::Context& ctx);
+  /// `lighting` holds PlainLightingUniforms.
+  LightingOutputs add(rg::RenderGraph& graph, const GbufferOutputs& gbuffer, rg::BufferHandle camera,
+                      rg::BufferHandle lighting, uint32_t width, uint32_t height) const;
+
+ private:
+  core::PipelineLayout layout_;
+  core::Pipeline pipeline_;
+  core::Sampler nearest_;
+};
+
+}  // namespace skyglass::passes

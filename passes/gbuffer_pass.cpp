@@ -1,0 +1,118 @@
+#include "passes/gbuffer_pass.hpp"
+
+#include "engine/core/buffer.hpp"
+#include "engine/core/context.hpp"
+#include "engine/core/image.hpp"
+#include "engine/scene/scene.hpp"
+#include "passes/render_target.hpp"
+#include "rendergraph/executor/pass_context.hpp"
+#include "shaders/shared/gpu_types.hpp"
+
+#include <array>
+#include <cstddef>
+
+namespace skyglass::passes {
+
+GbufferPass::GbufferPass(core::Context& ctx)
+    : ctx_(ctx),
+      layout_(ctx, "gbuffer",
+              {{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_VERTEX_BIT},
+               {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_FRAGMENT_BIT},
+               {2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT}},
+              sizeof(gpu::DrawConstants), VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT) {
+  core::GraphicsPipelineDesc desc;
+  desc.name = "gbuffer";
+  desc.vertex_shader = "gbuffer.vert";
+  desc.fragment_shader = "gbuffer.frag";
+  desc.vertex_bindings = {{0, sizeof(scene::Vertex), VK_VERTEX_INPUT_RATE_VERTEX}};
+  desc.vertex_attributes = {
+      {0, 0, VK_FORMAT_R32G32B32_SFLOAT, static_cast<uint32_t>(offsetof(scene::Vertex, position))},
+      {1, 0, VK_FORMAT_R32G32B32_SFLOAT, static_cast<uint32_t>(offsetof(scene::Vertex, normal))},
+      {2, 0, VK_FORMAT_R32G32_SFLOAT, static_cast<uint32_t>(offsetof(scene::Vertex, uv))},
+  };
+  desc.depth_test = true;
+  desc.depth_write = true;
+  desc.depth_compare = VK_COMPARE_OP_LESS;
+  desc.color_formats = {k_albedo_format, k_normal_format, k_material_format};
+  desc.depth_format = k_depth_format;
+  pipeline_ = core::Pipeline(ctx, layout_, desc);
+}
+
+GbufferOutputs GbufferPass::add(rg::RenderGraph& graph, const GbufferInputs& in) const {
+  struct Data {
+    GbufferInputs in;
+    GbufferOutputs out;
+  };
+  const Data& data = graph.add_pass<Data>(
+      "gbuffer", rg::PassType::Graphics,
+      [&](rg::PassBuilder& b, Data& d) {
+        d.in = in;
+        const auto image = [&](VkFormat format) { return rg::ImageDesc{in.width, in.height, 1, 1, 1, format}; };
+        d.out.depth = b.write(b.create_image("gbuffer.depth", image(k_depth_format)), rg::Access::DepthAttachmentWrite);
+        d.out.albedo = b.write(b.create_image("gbuffer.albedo", image(k_albedo_format)), rg::Access::ColorAttachmentWrite);
+        d.out.normal = b.write(b.create_image("gbuffer.normal", image(k_normal_format)), rg::Access::ColorAttachmentWrite);
+        d.out.material =
+            b.write(b.create_image("gbuffer.material", image(k_material_format)), rg::Access::ColorAttachmentWrite);
+        b.read(in.camera, rg::Access::UniformBuffer, rg::Stage::Vertex);
+        b.read(in.vertices, rg::Access::VertexBuffer);
+        b.read(in.indices, rg::Access::IndexBuffer);
+        b.read(in.materials, rg::Access::StorageBufferRead, rg::Stage::Fragment);
+      },
+      [this](const Data& d, rg::PassContext& pc) {
+        VkCommandBuffer cmd = pc.cmd();
+        // Background keeps depth 1 and normal.a 0: the lighting pass treats it as sky.
+        std::array colors{color_attachment(pc.image(d.out.albedo).view(), true),
+                          color_attachment(pc.image(d.out.normal).view(), true),
+                          color_attachment(pc.image(d.out.material).view(), true)};
+        VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+        depth.imageView = pc.image(d.out.depth).view();
+        depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
+        depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+        depth.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+        depth.clearValue.depthStencil = {1.0f, 0};
+
+        VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
+        rendering.renderArea = {{0, 0}, {d.in.width, d.in.height}};
+        rendering.layerCount = 1;
+        rendering.colorAttachmentCount = static_cast<uint32_t>(colors.size());
+        rendering.pColorAttachments = colors.data();
+        rendering.pDepthAttachment = &depth;
+        vkCmdBeginRendering(cmd, &rendering);
+        set_viewport(cmd, d.in.width, d.in.height);
+        pipeline_.bind(cmd);
+
+        const VkBuffer vertex_buffer = pc.buffer(d.in.vertices).handle();
+        const VkDeviceSize zero = 0;
+        vkCmdBindVertexBuffers(cmd, 0, 1, &vertex_buffer, &zero);
+        vkCmdBindIndexBuffer(cmd, pc.buffer(d.in.indices).handle(), 0, VK_INDEX_TYPE_UINT32);
+        const VkBuffer camera = pc.buffer(d.in.camera).handle();
+        const VkBuffer materials = pc.buffer(d.in.materials).handle();
+
+        for (const DrawItem& item : d.in.draws->items) {
+          core::DescriptorWriter(layout_)
+              .buffer(0, camera)
+              .buffer(1, materials)
+              .image(2, item.base_color_view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, item.base_color_sampler)
+              .push(pc.context(), cmd, VK_PIPELINE_BIND_POINT_GRAPHICS);
+          gpu::DrawConstants constants{};
+          constants.world = item.world;
+          const glm::mat3 normal = glm::transpose(glm::inverse(glm::mat3(item.world)));
+          // Rows of the normal matrix (the shader rebuilds it with transpose()).
+          constants.normal_row0 = glm::vec4(normal[0][0], normal[1][0], normal[2][0], 0.0f);
+          constants.normal_row1 = glm::vec4(normal[0][1], normal[1][1], normal[2][1], 0.0f);
+          constants.normal_row2 = glm::vec4(normal[0][2], normal[1][2], normal[2][2], 0.0f);
+          constants.material = glm::uvec4(item.material, 0, 0, 0);
+          vkCmdPushConstants(cmd, layout_.handle(), layout_.push_constant_stages(), 0, sizeof(constants), &constants);
+          // glTF front faces are counter-clockwise; a mirrored transform reverses them.
+          vkCmdSetCullMode(cmd, item.double_sided ? VK_CULL_MODE_NONE : VK_CULL_MODE_BACK_BIT);
+          // The projection's y flip and Vulkan's y-down framebuffer cancel, so glTF's
+          // counter-clockwise front faces stay counter-clockwise (Vulkan spec 28.7.1).
+          vkCmdSetFrontFace(cmd, item.flips_winding ? VK_FRONT_FACE_CLOCKWISE : VK_FRONT_FACE_COUNTER_CLOCKWISE);
+          vkCmdDrawIndexed(cmd, item.index_count, 1, item.first_index, item.vertex_offset, 0);
+        }
+        vkCmdEndRendering(cmd);
+      });
+  return data.out;
+}
+
+}  // namespace skyglass::passes

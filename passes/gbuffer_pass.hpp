@@ -1,0 +1,45 @@
+#pragma once
+// G-buffer pass: rasterizes the opaque (and alpha-masked) draws of a scene.
+// Reads: camera uniforms, vertex/index/material buffers, material textures.
+// Writes: depth (D32), base colour (RGBA8 sRGB), world normal (RGBA16F) and
+// metallic/roughness (RGBA8), the inputs of every deferred lighting mode.
+#include "engine/core/pipeline.hpp"
+#include "passes/draw_list.hpp"
+#include "rendergraph/graph.hpp"
+
+namespace skyglass::passes {
+
+struct GbufferInputs {
+  rg::BufferHandle camera;     ///< CameraUniforms
+  rg::BufferHandle vertices;   ///< scene::Vertex array
+  rg::BufferHandle indices;    ///< uint32 indices
+  rg::BufferHandle materials;  ///< MaterialData array
+  const DrawList* draws = nullptr;  ///< must outlive the frame's execution
+  uint32_t width = 0;
+  uint32_t height = 0;
+};
+
+struct GbufferOutputs {
+  rg::ImageHandle depth;
+  rg::ImageHandle albedo;
+  rg::ImageHandle normal;
+  rg::ImageHandle material;
+};
+
+class GbufferPass {
+ public:
+  static constexpr VkFormat k_depth_format = VK_FORMAT_D32_SFLOAT;
+  static constexpr VkFormat k_albedo_format = VK_FORMAT_R8G8B8A8_SRGB;
+  static constexpr VkFormat k_normal_format = VK_FORMAT_R16G16B16A16_SFLOAT;
+  static constexpr VkFormat k_material_format = VK_FORMAT_R8G8B8A8_UNORM;
+
+  explicit GbufferPass(core::Context& ctx);
+  GbufferOutputs add(rg::RenderGraph& graph, const GbufferInputs& in) const;
+
+ private:
+  core::Context& ctx_;
+  core::PipelineLayout layout_;
+  core::Pipeline pipeline_;
+};
+
+}  // namespace skyglass::passes

@@ -1,0 +1,66 @@
+#include "passes/tonemap_pass.hpp"
+
+#include "engine/core/context.hpp"
+#include "engine/core/image.hpp"
+#include "passes/render_target.hpp"
+#include "rendergraph/executor/pass_context.hpp"
+#include "shaders/shared/gpu_types.hpp"
+
+namespace skyglass::passes {
+
+TonemapPass::TonemapPass(core::Context& ctx)
+    : layout_(ctx, "tonemap", {{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT}},
+              sizeof(gpu::TonemapConstants), VK_SHADER_STAGE_FRAGMENT_BIT),
+      nearest_(ctx, VK_FILTER_NEAREST, VK_FILTER_NEAREST, VK_SAMPLER_MIPMAP_MODE_NEAREST,
+               VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE, VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE,
+               VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE, 0.0f) {
+  core::GraphicsPipelineDesc desc;
+  desc.name = "tonemap";
+  desc.vertex_shader = "fullscreen.vert";
+  desc.fragment_shader = "tonemap.frag";
+  desc.color_formats = {k_output_format};
+  pipeline_ = core::Pipeline(ctx, layout_, desc);
+}
+
+rg::ImageHandle TonemapPass::add(rg::RenderGraph& graph, rg::ImageHandle hdr, float exposure, uint32_t width,
+                                 uint32_t height) const {
+  struct Data {
+    rg::ImageHandle hdr, ldr;
+    float exposure = 1.0f;
+    uint32_t width = 0, height = 0;
+  };
+  const Data& data = graph.add_pass<Data>(
+      "tonemap", rg::PassType::Graphics,
+      [&](rg::PassBuilder& b, Data& d) {
+        d.exposure = exposure;
+        d.width = width;
+        d.height = height;
+        d.hdr = b.read(hdr, rg::Access::Sampled, rg::Stage::Fragment);
+        d.ldr = b.write(b.create_image("ldr", rg::ImageDesc{width, height, 1, 1, 1, k_output_format}),
+                        rg::Access::ColorAttachmentWrite);
+      },
+      [this](const Data& d, rg::PassContext& pc) {
+        VkCommandBuffer cmd = pc.cmd();
+        VkRenderingAttachmentInfo color = color_attachment(pc.image(d.ldr).view(), false);
+        VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
+        rendering.renderArea = {{0, 0}, {d.width, d.height}};
+        rendering.layerCount = 1;
+        rendering.colorAttachmentCount = 1;
+        rendering.pColorAttachments = &color;
+        vkCmdBeginRendering(cmd, &rendering);
+        set_viewport(cmd, d.width, d.height);
+        vkCmdSetCullMode(cmd, VK_CULL_MODE_NONE);
+        vkCmdSetFrontFace(cmd, VK_FRONT_FACE_COUNTER_CLOCKWISE);
+        pipeline_.bind(cmd);
+        core::DescriptorWriter(layout_)
+            .image(0, pc.image(d.hdr).view(), pc.layout(d.hdr), nearest_.handle())
+            .push(pc.context(), cmd, VK_PIPELINE_BIND_POINT_GRAPHICS);
+        gpu::TonemapConstants constants{glm::vec4(d.exposure, 0.0f, 0.0f, 0.0f)};
+        vkCmdPushConstants(cmd, layout_.handle(), VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(constants), &constants);
+        vkCmdDraw(cmd, 3, 1, 0, 0);
+        vkCmdEndRendering(cmd);
+      });
+  return data.ldr;
+}
+
+}  // namespace skyglass::passes

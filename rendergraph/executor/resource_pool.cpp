@@ -1,0 +1,227 @@
+#include "rendergraph/executor/resource_pool.hpp"
+
+#include "engine/core/context.hpp"
+
+#include <algorithm>
+#include <sstream>
+#include <string>
+#include <stdexcept>
+
+namespace skyglass::rg {
+namespace {
+
+core::ImageCreateInfo image_info(const ResourceNode& node, VkImageUsageFlags usage) {
+  core::ImageCreateInfo info;
+  info.width = node.image.width;
+  info.height = node.image.height;
+  info.depth = node.image.depth;
+  info.mip_levels = node.image.mip_levels;
+  info.array_layers = node.image.array_layers;
+  info.format = node.image.format;
+  info.usage = usage;
+  info.name = node.name;
+  return info;
+}
+
+bool executed_touches(const RenderGraph& graph, const CompiledGraph& compiled, uint32_t resource, bool* wrote) {
+  bool touched = false;
+  for (const CompiledPass& cp : compiled.order)
+    for (const AccessRecord& a : graph.passes()[cp.pass].accesses)
+      if (a.resource == resource && a.kind == graph.resources()[resource].kind) {
+        touched = true;
+        if (a.write) *wrote = true;
+      }
+  return touched;
+}
+
+}  // namespace
+
+ResourcePool::~ResourcePool() { release_transients(); }
+
+void ResourcePool::release_transients() {
+  transient_image_storage_.clear();
+  transient_buffer_storage_.clear();
+  for (const core::Allocation& a : transient_memory_) ctx_.memory().free(a);
+  transient_memory_.clear();
+  transient_bytes_ = 0;
+  transient_signature_.clear();
+}
+
+void ResourcePool::realize_transients(const RenderGraph& graph, const CompiledGraph& compiled) {
+  // The frame's shape rarely changes, so physical transients are rebuilt only
+  // when the set of (name, description, usage, alias group) changes.
+  std::ostringstream sig;
+  for (const CompiledResource& r : compiled.resources) {
+    const ResourceNode& n = graph.resources()[r.resource];
+    if (!r.used || n.lifetime != Lifetime::Transient) continue;
+    sig << n.name << ':' << n.image.width << 'x' << n.image.height << 'x' << n.image.depth << '/' << n.image.mip_levels
+        << '/' << n.image.array_layers << '/' << n.image.format << '/' << n.buffer.size << '/' << r.image_usage << '/'
+        << r.buffer_usage << '/' << r.alias_group << ';';
+  }
+  const std::string signature = sig.str();
+  if (signature == transient_signature_) return;
+  release_transients();
+  transient_images_.assign(compiled.resources.size(), nullptr);
+  transient_buffers_.assign(compiled.resources.size(), nullptr);
+
+  std::vector<bool> done(compiled.resources.size(), false);
+  // Images of one alias group are bound to one memory range sized for the largest.
+  for (const AliasGroup& group : compiled.alias_groups) {
+    std::vector<uint32_t> images;
+    for (uint32_t r : group.resources)
+      if (graph.resources()[r].kind == ResourceKind::Image) images.push_back(r);
+    if (images.size() < 2) continue;
+    VkMemoryRequirements merged{0, 1, ~0u};
+    for (uint32_t r : images) {
+      VkMemoryRequirements req =
+          core::Image::requirements(ctx_, image_info(graph.resources()[r], compiled.resources[r].image_usage));
+      merged.size = std::max(merged.size, req.size);
+      merged.alignment = std::max(merged.alignment, req.alignment);
+      merged.memoryTypeBits &= req.memoryTypeBits;
+    }
+    if (merged.memoryTypeBits == 0) continue;  // no common memory type: give each its own
+    core::Allocation memory =
+        ctx_.memory().allocate(merged, core::MemoryUsage::DeviceLocal, false, "alias group of " + graph.resources()[images[0]].name);
+    transient_memory_.push_back(memory);
+    transient_bytes_ += memory.size;
+    for (uint32_t r : images) {
+      auto image = std::make_unique<core::Image>(core::Image::create_aliased(
+          ctx_, image_info(graph.resources()[r], compiled.resources[r].image_usage), memory.memory, memory.offset));
+      transient_images_[r] = image.get();
+      transient_image_storage_.push_back(std::move(image));
+      done[r] = true;
+    }
+  }
+  for (const CompiledResource& r : compiled.resources) {
+    const ResourceNode& n = graph.resources()[r.resource];
+    if (!r.used || n.lifetime != Lifetime::Transient || done[r.resource]) continue;
+    if (n.kind == ResourceKind::Image) {
+      auto image = std::make_unique<core::Image>(ctx_, image_info(n, r.image_usage));
+      transient_bytes_ += core::Image::requirements(ctx_, image_info(n, r.image_usage)).size;
+      transient_images_[r.resource] = image.get();
+      transient_image_storage_.push_back(std::move(image));
+    } else {
+      auto buffer = std::make_unique<core::Buffer>(ctx_, n.buffer.size, r.buffer_usage, core::MemoryUsage::DeviceLocal, n.name);
+      transient_bytes_ += n.buffer.size;
+      transient_buffers_[r.resource] = buffer.get();
+      transient_buffer_storage_.push_back(std::move(buffer));
+    }
+  }
+  transient_signature_ = signature;
+}
+
+void ResourcePool::realize(const RenderGraph& graph, const CompiledGraph& compiled) {
+  const size_t count = graph.resources().size();
+  if (transient_images_.size() != count) transient_signature_.clear();
+  realize_transients(graph, compiled);
+  images_ = transient_images_;
+  buffers_ = transient_buffers_;
+
+  for (const CompiledResource& r : compiled.resources) {
+    const ResourceNode& n = graph.resources()[r.resource];
+    if (n.lifetime == Lifetime::Imported) {
+      if (n.kind == ResourceKind::Image) {
+        auto it = imported_images_.find(n.name);
+        if (it == imported_images_.end())
+          throw std::logic_error("imported image '" + n.name + "' was not registered with ResourcePool::import_image");
+        images_[r.resource] = it->second;
+      } else {
+        auto it = imported_buffers_.find(n.name);
+        if (it == imported_buffers_.end())
+          throw std::logic_error("imported buffer '" + n.name + "' was not registered with ResourcePool::import_buffer");
+        buffers_[r.resource] = it->second;
+      }
+    } else if (n.lifetime == Lifetime::Persistent && r.used) {
+      Persistent& p = persistent_[n.name];
+      const bool fits = p.kind == n.kind &&
+                        (n.kind == ResourceKind::Image
+                             ? (p.image && p.image_desc == n.image && (p.image_usage & r.image_usage) == r.image_usage)
+                             : (p.buffer && p.buffer_desc == n.buffer &&
+                                (p.buffer_usage & r.buffer_usage) == r.buffer_usage));
+      if (!fits) {
+        // New or changed: (re)create with a usage superset so later frames that
+        // use it differently (e.g. a copy for a debug dump) do not recreate it.
+        p = Persistent{};
+        p.kind = n.kind;
+        if (n.kind == ResourceKind::Image) {
+          p.image_desc = n.image;
+          p.image_usage = r.image_usage | VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT |
+                          VK_IMAGE_USAGE_TRANSFER_DST_BIT;
+          p.image = std::make_unique<core::Image>(ctx_, image_info(n, p.image_usage));
+          p.bytes = core::Image::requirements(ctx_, image_info(n, p.image_usage)).size;
+        } else {
+          p.buffer_desc = n.buffer;
+          p.buffer_usage = r.buffer_usage | VK_BUFFER_USAGE_TRANSFER_SRC_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT;
+          p.buffer = std::make_unique<core::Buffer>(ctx_, n.buffer.size, p.buffer_usage, core::MemoryUsage::DeviceLocal, n.name);
+          p.bytes = n.buffer.size;
+        }
+        for (uint32_t skipped : compiled.skipped_cached)
+          for (const AccessRecord& a : graph.passes()[skipped].accesses)
+            if (a.write && a.resource == r.resource)
+              throw std::logic_error("persistent resource '" + n.name + "' was recreated but its writer '" +
+                                     graph.passes()[skipped].name +
+                                     "' was skipped as cached: compile with ResourcePool::compile_context(graph)");
+      }
+      if (n.kind == ResourceKind::Image)
+        images_[r.resource] = p.image.get();
+      else
+        buffers_[r.resource] = p.buffer.get();
+    }
+  }
+}
+
+CompileContext ResourcePool::compile_context(const RenderGraph& graph) const {
+  CompileContext c;
+  for (const ResourceNode& n : graph.resources()) {
+    if (n.lifetime != Lifetime::Persistent) continue;
+    auto it = persistent_.find(n.name);
+    if (it == persistent_.end()) continue;
+    const Persistent& p = it->second;
+    // A changed description means new memory next frame: its contents are gone.
+    const bool same = p.kind == n.kind && (n.kind == ResourceKind::Image ? p.image_desc == n.image : p.buffer_desc == n.buffer);
+    c.persistent[n.name] = {p.state, same && p.contents_valid};
+  }
+  c.last_cache_keys = cache_keys_;
+  return c;
+}
+
+void ResourcePool::commit_frame(const RenderGraph& graph, const CompiledGraph& compiled) {
+  for (const CompiledResource& r : compiled.resources) {
+    const ResourceNode& n = graph.resources()[r.resource];
+    if (n.lifetime != Lifetime::Persistent || !r.used) continue;
+    bool wrote = false;
+    if (!executed_touches(graph, compiled, r.resource, &wrote)) continue;
+    Persistent& p = persistent_[n.name];
+    p.state = r.final_state;
+    if (wrote) p.contents_valid = true;
+  }
+  for (const CompiledPass& cp : compiled.order) {
+    const PassNode& pass = graph.passes()[cp.pass];
+    if (pass.cached) cache_keys_[pass.name] = pass.cache_key;
+  }
+}
+
+void ResourcePool::invalidate_persistent() {
+  for (auto& [name, p] : persistent_) p.contents_valid = false;
+  cache_keys_.clear();
+}
+
+const core::Image& ResourcePool::image(uint32_t resource) const {
+  if (resource >= images_.size() || images_[resource] == nullptr)
+    throw std::logic_error("render graph image #" + std::to_string(resource) + " has no physical image");
+  return *images_[resource];
+}
+
+const core::Buffer& ResourcePool::buffer(uint32_t resource) const {
+  if (resource >= buffers_.size() || buffers_[resource] == nullptr)
+    throw std::logic_error("render graph buffer #" + std::to_string(resource) + " has no physical buffer");
+  return *buffers_[resource];
+}
+
+uint64_t ResourcePool::persistent_bytes() const {
+  uint64_t total = 0;
+  for (const auto& [name, p] : persistent_) total += p.bytes;
+  return total;
+}
+
+}  // namespace skyglass::rg

@@ -1,0 +1,87 @@
+#pragma once
+// Physical resources behind a compiled graph, kept across frames:
+// - transients are created for the compiled graph's alias groups (images of one
+//   group share one memory range) and reused while the frame's shape is unchanged;
+// - persistent resources live by name until their description changes, and
+//   remember their last state and whether their contents are valid;
+// - imported resources are registered by the caller each frame.
+#include "engine/core/buffer.hpp"
+#include "engine/core/image.hpp"
+#include "engine/core/memory.hpp"
+#include "rendergraph/compiled_graph.hpp"
+#include "rendergraph/graph.hpp"
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace skyglass::rg {
+
+class ResourcePool {
+ public:
+  explicit ResourcePool(core::Context& ctx) : ctx_(ctx) {}
+  ~ResourcePool();
+  ResourcePool(const ResourcePool&) = delete;
+  ResourcePool& operator=(const ResourcePool&) = delete;
+
+  /// Registers an externally owned resource for the graph resource called `name`.
+  void import_image(const std::string& name, const core::Image& image) { imported_images_[name] = &image; }
+  void import_buffer(const std::string& name, const core::Buffer& buffer) { imported_buffers_[name] = &buffer; }
+
+  /// Makes every used resource of `compiled` physically exist. Persistent
+  /// resources whose description changed are recreated (contents invalid).
+  void realize(const RenderGraph& graph, const CompiledGraph& compiled);
+  /// Persistent states and cache keys for compiling `graph` (a persistent
+  /// resource whose description changed is reported as not valid).
+  CompileContext compile_context(const RenderGraph& graph) const;
+  /// Records what a frame did: final states of persistent resources, cache keys
+  /// of cached passes that ran, and validity of written persistent contents.
+  void commit_frame(const RenderGraph& graph, const CompiledGraph& compiled);
+  /// Forgets persistent contents (forces every cached pass to run again).
+  void invalidate_persistent();
+
+  const core::Image& image(uint32_t resource) const;
+  const core::Buffer& buffer(uint32_t resource) const;
+
+  /// Bytes of device memory held for transients and persistent resources.
+  uint64_t transient_bytes() const { return transient_bytes_; }
+  uint64_t persistent_bytes() const;
+
+ private:
+  struct Persistent {
+    ResourceKind kind;
+    ImageDesc image_desc;
+    BufferDesc buffer_desc;
+    VkImageUsageFlags image_usage = 0;
+    VkBufferUsageFlags buffer_usage = 0;
+    std::unique_ptr<core::Image> image;
+    std::unique_ptr<core::Buffer> buffer;
+    ResourceState state;
+    bool contents_valid = false;
+    uint64_t bytes = 0;
+  };
+  void realize_transients(const RenderGraph& graph, const CompiledGraph& compiled);
+  void release_transients();
+
+  core::Context& ctx_;
+  std::map<std::string, const core::Image*, std::less<>> imported_images_;
+  std::map<std::string, const core::Buffer*, std::less<>> imported_buffers_;
+  std::map<std::string, Persistent, std::less<>> persistent_;
+  std::map<std::string, uint64_t, std::less<>> cache_keys_;
+
+  // Transients of the current frame shape.
+  std::string transient_signature_;
+  std::vector<core::Allocation> transient_memory_;
+  std::vector<std::unique_ptr<core::Image>> transient_image_storage_;
+  std::vector<std::unique_ptr<core::Buffer>> transient_buffer_storage_;
+  uint64_t transient_bytes_ = 0;
+  std::vector<const core::Image*> transient_images_;   // by resource index
+  std::vector<const core::Buffer*> transient_buffers_;
+
+  // Resource index -> physical object for the graph being executed.
+  std::vector<const core::Image*> images_;
+  std::vector<const core::Buffer*> buffers_;
+};
+
+}  // namespace skyglass::rg

@@ -1,0 +1,277 @@
+// Declaration: what setup() calls. Why checks happen here: the declaring call is
+// the one place that knows the source line, so every mistake visible from a single
+// call (stale or invalid handle, access on the wrong kind of resource, read() of a
+// writing access, duplicate names) is recorded here, with its line, and reported
+// by compile() together with everything else. Nothing here ever throws.
+#include "rendergraph/access_info.hpp"
+#include "rendergraph/compile_internal.hpp"
+#include "rendergraph/graph.hpp"
+
+#include <utility>
+
+namespace skyglass::rg {
+namespace {
+
+using detail::quoted;
+
+std::string describe(const ResourceNode& r) {
+  return std::string(to_string(r.kind)) + " " + quoted(r.name);
+}
+
+}  // namespace
+
+uint32_t RenderGraph::find_resource(std::string_view name) const {
+  for (uint32_t i = 0; i < resources_.size(); ++i)
+    if (resources_[i].name == name) return i;
+  return ImageHandle::k_invalid;
+}
+
+uint32_t RenderGraph::find_pass(std::string_view name) const {
+  for (uint32_t i = 0; i < passes_.size(); ++i)
+    if (passes_[i].name == name) return i;
+  return ImageHandle::k_invalid;
+}
+
+void RenderGraph::add_error(CompileErrorKind kind, std::string pass, std::string resource,
+                            std::string access, std::string text, std::source_location where) {
+  std::string message = detail::located(text, where);
+  declaration_errors_.push_back(DeclarationError{std::move(pass), std::move(resource),
+                                                 std::move(message), where, kind,
+                                                 std::move(access)});
+}
+
+uint32_t RenderGraph::begin_pass(std::string name, PassType type, std::source_location where) {
+  const uint32_t existing = find_pass(name);
+  if (existing != ImageHandle::k_invalid) {
+    add_error(CompileErrorKind::DuplicateName, name, "", "",
+              "pass " + quoted(name) + " is declared twice (first at " +
+                  detail::location(passes_[existing].where) +
+                  ") — pass names must be unique; rename one of them",
+              where);
+  }
+  PassNode node;
+  node.name = std::move(name);
+  node.type = type;
+  node.where = where;
+  passes_.push_back(std::move(node));
+  return static_cast<uint32_t>(passes_.size() - 1);
+}
+
+uint32_t RenderGraph::add_resource(ResourceNode node) {
+  const std::string pass =
+      node.created_by == ResourceNode::k_no_pass ? "" : passes_[node.created_by].name;
+  const std::string prefix = pass.empty() ? "" : "pass " + quoted(pass) + ": ";
+  const uint32_t existing = find_resource(node.name);
+  if (existing != ImageHandle::k_invalid) {
+    add_error(CompileErrorKind::DuplicateName, pass, node.name, "",
+              prefix + "resource " + quoted(node.name) + " is declared twice (first at " +
+                  detail::location(resources_[existing].where) +
+                  ") — resource names must be unique; rename one of them",
+              node.where);
+  }
+  const bool empty = node.kind == ResourceKind::Image
+                         ? node.image.format == VK_FORMAT_UNDEFINED || node.image.width == 0 ||
+                               node.image.height == 0 || node.image.depth == 0
+                         : node.buffer.size == 0;
+  if (empty) {
+    add_error(CompileErrorKind::IncompatibleUsage, pass, node.name, "",
+              prefix + describe(node) +
+                  (node.kind == ResourceKind::Image
+                       ? " has no format or a zero extent — set ImageDesc::format and a size >= 1"
+                       : " has size 0 — set BufferDesc::size"),
+              node.where);
+  }
+  resources_.push_back(std::move(node));
+  return static_cast<uint32_t>(resources_.size() - 1);
+}
+
+uint32_t RenderGraph::record_access(uint32_t pass, ResourceKind kind, uint32_t index,
+                                    uint32_t version, Access access, Stage stages, bool write,
+                                    std::source_location where) {
+  const PassNode& p = passes_[pass];
+  const std::string prefix = "pass " + quoted(p.name) + ": ";
+  const std::string verb = write ? "writes " : "reads ";
+  const std::string acc = to_string(access);
+  const char* kind_name = to_string(kind);
+  if (index >= resources_.size() || resources_[index].kind != kind) {
+    add_error(CompileErrorKind::InvalidHandle, p.name, "", acc,
+              prefix + verb + "an invalid " + kind_name + " handle (" + acc +
+                  ") — use a handle returned by create_" + kind_name + "(), import_" + kind_name +
+                  "(), persistent_" + kind_name + "() or write()",
+              where);
+    return version;
+  }
+  ResourceNode& r = resources_[index];
+  const std::string what = describe(r) + " (" + acc + ")";
+  auto usage_error = [&](const std::string& why) {
+    add_error(CompileErrorKind::IncompatibleUsage, p.name, r.name, acc, prefix + why, where);
+    return write ? r.version : version;
+  };
+  if (kind == ResourceKind::Image ? !is_image_access(access) : !is_buffer_access(access)) {
+    return usage_error("uses " + what + ", which is a " +
+                       (kind == ResourceKind::Image ? "buffer" : "image") +
+                       " access — declare an access that fits " +
+                       (kind == ResourceKind::Image ? "an image" : "a buffer"));
+  }
+  if (write != is_write(access)) {
+    return usage_error(write ? "declares write() of " + what +
+                                   ", which only reads — declare it with read()"
+                             : "declares read() of " + what +
+                                   ", which writes — declare it with write() and use the "
+                                   "handle it returns");
+  }
+  if (kind == ResourceKind::Image) {
+    const bool depth_access =
+        access == Access::DepthAttachmentWrite || access == Access::DepthAttachmentRead;
+    const bool color_access =
+        access == Access::ColorAttachmentWrite || access == Access::ColorAttachmentBlend;
+    if (depth_access && !is_depth_format(r.image.format))
+      return usage_error("uses " + what + " as a depth attachment, but its format is not a depth format");
+    if (color_access && is_depth_format(r.image.format))
+      return usage_error("uses " + what + " as a color attachment, but its format is a depth format — use depth attachment write");
+  }
+  if (is_shader_access(access) && stages == Stage::None && p.type == PassType::Transfer) {
+    return usage_error("uses " + what + " from a shader in a transfer pass — pass the shader "
+                       "Stage explicitly, or declare the pass Compute or Graphics");
+  }
+  if (version > r.version) {
+    add_error(CompileErrorKind::InvalidHandle, p.name, r.name, acc,
+              prefix + verb + what + " at version " + std::to_string(version) +
+                  ", which was never written (latest is " + std::to_string(r.version) +
+                  ") — use a handle returned by the graph",
+              where);
+    return write ? r.version : version;
+  }
+  if (version < r.version) {
+    const uint32_t latest_writer = r.producers[r.version - 1];
+    const std::string writer =
+        latest_writer == pass ? "this pass" : quoted(passes_[latest_writer].name);
+    add_error(CompileErrorKind::StaleHandle, p.name, r.name, acc,
+              prefix + verb + what + " at version " + std::to_string(version) + ", but " +
+                  writer + " already wrote version " + std::to_string(r.version) +
+                  " — use the handle returned by write()",
+              where);
+    return write ? r.version : version;
+  }
+  if (write) {
+    ++r.version;
+    r.producers.push_back(pass);
+  }
+  passes_[pass].accesses.push_back(
+      AccessRecord{kind, index, write ? r.version : version, access, stages, write, where});
+  return write ? r.version : version;
+}
+
+ImageHandle PassBuilder::create_image(std::string name, const ImageDesc& desc,
+                                      std::source_location where) {
+  ResourceNode node;
+  node.name = std::move(name);
+  node.kind = ResourceKind::Image;
+  node.image = desc;
+  node.where = where;
+  node.created_by = pass_;
+  return ImageHandle{graph_.add_resource(std::move(node)), 0};
+}
+
+BufferHandle PassBuilder::create_buffer(std::string name, const BufferDesc& desc,
+                                        std::source_location where) {
+  ResourceNode node;
+  node.name = std::move(name);
+  node.kind = ResourceKind::Buffer;
+  node.buffer = desc;
+  node.where = where;
+  node.created_by = pass_;
+  return BufferHandle{graph_.add_resource(std::move(node)), 0};
+}
+
+ImageHandle PassBuilder::read(ImageHandle h, Access access, Stage stages,
+                              std::source_location where) {
+  graph_.record_access(pass_, ResourceKind::Image, h.index, h.version, access, stages, false, where);
+  return h;
+}
+
+BufferHandle PassBuilder::read(BufferHandle h, Access access, Stage stages,
+                               std::source_location where) {
+  graph_.record_access(pass_, ResourceKind::Buffer, h.index, h.version, access, stages, false, where);
+  return h;
+}
+
+ImageHandle PassBuilder::write(ImageHandle h, Access access, Stage stages,
+                               std::source_location where) {
+  const uint32_t v =
+      graph_.record_access(pass_, ResourceKind::Image, h.index, h.version, access, stages, true, where);
+  return ImageHandle{h.index, v};
+}
+
+BufferHandle PassBuilder::write(BufferHandle h, Access access, Stage stages,
+                                std::source_location where) {
+  const uint32_t v =
+      graph_.record_access(pass_, ResourceKind::Buffer, h.index, h.version, access, stages, true, where);
+  return BufferHandle{h.index, v};
+}
+
+void PassBuilder::set_side_effect() { graph_.passes_[pass_].side_effect = true; }
+
+void PassBuilder::set_cache_key(uint64_t key) {
+  graph_.passes_[pass_].cached = true;
+  graph_.passes_[pass_].cache_key = key;
+}
+
+void PassBuilder::run_after(std::string pass_name, std::source_location where) {
+  graph_.passes_[pass_].run_after.push_back(std::move(pass_name));
+  graph_.passes_[pass_].run_after_where.push_back(where);
+}
+
+ImageHandle RenderGraph::persistent_image(std::string name, const ImageDesc& desc,
+                                          std::source_location where) {
+  ResourceNode node;
+  node.name = std::move(name);
+  node.kind = ResourceKind::Image;
+  node.lifetime = Lifetime::Persistent;
+  node.image = desc;
+  node.where = where;
+  return ImageHandle{add_resource(std::move(node)), 0};
+}
+
+BufferHandle RenderGraph::persistent_buffer(std::string name, const BufferDesc& desc,
+                                            std::source_location where) {
+  ResourceNode node;
+  node.name = std::move(name);
+  node.kind = ResourceKind::Buffer;
+  node.lifetime = Lifetime::Persistent;
+  node.buffer = desc;
+  node.where = where;
+  return BufferHandle{add_resource(std::move(node)), 0};
+}
+
+ImageHandle RenderGraph::import_image(std::string name, const ImageDesc& desc, ResourceState initial,
+                                      std::optional<ResourceState> final,
+                                      std::source_location where) {
+  ResourceNode node;
+  node.name = std::move(name);
+  node.kind = ResourceKind::Image;
+  node.lifetime = Lifetime::Imported;
+  node.image = desc;
+  node.initial_state = initial;
+  node.has_final_state = final.has_value();
+  node.final_state = final.value_or(ResourceState{});
+  node.where = where;
+  return ImageHandle{add_resource(std::move(node)), 0};
+}
+
+BufferHandle RenderGraph::import_buffer(std::string name, const BufferDesc& desc,
+                                        ResourceState initial, std::optional<ResourceState> final,
+                                        std::source_location where) {
+  ResourceNode node;
+  node.name = std::move(name);
+  node.kind = ResourceKind::Buffer;
+  node.lifetime = Lifetime::Imported;
+  node.buffer = desc;
+  node.initial_state = initial;
+  node.has_final_state = final.has_value();
+  node.final_state = final.value_or(ResourceState{});
+  node.where = where;
+  return BufferHandle{add_resource(std::move(node)), 0};
+}
+
+}  // namespace skyglass::rg

@@ -1,0 +1,2 @@
+# Sample programs that embed the renderer.
+add_subdirectory(orbit)

@@ -1,0 +1,46 @@
+#version 460
+// Plain deferred lighting: one directional sun plus constant ambient. This is the
+// baseline mode that the atmospheric lighting's cost is measured against.
+// Reads the G-buffer and depth; writes linear HDR radiance and the view distance.
+#extension GL_GOOGLE_include_directive : require
+#include "shared/gpu_types.h"
+#include "common/brdf.glsl"
+
+layout(set = 0, binding = 0) uniform Camera { CameraUniforms camera; };
+layout(set = 0, binding = 1) uniform Lighting { PlainLightingUniforms lighting; };
+layout(set = 0, binding = 2) uniform sampler2D gbuffer_albedo;
+layout(set = 0, binding = 3) uniform sampler2D gbuffer_normal;
+layout(set = 0, binding = 4) uniform sampler2D gbuffer_material;
+layout(set = 0, binding = 5) uniform sampler2D gbuffer_depth;
+
+layout(location = 0) in vec2 in_uv;
+layout(location = 0) out vec4 out_radiance;  // RGBA32F linear
+layout(location = 1) out float out_distance; // R32F metres from the camera; +inf for sky
+
+void main() {
+  ivec2 pixel = ivec2(gl_FragCoord.xy);
+  float depth = texelFetch(gbuffer_depth, pixel, 0).r;
+  if (depth >= 1.0) {
+    out_radiance = vec4(lighting.sky_color.rgb, 1.0);
+    out_distance = 1.0 / 0.0;
+    return;
+  }
+  vec2 ndc = (vec2(pixel) + 0.5) * camera.viewport.zw * 2.0 - 1.0;
+  vec4 world_h = camera.inverse_view_projection * vec4(ndc, depth, 1.0);
+  vec3 world = world_h.xyz / world_h.w;
+  vec3 to_camera = camera.position.xyz - world;
+  float distance_m = length(to_camera);
+
+  vec3 albedo = texelFetch(gbuffer_albedo, pixel, 0).rgb;
+  vec3 n = normalize(texelFetch(gbuffer_normal, pixel, 0).xyz);
+  vec2 mr = texelFetch(gbuffer_material, pixel, 0).xy;
+  SurfaceBrdf brdf = make_surface_brdf(albedo, mr.x, mr.y);
+
+  vec3 v = to_camera / max(distance_m, 1e-6);
+  vec3 l = lighting.sun_direction.xyz;
+  vec3 radiance = evaluate_brdf(brdf, n, v, l) * lighting.sun_illuminance.rgb;
+  radiance += brdf.diffuse_color * lighting.ambient.rgb;
+
+  out_radiance = vec4(radiance, 1.0);
+  out_distance = distance_m;
+}

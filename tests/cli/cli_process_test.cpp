@@ -1,0 +1,127 @@
+// Runs the real `skyglass` binary: bad inputs give one message and a non-zero
+// exit and leave no output file; a good scene writes a valid EXR and PNG; the
+// graph command writes DOT that Graphviz accepts.
+#include "engine/io/atomic_write.hpp"
+#include "engine/io/exr.hpp"
+#include "engine/io/io_error.hpp"
+#include "engine/io/png.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Result {
+  int exit_code;
+  std::string output;  ///< stdout + stderr
+};
+
+class CliProcessTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("skyglass-cli-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  Result run(const std::string& args) {
+    const fs::path log = dir_ / "log.txt";
+    const std::string cmd = std::string(SKYGLASS_EXECUTABLE) + " " + args + " > " + log.string() + " 2>&1";
+    const int status = std::system(cmd.c_str());
+    std::ifstream f(log);
+    std::stringstream ss;
+    ss << f.rdbuf();
+    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, ss.str()};
+  }
+
+  // Every file in the test directory except the log: a failed run must leave none.
+  std::vector<fs::path> outputs() const {
+    std::vector<fs::path> files;
+    for (const auto& e : fs::directory_iterator(dir_))
+      if (e.path().filename() != "log.txt" && e.path().filename() != "input.glb" && e.path().filename() != "input.gltf")
+        files.push_back(e.path());
+    return files;
+  }
+
+  std::string render_args(const fs::path& scene) const {
+    return "render --scene " + scene.string() + " --width 64 --height 48 --out " + (dir_ / "out.exr").string() +
+           " --png " + (dir_ / "out.png").string();
+  }
+
+  fs::path dir_;
+};
+
+TEST_F(CliProcessTest, MissingFileFailsWithItsPathAndWritesNothing) {
+  const Result r = run(render_args(dir_ / "does-not-exist.glb"));
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.output.find("does-not-exist.glb"), std::string::npos) << r.output;
+  EXPECT_TRUE(outputs().empty());
+}
+
+TEST_F(CliProcessTest, TruncatedGlbFailsAndWritesNothing) {
+  std::ifstream src(std::string(SKYGLASS_ASSET_DIR) + "/gltf/Box/glTF-Binary/Box.glb", std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(src)), std::istreambuf_iterator<char>());
+  ASSERT_GT(bytes.size(), 200u);
+  std::ofstream(dir_ / "input.glb", std::ios::binary) << bytes.substr(0, bytes.size() / 2);
+  const Result r = run(render_args(dir_ / "input.glb"));
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.output.find("error"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("Segmentation"), std::string::npos);
+  EXPECT_TRUE(outputs().empty());
+}
+
+TEST_F(CliProcessTest, NonGltfFileFailsAndWritesNothing) {
+  std::ofstream(dir_ / "input.gltf") << "this is not json, let alone glTF\n";
+  const Result r = run(render_args(dir_ / "input.gltf"));
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.output.find("input.gltf"), std::string::npos) << r.output;
+  EXPECT_TRUE(outputs().empty());
+}
+
+TEST_F(CliProcessTest, BadArgumentExitsWithUsage) {
+  const Result r = run("render --scene x.glb --width banana --out o.exr");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("banana"), std::string::npos);
+  EXPECT_NE(r.output.find("usage"), std::string::npos);
+}
+
+TEST_F(CliProcessTest, RendersBoxToExrAndPng) {
+  const Result r = run(render_args(fs::path(SKYGLASS_ASSET_DIR) / "gltf/Box/glTF-Binary/Box.glb"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto exr = skyglass::io::read_exr(dir_ / "out.exr");
+  EXPECT_EQ(exr.width, 64u);
+  EXPECT_EQ(exr.height, 48u);
+  ASSERT_EQ(exr.z.size(), 64u * 48u);
+  size_t finite = 0;
+  for (float z : exr.z) finite += std::isfinite(z) ? 1 : 0;
+  EXPECT_GT(finite, 64u * 48u / 10);  // the auto-framed box is visible
+  uint32_t w = 0, h = 0;
+  const auto png = skyglass::io::read_png(dir_ / "out.png", w, h);
+  EXPECT_EQ(w, 64u);
+  EXPECT_EQ(png.size(), 64u * 48u * 4u);
+  // No temporary files are left behind next to the outputs.
+  EXPECT_EQ(outputs().size(), 2u);
+}
+
+TEST_F(CliProcessTest, GraphCommandWritesDotThatGraphvizAccepts) {
+  const fs::path dot = dir_ / "frame.dot";
+  const Result r = run("graph --scene " + (fs::path(SKYGLASS_ASSET_DIR) / "gltf/Box/glTF-Binary/Box.glb").string() +
+                       " --dot " + dot.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  ASSERT_TRUE(fs::exists(dot));
+  if (std::system("command -v dot > /dev/null 2>&1") != 0) GTEST_SKIP() << "graphviz not installed";
+  const std::string cmd = "dot -Tsvg " + dot.string() + " -o " + (dir_ / "frame.svg").string();
+  EXPECT_EQ(std::system(cmd.c_str()), 0);
+  EXPECT_GT(fs::file_size(dir_ / "frame.svg"), 500u);
+}
+
+}  // namespace

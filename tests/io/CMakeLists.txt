@@ -1,0 +1,8 @@
+# io_tests: atomic writes, EXR and PNG round trips, error messages.
+add_executable(io_tests
+  atomic_write_test.cpp
+  exr_test.cpp
+  png_test.cpp)
+skyglass_warnings(io_tests)
+target_link_libraries(io_tests PRIVATE skyglass_io GTest::gtest_main)
+gtest_discover_tests(io_tests TEST_PREFIX "io." DISCOVERY_TIMEOUT 30)

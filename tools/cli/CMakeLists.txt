@@ -1,0 +1,8 @@
+# The `skyglass` command-line tool, built as build/skyglass.
+skyglass_library(skyglass_cli_lib STATIC cli_options.cpp timing_report.cpp)
+target_link_libraries(skyglass_cli_lib PUBLIC skyglass_rendergraph_executor)
+
+add_executable(skyglass main.cpp)
+skyglass_warnings(skyglass)
+target_link_libraries(skyglass PRIVATE skyglass_cli_lib skyglass_renderer skyglass_io)
+set_target_properties(skyglass PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -1,0 +1,26 @@
+#pragma once
+// Collects per-pass wall-clock times over several frames and prints medians.
+#include "rendergraph/executor/executor.hpp"
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace skyglass::cli {
+
+class TimingReport {
+ public:
+  void add(const rg::FrameStats& stats);
+  /// A table: pass, median ms, min, max; then the frame time and memory.
+  std::string format(uint32_t width, uint32_t height) const;
+
+ private:
+  std::vector<std::string> order_;
+  std::map<std::string, std::vector<double>> pass_ms_;
+  std::vector<double> frame_ms_;
+  uint64_t transient_bytes_ = 0;
+};
+
+double median(std::vector<double> v);
+
+}  // namespace skyglass::cli

@@ -1,0 +1,12 @@
+#!/usr/bin/env bash
+# Quick start (2): install, build, and run the whole test suite (CTest).
+# Every Vulkan test runs with the Khronos validation layer and synchronization
+# validation on; a validation message fails the test.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash tools/build.sh
+export XDG_RUNTIME_DIR="${XDG_RUNTIME_DIR:-/tmp/skyglass-runtime}"
+# Mesa's shader cache: llvmpipe JITs every pipeline at first use (25-90 ms each).
+export MESA_SHADER_CACHE_DIR="${MESA_SHADER_CACHE_DIR:-$HOME/.cache/skyglass-mesa}"
+mkdir -p "$XDG_RUNTIME_DIR" "$MESA_SHADER_CACHE_DIR"
+ctest --test-dir build --output-on-failure -j2 --timeout 900
