@@ -34,7 +34,7 @@ endif()
 # Layers, bottom to top; nothing includes upward.
 # (Each folder is added only once it has a CMakeLists.txt, so modules can be
 # brought up one at a time.)
-foreach(dir shaders engine/core rendergraph rendergraph/executor engine/scene engine/io engine/atmosphere
+foreach(dir shaders engine/core rendergraph rendergraph/executor engine/scene engine/io engine/sun engine/atmosphere
             passes passes/atmosphere engine/renderer tools/cli tools/scenegen samples benchmarks)
   if(EXISTS ${PROJECT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
@@ -45,7 +45,7 @@ if(SKYGLASS_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   include(GoogleTest)
-  foreach(dir support rendergraph core scene io atmosphere render cli scenegen scenes)
+  foreach(dir support rendergraph core scene io sun atmosphere render cli scenegen scenes)
     if(EXISTS ${PROJECT_SOURCE_DIR}/tests/${dir}/CMakeLists.txt)
       add_subdirectory(tests/${dir})
     endif()
