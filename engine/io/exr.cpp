@@ -8,6 +8,7 @@
 #include <ImfHeader.h>
 #include <ImfInputFile.h>
 #include <ImfOutputFile.h>
+#include <ImfStringAttribute.h>
 
 #include <exception>
 #include <limits>
@@ -22,7 +23,8 @@ constexpr uint64_t k_max_pixels = std::numeric_limits<int>::max() / 16;
 }  // namespace
 
 void write_exr(const std::filesystem::path& path, uint32_t width, uint32_t height,
-               std::span<const float> rgba, std::span<const float> z) {
+               std::span<const float> rgba, std::span<const float> z,
+               const std::map<std::string, std::string>& attributes) {
   const uint64_t pixels = uint64_t{width} * height;
   if (width == 0 || height == 0 || pixels > k_max_pixels)
     throw IoError("cannot write " + path.string() + ": invalid image size " + std::to_string(width) + "x" +
@@ -38,6 +40,7 @@ void write_exr(const std::filesystem::path& path, uint32_t width, uint32_t heigh
     try {
       Imf::Header header(static_cast<int>(width), static_cast<int>(height));
       header.compression() = Imf::ZIP_COMPRESSION;
+      for (const auto& [name, value] : attributes) header.insert(name, Imf::StringAttribute(value));
       // OpenEXR's FrameBuffer takes char*, but OutputFile only reads from it.
       char* base = const_cast<char*>(reinterpret_cast<const char*>(rgba.data()));
       const std::size_t px = 4 * sizeof(float), row = px * width;
@@ -90,6 +93,18 @@ ExrImage read_exr(const std::filesystem::path& path) {
     return img;
   } catch (const IoError&) {
     throw;
+  } catch (const std::exception& e) {
+    throw IoError("cannot read " + path.string() + ": " + e.what());
+  }
+}
+
+std::map<std::string, std::string> read_exr_attributes(const std::filesystem::path& path) {
+  try {
+    Imf::InputFile file(path.c_str());
+    std::map<std::string, std::string> out;
+    for (auto it = file.header().begin(); it != file.header().end(); ++it)
+      if (const auto* a = dynamic_cast<const Imf::StringAttribute*>(&it.attribute())) out[it.name()] = a->value();
+    return out;
   } catch (const std::exception& e) {
     throw IoError("cannot read " + path.string() + ": " + e.what());
   }

@@ -5,6 +5,8 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <map>
+#include <string>
 #include <span>
 #include <vector>
 
@@ -14,9 +16,15 @@ namespace skyglass::io {
 /// and, when `z` is not empty, Z. `rgba` is width*height*4 linear values, rows
 /// top to bottom; `z` is width*height view-space distances in metres (or
 /// empty). Written atomically (write_file_atomic). Throws IoError naming the
-/// file on a size mismatch or any write failure.
+/// file on a size mismatch or any write failure. `attributes` become string
+/// attributes of the header (e.g. "radianceUnits"), so a reader knows what the
+/// numbers mean.
 void write_exr(const std::filesystem::path& path, uint32_t width, uint32_t height,
-               std::span<const float> rgba, std::span<const float> z);
+               std::span<const float> rgba, std::span<const float> z,
+               const std::map<std::string, std::string>& attributes = {});
+
+/// The string attributes of an EXR header (all of them, by name).
+std::map<std::string, std::string> read_exr_attributes(const std::filesystem::path& path);
 
 /// A decoded EXR: rgba has width*height*4 floats (A = 1 where the file has
 /// none), z has width*height floats or is empty when the file has no Z.

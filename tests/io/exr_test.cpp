@@ -32,6 +32,16 @@ TEST(Exr, RoundTripKeepsFloatValuesExactly) {
   EXPECT_EQ(dir.entries(), 1u);
 }
 
+TEST(Exr, StringAttributesRoundTrip) {
+  ScratchDir dir;
+  const std::vector<float> rgba = {1, 2, 3, 4};
+  write_exr(dir / "a.exr", 1, 1, rgba, {}, {{"radianceUnits", "W m^-2 sr^-1 nm^-1"}, {"zUnits", "m"}});
+  const auto attributes = read_exr_attributes(dir / "a.exr");
+  ASSERT_TRUE(attributes.count("radianceUnits"));
+  EXPECT_EQ(attributes.at("radianceUnits"), "W m^-2 sr^-1 nm^-1");
+  EXPECT_EQ(attributes.at("zUnits"), "m");
+}
+
 TEST(Exr, WithoutDepthHasNoZ) {
   ScratchDir dir;
   const std::vector<float> rgba = {1, 2, 3, 4};
