@@ -31,7 +31,8 @@ std::string format_bytes(uint64_t bytes) {
 
 MemoryAllocator::MemoryAllocator(VkDevice device, VkPhysicalDevice physical_device,
                                  const VkPhysicalDeviceLimits& limits, bool device_address)
-    : device_(device), max_allocation_count_(limits.maxMemoryAllocationCount),
+    : device_(device),
+      max_allocation_count_(limits.maxMemoryAllocationCount),
       device_address_(device_address) {
   vkGetPhysicalDeviceMemoryProperties(physical_device, &properties_);
   // maxMemoryAllocationSize (Vulkan 1.1): beyond it vkAllocateMemory may fail or lie.

@@ -193,10 +193,11 @@ void upload_image(Context& ctx, const Image& dst, std::span<const std::byte> lev
 
   ctx.immediate([&](VkCommandBuffer cmd) {
     // Old contents are discarded (UNDEFINED): the whole image is rewritten or regenerated.
-    const VkImageMemoryBarrier2 to_dst =
-        image_barrier(dst, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
-                      k_any_stage, VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
-                      VK_ACCESS_2_TRANSFER_WRITE_BIT, 0, mips, 0, layers);
+    // MEMORY_WRITE in the first scope orders the transition after earlier writes (no WAW).
+    const VkImageMemoryBarrier2 to_dst = image_barrier(
+        dst, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, k_any_stage,
+        VK_ACCESS_2_MEMORY_WRITE_BIT, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
+        VK_ACCESS_2_TRANSFER_WRITE_BIT, 0, mips, 0, layers);
     barrier(cmd, std::span(&to_dst, 1));
 
     VkBufferImageCopy region{};

@@ -76,6 +76,10 @@ TEST_F(ImageTest, Rgba32fOddSizeRoundTripIsExact) {
   EXPECT_EQ(as_vector<float>(read_image(ctx(), image, VK_IMAGE_LAYOUT_GENERAL)), data);
   // Reading twice works: read_image restored the layout it was given.
   EXPECT_EQ(as_vector<float>(read_image(ctx(), image, VK_IMAGE_LAYOUT_GENERAL)), data);
+  // Re-uploading over written contents is ordered after them (sync validation checks it).
+  const auto second = random_floats(37 * 19 * 4, 55);
+  upload_image(ctx(), image, bytes_of(second), VK_IMAGE_LAYOUT_GENERAL, false);
+  EXPECT_EQ(as_vector<float>(read_image(ctx(), image, VK_IMAGE_LAYOUT_GENERAL)), second);
 }
 
 TEST_F(ImageTest, ArrayLayersAreReadSeparately) {
