@@ -17,7 +17,8 @@ DeferredLightingPass::DeferredLightingPass(core::Context& ctx)
                {2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
                {3, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
                {4, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
-               {5, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT}}),
+               {5, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
+               {6, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT}}),
       nearest_(ctx, VK_FILTER_NEAREST, VK_FILTER_NEAREST, VK_SAMPLER_MIPMAP_MODE_NEAREST,
                VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE, VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE,
                VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE, 0.0f) {
@@ -48,6 +49,7 @@ LightingOutputs DeferredLightingPass::add(rg::RenderGraph& graph, const GbufferO
         d.gbuffer.normal = b.read(gbuffer.normal, rg::Access::Sampled, rg::Stage::Fragment);
         d.gbuffer.material = b.read(gbuffer.material, rg::Access::Sampled, rg::Stage::Fragment);
         d.gbuffer.depth = b.read(gbuffer.depth, rg::Access::Sampled, rg::Stage::Fragment);
+        d.gbuffer.emissive = b.read(gbuffer.emissive, rg::Access::Sampled, rg::Stage::Fragment);
         const auto image = [&](VkFormat f) { return rg::ImageDesc{width, height, 1, 1, 1, f}; };
         d.out.radiance = b.write(b.create_image("hdr", image(k_radiance_format)), rg::Access::ColorAttachmentWrite);
         d.out.distance = b.write(b.create_image("distance", image(k_distance_format)), rg::Access::ColorAttachmentWrite);
@@ -74,6 +76,7 @@ LightingOutputs DeferredLightingPass::add(rg::RenderGraph& graph, const GbufferO
             .image(3, pc.image(d.gbuffer.normal).view(), pc.layout(d.gbuffer.normal), s)
             .image(4, pc.image(d.gbuffer.material).view(), pc.layout(d.gbuffer.material), s)
             .image(5, pc.image(d.gbuffer.depth).view(), pc.layout(d.gbuffer.depth), s)
+            .image(6, pc.image(d.gbuffer.emissive).view(), pc.layout(d.gbuffer.emissive), s)
             .push(pc.context(), cmd, VK_PIPELINE_BIND_POINT_GRAPHICS);
         vkCmdDraw(cmd, 3, 1, 0, 0);
         vkCmdEndRendering(cmd);

@@ -1,9 +1,11 @@
 #pragma once
-// The opaque geometry a G-buffer pass draws: GPU buffers plus one entry per
-// draw. Built by the renderer from a loaded scene; passes only read it.
+// The geometry a geometry pass draws: one entry per draw (transform, index
+// range, material and its textures). Built by the renderer from a loaded
+// scene (one list for OPAQUE + MASK, one for BLEND); passes only read it.
 #include <glm/glm.hpp>
 #include <vulkan/vulkan_core.h>
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -17,12 +19,23 @@ struct DrawItem {
   uint32_t material = 0;
   bool flips_winding = false;  ///< mirrored transform: front faces are clockwise
   bool double_sided = false;   ///< no back-face culling
-  VkImageView base_color_view = VK_NULL_HANDLE;  ///< always valid (a white texture when absent)
-  VkSampler base_color_sampler = VK_NULL_HANDLE;
+  /// One texture per material slot (MATERIAL_SLOT_* in shaders/shared/gpu_types.h:
+  /// base colour, metallic-roughness, normal, occlusion, emissive). Always
+  /// valid: a slot without a texture holds a 1x1 fallback (white, or a flat
+  /// normal), because an unwritten sampler binding crashes lavapipe.
+  static constexpr uint32_t k_texture_slots = 5;
+  std::array<VkImageView, k_texture_slots> texture_views{};
+  std::array<VkSampler, k_texture_slots> texture_samplers{};
 };
 
 struct DrawList {
   std::vector<DrawItem> items;
+  /// Sum of index_count / 3 over the items.
+  uint64_t triangles() const {
+    uint64_t n = 0;
+    for (const DrawItem& i : items) n += i.index_count / 3;
+    return n;
+  }
 };
 
 }  // namespace skyglass::passes

@@ -18,7 +18,12 @@ GbufferPass::GbufferPass(core::Context& ctx)
       layout_(ctx, "gbuffer",
               {{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_VERTEX_BIT},
                {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_FRAGMENT_BIT},
-               {2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT}},
+               // One sampler per material texture slot (MATERIAL_SLOT_*), in slot order.
+               {2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
+               {3, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
+               {4, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
+               {5, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
+               {6, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT}},
               sizeof(gpu::DrawConstants), VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT) {
   core::GraphicsPipelineDesc desc;
   desc.name = "gbuffer";
@@ -29,11 +34,13 @@ GbufferPass::GbufferPass(core::Context& ctx)
       {0, 0, VK_FORMAT_R32G32B32_SFLOAT, static_cast<uint32_t>(offsetof(scene::Vertex, position))},
       {1, 0, VK_FORMAT_R32G32B32_SFLOAT, static_cast<uint32_t>(offsetof(scene::Vertex, normal))},
       {2, 0, VK_FORMAT_R32G32_SFLOAT, static_cast<uint32_t>(offsetof(scene::Vertex, uv))},
+      {3, 0, VK_FORMAT_R32G32_SFLOAT, static_cast<uint32_t>(offsetof(scene::Vertex, uv1))},
+      {4, 0, VK_FORMAT_R32G32B32A32_SFLOAT, static_cast<uint32_t>(offsetof(scene::Vertex, tangent))},
   };
   desc.depth_test = true;
   desc.depth_write = true;
   desc.depth_compare = VK_COMPARE_OP_LESS;
-  desc.color_formats = {k_albedo_format, k_normal_format, k_material_format};
+  desc.color_formats = {k_albedo_format, k_normal_format, k_material_format, k_emissive_format};
   desc.depth_format = k_depth_format;
   pipeline_ = core::Pipeline(ctx, layout_, desc);
 }
@@ -53,6 +60,8 @@ GbufferOutputs GbufferPass::add(rg::RenderGraph& graph, const GbufferInputs& in)
         d.out.normal = b.write(b.create_image("gbuffer.normal", image(k_normal_format)), rg::Access::ColorAttachmentWrite);
         d.out.material =
             b.write(b.create_image("gbuffer.material", image(k_material_format)), rg::Access::ColorAttachmentWrite);
+        d.out.emissive =
+            b.write(b.create_image("gbuffer.emissive", image(k_emissive_format)), rg::Access::ColorAttachmentWrite);
         b.read(in.camera, rg::Access::UniformBuffer, rg::Stage::Vertex);
         b.read(in.vertices, rg::Access::VertexBuffer);
         b.read(in.indices, rg::Access::IndexBuffer);
@@ -63,7 +72,8 @@ GbufferOutputs GbufferPass::add(rg::RenderGraph& graph, const GbufferInputs& in)
         // Background keeps depth 1 and normal.a 0: the lighting pass treats it as sky.
         std::array colors{color_attachment(pc.image(d.out.albedo).view(), true),
                           color_attachment(pc.image(d.out.normal).view(), true),
-                          color_attachment(pc.image(d.out.material).view(), true)};
+                          color_attachment(pc.image(d.out.material).view(), true),
+                          color_attachment(pc.image(d.out.emissive).view(), true)};
         VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
         depth.imageView = pc.image(d.out.depth).view();
         depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
@@ -89,11 +99,12 @@ GbufferOutputs GbufferPass::add(rg::RenderGraph& graph, const GbufferInputs& in)
         const VkBuffer materials = pc.buffer(d.in.materials).handle();
 
         for (const DrawItem& item : d.in.draws->items) {
-          core::DescriptorWriter(layout_)
-              .buffer(0, camera)
-              .buffer(1, materials)
-              .image(2, item.base_color_view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, item.base_color_sampler)
-              .push(pc.context(), cmd, VK_PIPELINE_BIND_POINT_GRAPHICS);
+          core::DescriptorWriter writer(layout_);
+          writer.buffer(0, camera).buffer(1, materials);
+          for (uint32_t slot = 0; slot < DrawItem::k_texture_slots; ++slot)
+            writer.image(k_first_texture_binding + slot, item.texture_views[slot],
+                         VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, item.texture_samplers[slot]);
+          writer.push(pc.context(), cmd, VK_PIPELINE_BIND_POINT_GRAPHICS);
           gpu::DrawConstants constants{};
           constants.world = item.world;
           const glm::mat3 normal = glm::transpose(glm::inverse(glm::mat3(item.world)));

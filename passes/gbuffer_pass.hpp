@@ -1,8 +1,11 @@
 #pragma once
 // G-buffer pass: rasterizes the opaque (and alpha-masked) draws of a scene.
 // Reads: camera uniforms, vertex/index/material buffers, material textures.
-// Writes: depth (D32), base colour (RGBA8 sRGB), world normal (RGBA16F) and
-// metallic/roughness (RGBA8), the inputs of every deferred lighting mode.
+// Writes: depth (D32), base colour (RGBA8 sRGB), world normal (RGBA16F),
+// material (RGBA8: metallic, roughness, occlusion, unlit) and emitted radiance
+// (RGBA16F), the inputs of every deferred lighting mode. Normal maps,
+// KHR_texture_transform and TEXCOORD_1 are resolved here, so lighting never
+// sees a texture.
 #include "engine/core/pipeline.hpp"
 #include "passes/draw_list.hpp"
 #include "rendergraph/graph.hpp"
@@ -23,7 +26,8 @@ struct GbufferOutputs {
   rg::ImageHandle depth;
   rg::ImageHandle albedo;
   rg::ImageHandle normal;
-  rg::ImageHandle material;
+  rg::ImageHandle material;  ///< r metallic, g roughness, b occlusion (1 = none), a 1 = unlit
+  rg::ImageHandle emissive;  ///< rgb emitted radiance (emissive x strength x texture; unlit: base colour)
 };
 
 class GbufferPass {
@@ -32,6 +36,9 @@ class GbufferPass {
   static constexpr VkFormat k_albedo_format = VK_FORMAT_R8G8B8A8_SRGB;
   static constexpr VkFormat k_normal_format = VK_FORMAT_R16G16B16A16_SFLOAT;
   static constexpr VkFormat k_material_format = VK_FORMAT_R8G8B8A8_UNORM;
+  static constexpr VkFormat k_emissive_format = VK_FORMAT_R16G16B16A16_SFLOAT;
+  /// Binding of MATERIAL_SLOT_BASE_COLOR; the other slots follow in order.
+  static constexpr uint32_t k_first_texture_binding = 2;
 
   explicit GbufferPass(core::Context& ctx);
   GbufferOutputs add(rg::RenderGraph& graph, const GbufferInputs& in) const;

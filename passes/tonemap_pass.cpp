@@ -1,5 +1,6 @@
 #include "passes/tonemap_pass.hpp"
 
+#include "engine/core/buffer.hpp"
 #include "engine/core/context.hpp"
 #include "engine/core/image.hpp"
 #include "passes/render_target.hpp"
@@ -9,7 +10,9 @@
 namespace skyglass::passes {
 
 TonemapPass::TonemapPass(core::Context& ctx)
-    : layout_(ctx, "tonemap", {{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT}},
+    : layout_(ctx, "tonemap",
+              {{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
+               {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_FRAGMENT_BIT}},
               sizeof(gpu::TonemapConstants), VK_SHADER_STAGE_FRAGMENT_BIT),
       nearest_(ctx, VK_FILTER_NEAREST, VK_FILTER_NEAREST, VK_SAMPLER_MIPMAP_MODE_NEAREST,
                VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE, VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE,
@@ -22,17 +25,19 @@ TonemapPass::TonemapPass(core::Context& ctx)
   pipeline_ = core::Pipeline(ctx, layout_, desc);
 }
 
-rg::ImageHandle TonemapPass::add(rg::RenderGraph& graph, rg::ImageHandle hdr, float exposure, uint32_t width,
-                                 uint32_t height) const {
+rg::ImageHandle TonemapPass::add(rg::RenderGraph& graph, rg::ImageHandle hdr, rg::BufferHandle exposure,
+                                 glm::vec3 channel_scale, uint32_t width, uint32_t height) const {
   struct Data {
     rg::ImageHandle hdr, ldr;
-    float exposure = 1.0f;
+    rg::BufferHandle exposure;
+    glm::vec3 channel_scale{1.0f};
     uint32_t width = 0, height = 0;
   };
   const Data& data = graph.add_pass<Data>(
       "tonemap", rg::PassType::Graphics,
       [&](rg::PassBuilder& b, Data& d) {
-        d.exposure = exposure;
+        d.channel_scale = channel_scale;
+        d.exposure = b.read(exposure, rg::Access::StorageBufferRead, rg::Stage::Fragment);
         d.width = width;
         d.height = height;
         d.hdr = b.read(hdr, rg::Access::Sampled, rg::Stage::Fragment);
@@ -54,8 +59,9 @@ rg::ImageHandle TonemapPass::add(rg::RenderGraph& graph, rg::ImageHandle hdr, fl
         pipeline_.bind(cmd);
         core::DescriptorWriter(layout_)
             .image(0, pc.image(d.hdr).view(), pc.layout(d.hdr), nearest_.handle())
+            .buffer(1, pc.buffer(d.exposure).handle())
             .push(pc.context(), cmd, VK_PIPELINE_BIND_POINT_GRAPHICS);
-        gpu::TonemapConstants constants{glm::vec4(d.exposure, 0.0f, 0.0f, 0.0f)};
+        gpu::TonemapConstants constants{glm::vec4(d.channel_scale, 0.0f)};
         vkCmdPushConstants(cmd, layout_.handle(), VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(constants), &constants);
         vkCmdDraw(cmd, 3, 1, 0, 0);
         vkCmdEndRendering(cmd);

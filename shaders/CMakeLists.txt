@@ -5,4 +5,16 @@ skyglass_compile_shaders(skyglass_shaders
   gbuffer.frag
   deferred_lighting.frag
   tonemap.frag
+  exposure.comp
+  atmospheric_lighting.frag
+  # Atmosphere (issue 3): precomputation nodes and the query used by `skyglass sky` and the tests.
+  atmosphere/atmosphere_transmittance.comp
+  atmosphere/atmosphere_direct_irradiance.comp
+  atmosphere/atmosphere_single_scattering_fp16.comp
+  atmosphere/atmosphere_single_scattering_fp32.comp
+  atmosphere/atmosphere_scattering_density.comp
+  atmosphere/atmosphere_indirect_irradiance.comp
+  atmosphere/atmosphere_multiple_scattering_fp16.comp
+  atmosphere/atmosphere_multiple_scattering_fp32.comp
+  atmosphere/atmosphere_query.comp
 )

@@ -12,6 +12,7 @@ layout(set = 0, binding = 2) uniform sampler2D gbuffer_albedo;
 layout(set = 0, binding = 3) uniform sampler2D gbuffer_normal;
 layout(set = 0, binding = 4) uniform sampler2D gbuffer_material;
 layout(set = 0, binding = 5) uniform sampler2D gbuffer_depth;
+layout(set = 0, binding = 6) uniform sampler2D gbuffer_emissive;
 
 layout(location = 0) in vec2 in_uv;
 layout(location = 0) out vec4 out_radiance;  // RGBA32F linear
@@ -33,13 +34,16 @@ void main() {
 
   vec3 albedo = texelFetch(gbuffer_albedo, pixel, 0).rgb;
   vec3 n = normalize(texelFetch(gbuffer_normal, pixel, 0).xyz);
-  vec2 mr = texelFetch(gbuffer_material, pixel, 0).xy;
+  vec4 material = texelFetch(gbuffer_material, pixel, 0);  // metallic, roughness, occlusion, unlit
+  vec2 mr = material.xy;
   SurfaceBrdf brdf = make_surface_brdf(albedo, mr.x, mr.y);
 
   vec3 v = to_camera / max(distance_m, 1e-6);
   vec3 l = lighting.sun_direction.xyz;
   vec3 radiance = evaluate_brdf(brdf, n, v, l) * lighting.sun_illuminance.rgb;
-  radiance += brdf.diffuse_color * lighting.ambient.rgb;
+  radiance += brdf.diffuse_color * lighting.ambient.rgb * material.z;  // occlusion: indirect light only
+  // Unlit surfaces (KHR_materials_unlit) carry their colour in the emissive target.
+  radiance = radiance * (1.0 - material.w) + texelFetch(gbuffer_emissive, pixel, 0).rgb;
 
   out_radiance = vec4(radiance, 1.0);
   out_distance = distance_m;

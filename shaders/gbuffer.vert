@@ -1,5 +1,7 @@
 #version 460
-// G-buffer vertex stage: object -> world -> clip, normals by the inverse transpose.
+// G-buffer vertex stage: object -> world -> clip. Normals go through the
+// inverse transpose; the tangent frame is built in object space and then
+// transformed, so mirrored (negative-determinant) transforms stay correct.
 #extension GL_GOOGLE_include_directive : require
 #include "shared/gpu_types.h"
 
@@ -9,14 +11,24 @@ layout(push_constant) uniform Push { DrawConstants draw; };
 layout(location = 0) in vec3 in_position;
 layout(location = 1) in vec3 in_normal;
 layout(location = 2) in vec2 in_uv;
+layout(location = 3) in vec2 in_uv1;
+layout(location = 4) in vec4 in_tangent;  // xyz tangent, w bitangent sign
 
 layout(location = 0) out vec3 out_normal;
 layout(location = 1) out vec2 out_uv;
+layout(location = 2) out vec2 out_uv1;
+layout(location = 3) out vec3 out_tangent;
+layout(location = 4) out vec3 out_bitangent;
 
 void main() {
   vec4 world = draw.world * vec4(in_position, 1.0);
   mat3 normal_matrix = transpose(mat3(draw.normal_row0.xyz, draw.normal_row1.xyz, draw.normal_row2.xyz));
   out_normal = normal_matrix * in_normal;
+  // Tangent and bitangent are surface directions: they transform like positions.
+  mat3 m = mat3(draw.world);
+  out_tangent = m * in_tangent.xyz;
+  out_bitangent = m * (cross(in_normal, in_tangent.xyz) * in_tangent.w);
   out_uv = in_uv;
+  out_uv1 = in_uv1;
   gl_Position = camera.view_projection * world;
 }

@@ -23,12 +23,6 @@ VkSamplerAddressMode to_vk(scene::Wrap w) {
   }
 }
 
-uint32_t mip_count(uint32_t w, uint32_t h) {
-  uint32_t levels = 1;
-  while ((w | h) >> levels) ++levels;
-  return levels;
-}
-
 template <class T>
 std::span<const std::byte> bytes_of(const std::vector<T>& v) {
   return std::as_bytes(std::span<const T>(v));
@@ -43,59 +37,57 @@ core::Buffer make_buffer(core::Context& ctx, std::span<const std::byte> data, Vk
   return buffer;
 }
 
+bool srgb_slot(uint32_t slot) { return slot == MATERIAL_SLOT_BASE_COLOR || slot == MATERIAL_SLOT_EMISSIVE; }
+
+gpu::MaterialData material_data(const scene::Material& m) {
+  gpu::MaterialData g{};
+  g.base_color_factor = m.base_color_factor;
+  g.emissive_factor = glm::vec4(m.emissive_factor * m.emissive_strength, 0.0f);
+  const float mode = m.alpha_mode == scene::AlphaMode::Opaque ? 0.0f : m.alpha_mode == scene::AlphaMode::Mask ? 1.0f : 2.0f;
+  g.params = glm::vec4(m.metallic_factor, m.roughness_factor, m.alpha_cutoff, mode);
+  g.params2 = glm::vec4(m.normal_scale, m.occlusion_strength, m.transmission, 0.0f);
+  const scene::TextureRef* slots[MATERIAL_SLOT_COUNT] = {&m.base_color_texture, &m.metallic_roughness_texture,
+                                                         &m.normal_texture, &m.occlusion_texture,
+                                                         &m.emissive_texture};
+  uint32_t textured = 0, uv1 = 0;
+  for (uint32_t slot = 0; slot < MATERIAL_SLOT_COUNT; ++slot) {
+    const scene::TextureRef& t = *slots[slot];
+    if (t.image >= 0) textured |= 1u << slot;
+    if (t.texcoord == 1) uv1 |= 1u << slot;
+    glm::vec3 row0, row1;
+    t.transform_rows(row0, row1);
+    g.uv_transform[2 * slot] = glm::vec4(row0, 0.0f);
+    g.uv_transform[2 * slot + 1] = glm::vec4(row1, 0.0f);
+  }
+  g.flags = glm::uvec4(textured, m.double_sided ? 1u : 0u, uv1, m.unlit ? 1u : 0u);
+  return g;
+}
+
 }  // namespace
 
-GpuScene::GpuScene(core::Context& ctx, const scene::Scene& scene) {
+GpuScene::GpuScene(core::Context& ctx, const scene::Scene& scene) : ctx_(ctx) {
   if (scene.vertices.empty() || scene.indices.empty())
     throw std::runtime_error("scene '" + scene.source + "' has no geometry to draw");
   vertices_ = make_buffer(ctx, bytes_of(scene.vertices), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, "scene.vertices");
   indices_ = make_buffer(ctx, bytes_of(scene.indices), VK_BUFFER_USAGE_INDEX_BUFFER_BIT, "scene.indices");
 
   std::vector<gpu::MaterialData> materials;
-  for (const scene::Material& m : scene.materials) {
-    gpu::MaterialData g{};
-    g.base_color_factor = m.base_color_factor;
-    g.emissive_factor = glm::vec4(m.emissive_factor, 0.0f);
-    const float mode = m.alpha_mode == scene::AlphaMode::Opaque ? 0.0f : m.alpha_mode == scene::AlphaMode::Mask ? 1.0f : 2.0f;
-    g.params = glm::vec4(m.metallic_factor, m.roughness_factor, m.alpha_cutoff, mode);
-    g.flags = glm::uvec4(m.base_color_texture.image >= 0 ? 1u : 0u, m.double_sided ? 1u : 0u, 0u, 0u);
-    materials.push_back(g);
-  }
+  materials.reserve(scene.materials.size());
+  for (const scene::Material& m : scene.materials) materials.push_back(material_data(m));
   materials_ = make_buffer(ctx, bytes_of(materials), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, "scene.materials");
   bytes_ = vertices_.size() + indices_.size() + materials_.size();
 
-  // Base colour textures are sRGB-encoded (glTF 2.0 spec 3.9.2): sample them as sRGB.
-  for (const scene::ImageData& image : scene.images) {
-    core::ImageCreateInfo info;
-    info.width = image.width;
-    info.height = image.height;
-    info.mip_levels = mip_count(image.width, image.height);
-    info.format = VK_FORMAT_R8G8B8A8_SRGB;
-    info.usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
-    info.name = "texture." + image.name;
-    auto texture = std::make_unique<core::Image>(ctx, info);
-    core::upload_image(ctx, *texture, std::as_bytes(std::span<const uint8_t>(image.rgba8)),
-                       VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, true);
-    bytes_ += uint64_t(image.width) * image.height * 4 * 4 / 3;
-    textures_.push_back(std::move(texture));
-  }
-  {
-    // Every sampler binding must hold a valid image (an unwritten one crashes lavapipe).
-    core::ImageCreateInfo info;
-    info.format = VK_FORMAT_R8G8B8A8_SRGB;
-    info.usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
-    info.name = "texture.white";
-    auto white = std::make_unique<core::Image>(ctx, info);
-    const uint8_t texel[4] = {255, 255, 255, 255};
-    core::upload_image(ctx, *white, std::as_bytes(std::span<const uint8_t>(texel)),
-                       VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, false);
-    textures_.push_back(std::move(white));
-  }
-  for (const scene::SamplerDesc& s : scene.samplers)
+  // Fallbacks for empty slots: every sampler binding must hold a valid image.
+  const uint8_t white[4] = {255, 255, 255, 255};
+  const uint8_t flat_normal[4] = {128, 128, 255, 255};  // tangent-space +Z
+  white_ = make_texture(white, 1, 1, VK_FORMAT_R8G8B8A8_UNORM, "texture.white");
+  flat_normal_ = make_texture(flat_normal, 1, 1, VK_FORMAT_R8G8B8A8_UNORM, "texture.flat_normal");
+
+  for (const scene::SamplerDesc& sd : scene.samplers)
     samplers_.push_back(std::make_unique<core::Sampler>(
-        ctx, to_vk(s.mag), to_vk(s.min),
-        s.mip == scene::Filter::Nearest ? VK_SAMPLER_MIPMAP_MODE_NEAREST : VK_SAMPLER_MIPMAP_MODE_LINEAR,
-        to_vk(s.wrap_u), to_vk(s.wrap_v), VK_SAMPLER_ADDRESS_MODE_REPEAT, s.mipmaps ? VK_LOD_CLAMP_NONE : 0.0f));
+        ctx, to_vk(sd.mag), to_vk(sd.min),
+        sd.mip == scene::Filter::Nearest ? VK_SAMPLER_MIPMAP_MODE_NEAREST : VK_SAMPLER_MIPMAP_MODE_LINEAR,
+        to_vk(sd.wrap_u), to_vk(sd.wrap_v), VK_SAMPLER_ADDRESS_MODE_REPEAT, sd.mipmaps ? VK_LOD_CLAMP_NONE : 0.0f));
   samplers_.push_back(std::make_unique<core::Sampler>(ctx, VK_FILTER_LINEAR, VK_FILTER_LINEAR,
                                                       VK_SAMPLER_MIPMAP_MODE_LINEAR, VK_SAMPLER_ADDRESS_MODE_REPEAT,
                                                       VK_SAMPLER_ADDRESS_MODE_REPEAT, VK_SAMPLER_ADDRESS_MODE_REPEAT));
@@ -103,7 +95,6 @@ GpuScene::GpuScene(core::Context& ctx, const scene::Scene& scene) {
   for (const scene::Draw& draw : scene.draws) {
     const scene::Primitive& p = scene.primitives.at(draw.primitive);
     const scene::Material& m = scene.materials.at(p.material);
-    if (m.alpha_mode == scene::AlphaMode::Blend) continue;  // transparency nodes draw these
     passes::DrawItem item;
     item.world = draw.world;
     item.first_index = p.first_index;
@@ -112,13 +103,54 @@ GpuScene::GpuScene(core::Context& ctx, const scene::Scene& scene) {
     item.material = p.material;
     item.flips_winding = draw.flips_winding;
     item.double_sided = m.double_sided;
-    const scene::TextureRef& t = m.base_color_texture;
-    const bool textured = t.image >= 0 && static_cast<size_t>(t.image) < scene.images.size();
-    item.base_color_view = textured ? textures_[static_cast<size_t>(t.image)]->view() : textures_.back()->view();
-    const bool sampled = t.sampler >= 0 && static_cast<size_t>(t.sampler) < scene.samplers.size();
-    item.base_color_sampler = sampled ? samplers_[static_cast<size_t>(t.sampler)]->handle() : samplers_.back()->handle();
-    opaque_.items.push_back(item);
+    const scene::TextureRef* slots[passes::DrawItem::k_texture_slots] = {
+        &m.base_color_texture, &m.metallic_roughness_texture, &m.normal_texture, &m.occlusion_texture,
+        &m.emissive_texture};
+    for (uint32_t slot = 0; slot < passes::DrawItem::k_texture_slots; ++slot) {
+      const scene::TextureRef& t = *slots[slot];
+      item.texture_views[slot] = texture_view(scene, t.image, srgb_slot(slot), slot == MATERIAL_SLOT_NORMAL);
+      const bool sampled = t.sampler >= 0 && static_cast<size_t>(t.sampler) < scene.samplers.size();
+      item.texture_samplers[slot] =
+          sampled ? samplers_[static_cast<size_t>(t.sampler)]->handle() : samplers_.back()->handle();
+    }
+    // OPAQUE and MASK go through the G-buffer; BLEND (and transmission, see
+    // scene::Material::transmission) is left for the transparency nodes.
+    (m.alpha_mode == scene::AlphaMode::Blend ? blend_ : opaque_).items.push_back(item);
   }
+}
+
+core::Image GpuScene::make_texture(const uint8_t* rgba8, uint32_t width, uint32_t height, VkFormat format,
+                                   const std::string& name) {
+  core::ImageCreateInfo info;
+  info.width = width;
+  info.height = height;
+  info.mip_levels = core::full_mip_count(width, height);
+  info.format = format;
+  info.usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
+  info.name = name;
+  core::Image image(ctx_, info);
+  core::upload_image(ctx_, image, std::as_bytes(std::span<const uint8_t>(rgba8, size_t(width) * height * 4)),
+                     VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, info.mip_levels > 1);
+  bytes_ += uint64_t(width) * height * 4 * 4 / 3;
+  return image;
+}
+
+VkImageView GpuScene::texture_view(const scene::Scene& scene, int32_t image, bool srgb, bool normal_slot) {
+  if (image < 0 || static_cast<size_t>(image) >= scene.images.size())
+    return normal_slot ? flat_normal_.view() : white_.view();
+  // glTF 3.9: base colour and emissive textures are sRGB-encoded, the others
+  // linear. One image may serve both kinds of slot, so each (image, encoding)
+  // pair is uploaded on first use.
+  const auto key = std::make_pair(image, srgb);
+  if (const auto it = textures_.find(key); it != textures_.end()) return it->second->view();
+  const scene::ImageData& data = scene.images[static_cast<size_t>(image)];
+  auto texture = std::make_unique<core::Image>(
+      make_texture(data.rgba8.data(), data.width, data.height,
+                   srgb ? VK_FORMAT_R8G8B8A8_SRGB : VK_FORMAT_R8G8B8A8_UNORM,
+                   "texture." + data.name + (srgb ? ".srgb" : ".linear")));
+  const VkImageView view = texture->view();
+  textures_.emplace(key, std::move(texture));
+  return view;
 }
 
 }  // namespace skyglass::renderer

@@ -1,14 +1,19 @@
 #pragma once
 // A loaded scene on the GPU: one vertex and one index buffer for all meshes, a
 // material table, textures with mipmaps, and the draw list the G-buffer pass
-// walks. Built once per scene load; immutable afterwards.
+// walks. Built once per scene load; immutable afterwards. Textures are
+// uploaded with full mip chains, as sRGB for base colour and emissive slots
+// and linear (UNORM) for metallic-roughness, normal and occlusion.
 #include "engine/core/buffer.hpp"
 #include "engine/core/image.hpp"
 #include "engine/core/sampler.hpp"
 #include "engine/scene/scene.hpp"
 #include "passes/draw_list.hpp"
 
+#include <map>
 #include <memory>
+#include <string>
+#include <utility>
 #include <vector>
 
 namespace skyglass::renderer {
@@ -20,16 +25,26 @@ class GpuScene {
   const core::Buffer& vertices() const { return vertices_; }
   const core::Buffer& indices() const { return indices_; }
   const core::Buffer& materials() const { return materials_; }
+  /// OPAQUE and MASK draws, for the G-buffer.
   const passes::DrawList& opaque_draws() const { return opaque_; }
+  /// BLEND draws (including transmission materials), for a transparency pass.
+  const passes::DrawList& blend_draws() const { return blend_; }
   uint64_t bytes() const { return bytes_; }
 
  private:
+  core::Image make_texture(const uint8_t* rgba8, uint32_t width, uint32_t height, VkFormat format,
+                           const std::string& name);
+  VkImageView texture_view(const scene::Scene& scene, int32_t image, bool srgb, bool normal_slot);
+
+  core::Context& ctx_;
   core::Buffer vertices_;
   core::Buffer indices_;
   core::Buffer materials_;
-  std::vector<std::unique_ptr<core::Image>> textures_;  // scene images, then a white fallback
+  core::Image white_, flat_normal_;
+  std::map<std::pair<int32_t, bool>, std::unique_ptr<core::Image>> textures_;  // (image, sRGB) -> texture
   std::vector<std::unique_ptr<core::Sampler>> samplers_;  // scene samplers, then the default
   passes::DrawList opaque_;
+  passes::DrawList blend_;
   uint64_t bytes_ = 0;
 };
 

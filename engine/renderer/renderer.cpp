@@ -1,7 +1,11 @@
 #include "engine/renderer/renderer.hpp"
 
+#include "engine/atmosphere/gpu_uniforms.hpp"
 #include "engine/core/context.hpp"
 #include "shaders/shared/gpu_types.hpp"
+#include "shaders/shared/lighting_types.hpp"
+
+#include <cmath>
 
 #include <cstring>
 #include <stdexcept>
@@ -24,12 +28,42 @@ Renderer::Renderer(core::Context& ctx)
     : ctx_(ctx),
       gbuffer_(ctx),
       lighting_(ctx),
+      atmospheric_lighting_(ctx),
+      exposure_(ctx),
       tonemap_(ctx),
+      luts_(ctx),
       executor_(ctx),
       camera_ubo_(ctx, sizeof(gpu::CameraUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, core::MemoryUsage::Upload,
                   "camera"),
       lighting_ubo_(ctx, sizeof(gpu::PlainLightingUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
-                    core::MemoryUsage::Upload, "lighting") {}
+                    core::MemoryUsage::Upload, "lighting"),
+      atmospheric_lighting_ubo_(ctx, sizeof(gpu::AtmosphericLightingUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
+                                core::MemoryUsage::Upload, "atmospheric_lighting") {}
+
+void Renderer::configure_atmosphere(const FrameSettings& s) {
+  // Re-upload only when something the tables depend on changed: the cached LUT
+  // nodes then see unchanged keys and stay out of the frame.
+  const atmosphere::CacheKeys keys = atmosphere::cache_keys(s.atmosphere, s.luts);
+  const bool same = luts_configured_ && keys.transmittance == luts_keys_.transmittance &&
+                    keys.direct_irradiance == luts_keys_.direct_irradiance &&
+                    keys.single_scattering == luts_keys_.single_scattering &&
+                    keys.multiple_base == luts_keys_.multiple_base;
+  if (same) return;
+  luts_.configure(s.atmosphere, s.luts);
+  luts_keys_ = keys;
+  luts_configured_ = true;
+}
+
+glm::vec3 Renderer::channel_scale(const FrameSettings& s) const {
+  if (s.lighting == LightingMode::Plain) return glm::vec3(1.0f);
+  // Spectral radiance at 3 wavelengths -> photometric linear RGB, white-balanced
+  // to the sun: the solar spectrum maps to grey whose luminance equals its
+  // photometric luminance (sum of channel x luminous efficacy).
+  const atmosphere::Rgb k = atmosphere::radiance_to_luminance();
+  const atmosphere::Rgb& e = s.atmosphere.solar_irradiance;
+  const double sun_luminance = e[0] * k[0] + e[1] * k[1] + e[2] * k[2];
+  return glm::vec3(float(sun_luminance / e[0]), float(sun_luminance / e[1]), float(sun_luminance / e[2]));
+}
 
 void Renderer::load_scene(const scene::Scene& scene) {
   scene_.reset();  // free the old scene's memory before uploading the new one
@@ -52,15 +86,27 @@ void Renderer::ensure_readback(uint32_t width, uint32_t height) {
 void Renderer::declare_frame(rg::RenderGraph& graph, const FrameSettings& s) {
   const auto buffer_desc = [](const core::Buffer& b) { return rg::BufferDesc{b.size()}; };
   const rg::BufferHandle camera = graph.import_buffer("camera", buffer_desc(camera_ubo_), k_host_written);
-  const rg::BufferHandle lighting = graph.import_buffer("lighting", buffer_desc(lighting_ubo_), k_host_written);
   const rg::BufferHandle vertices = graph.import_buffer("scene.vertices", buffer_desc(scene_->vertices()), k_uploaded);
   const rg::BufferHandle indices = graph.import_buffer("scene.indices", buffer_desc(scene_->indices()), k_uploaded);
   const rg::BufferHandle materials = graph.import_buffer("scene.materials", buffer_desc(scene_->materials()), k_uploaded);
 
   passes::GbufferInputs in{camera, vertices, indices, materials, &scene_->opaque_draws(), s.width, s.height};
   const passes::GbufferOutputs gbuffer = gbuffer_.add(graph, in);
-  const passes::LightingOutputs lit = lighting_.add(graph, gbuffer, camera, lighting, s.width, s.height);
-  const rg::ImageHandle ldr = tonemap_.add(graph, lit.radiance, s.exposure, s.width, s.height);
+  passes::LightingOutputs lit;
+  if (s.lighting == LightingMode::Atmosphere) {
+    const rg::BufferHandle atmo_lighting = graph.import_buffer(
+        "atmospheric_lighting", buffer_desc(atmospheric_lighting_ubo_), k_host_written);
+    const passes::atmosphere::LutHandles luts = luts_.add(graph);
+    lit = atmospheric_lighting_.add(graph, gbuffer, camera, atmo_lighting, luts, luts_.sampler().handle(), s.width,
+                                    s.height);
+  } else {
+    const rg::BufferHandle lighting = graph.import_buffer("lighting", buffer_desc(lighting_ubo_), k_host_written);
+    lit = lighting_.add(graph, gbuffer, camera, lighting, s.width, s.height);
+  }
+  const glm::vec3 scale = channel_scale(s);
+  const rg::BufferHandle exposure = exposure_.add(
+      graph, lit.radiance, passes::ExposureSettings{s.exposure_mode, s.exposure, s.exposure_compensation_ev, scale});
+  const rg::ImageHandle ldr = tonemap_.add(graph, lit.radiance, exposure, scale, s.width, s.height);
 
   const rg::BufferHandle rb_radiance =
       graph.import_buffer("readback.radiance", buffer_desc(readback_radiance_), k_uploaded, k_host_read);
@@ -97,6 +143,21 @@ Frame Renderer::render(const scene::ViewSetup& view, const FrameSettings& s) {
   lighting.sky_color = glm::vec4(s.sky_color, 0.0f);
   std::memcpy(lighting_ubo_.mapped(), &lighting, sizeof(lighting));
 
+  if (s.lighting == LightingMode::Atmosphere) {
+    configure_atmosphere(s);
+    gpu::AtmosphericLightingUniforms atmo{};
+    atmo.sun_direction =
+        glm::vec4(glm::normalize(s.sun_direction), float(std::cos(s.atmosphere.sun_angular_radius)));
+    // The planet centre lies below world (0, 0): the camera's planet-centred
+    // position in km, its altitude in metres.
+    const double altitude_m = double(view.position.y) + s.altitude_offset_m;
+    const double bottom_km = s.atmosphere.bottom_radius_m / 1000.0;
+    atmo.camera_km = glm::vec4(view.position.x / 1000.0f, float(bottom_km + altitude_m / 1000.0),
+                               view.position.z / 1000.0f, float(altitude_m));
+    atmo.params = glm::vec4(s.sun_disc ? 1.0f : 0.0f, 1.0f, 0.0f, 0.0f);
+    std::memcpy(atmospheric_lighting_ubo_.mapped(), &atmo, sizeof(atmo));
+  }
+
   rg::RenderGraph graph;
   declare_frame(graph, s);
   const rg::CompiledGraph compiled = compile(graph);
@@ -104,6 +165,8 @@ Frame Renderer::render(const scene::ViewSetup& view, const FrameSettings& s) {
   rg::ResourcePool& pool = executor_.pool();
   pool.import_buffer("camera", camera_ubo_);
   pool.import_buffer("lighting", lighting_ubo_);
+  pool.import_buffer("atmospheric_lighting", atmospheric_lighting_ubo_);
+  if (s.lighting == LightingMode::Atmosphere) luts_.import_into(pool);
   pool.import_buffer("scene.vertices", scene_->vertices());
   pool.import_buffer("scene.indices", scene_->indices());
   pool.import_buffer("scene.materials", scene_->materials());
@@ -115,6 +178,8 @@ Frame Renderer::render(const scene::ViewSetup& view, const FrameSettings& s) {
   frame.stats = executor_.execute(graph, compiled, rg::ExecuteOptions{s.time_each_pass});
   frame.width = s.width;
   frame.height = s.height;
+  frame.radiance_units = s.lighting == LightingMode::Atmosphere ? "W m^-2 sr^-1 nm^-1" : "relative";
+  frame.wavelengths_nm = s.lighting == LightingMode::Atmosphere ? "680 550 440" : "";
   const size_t pixels = size_t(s.width) * s.height;
   frame.radiance.resize(pixels * 4);
   frame.distance.resize(pixels);
@@ -128,6 +193,7 @@ Frame Renderer::render(const scene::ViewSetup& view, const FrameSettings& s) {
 std::string Renderer::graph_dot(const FrameSettings& settings) {
   if (!scene_) throw std::logic_error("Renderer::graph_dot called before load_scene");
   ensure_readback(settings.width, settings.height);
+  if (settings.lighting == LightingMode::Atmosphere) configure_atmosphere(settings);
   rg::RenderGraph graph;
   declare_frame(graph, settings);
   return compile(graph).to_dot(graph);

@@ -2,10 +2,16 @@
 // The renderer behind the CLI and (later) the public API: it owns the passes and
 // the graph executor, builds each frame's render graph for the loaded scene, and
 // returns the frame in host memory.
+#include "engine/atmosphere/atmosphere_parameters.hpp"
+#include "engine/atmosphere/lut_settings.hpp"
 #include "engine/core/buffer.hpp"
 #include "engine/renderer/gpu_scene.hpp"
 #include "engine/scene/scene.hpp"
+#include "engine/atmosphere/cache_keys.hpp"
+#include "passes/atmosphere/atmosphere_luts.hpp"
+#include "passes/atmospheric_lighting_pass.hpp"
 #include "passes/deferred_lighting_pass.hpp"
+#include "passes/exposure_pass.hpp"
 #include "passes/gbuffer_pass.hpp"
 #include "passes/readback_pass.hpp"
 #include "passes/tonemap_pass.hpp"
@@ -20,14 +26,29 @@
 
 namespace skyglass::renderer {
 
+enum class LightingMode {
+  Plain,       ///< one sun + constant ambient, black background: the cost baseline
+  Atmosphere,  ///< Bruneton precomputed scattering: sky, sun, aerial perspective
+};
+
 struct FrameSettings {
   uint32_t width = 1280;
   uint32_t height = 720;
-  float exposure = 1.0f;
-  glm::vec3 sun_direction = glm::normalize(glm::vec3(0.4f, 0.8f, 0.45f));  ///< towards the sun
+  LightingMode lighting = LightingMode::Plain;
+  /// Exposure: a raw multiplier (plain mode's default), a manual EV100, or auto.
+  passes::ExposureSettings::Mode exposure_mode = passes::ExposureSettings::Mode::Multiplier;
+  float exposure = 1.0f;  ///< multiplier, or EV100
+  float exposure_compensation_ev = 0.0f;
+  glm::vec3 sun_direction = glm::normalize(glm::vec3(0.4f, 0.8f, 0.45f));  ///< towards the sun, world (+Y up)
+  // Plain mode.
   glm::vec3 sun_illuminance{3.0f};
   glm::vec3 ambient{0.25f, 0.28f, 0.35f};
-  glm::vec3 sky_color{0.45f, 0.6f, 0.85f};
+  glm::vec3 sky_color{0.0f};
+  // Atmosphere mode.
+  atmosphere::AtmosphereParameters atmosphere = atmosphere::earth();
+  atmosphere::LutSettings luts;
+  double altitude_offset_m = 0.0;  ///< world y = 0 is this altitude above the ground
+  bool sun_disc = true;
   bool time_each_pass = false;  ///< exact per-pass wall-clock times (one submit per pass)
 };
 
@@ -37,6 +58,10 @@ struct Frame {
   std::vector<float> radiance;   ///< linear HDR RGBA, row-major, top row first
   std::vector<float> distance;   ///< metres from the camera; +inf for sky
   std::vector<uint8_t> ldr;      ///< tonemapped sRGB RGBA8
+  /// Units of `radiance`: "relative" (plain mode) or "W m^-2 sr^-1 nm^-1" (spectral,
+  /// at the wavelengths named by `wavelengths_nm`).
+  std::string radiance_units;
+  std::string wavelengths_nm;
   rg::FrameStats stats;
 };
 
@@ -53,18 +78,26 @@ class Renderer {
 
  private:
   void declare_frame(rg::RenderGraph& graph, const FrameSettings& settings);
+  void configure_atmosphere(const FrameSettings& settings);
+  glm::vec3 channel_scale(const FrameSettings& settings) const;
   rg::CompiledGraph compile(const rg::RenderGraph& graph);
   void ensure_readback(uint32_t width, uint32_t height);
 
   core::Context& ctx_;
   passes::GbufferPass gbuffer_;
   passes::DeferredLightingPass lighting_;
+  passes::AtmosphericLightingPass atmospheric_lighting_;
+  passes::ExposurePass exposure_;
   passes::TonemapPass tonemap_;
+  passes::atmosphere::AtmosphereLuts luts_;
+  bool luts_configured_ = false;
+  atmosphere::CacheKeys luts_keys_;
   passes::ReadbackPass readback_;
   rg::Executor executor_;
   std::unique_ptr<GpuScene> scene_;
   core::Buffer camera_ubo_;
   core::Buffer lighting_ubo_;
+  core::Buffer atmospheric_lighting_ubo_;
   core::Buffer readback_radiance_;
   core::Buffer readback_distance_;
   core::Buffer readback_ldr_;

@@ -9,7 +9,8 @@ skyglass_library(skyglass_scene STATIC
   gltf_geometry.cpp
   gltf_material.cpp
   gltf_image.cpp
-  gltf_nodes.cpp)
+  gltf_nodes.cpp
+  tangents.cpp)
 target_link_libraries(skyglass_scene
   PUBLIC glm::glm
   PRIVATE TinyGLTF::TinyGLTF)

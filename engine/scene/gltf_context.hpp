@@ -4,6 +4,7 @@
 #pragma once
 
 #include "engine/scene/scene.hpp"
+#include "engine/scene/tangents.hpp"
 
 #include <tiny_gltf.h>
 

@@ -68,13 +68,27 @@ int64_t convert_primitive(const Context& ctx, const tinygltf::Primitive& src, ui
       ctx.fail(who + " NORMAL has " + std::to_string(normals.count) + " elements but POSITION has " +
                std::to_string(n));
   }
-  AccessorData uvs;
-  if (const int i = attribute(src, "TEXCOORD_0"); i >= 0) {
-    uvs = read_accessor(ctx, i, 2, who + " TEXCOORD_0");
-    if (uvs.count != n)
-      ctx.fail(who + " TEXCOORD_0 has " + std::to_string(uvs.count) + " elements but POSITION has " +
-               std::to_string(n));
-  }
+  // Optional per-vertex attributes; each must match POSITION's count.
+  auto optional_attribute = [&](const char* name, int components) {
+    AccessorData data;
+    if (const int i = attribute(src, name); i >= 0) {
+      data = read_accessor(ctx, i, components, who + " " + name);
+      if (data.count != n)
+        ctx.fail(who + " " + name + " has " + std::to_string(data.count) + " elements but POSITION has " +
+                 std::to_string(n));
+    }
+    return data;
+  };
+  const AccessorData uvs = optional_attribute("TEXCOORD_0", 2);
+  const AccessorData uvs1 = optional_attribute("TEXCOORD_1", 2);
+  // TANGENT is only trusted together with NORMAL (the spec requires both).
+  AccessorData tangents = normals.count != 0 ? optional_attribute("TANGENT", 4) : AccessorData{};
+  for (double v : tangents.values)
+    if (!std::isfinite(v)) {
+      ctx.warn(who + " TANGENT has a non-finite value; tangents are generated instead");
+      tangents = AccessorData{};
+      break;
+    }
 
   std::vector<uint32_t> indices;
   if (src.indices >= 0) {
@@ -105,6 +119,12 @@ int64_t convert_primitive(const Context& ctx, const tinygltf::Primitive& src, ui
     if (normals.count != 0) v.normal = vec3_at(normals, i);
     if (uvs.count != 0)
       v.uv = {static_cast<float>(uvs.values[2 * i]), static_cast<float>(uvs.values[2 * i + 1])};
+    if (uvs1.count != 0)
+      v.uv1 = {static_cast<float>(uvs1.values[2 * i]), static_cast<float>(uvs1.values[2 * i + 1])};
+    if (tangents.count != 0)
+      v.tangent = {static_cast<float>(tangents.values[4 * i]), static_cast<float>(tangents.values[4 * i + 1]),
+                   static_cast<float>(tangents.values[4 * i + 2]),
+                   tangents.values[4 * i + 3] < 0.0 ? -1.0f : 1.0f};
     return v;
   };
 
@@ -129,6 +149,15 @@ int64_t convert_primitive(const Context& ctx, const tinygltf::Primitive& src, ui
         vertices.push_back(v);
       }
     }
+  }
+
+  if (tangents.count == 0) {
+    // The normal map's UV set drives the tangent frame (glTF spec 3.7.2.1).
+    const bool known = material < out.materials.size();
+    const uint32_t set = known ? out.materials[material].normal_texture.texcoord : 0;
+    generate_tangents(vertices, local, set == 1 && uvs1.count != 0 ? 1 : 0);
+  } else {
+    orthonormalize_tangents(vertices);
   }
 
   // vertex_offset is an int32 and first_index a uint32 in vkCmdDrawIndexed.

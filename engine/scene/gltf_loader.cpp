@@ -127,16 +127,26 @@ void check_extensions(const gltf::Context& ctx) {
     ctx.fail("requires the glTF extension(s) " + missing + ", which Skyglass does not support (supported: " +
              (have.empty() ? "none" : have) + "); use a model that does not require them");
   }
-  // KHR_texture_transform is checked per texture (most files use it as identity).
+  const auto& handled = handled_extensions();
   for (const std::string& e : ctx.model.extensionsUsed)
-    if (!is_supported(e) && e != "KHR_texture_transform")
+    if (std::find(handled.begin(), handled.end(), e) == handled.end())
       ctx.warn("uses the glTF extension " + e + ", which Skyglass ignores; the result may differ from the author's intent");
 }
 
 }  // namespace
 
 const std::vector<std::string>& supported_required_extensions() {
-  static const std::vector<std::string> list = {"KHR_materials_emissive_strength"};
+  static const std::vector<std::string> list = {"EXT_mesh_gpu_instancing", "KHR_materials_emissive_strength",
+                                                "KHR_materials_unlit", "KHR_texture_transform"};
+  return list;
+}
+
+const std::vector<std::string>& handled_extensions() {
+  static const std::vector<std::string> list = [] {
+    std::vector<std::string> l = supported_required_extensions();
+    l.push_back("KHR_materials_transmission");  // approximated, see Material::transmission
+    return l;
+  }();
   return list;
 }
 

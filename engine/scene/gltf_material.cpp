@@ -2,6 +2,7 @@
 // the file leaves out.
 #include "engine/scene/gltf_context.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace skyglass::scene::gltf {
@@ -16,25 +17,21 @@ double number(const tinygltf::Value& v, double fallback) {
   return v.IsNumber() ? v.GetNumberAsDouble() : fallback;
 }
 
-// KHR_texture_transform is not supported: its texCoord override is honoured,
-// a real transform is reported because the texture will be misplaced.
-void check_texture_transform(const Context& ctx, const tinygltf::ExtensionMap& ext, TextureRef& ref,
-                             const std::string& who) {
+glm::vec2 vec2_or(const tinygltf::Value& v, glm::vec2 fallback) {
+  if (!v.IsArray() || v.ArrayLen() != 2) return fallback;
+  return {finite_or(number(v.Get(0), fallback.x), fallback.x), finite_or(number(v.Get(1), fallback.y), fallback.y)};
+}
+
+// KHR_texture_transform: offset, rotation, scale and an optional texCoord
+// override, applied per texture slot in the G-buffer shader.
+void texture_transform(const tinygltf::ExtensionMap& ext, TextureRef& ref) {
   const auto it = ext.find("KHR_texture_transform");
   if (it == ext.end() || !it->second.IsObject()) return;
   const tinygltf::Value& t = it->second;
-  if (t.Has("texCoord")) ref.texcoord = static_cast<uint32_t>(std::max(0.0, number(t.Get("texCoord"), 0)));
-  bool identity = !t.Has("rotation") || number(t.Get("rotation"), 0) == 0.0;
-  for (const char* key : {"offset", "scale"}) {
-    if (!t.Has(key)) continue;
-    const tinygltf::Value& a = t.Get(key);
-    const double neutral = key[0] == 'o' ? 0.0 : 1.0;
-    for (int i = 0; i < static_cast<int>(a.ArrayLen()); ++i)
-      if (number(a.Get(i), neutral) != neutral) identity = false;
-  }
-  if (!identity)
-    ctx.warn(who + " uses KHR_texture_transform, which is not supported yet; the texture is drawn "
-                   "untransformed");
+  if (t.Has("texCoord")) ref.texcoord = static_cast<uint32_t>(std::clamp(number(t.Get("texCoord"), 0), 0.0, 1e6));
+  if (t.Has("offset")) ref.offset = vec2_or(t.Get("offset"), glm::vec2(0.0f));
+  if (t.Has("scale")) ref.scale = vec2_or(t.Get("scale"), glm::vec2(1.0f));
+  if (t.Has("rotation")) ref.rotation = finite_or(number(t.Get("rotation"), 0), 0.0f);
 }
 
 template <class Info>
@@ -56,10 +53,12 @@ TextureRef texture(const Context& ctx, const Info& info, const std::string& who)
   ref.image = tex.source;
   ref.sampler = tex.sampler;
   ref.texcoord = info.texCoord < 0 ? 0 : static_cast<uint32_t>(info.texCoord);
-  check_texture_transform(ctx, info.extensions, ref, who);
-  if (ref.texcoord != 0)
+  texture_transform(info.extensions, ref);
+  if (ref.texcoord > 1) {
     ctx.warn(who + " reads TEXCOORD_" + std::to_string(ref.texcoord) +
-             "; only TEXCOORD_0 is loaded, so it samples with TEXCOORD_0");
+             "; only TEXCOORD_0 and TEXCOORD_1 are loaded, so it samples with TEXCOORD_0");
+    ref.texcoord = 0;
+  }
   return ref;
 }
 
@@ -101,6 +100,24 @@ Material convert(const Context& ctx, const tinygltf::Material& src, std::size_t 
   }
   mat.alpha_cutoff = finite_or(src.alphaCutoff, 0.5f);
   mat.double_sided = src.doubleSided;
+  mat.unlit = src.extensions.count("KHR_materials_unlit") != 0;
+
+  if (const auto it = src.extensions.find("KHR_materials_transmission");
+      it != src.extensions.end() && it->second.IsObject()) {
+    const tinygltf::Value& t = it->second;
+    // Get() returns a null value for a missing key, so the default 0 applies.
+    mat.transmission = std::clamp(finite_or(number(t.Get("transmissionFactor"), 0), 0.0f), 0.0f, 1.0f);
+    if (t.Has("transmissionTexture"))
+      ctx.warn(who + " has a transmissionTexture; only transmissionFactor is used (thin-surface approximation)");
+  }
+  if (mat.transmission > 0.0f) {
+    // Thin transparent surface: no refraction; what is behind shows through
+    // with weight `transmission`. See Material::transmission.
+    mat.mask_cutoff_in_blend = mat.alpha_mode == AlphaMode::Mask;
+    if (mat.alpha_mode == AlphaMode::Opaque) mat.base_color_factor.a = 1.0f;  // OPAQUE ignores alpha
+    mat.base_color_factor.a *= 1.0f - mat.transmission;
+    mat.alpha_mode = AlphaMode::Blend;
+  }
   return mat;
 }
 

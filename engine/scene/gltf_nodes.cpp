@@ -1,7 +1,7 @@
 // The glTF node hierarchy -> world-space draws and cameras. Walks the chosen
 // scene depth first, composing parent * local transforms; a node reached
 // twice on one path (a cycle) is an error rather than a stack overflow.
-#include "engine/scene/gltf_context.hpp"
+#include "engine/scene/gltf_accessor.hpp"
 
 #include <glm/gtc/quaternion.hpp>
 #include <glm/gtc/type_ptr.hpp>
@@ -84,6 +84,53 @@ Camera convert_camera(const Context& ctx, const tinygltf::Camera& src, int index
   return cam;
 }
 
+// EXT_mesh_gpu_instancing: per-instance TRS from accessors, each attribute
+// optional. Returns an empty list when the node does not use it.
+std::vector<glm::mat4> gpu_instances(const Context& ctx, const tinygltf::Node& node, const std::string& who) {
+  const auto it = node.extensions.find("EXT_mesh_gpu_instancing");
+  if (it == node.extensions.end() || !it->second.IsObject()) return {};
+  const tinygltf::Value& attributes = it->second.Get("attributes");
+  if (!attributes.IsObject()) ctx.fail(who + " EXT_mesh_gpu_instancing has no 'attributes' object");
+  const std::string ext = who + " EXT_mesh_gpu_instancing ";
+  std::size_t count = 0;
+  bool any = false;
+  AccessorData t, r, s;
+  auto read = [&](const char* name, int components, AccessorData& data) {
+    const tinygltf::Value& v = attributes.Get(name);
+    if (v.Type() == tinygltf::NULL_TYPE) return;
+    if (!v.IsNumber()) ctx.fail(ext + name + " must be an accessor index");
+    data = read_accessor(ctx, static_cast<int>(v.GetNumberAsInt()), components, ext + name);
+    if (any && data.count != count)
+      ctx.fail(ext + name + " has " + std::to_string(data.count) + " elements, the other attributes " +
+               std::to_string(count));
+    count = data.count;
+    any = true;
+    for (double x : data.values)
+      if (!std::isfinite(x)) ctx.fail(ext + name + " has a non-finite value: the file is corrupt; re-export it");
+  };
+  read("TRANSLATION", 3, t);
+  read("ROTATION", 4, r);
+  read("SCALE", 3, s);
+  if (!any) ctx.fail(ext + "has none of TRANSLATION, ROTATION, SCALE");
+  if (count > k_max_instances)
+    ctx.fail(ext + "has " + std::to_string(count) + " instances; at most " + std::to_string(k_max_instances) +
+             " are supported");
+  std::vector<glm::mat4> out(count, glm::mat4(1.0f));
+  for (std::size_t i = 0; i < count; ++i) {
+    glm::mat4 m(1.0f);
+    if (t.count) m = glm::translate(m, glm::vec3(glm::dvec3(t.values[3 * i], t.values[3 * i + 1], t.values[3 * i + 2])));
+    if (r.count) {
+      glm::quat q(static_cast<float>(r.values[4 * i + 3]), static_cast<float>(r.values[4 * i]),
+                  static_cast<float>(r.values[4 * i + 1]), static_cast<float>(r.values[4 * i + 2]));
+      const float len = glm::length(q);
+      m = m * glm::mat4_cast(len > 1e-6f ? q / len : glm::quat(1, 0, 0, 0));
+    }
+    if (s.count) m = glm::scale(m, glm::vec3(glm::dvec3(s.values[3 * i], s.values[3 * i + 1], s.values[3 * i + 2])));
+    out[i] = m;
+  }
+  return out;
+}
+
 struct Walker {
   const Context& ctx;
   Scene& out;
@@ -111,10 +158,20 @@ struct Walker {
         ctx.warn(who + " is skinned; skinning is not supported, so it is drawn in its bind pose");
         warned_skin = true;
       }
-      const bool flips = glm::determinant(glm::mat3(world)) < 0.0f;
-      for (uint32_t p : out.meshes[static_cast<std::size_t>(node.mesh)].primitives) {
-        out.draws.push_back(Draw{p, world, flips});
-        out.bounds.extend(out.primitives[p].bounds.transformed(world));
+      // Instanced nodes draw once per instance (node world * instance TRS), never the node itself.
+      std::vector<glm::mat4> placements = gpu_instances(ctx, node, who);
+      if (placements.empty()) placements.push_back(glm::mat4(1.0f));
+      instances += placements.size() - 1;
+      if (instances > k_max_instances)
+        ctx.fail("the scene expands to more than " + std::to_string(k_max_instances) +
+                 " node instances (EXT_mesh_gpu_instancing instances included); split the scene");
+      for (const glm::mat4& local : placements) {
+        const glm::mat4 placed = world * local;
+        const bool flips = glm::determinant(glm::mat3(placed)) < 0.0f;
+        for (uint32_t p : out.meshes[static_cast<std::size_t>(node.mesh)].primitives) {
+          out.draws.push_back(Draw{p, placed, flips});
+          out.bounds.extend(out.primitives[p].bounds.transformed(placed));
+        }
       }
     }
     if (node.camera >= 0) {

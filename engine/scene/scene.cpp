@@ -1,6 +1,15 @@
 #include "engine/scene/scene.hpp"
 
+#include <cmath>
+
 namespace skyglass::scene {
+
+void TextureRef::transform_rows(glm::vec3& row0, glm::vec3& row1) const {
+  // KHR_texture_transform: M = T * R * S with R = [cos sin; -sin cos].
+  const float c = std::cos(rotation), s = std::sin(rotation);
+  row0 = glm::vec3(c * scale.x, s * scale.y, offset.x);
+  row1 = glm::vec3(-s * scale.x, c * scale.y, offset.y);
+}
 
 bool Scene::has_blend_materials() const {
   for (const Draw& d : draws) {

@@ -21,13 +21,18 @@
 
 namespace skyglass::scene {
 
-/// One vertex as the vertex shader reads it (binding 0, 32-byte stride).
+/// One vertex as the vertex shader reads it (binding 0, 56-byte stride).
 struct Vertex {
   glm::vec3 position{0.0f};
   glm::vec3 normal{0.0f, 0.0f, 1.0f};
-  glm::vec2 uv{0.0f};
+  glm::vec2 uv{0.0f};   ///< TEXCOORD_0
+  glm::vec2 uv1{0.0f};  ///< TEXCOORD_1 (zeros when the primitive has none)
+  /// glTF TANGENT: xyz unit tangent, w = +-1 bitangent sign
+  /// (bitangent = cross(normal, tangent.xyz) * w). Generated from the normal
+  /// map's UV set when the file has none (see gltf_tangents.cpp).
+  glm::vec4 tangent{1.0f, 0.0f, 0.0f, 1.0f};
 };
-static_assert(sizeof(Vertex) == 32, "Vertex must stay tightly packed: it is uploaded as is");
+static_assert(sizeof(Vertex) == 56, "Vertex must stay tightly packed: it is uploaded as is");
 
 struct Primitive {
   uint32_t first_index = 0;    ///< into Scene::indices
@@ -50,8 +55,14 @@ enum class AlphaMode { Opaque, Mask, Blend };
 struct TextureRef {
   int32_t image = -1;
   int32_t sampler = -1;
-  uint32_t texcoord = 0;  ///< TEXCOORD_n set; only 0 is loaded, see Scene::warnings
+  uint32_t texcoord = 0;  ///< TEXCOORD_n set: 0 or 1 (others fall back to 0 with a warning)
+  /// KHR_texture_transform (identity without it): uv' = T(offset) R(rotation) S(scale) uv.
+  glm::vec2 offset{0.0f};
+  float rotation = 0.0f;  ///< radians, counter-clockwise in UV space as the extension defines
+  glm::vec2 scale{1.0f};
   bool valid() const { return image >= 0; }
+  /// The two rows of the 2x3 affine UV transform the extension defines.
+  void transform_rows(glm::vec3& row0, glm::vec3& row1) const;
 };
 
 /// glTF metallic-roughness material with the spec's defaults.
@@ -74,6 +85,17 @@ struct Material {
   AlphaMode alpha_mode = AlphaMode::Opaque;
   float alpha_cutoff = 0.5f;  ///< only for AlphaMode::Mask
   bool double_sided = false;
+  /// KHR_materials_unlit: the base colour is the output radiance, no lighting.
+  bool unlit = false;
+  /// KHR_materials_transmission factor (0 without it). Approximated as a thin
+  /// transparent surface: a material with transmission > 0 is turned into
+  /// AlphaMode::Blend with base_color_factor.a *= 1 - transmission (no
+  /// refraction, no tinting of what is behind). A MASK material keeps its
+  /// alpha_cutoff, which the transparency pass should still apply (mask_cutoff_in_blend).
+  float transmission = 0.0f;
+  /// True when a MASK material became BLEND through transmission: fragments
+  /// with alpha below alpha_cutoff are holes.
+  bool mask_cutoff_in_blend = false;
 };
 
 /// A decoded image, always RGBA8 (1/2/3-channel and 16-bit sources are
@@ -96,7 +118,8 @@ struct SamplerDesc {
   Wrap wrap_u = Wrap::Repeat, wrap_v = Wrap::Repeat;
 };
 
-/// One primitive placed in the world by a node.
+/// One primitive placed in the world by a node (or by one instance of
+/// EXT_mesh_gpu_instancing, which the loader expands into one Draw each).
 struct Draw {
   uint32_t primitive = 0;  ///< into Scene::primitives
   glm::mat4 world{1.0f};   ///< object -> world
@@ -140,6 +163,11 @@ class SceneError : public std::runtime_error {
 /// makes load_gltf() refuse the file (naming the extension); extensions that
 /// are only "used" are ignored with a warning where that loses information.
 const std::vector<std::string>& supported_required_extensions();
+
+/// Extensions the loader reads (the required-capable ones above plus
+/// KHR_materials_transmission, which is approximated); used-only extensions
+/// outside this list are reported as ignored.
+const std::vector<std::string>& handled_extensions();
 
 /// Loads a .gltf (with external or embedded buffers and images) or a .glb.
 /// Builds the default scene (else scene 0, else every root node). Validates

@@ -59,7 +59,8 @@ void ResourcePool::realize_transients(const RenderGraph& graph, const CompiledGr
         << r.buffer_usage << '/' << r.alias_group << ';';
   }
   const std::string signature = sig.str();
-  if (signature == transient_signature_) return;
+  // The size check matters for graphs without transients (signature always empty).
+  if (signature == transient_signature_ && transient_images_.size() == compiled.resources.size()) return;
   release_transients();
   transient_images_.assign(compiled.resources.size(), nullptr);
   transient_buffers_.assign(compiled.resources.size(), nullptr);

@@ -25,12 +25,26 @@ struct DrawConstants {
   uvec4 material;     // x: material index
 };
 
+// Texture slots of a material: bit i of MaterialData.flags.x / .z and the
+// push-descriptor binding k_first_material_texture_binding + i of the G-buffer pass.
+#define MATERIAL_SLOT_BASE_COLOR 0
+#define MATERIAL_SLOT_METALLIC_ROUGHNESS 1
+#define MATERIAL_SLOT_NORMAL 2
+#define MATERIAL_SLOT_OCCLUSION 3
+#define MATERIAL_SLOT_EMISSIVE 4
+#define MATERIAL_SLOT_COUNT 5
+
 // One glTF metallic-roughness material (storage buffer).
 struct MaterialData {
   vec4 base_color_factor;  // linear RGBA
-  vec4 emissive_factor;    // rgb linear, a unused
+  vec4 emissive_factor;    // rgb: linear emissive factor already times KHR_materials_emissive_strength; a unused
   vec4 params;             // x metallic, y roughness, z alpha cutoff, w alpha mode (0 opaque, 1 mask, 2 blend)
-  uvec4 flags;             // x: has base color texture, y: double sided
+  uvec4 flags;             // x: bit per slot with a texture, y: double sided, z: bit per slot reading TEXCOORD_1,
+                           // w: 1 = KHR_materials_unlit
+  vec4 params2;            // x normal scale, y occlusion strength, z transmission, w unused
+  // KHR_texture_transform per slot: rows 2*slot and 2*slot+1 (xyz) of the 2x3
+  // affine matrix, uv' = (dot(row0, (uv, 1)), dot(row1, (uv, 1))).
+  vec4 uv_transform[2 * MATERIAL_SLOT_COUNT];
 };
 
 // Plain deferred lighting (the baseline that the atmosphere's cost is measured against).
@@ -42,7 +56,13 @@ struct PlainLightingUniforms {
 };
 
 struct TonemapConstants {
-  vec4 params;  // x: exposure multiplier
+  vec4 channel_scale;  // rgb: per-channel factor from the lighting's units to photometric linear RGB
+};
+
+// Exposure pass (shaders/exposure.comp).
+struct ExposureConstants {
+  vec4 params;         // x: 0 manual, 1 auto; y: manual EV100 (or plain multiplier, see w); z: auto compensation (EV); w: 1 = y is a raw multiplier
+  vec4 channel_scale;  // rgb: same as TonemapConstants
 };
 
 #endif

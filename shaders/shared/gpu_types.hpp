@@ -10,5 +10,5 @@ using mat4 = glm::mat4;
 
 static_assert(sizeof(DrawConstants) == 128, "push constants must fit the guaranteed 128 bytes");
 static_assert(sizeof(CameraUniforms) % 16 == 0);
-static_assert(sizeof(MaterialData) == 64);
+static_assert(sizeof(MaterialData) == 240);
 }  // namespace skyglass::gpu

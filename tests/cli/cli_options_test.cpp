@@ -45,7 +45,13 @@ TEST(CliOptions, RejectsBadArgumentsWithTheirName) {
   EXPECT_NE(rejection({"render", "--scene", "a.glb", "--out", "x.exr", "--bogus"}).find("--bogus"), std::string::npos);
   EXPECT_NE(rejection({"render", "--scene"}).find("needs a value"), std::string::npos);
   EXPECT_NE(rejection({"graph", "--scene", "a.glb"}).find("--dot"), std::string::npos);
-  EXPECT_NE(rejection({"render", "--scene", "a.glb", "--out", "x.exr", "--exposure", "-1"}).find("--exposure"),
+  EXPECT_NE(rejection({"render", "--scene", "a.glb", "--out", "x.exr", "--exposure", "bright"}).find("--exposure"),
+            std::string::npos);
+  EXPECT_NE(rejection({"render", "--scene", "a.glb", "--out", "x.exr", "--atmosphere", "maybe"}).find("maybe"),
+            std::string::npos);
+  EXPECT_NE(rejection({"render", "--scene", "a.glb", "--out", "x.exr", "--time", "2024-06-21T12:00Z"}).find("--lat"),
+            std::string::npos);
+  EXPECT_NE(rejection({"render", "--scene", "a.glb", "--out", "x.exr", "--sun-elevation", "95"}).find("--sun-elevation"),
             std::string::npos);
 }
 

@@ -53,8 +53,9 @@ class CliProcessTest : public ::testing::Test {
   }
 
   std::string render_args(const fs::path& scene) const {
-    return "render --scene " + scene.string() + " --width 64 --height 48 --out " + (dir_ / "out.exr").string() +
-           " --png " + (dir_ / "out.png").string();
+    // Plain lighting: these tests are about the executable, not the atmosphere precompute.
+    return "render --atmosphere off --scene " + scene.string() + " --width 64 --height 48 --out " +
+           (dir_ / "out.exr").string() + " --png " + (dir_ / "out.png").string();
   }
 
   fs::path dir_;
@@ -104,6 +105,9 @@ TEST_F(CliProcessTest, RendersBoxToExrAndPng) {
   size_t finite = 0;
   for (float z : exr.z) finite += std::isfinite(z) ? 1 : 0;
   EXPECT_GT(finite, 64u * 48u / 10);  // the auto-framed box is visible
+  const auto attributes = skyglass::io::read_exr_attributes(dir_ / "out.exr");
+  ASSERT_TRUE(attributes.count("skyglassRadianceUnits"));
+  EXPECT_EQ(attributes.at("skyglassRadianceUnits"), "relative");
   uint32_t w = 0, h = 0;
   const auto png = skyglass::io::read_png(dir_ / "out.png", w, h);
   EXPECT_EQ(w, 64u);

@@ -5,3 +5,17 @@ target_link_libraries(render_tests PRIVATE skyglass_renderer skyglass_test_suppo
 target_compile_definitions(render_tests PRIVATE SKYGLASS_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")
 gtest_discover_tests(render_tests TEST_PREFIX "render." DISCOVERY_TIMEOUT 60
   PROPERTIES ENVIRONMENT "SKYGLASS_VALIDATION=1" TIMEOUT 600)
+
+# glTF sample models with a pass/fail look, and a sweep of the shared pool.
+add_executable(model_render_tests model_render.cpp gltf_pass_fail_test.cpp gltf_orientation_test.cpp
+  shared_models_render_test.cpp)
+skyglass_warnings(model_render_tests)
+target_link_libraries(model_render_tests PRIVATE skyglass_renderer skyglass_io skyglass_test_support GTest::gtest_main)
+target_include_directories(model_render_tests PRIVATE ${PROJECT_SOURCE_DIR})
+if(NOT DEFINED SKYGLASS_SHARED_ASSET_DIR)
+  set(SKYGLASS_SHARED_ASSET_DIR "${PROJECT_SOURCE_DIR}/../shared/assets/gltf")
+endif()
+target_compile_definitions(model_render_tests PRIVATE SKYGLASS_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets"
+  SKYGLASS_SHARED_ASSET_DIR="${SKYGLASS_SHARED_ASSET_DIR}")
+gtest_discover_tests(model_render_tests TEST_PREFIX "render." DISCOVERY_TIMEOUT 60
+  PROPERTIES ENVIRONMENT "SKYGLASS_VALIDATION=1" TIMEOUT 600)

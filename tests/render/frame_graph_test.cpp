@@ -15,7 +15,7 @@ class FrameGraphTest : public test::VulkanTest {
   scene::Scene load_box() { return scene::load_gltf(std::string(SKYGLASS_ASSET_DIR) + "/gltf/Box/glTF-Binary/Box.glb"); }
 };
 
-TEST_F(FrameGraphTest, PlainFrameRunsTheFourPassesInOrder) {
+TEST_F(FrameGraphTest, PlainFrameRunsItsPassesInOrder) {
   const scene::Scene s = load_box();
   renderer::Renderer r(ctx());
   r.load_scene(s);
@@ -26,7 +26,7 @@ TEST_F(FrameGraphTest, PlainFrameRunsTheFourPassesInOrder) {
   const renderer::Frame f = r.render(view, settings);
   std::vector<std::string> names;
   for (const auto& p : f.stats.passes) names.push_back(p.name);
-  EXPECT_EQ(names, (std::vector<std::string>{"gbuffer", "lighting", "tonemap", "readback"}));
+  EXPECT_EQ(names, (std::vector<std::string>{"gbuffer", "lighting", "exposure", "tonemap", "readback"}));
   EXPECT_TRUE(f.stats.culled.empty());
   EXPECT_GT(f.stats.transient_bytes, 0u);
 }
@@ -61,7 +61,7 @@ TEST_F(FrameGraphTest, TimedFramesReportEveryPass) {
   settings.time_each_pass = true;
   const auto view = scene::camera_view(scene::frame_bounds(s.bounds, 0.8f, 64.0f / 48.0f), 64.0f / 48.0f);
   const renderer::Frame f = r.render(view, settings);
-  ASSERT_EQ(f.stats.passes.size(), 4u);
+  ASSERT_EQ(f.stats.passes.size(), 5u);
   double sum = 0;
   for (const auto& p : f.stats.passes) {
     EXPECT_GT(p.wall_ms, 0.0) << p.name;

@@ -4,5 +4,5 @@ target_link_libraries(skyglass_cli_lib PUBLIC skyglass_rendergraph_executor)
 
 add_executable(skyglass main.cpp)
 skyglass_warnings(skyglass)
-target_link_libraries(skyglass PRIVATE skyglass_cli_lib skyglass_renderer skyglass_io)
+target_link_libraries(skyglass PRIVATE skyglass_cli_lib skyglass_renderer skyglass_io skyglass_sun)
 set_target_properties(skyglass PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -15,15 +15,28 @@ uint32_t parse_uint(const std::string& flag, const std::string& value, uint32_t 
   return v;
 }
 
-float parse_float(const std::string& flag, const std::string& value) {
+double parse_number(const std::string& flag, const std::string& value, double min, double max) {
   try {
     size_t used = 0;
-    const float v = std::stof(value, &used);
-    if (used != value.size() || !std::isfinite(v) || v <= 0.0f) throw std::invalid_argument(value);
+    const double v = std::stod(value, &used);
+    if (used != value.size() || !std::isfinite(v) || v < min || v > max) throw std::invalid_argument(value);
     return v;
   } catch (const std::exception&) {
-    throw UsageError(flag + " expects a positive number, got '" + value + "'");
+    throw UsageError(flag + " expects a number in [" + std::to_string(min) + ", " + std::to_string(max) +
+                     "], got '" + value + "'");
   }
+}
+
+std::array<float, 3> parse_vec3(const std::string& flag, const std::string& value) {
+  std::array<float, 3> v{};
+  size_t start = 0;
+  for (int i = 0; i < 3; ++i) {
+    const size_t comma = value.find(',', start);
+    if ((i < 2) != (comma != std::string::npos)) throw UsageError(flag + " expects X,Y,Z, got '" + value + "'");
+    v[size_t(i)] = float(parse_number(flag, value.substr(start, comma - start), -1e9, 1e9));
+    start = comma + 1;
+  }
+  return v;
 }
 
 }  // namespace
@@ -31,7 +44,10 @@ float parse_float(const std::string& flag, const std::string& value) {
 std::string usage() {
   return "usage:\n"
          "  skyglass render --scene PATH.gltf|.glb --width W --height H --out FILE.exr [--png FILE.png]\n"
-         "                  [--camera N] [--exposure E] [--timings [--frames N]]\n"
+         "                  [--camera N] [--exposure EV100|auto] [--timings [--frames N]]\n"
+         "                  [--atmosphere on|off] [--sun-elevation DEG --sun-azimuth DEG |\n"
+         "                   --time ISO8601 --lat DEG --lon DEG] [--visibility-km X] [--altitude-offset M]\n"
+         "                  [--eye X,Y,Z --look-at X,Y,Z [--fov DEG]]\n"
          "  skyglass graph  --scene PATH.gltf|.glb --dot FILE.dot [--width W --height H]\n"
          "environment: SKYGLASS_VALIDATION=1 (Khronos validation), SKYGLASS_DEVICE=<name substring>\n";
 }
@@ -55,7 +71,26 @@ Options parse_options(const std::vector<std::string>& args) {
     else if (flag == "--png" && o.command == "render") o.out_png = value();
     else if (flag == "--dot" && o.command == "graph") o.out_dot = value();
     else if (flag == "--camera") o.camera = parse_uint(flag, value(), 0, 1u << 20);
-    else if (flag == "--exposure") o.exposure = parse_float(flag, value());
+    else if (flag == "--exposure") {
+      const std::string& v = value();
+      if (v == "auto") o.auto_exposure = true;
+      else o.exposure_ev100 = float(parse_number(flag, v, -20.0, 30.0));
+    }
+    else if (flag == "--atmosphere") {
+      const std::string& v = value();
+      if (v != "on" && v != "off") throw UsageError("--atmosphere expects on or off, got '" + v + "'");
+      o.atmosphere = v == "on";
+    }
+    else if (flag == "--sun-elevation") o.sun_elevation_deg = float(parse_number(flag, value(), -90.0, 90.0));
+    else if (flag == "--sun-azimuth") o.sun_azimuth_deg = float(parse_number(flag, value(), -360.0, 360.0));
+    else if (flag == "--time") o.time_iso = value();
+    else if (flag == "--lat") o.latitude_deg = parse_number(flag, value(), -90.0, 90.0);
+    else if (flag == "--lon") o.longitude_deg = parse_number(flag, value(), -180.0, 180.0);
+    else if (flag == "--visibility-km") o.visibility_km = parse_number(flag, value(), 0.01, 1000.0);
+    else if (flag == "--eye") o.eye = parse_vec3(flag, value());
+    else if (flag == "--look-at") o.look_at = parse_vec3(flag, value());
+    else if (flag == "--fov") o.fov_deg = float(parse_number(flag, value(), 1.0, 179.0));
+    else if (flag == "--altitude-offset") o.altitude_offset_m = parse_number(flag, value(), -1e4, 1e8);
     else if (flag == "--frames") o.frames = parse_uint(flag, value(), 1, 100000);
     else if (flag == "--timings") o.timings = true;
     else throw UsageError("unknown option '" + flag + "' for '" + o.command + "'");
@@ -66,6 +101,10 @@ Options parse_options(const std::vector<std::string>& args) {
   const auto ends_with = [](const std::string& s, const std::string& suffix) {
     return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
   };
+  if (o.eye.has_value() != o.look_at.has_value()) throw UsageError("--eye and --look-at go together");
+  if (!o.time_iso.empty() && (!o.latitude_deg || !o.longitude_deg))
+    throw UsageError("--time needs --lat and --lon");
+  if (!o.time_iso.empty() && o.sun_elevation_deg) throw UsageError("give either --time or --sun-elevation, not both");
   if (!o.out_exr.empty() && !ends_with(o.out_exr, ".exr")) throw UsageError("--out must name a .exr file");
   if (!o.out_png.empty() && !ends_with(o.out_png, ".png")) throw UsageError("--png must name a .png file");
   return o;

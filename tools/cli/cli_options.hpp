@@ -1,6 +1,7 @@
 #pragma once
 // Command-line parsing for the `skyglass` executable, separate from main() so
 // tests can check every rejection without spawning a process.
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <stdexcept>
@@ -26,7 +27,19 @@ struct Options {
   std::optional<uint32_t> camera;  ///< --camera N (glTF camera index)
   bool timings = false;          ///< --timings: per-pass wall-clock times
   uint32_t frames = 1;           ///< --frames N: timed frames after one warm-up (with --timings)
-  float exposure = 1.0f;         ///< --exposure E
+  /// --exposure EV100|auto: unset = auto with the atmosphere, a multiplier of 1 without.
+  std::optional<float> exposure_ev100;
+  bool auto_exposure = false;    ///< --exposure auto
+  bool atmosphere = true;        ///< --atmosphere on|off
+  std::optional<float> sun_elevation_deg;  ///< --sun-elevation DEG
+  float sun_azimuth_deg = 180.0f;          ///< --sun-azimuth DEG (clockwise from north = -Z)
+  std::string time_iso;                    ///< --time ISO8601 (with --lat/--lon)
+  std::optional<double> latitude_deg, longitude_deg;  ///< --lat, --lon
+  std::optional<double> visibility_km;     ///< --visibility-km X
+  double altitude_offset_m = 0.0;          ///< --altitude-offset M
+  /// --eye X,Y,Z --look-at X,Y,Z [--fov DEG]: an explicit camera (world metres, +Y up).
+  std::optional<std::array<float, 3>> eye, look_at;
+  float fov_deg = 50.0f;
 };
 
 /// Parses argv (without the program name). Throws UsageError with a message

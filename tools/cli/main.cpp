@@ -8,13 +8,18 @@
 #include "engine/io/png.hpp"
 #include "engine/renderer/renderer.hpp"
 #include "engine/scene/scene.hpp"
+#include "engine/sun/solar_position.hpp"
 #include "tools/cli/cli_options.hpp"
 #include "tools/cli/timing_report.hpp"
 
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <cmath>
 #include <cstdio>
 #include <exception>
 #include <fstream>
 #include <iostream>
+#include <map>
 
 namespace {
 
@@ -22,6 +27,19 @@ using namespace skyglass;
 
 scene::ViewSetup pick_view(const scene::Scene& s, const cli::Options& o) {
   const float aspect = float(o.width) / float(o.height);
+  if (o.eye) {
+    const glm::vec3 eye((*o.eye)[0], (*o.eye)[1], (*o.eye)[2]);
+    const glm::vec3 target((*o.look_at)[0], (*o.look_at)[1], (*o.look_at)[2]);
+    if (glm::length(target - eye) < 1e-6f) throw std::runtime_error("--eye and --look-at must differ");
+    const glm::vec3 forward = glm::normalize(target - eye);
+    const glm::vec3 up = std::abs(forward.y) > 0.999f ? glm::vec3(0, 0, -1) : glm::vec3(0, 1, 0);
+    scene::Camera cam;
+    cam.world = glm::inverse(glm::lookAt(eye, target, up));
+    cam.yfov = glm::radians(o.fov_deg);
+    cam.znear = 0.05f;
+    cam.zfar = 0.0f;  // infinite: outdoor views reach the horizon
+    return scene::camera_view(cam, aspect);
+  }
   if (o.camera) {
     if (*o.camera >= s.cameras.size())
       throw std::runtime_error("--camera " + std::to_string(*o.camera) + ": the scene has " +
@@ -32,16 +50,41 @@ scene::ViewSetup pick_view(const scene::Scene& s, const cli::Options& o) {
   return scene::camera_view(scene::frame_bounds(s.bounds, 0.8f, aspect), aspect);
 }
 
+// Lighting, sun and exposure from the command line.
+renderer::FrameSettings frame_settings(const cli::Options& o) {
+  renderer::FrameSettings s;
+  s.width = o.width;
+  s.height = o.height;
+  s.lighting = o.atmosphere ? renderer::LightingMode::Atmosphere : renderer::LightingMode::Plain;
+  if (o.auto_exposure || (o.atmosphere && !o.exposure_ev100)) {
+    s.exposure_mode = passes::ExposureSettings::Mode::Auto;
+  } else if (o.exposure_ev100) {
+    s.exposure_mode = passes::ExposureSettings::Mode::Ev100;
+    s.exposure = *o.exposure_ev100;
+  }
+  if (!o.time_iso.empty()) {
+    const sun::SolarPosition p =
+        sun::solar_position(sun::parse_iso8601(o.time_iso), sun::Observer{*o.latitude_deg, *o.longitude_deg});
+    s.sun_direction = sun::sun_direction(p.apparent_elevation_deg, p.azimuth_deg);
+    std::cerr << "skyglass: sun at elevation " << p.apparent_elevation_deg << " deg, azimuth " << p.azimuth_deg
+              << " deg\n";
+  } else if (o.sun_elevation_deg) {
+    s.sun_direction = sun::sun_direction(*o.sun_elevation_deg, o.sun_azimuth_deg);
+  } else if (o.atmosphere) {
+    s.sun_direction = sun::sun_direction(35.0, 200.0);  // a mid-morning default
+  }
+  if (o.visibility_km) s.atmosphere = atmosphere::with_visibility_km(s.atmosphere, *o.visibility_km);
+  s.altitude_offset_m = o.altitude_offset_m;
+  return s;
+}
+
 int run(const cli::Options& o) {
   // Load before touching Vulkan: a bad file fails fast with the loader's message.
   const scene::Scene s = scene::load_gltf(o.scene);
   core::Context ctx(core::ContextOptions::from_environment());
   renderer::Renderer r(ctx);
   r.load_scene(s);
-  renderer::FrameSettings settings;
-  settings.width = o.width;
-  settings.height = o.height;
-  settings.exposure = o.exposure;
+  renderer::FrameSettings settings = frame_settings(o);
 
   if (o.command == "graph") {
     const std::string dot = r.graph_dot(settings);
@@ -66,7 +109,11 @@ int run(const cli::Options& o) {
     }
     std::cout << report.format(o.width, o.height);
   }
-  io::write_exr(o.out_exr, frame.width, frame.height, frame.radiance, frame.distance);
+  std::map<std::string, std::string> attributes = {
+      {"skyglassRadianceUnits", frame.radiance_units},
+      {"skyglassZ", "Euclidean distance from the camera centre in metres, +inf for sky"}};
+  if (!frame.wavelengths_nm.empty()) attributes["skyglassWavelengthsNm"] = frame.wavelengths_nm;
+  io::write_exr(o.out_exr, frame.width, frame.height, frame.radiance, frame.distance, attributes);
   std::cerr << "skyglass: wrote " << o.out_exr << "\n";
   if (!o.out_png.empty()) {
     io::write_png(o.out_png, frame.width, frame.height, frame.ldr);

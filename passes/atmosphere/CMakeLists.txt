@@ -1,0 +1,15 @@
+# skyglass_atmosphere_passes: the atmosphere precomputation as render-graph
+# nodes (one per file), the AtmosphereLuts façade, and the query/readback helpers.
+skyglass_library(skyglass_atmosphere_passes STATIC
+  atmosphere_node.cpp
+  transmittance_node.cpp
+  direct_irradiance_node.cpp
+  single_scattering_node.cpp
+  scattering_density_node.cpp
+  indirect_irradiance_node.cpp
+  multiple_scattering_node.cpp
+  atmosphere_luts.cpp
+  sky_query_node.cpp
+  lut_readback.cpp)
+target_link_libraries(skyglass_atmosphere_passes PUBLIC skyglass_atmosphere skyglass_rendergraph_executor skyglass_core
+  skyglass_shaders glm::glm)

@@ -1,0 +1,83 @@
+#include "passes/atmosphere/atmosphere_luts.hpp"
+
+#include "engine/atmosphere/gpu_uniforms.hpp"
+#include "engine/core/context.hpp"
+
+#include <cstring>
+#include <stdexcept>
+
+namespace skyglass::passes::atmosphere {
+namespace {
+// The host writes the uniforms before the frame is submitted; submission makes them visible.
+constexpr rg::ResourceState k_host_written{VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_WRITE_BIT,
+                                           VK_IMAGE_LAYOUT_UNDEFINED};
+
+}  // namespace
+
+AtmosphereLuts::AtmosphereLuts(core::Context& ctx)
+    : ctx_(ctx),
+      linear_(ctx, VK_FILTER_LINEAR, VK_FILTER_LINEAR, VK_SAMPLER_MIPMAP_MODE_NEAREST,
+              VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE, VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE,
+              VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE, 0.0f),
+      uniforms_(ctx, sizeof(gpu::AtmosphereUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, core::MemoryUsage::Upload,
+                k_uniforms_name),
+      transmittance_(ctx),
+      direct_irradiance_(ctx),
+      single_scattering_(ctx),
+      density_(ctx),
+      indirect_irradiance_(ctx),
+      multiple_scattering_(ctx) {
+  configure(atmo::earth(), atmo::LutSettings{});
+}
+
+void AtmosphereLuts::configure(const atmo::AtmosphereParameters& params, const atmo::LutSettings& settings) {
+  const gpu::AtmosphereUniforms u = atmo::make_uniforms(params, settings);  // validates both
+  std::memcpy(uniforms_.mapped(), &u, sizeof u);
+  params_ = params;
+  settings_ = settings;
+  keys_ = atmo::cache_keys(params, settings);
+}
+
+LutHandles AtmosphereLuts::add(rg::RenderGraph& graph) const { return add(graph, settings_.orders); }
+
+LutHandles AtmosphereLuts::add(rg::RenderGraph& graph, uint32_t orders) const {
+  if (orders < 1) throw std::invalid_argument("AtmosphereLuts::add: orders must be >= 1");
+  NodeInputs in;
+  in.uniforms = graph.import_buffer(k_uniforms_name, rg::BufferDesc{uniforms_.size()}, k_host_written);
+  in.linear = linear_.handle();
+  in.settings = &settings_;
+
+  LutHandles out;
+  out.uniforms = in.uniforms;
+  out.orders = orders;
+  out.transmittance = transmittance_.add(graph, in, keys_.transmittance);
+  const rg::ImageHandle direct = direct_irradiance_.add(graph, in, out.transmittance, keys_.direct_irradiance);
+  const SingleScattering single = single_scattering_.add(graph, in, out.transmittance, keys_.single_scattering);
+  out.single_mie = single.mie;
+  if (orders == 1) {
+    out.scattering = single.rayleigh;
+    out.irradiance = indirect_irradiance_.add_zero(graph, in, keys_.for_order(keys_.direct_irradiance, 1, 0));
+    return out;
+  }
+  rg::ImageHandle ground_irradiance = direct, previous_multiple, density;
+  for (uint32_t k = 2; k <= orders; ++k) {
+    DensityInputs density_in{k, out.transmittance, single.rayleigh, single.mie, previous_multiple, ground_irradiance,
+                             density};
+    density = density_.add(graph, in, density_in, keys_.for_order(keys_.multiple_base, k, 0));
+    IndirectInputs indirect_in{k, single.rayleigh, single.mie, previous_multiple, out.irradiance, ground_irradiance};
+    const IndirectIrradiance indirect =
+        indirect_irradiance_.add(graph, in, indirect_in, keys_.for_order(keys_.multiple_base, k, 1));
+    out.irradiance = indirect.irradiance;
+    ground_irradiance = indirect.delta;
+    MultipleInputs multiple_in{k, out.transmittance, density, single.rayleigh, out.scattering, previous_multiple};
+    const MultipleScattering multiple =
+        multiple_scattering_.add(graph, in, multiple_in, keys_.for_order(keys_.multiple_base, k, 2));
+    out.scattering = multiple.scattering;
+    previous_multiple = multiple.delta;
+  }
+  return out;
+}
+
+void AtmosphereLuts::import_into(rg::ResourcePool& pool) const { pool.import_buffer(k_uniforms_name, uniforms_); }
+
+}  // namespace skyglass::passes::atmosphere

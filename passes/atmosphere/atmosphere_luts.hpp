@@ -1,0 +1,77 @@
+#pragma once
+// AtmosphereLuts: the façade that adds the whole Bruneton precomputation to a
+// render graph, one cached node per step: transmittance, direct irradiance,
+// single scattering, then for each order k = 2..N scattering density ->
+// indirect irradiance (order k-1) -> multiple scattering. Each node's cache key
+// covers exactly the parameters it depends on (engine/atmosphere/cache_keys.hpp),
+// so an unchanged atmosphere adds no work to a frame.
+//
+//   AtmosphereLuts luts(ctx);
+//   luts.configure(atmosphere::earth(), settings);   // validates, uploads the uniforms
+//   LutHandles h = luts.add(graph);                   // every frame
+//   luts.import_into(executor.pool());                // before executing the frame
+//   ... lighting reads h.transmittance, h.scattering, h.single_mie, h.irradiance, h.uniforms
+#include "engine/atmosphere/atmosphere_parameters.hpp"
+#include "engine/atmosphere/cache_keys.hpp"
+#include "engine/core/buffer.hpp"
+#include "engine/core/sampler.hpp"
+#include "passes/atmosphere/direct_irradiance_node.hpp"
+#include "passes/atmosphere/indirect_irradiance_node.hpp"
+#include "passes/atmosphere/multiple_scattering_node.hpp"
+#include "passes/atmosphere/scattering_density_node.hpp"
+#include "passes/atmosphere/single_scattering_node.hpp"
+#include "passes/atmosphere/transmittance_node.hpp"
+#include "rendergraph/executor/resource_pool.hpp"
+
+namespace skyglass::passes::atmosphere {
+
+/// The renderer's inputs. Images are persistent; sample them with linear
+/// filtering and clamp-to-edge (sampler()). `uniforms` is the imported
+/// AtmosphereUniforms buffer (binding it is the caller's job).
+struct LutHandles {
+  rg::BufferHandle uniforms;
+  rg::ImageHandle transmittance;  ///< 2D RGBA32F
+  rg::ImageHandle scattering;     ///< 3D: single Rayleigh + multiple / Rayleigh phase (all orders)
+  rg::ImageHandle single_mie;     ///< 3D: single Mie without phase
+  rg::ImageHandle irradiance;     ///< 2D RGBA32F, sky only (orders 2..N)
+  uint32_t orders = 0;
+};
+
+class AtmosphereLuts {
+ public:
+  static constexpr const char* k_uniforms_name = "atmosphere.uniforms";
+
+  explicit AtmosphereLuts(core::Context& ctx);
+
+  /// Validates (std::invalid_argument naming the field) and uploads the uniforms.
+  /// Adaptive settings are not handled here: see precompute_adaptive().
+  void configure(const atmo::AtmosphereParameters& params, const atmo::LutSettings& settings);
+  /// Declares every node for settings().orders orders.
+  LutHandles add(rg::RenderGraph& graph) const;
+  /// Same, for `orders` orders (adaptive runs add one order at a time).
+  LutHandles add(rg::RenderGraph& graph, uint32_t orders) const;
+  /// Registers the imported uniform buffer; call before executing a graph from add().
+  void import_into(rg::ResourcePool& pool) const;
+
+  const core::Buffer& uniforms() const { return uniforms_; }
+  const core::Sampler& sampler() const { return linear_; }
+  const atmo::LutSettings& settings() const { return settings_; }
+  const atmo::AtmosphereParameters& parameters() const { return params_; }
+  const atmo::CacheKeys& keys() const { return keys_; }
+
+ private:
+  core::Context& ctx_;
+  core::Sampler linear_;
+  core::Buffer uniforms_;
+  TransmittanceNode transmittance_;
+  DirectIrradianceNode direct_irradiance_;
+  SingleScatteringNode single_scattering_;
+  ScatteringDensityNode density_;
+  IndirectIrradianceNode indirect_irradiance_;
+  MultipleScatteringNode multiple_scattering_;
+  atmo::AtmosphereParameters params_;
+  atmo::LutSettings settings_;
+  atmo::CacheKeys keys_;
+};
+
+}  // namespace skyglass::passes::atmosphere

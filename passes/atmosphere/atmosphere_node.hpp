@@ -1,0 +1,44 @@
+#pragma once
+// What every atmosphere precomputation node shares: the inputs each one is
+// given (the uniform buffer, a linear sampler, the knobs), table descriptions,
+// and the dispatch helper. The nodes are cached passes, so everything they write
+// is a persistent graph image.
+#include "engine/atmosphere/lut_settings.hpp"
+#include "engine/core/descriptors.hpp"
+#include "rendergraph/graph.hpp"
+#include "shaders/shared/atmosphere_types.hpp"
+
+#include <string>
+#include <vector>
+
+namespace skyglass::passes::atmosphere {
+
+namespace atmo = skyglass::atmosphere;
+
+struct NodeInputs {
+  rg::BufferHandle uniforms;  ///< AtmosphereUniforms, read by every node at binding 0
+  VkSampler linear = VK_NULL_HANDLE;
+  const atmo::LutSettings* settings = nullptr;
+};
+
+inline constexpr VkFormat k_fp32 = VK_FORMAT_R32G32B32A32_SFLOAT;
+inline constexpr VkFormat k_fp16 = VK_FORMAT_R16G16B16A16_SFLOAT;
+
+inline VkFormat scattering_format(const atmo::LutSettings& s) { return s.fp32_scattering ? k_fp32 : k_fp16; }
+
+/// A 4D table packed as (nu * mu_s) x mu x r.
+inline rg::ImageDesc table4d(const atmo::ScatteringSize& z, VkFormat format) {
+  return rg::ImageDesc{z.nu * z.mu_s, z.mu, z.r, 1, 1, format};
+}
+inline rg::ImageDesc table2d(uint32_t w, uint32_t h) { return rg::ImageDesc{w, h, 1, 1, 1, k_fp32}; }
+
+inline glm::uvec4 size4(const atmo::ScatteringSize& z) { return {z.r, z.mu, z.mu_s, z.nu}; }
+
+inline uint32_t groups(uint32_t n, uint32_t local) { return (n + local - 1) / local; }
+
+/// A compute layout: binding 0 the uniform buffer, then `rest`, all compute stage,
+/// with room for AtmospherePrecomputeConstants.
+core::PipelineLayout make_layout(core::Context& ctx, const std::string& name, const std::vector<VkDescriptorType>& rest,
+                                 uint32_t push_bytes = sizeof(gpu::AtmospherePrecomputeConstants));
+
+}  // namespace skyglass::passes::atmosphere

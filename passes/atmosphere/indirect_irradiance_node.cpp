@@ -1,0 +1,96 @@
+#include "passes/atmosphere/indirect_irradiance_node.hpp"
+
+#include "engine/core/buffer.hpp"
+#include "engine/core/image.hpp"
+#include "rendergraph/executor/pass_context.hpp"
+
+namespace skyglass::passes::atmosphere {
+
+IndirectIrradianceNode::IndirectIrradianceNode(core::Context& ctx)
+    : layout_(make_layout(ctx, "atmosphere.indirect_irradiance",
+                          {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
+                           VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE,
+                           VK_DESCRIPTOR_TYPE_STORAGE_IMAGE})),
+      pipeline_(ctx, layout_,
+                core::ComputePipelineDesc{"atmosphere.indirect_irradiance", "atmosphere_indirect_irradiance.comp"}) {}
+
+IndirectIrradiance IndirectIrradianceNode::add(rg::RenderGraph& graph, const NodeInputs& in,
+                                               const IndirectInputs& inputs, uint64_t cache_key) const {
+  struct Data {
+    rg::BufferHandle uniforms;
+    rg::ImageHandle rayleigh, mie, multiple, delta, irradiance;
+    VkSampler sampler = VK_NULL_HANDLE;
+    atmo::ScatteringSize source;
+    uint32_t order = 2, width = 0, height = 0;
+  };
+  const atmo::LutSettings& s = *in.settings;
+  const rg::ImageDesc desc = table2d(s.irradiance_width, s.irradiance_height);
+  const rg::ImageHandle delta =
+      inputs.order == 2 ? graph.persistent_image("atmosphere.delta_irradiance", desc) : inputs.previous_delta;
+  const rg::ImageHandle irradiance =
+      inputs.order == 2 ? graph.persistent_image("atmosphere.irradiance", desc) : inputs.irradiance;
+  const Data& data = graph.add_pass<Data>(
+      "atmosphere.indirect_irradiance." + std::to_string(inputs.order), rg::PassType::Compute,
+      [&](rg::PassBuilder& b, Data& d) {
+        d.uniforms = b.read(in.uniforms, rg::Access::UniformBuffer, rg::Stage::Compute);
+        if (inputs.order == 2) {
+          d.rayleigh = b.read(inputs.single_rayleigh, rg::Access::Sampled, rg::Stage::Compute);
+          d.mie = b.read(inputs.single_mie, rg::Access::Sampled, rg::Stage::Compute);
+          d.multiple = d.rayleigh;  // unused binding
+        } else {
+          d.multiple = b.read(inputs.previous_multiple, rg::Access::Sampled, rg::Stage::Compute);
+          d.rayleigh = d.mie = d.multiple;
+        }
+        d.delta = b.write(delta, rg::Access::StorageImageWrite, rg::Stage::Compute);
+        d.irradiance = b.write(irradiance,
+                               inputs.order == 2 ? rg::Access::StorageImageWrite : rg::Access::StorageImageReadWrite,
+                               rg::Stage::Compute);
+        d.sampler = in.linear;
+        d.source = s.scattering;
+        d.order = inputs.order;
+        d.width = s.irradiance_width;
+        d.height = s.irradiance_height;
+        b.set_cache_key(cache_key);
+      },
+      [this](const Data& d, rg::PassContext& pc) {
+        pipeline_.bind(pc.cmd());
+        core::DescriptorWriter(layout_)
+            .buffer(0, pc.buffer(d.uniforms).handle())
+            .image(1, pc.image(d.rayleigh).view(), pc.layout(d.rayleigh), d.sampler)
+            .image(2, pc.image(d.mie).view(), pc.layout(d.mie), d.sampler)
+            .image(3, pc.image(d.multiple).view(), pc.layout(d.multiple), d.sampler)
+            .image(4, pc.image(d.delta).view(), pc.layout(d.delta))
+            .image(5, pc.image(d.irradiance).view(), pc.layout(d.irradiance))
+            .push(pc.context(), pc.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE);
+        gpu::AtmospherePrecomputeConstants constants{};
+        constants.source_size = size4(d.source);
+        constants.params = {d.order, 0u, d.order == 2 ? 1u : 0u, 0u};
+        vkCmdPushConstants(pc.cmd(), layout_.handle(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(constants), &constants);
+        vkCmdDispatch(pc.cmd(), groups(d.width, 8), groups(d.height, 8), 1);
+      });
+  return {data.delta, data.irradiance};
+}
+
+rg::ImageHandle IndirectIrradianceNode::add_zero(rg::RenderGraph& graph, const NodeInputs& in,
+                                                 uint64_t cache_key) const {
+  struct Data {
+    rg::ImageHandle irradiance;
+  };
+  const atmo::LutSettings& s = *in.settings;
+  const rg::ImageHandle irradiance =
+      graph.persistent_image("atmosphere.irradiance", table2d(s.irradiance_width, s.irradiance_height));
+  const Data& data = graph.add_pass<Data>(
+      "atmosphere.irradiance_zero", rg::PassType::Transfer,
+      [&](rg::PassBuilder& b, Data& d) {
+        d.irradiance = b.write(irradiance, rg::Access::TransferDst);
+        b.set_cache_key(cache_key);
+      },
+      [](const Data& d, rg::PassContext& pc) {
+        const VkClearColorValue zero{};
+        const VkImageSubresourceRange range{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
+        vkCmdClearColorImage(pc.cmd(), pc.image(d.irradiance).handle(), pc.layout(d.irradiance), &zero, 1, &range);
+      });
+  return data.irradiance;
+}
+
+}  // namespace skyglass::passes::atmosphere

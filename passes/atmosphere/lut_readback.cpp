@@ -1,0 +1,150 @@
+#include "passes/atmosphere/lut_readback.hpp"
+
+#include "engine/core/context.hpp"
+#include "engine/core/image.hpp"
+#include "rendergraph/executor/pass_context.hpp"
+
+#include <cmath>
+#include <cstring>
+#include <memory>
+#include <stdexcept>
+
+namespace skyglass::passes::atmosphere {
+namespace {
+
+constexpr rg::ResourceState k_untouched{VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE, VK_IMAGE_LAYOUT_UNDEFINED};
+constexpr rg::ResourceState k_host_written{VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_WRITE_BIT,
+                                           VK_IMAGE_LAYOUT_UNDEFINED};
+constexpr rg::ResourceState k_host_read{VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT,
+                                        VK_IMAGE_LAYOUT_UNDEFINED};
+
+float half_to_float(uint16_t h) {
+  const uint32_t sign = (h >> 15) & 1u, exponent = (h >> 10) & 0x1fu, mantissa = h & 0x3ffu;
+  float v;
+  if (exponent == 0)
+    v = std::ldexp(float(mantissa), -24);
+  else if (exponent == 31)
+    v = mantissa ? NAN : INFINITY;
+  else
+    v = std::ldexp(float(mantissa | 0x400u), int(exponent) - 25);
+  return sign ? -v : v;
+}
+
+struct Copy {
+  rg::ImageHandle image;
+  rg::BufferHandle buffer;
+};
+
+void add_readback(rg::RenderGraph& graph, const std::vector<Copy>& copies) {
+  struct Data {
+    std::vector<Copy> copies;
+  };
+  graph.add_pass<Data>(
+      "atmosphere.readback", rg::PassType::Transfer,
+      [&](rg::PassBuilder& b, Data& d) {
+        for (const Copy& c : copies)
+          d.copies.push_back({b.read(c.image, rg::Access::TransferSrc), b.write(c.buffer, rg::Access::TransferDst)});
+        b.set_side_effect();
+      },
+      [](const Data& d, rg::PassContext& pc) {
+        for (const Copy& c : d.copies) {
+          const core::Image& image = pc.image(c.image);
+          VkBufferImageCopy region{};
+          region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+          region.imageExtent = image.extent();
+          vkCmdCopyImageToBuffer(pc.cmd(), image.handle(), pc.layout(c.image), pc.buffer(c.buffer).handle(), 1,
+                                 &region);
+        }
+      });
+}
+
+uint32_t texel_bytes(VkFormat f) { return f == VK_FORMAT_R16G16B16A16_SFLOAT ? 8u : 16u; }
+
+}  // namespace
+
+std::vector<float> table_floats(const void* data, size_t texels, VkFormat format) {
+  std::vector<float> out(texels * 4);
+  if (format == VK_FORMAT_R16G16B16A16_SFLOAT) {
+    const auto* h = static_cast<const uint16_t*>(data);
+    for (size_t i = 0; i < out.size(); ++i) out[i] = half_to_float(h[i]);
+  } else {
+    std::memcpy(out.data(), data, out.size() * sizeof(float));
+  }
+  return out;
+}
+
+PrecomputeRun run_frame(core::Context& ctx, rg::Executor& executor, const AtmosphereLuts& luts,
+                        const SkyQueryNode* query_node, const RunRequest& request) {
+  rg::RenderGraph graph;
+  const uint32_t orders = request.orders.value_or(luts.settings().orders);
+  const LutHandles h = luts.add(graph, orders);
+  std::vector<std::pair<std::string, std::unique_ptr<core::Buffer>>> buffers;
+  const auto make_buffer = [&](const std::string& name, VkDeviceSize size, VkBufferUsageFlags usage,
+                               core::MemoryUsage memory) -> core::Buffer& {
+    buffers.emplace_back(name, std::make_unique<core::Buffer>(ctx, size, usage, memory, name));
+    return *buffers.back().second;
+  };
+
+  core::Buffer* results = nullptr;
+  if (!request.queries.empty()) {
+    if (!query_node) throw std::invalid_argument("run_frame: queries need a SkyQueryNode");
+    const VkDeviceSize in_bytes = request.queries.size() * sizeof(glm::vec4);
+    core::Buffer& in = make_buffer("atmosphere.queries", in_bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
+                                   core::MemoryUsage::Upload);
+    std::memcpy(in.mapped(), request.queries.data(), in_bytes);
+    results = &make_buffer("atmosphere.results", in_bytes * SkyQueryNode::k_vec4_per_result,
+                           VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, core::MemoryUsage::Readback);
+    const rg::BufferHandle q = graph.import_buffer("atmosphere.queries", rg::BufferDesc{in.size()}, k_host_written);
+    const rg::BufferHandle r =
+        graph.import_buffer("atmosphere.results", rg::BufferDesc{results->size()}, k_untouched, k_host_read);
+    query_node->add(graph, h, luts.sampler().handle(), q, r, uint32_t(request.queries.size()), request.mode);
+  }
+
+  struct Table {
+    const char* name;
+    rg::ImageHandle image;
+    rg::ImageDesc desc;
+  };
+  std::vector<Table> tables;
+  if (request.read_tables) {
+    std::vector<Copy> copies;
+    for (auto [name, image] : {std::pair{"transmittance", h.transmittance}, std::pair{"scattering", h.scattering},
+                               std::pair{"single_mie", h.single_mie}, std::pair{"irradiance", h.irradiance}}) {
+      const rg::ImageDesc& desc = graph.resources()[image.index].image;
+      const std::string buffer_name = std::string("atmosphere.readback.") + name;
+      core::Buffer& b = make_buffer(buffer_name, VkDeviceSize(desc.width) * desc.height * desc.depth *
+                                                     texel_bytes(desc.format),
+                                    VK_BUFFER_USAGE_TRANSFER_DST_BIT, core::MemoryUsage::Readback);
+      copies.push_back({image, graph.import_buffer(buffer_name, rg::BufferDesc{b.size()}, k_untouched, k_host_read)});
+      tables.push_back({name, image, desc});
+    }
+    add_readback(graph, copies);
+  }
+
+  const rg::CompileResult compiled = rg::compile(graph, executor.compile_context(graph));
+  if (!compiled.ok()) throw std::logic_error("atmosphere graph does not compile:\n" + compiled.error_text());
+  luts.import_into(executor.pool());
+  for (const auto& [name, buffer] : buffers) executor.pool().import_buffer(name, *buffer);
+
+  PrecomputeRun run;
+  run.orders = orders;
+  run.stats = executor.execute(graph, *compiled.graph, rg::ExecuteOptions{request.time_each_pass});
+  if (results) {
+    run.results.resize(request.queries.size() * SkyQueryNode::k_vec4_per_result);
+    std::memcpy(run.results.data(), results->mapped(), run.results.size() * sizeof(glm::vec4));
+  }
+  if (request.read_tables) {
+    HostLuts host;
+    for (size_t i = 0; i < tables.size(); ++i) {
+      const core::Buffer& b = *buffers[buffers.size() - tables.size() + i].second;
+      HostTable t{tables[i].desc.width, tables[i].desc.height, tables[i].desc.depth, {}};
+      t.rgba = table_floats(b.mapped(), size_t(t.width) * t.height * t.depth, tables[i].desc.format);
+      HostTable* slot[] = {&host.transmittance, &host.scattering, &host.single_mie, &host.irradiance};
+      *slot[i] = std::move(t);
+    }
+    run.tables = std::move(host);
+  }
+  return run;
+}
+
+}  // namespace skyglass::passes::atmosphere

@@ -1,0 +1,72 @@
+#include "passes/atmosphere/multiple_scattering_node.hpp"
+
+#include "engine/core/buffer.hpp"
+#include "engine/core/image.hpp"
+#include "rendergraph/executor/pass_context.hpp"
+
+namespace skyglass::passes::atmosphere {
+
+MultipleScatteringNode::MultipleScatteringNode(core::Context& ctx)
+    : layout_(make_layout(ctx, "atmosphere.multiple_scattering",
+                          {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
+                           VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE,
+                           VK_DESCRIPTOR_TYPE_STORAGE_IMAGE})),
+      fp16_(ctx, layout_, core::ComputePipelineDesc{"atmosphere.multiple_scattering.fp16", "atmosphere_multiple_scattering_fp16.comp"}),
+      fp32_(ctx, layout_, core::ComputePipelineDesc{"atmosphere.multiple_scattering.fp32", "atmosphere_multiple_scattering_fp32.comp"}) {}
+
+MultipleScattering MultipleScatteringNode::add(rg::RenderGraph& graph, const NodeInputs& in,
+                                               const MultipleInputs& inputs, uint64_t cache_key) const {
+  struct Data {
+    rg::BufferHandle uniforms;
+    rg::ImageHandle transmittance, density, single_rayleigh, delta, scattering;
+    VkSampler sampler = VK_NULL_HANDLE;
+    atmo::ScatteringSize target, density_size;
+    uint32_t order = 2;
+    bool fp32 = false;
+  };
+  const atmo::LutSettings& s = *in.settings;
+  const rg::ImageHandle delta = inputs.order == 2
+                                    ? graph.persistent_image("atmosphere.delta_multiple", table4d(s.scattering, k_fp32))
+                                    : inputs.previous_delta;
+  const rg::ImageHandle scattering =
+      inputs.order == 2 ? graph.persistent_image("atmosphere.scattering", table4d(s.scattering, scattering_format(s)))
+                        : inputs.scattering;
+  const Data& data = graph.add_pass<Data>(
+      "atmosphere.multiple_scattering." + std::to_string(inputs.order), rg::PassType::Compute,
+      [&](rg::PassBuilder& b, Data& d) {
+        d.uniforms = b.read(in.uniforms, rg::Access::UniformBuffer, rg::Stage::Compute);
+        d.transmittance = b.read(inputs.transmittance, rg::Access::Sampled, rg::Stage::Compute);
+        d.density = b.read(inputs.density, rg::Access::Sampled, rg::Stage::Compute);
+        d.single_rayleigh = b.read(inputs.single_rayleigh, rg::Access::StorageImageRead, rg::Stage::Compute);
+        d.delta = b.write(delta, rg::Access::StorageImageWrite, rg::Stage::Compute);
+        d.scattering =
+            b.write(scattering, inputs.order == 2 ? rg::Access::StorageImageWrite : rg::Access::StorageImageReadWrite,
+                    rg::Stage::Compute);
+        d.sampler = in.linear;
+        d.fp32 = s.fp32_scattering;
+        d.target = s.scattering;
+        d.density_size = atmo::resolved_density_size(s);
+        d.order = inputs.order;
+        b.set_cache_key(cache_key);
+      },
+      [this](const Data& d, rg::PassContext& pc) {
+        (d.fp32 ? fp32_ : fp16_).bind(pc.cmd());
+        core::DescriptorWriter(layout_)
+            .buffer(0, pc.buffer(d.uniforms).handle())
+            .image(1, pc.image(d.transmittance).view(), pc.layout(d.transmittance), d.sampler)
+            .image(2, pc.image(d.density).view(), pc.layout(d.density), d.sampler)
+            .image(3, pc.image(d.delta).view(), pc.layout(d.delta))
+            .image(4, pc.image(d.scattering).view(), pc.layout(d.scattering))
+            .image(5, pc.image(d.single_rayleigh).view(), pc.layout(d.single_rayleigh))
+            .push(pc.context(), pc.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE);
+        gpu::AtmospherePrecomputeConstants constants{};
+        constants.target_size = size4(d.target);
+        constants.source_size = size4(d.density_size);
+        constants.params = {d.order, 0u, d.order == 2 ? 1u : 0u, 0u};
+        vkCmdPushConstants(pc.cmd(), layout_.handle(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(constants), &constants);
+        vkCmdDispatch(pc.cmd(), groups(d.target.nu * d.target.mu_s, 8), groups(d.target.mu, 8), d.target.r);
+      });
+  return {data.delta, data.scattering};
+}
+
+}  // namespace skyglass::passes::atmosphere

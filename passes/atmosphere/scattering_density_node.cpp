@@ -1,0 +1,75 @@
+#include "passes/atmosphere/scattering_density_node.hpp"
+
+#include "engine/core/buffer.hpp"
+#include "engine/core/image.hpp"
+#include "rendergraph/executor/pass_context.hpp"
+
+namespace skyglass::passes::atmosphere {
+
+ScatteringDensityNode::ScatteringDensityNode(core::Context& ctx)
+    : layout_(make_layout(ctx, "atmosphere.scattering_density",
+                          {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
+                           VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
+                           VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE})),
+      pipeline_(ctx, layout_,
+                core::ComputePipelineDesc{"atmosphere.scattering_density", "atmosphere_scattering_density.comp"}) {}
+
+rg::ImageHandle ScatteringDensityNode::add(rg::RenderGraph& graph, const NodeInputs& in, const DensityInputs& inputs,
+                                           uint64_t cache_key) const {
+  struct Data {
+    rg::BufferHandle uniforms;
+    rg::ImageHandle transmittance, rayleigh, mie, multiple, irradiance, out;
+    VkSampler sampler = VK_NULL_HANDLE;
+    atmo::ScatteringSize target, source;
+    uint32_t order = 2, directions = 16;
+  };
+  const atmo::LutSettings& s = *in.settings;
+  const atmo::ScatteringSize grid = atmo::resolved_density_size(s);
+  const rg::ImageHandle density = inputs.target.valid()
+                                      ? inputs.target
+                                      : graph.persistent_image("atmosphere.scattering_density", table4d(grid, k_fp32));
+  const Data& data = graph.add_pass<Data>(
+      "atmosphere.scattering_density." + std::to_string(inputs.order), rg::PassType::Compute,
+      [&](rg::PassBuilder& b, Data& d) {
+        d.uniforms = b.read(in.uniforms, rg::Access::UniformBuffer, rg::Stage::Compute);
+        d.transmittance = b.read(inputs.transmittance, rg::Access::Sampled, rg::Stage::Compute);
+        if (inputs.order == 2) {
+          d.rayleigh = b.read(inputs.single_rayleigh, rg::Access::Sampled, rg::Stage::Compute);
+          d.mie = b.read(inputs.single_mie, rg::Access::Sampled, rg::Stage::Compute);
+          d.multiple = d.rayleigh;  // unused binding: any sampled table will do
+        } else {
+          d.multiple = b.read(inputs.previous_multiple, rg::Access::Sampled, rg::Stage::Compute);
+          d.rayleigh = d.mie = d.multiple;
+        }
+        d.irradiance = b.read(inputs.previous_irradiance, rg::Access::Sampled, rg::Stage::Compute);
+        d.out = b.write(density, rg::Access::StorageImageWrite, rg::Stage::Compute);
+        d.sampler = in.linear;
+        d.target = grid;
+        d.source = s.scattering;
+        d.order = inputs.order;
+        d.directions = s.density_directions;
+        b.set_cache_key(cache_key);
+      },
+      [this](const Data& d, rg::PassContext& pc) {
+        pipeline_.bind(pc.cmd());
+        core::DescriptorWriter(layout_)
+            .buffer(0, pc.buffer(d.uniforms).handle())
+            .image(1, pc.image(d.transmittance).view(), pc.layout(d.transmittance), d.sampler)
+            .image(2, pc.image(d.rayleigh).view(), pc.layout(d.rayleigh), d.sampler)
+            .image(3, pc.image(d.mie).view(), pc.layout(d.mie), d.sampler)
+            .image(4, pc.image(d.multiple).view(), pc.layout(d.multiple), d.sampler)
+            .image(5, pc.image(d.irradiance).view(), pc.layout(d.irradiance), d.sampler)
+            .image(6, pc.image(d.out).view(), pc.layout(d.out))
+            .push(pc.context(), pc.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE);
+        gpu::AtmospherePrecomputeConstants constants{};
+        constants.target_size = size4(d.target);
+        constants.source_size = size4(d.source);
+        constants.params = {d.order, d.directions, 0u, 0u};
+        vkCmdPushConstants(pc.cmd(), layout_.handle(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(constants), &constants);
+        // One workgroup per (mu_s, r): it shares the incident radiance of all (mu, nu) texels.
+        vkCmdDispatch(pc.cmd(), d.target.mu_s, d.target.r, 1);
+      });
+  return data.out;
+}
+
+}  // namespace skyglass::passes::atmosphere

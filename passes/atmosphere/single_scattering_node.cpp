@@ -1,0 +1,57 @@
+#include "passes/atmosphere/single_scattering_node.hpp"
+
+#include "engine/core/buffer.hpp"
+#include "engine/core/image.hpp"
+#include "rendergraph/executor/pass_context.hpp"
+
+namespace skyglass::passes::atmosphere {
+
+SingleScatteringNode::SingleScatteringNode(core::Context& ctx)
+    : layout_(make_layout(ctx, "atmosphere.single_scattering",
+                          {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE,
+                           VK_DESCRIPTOR_TYPE_STORAGE_IMAGE})),
+      fp16_(ctx, layout_, core::ComputePipelineDesc{"atmosphere.single_scattering.fp16", "atmosphere_single_scattering_fp16.comp"}),
+      fp32_(ctx, layout_, core::ComputePipelineDesc{"atmosphere.single_scattering.fp32", "atmosphere_single_scattering_fp32.comp"}) {}
+
+SingleScattering SingleScatteringNode::add(rg::RenderGraph& graph, const NodeInputs& in,
+                                           rg::ImageHandle transmittance, uint64_t cache_key) const {
+  struct Data {
+    rg::BufferHandle uniforms;
+    rg::ImageHandle transmittance, rayleigh, mie;
+    VkSampler sampler = VK_NULL_HANDLE;
+    atmo::ScatteringSize size;
+    bool fp32 = false;
+  };
+  const atmo::LutSettings& s = *in.settings;
+  const rg::ImageDesc desc = table4d(s.scattering, scattering_format(s));
+  const rg::ImageHandle rayleigh = graph.persistent_image("atmosphere.single_rayleigh", desc);
+  const rg::ImageHandle mie = graph.persistent_image("atmosphere.single_mie", desc);
+  const Data& data = graph.add_pass<Data>(
+      "atmosphere.single_scattering", rg::PassType::Compute,
+      [&](rg::PassBuilder& b, Data& d) {
+        d.uniforms = b.read(in.uniforms, rg::Access::UniformBuffer, rg::Stage::Compute);
+        d.transmittance = b.read(transmittance, rg::Access::Sampled, rg::Stage::Compute);
+        d.rayleigh = b.write(rayleigh, rg::Access::StorageImageWrite, rg::Stage::Compute);
+        d.mie = b.write(mie, rg::Access::StorageImageWrite, rg::Stage::Compute);
+        d.sampler = in.linear;
+        d.fp32 = s.fp32_scattering;
+        d.size = s.scattering;
+        b.set_cache_key(cache_key);
+      },
+      [this](const Data& d, rg::PassContext& pc) {
+        (d.fp32 ? fp32_ : fp16_).bind(pc.cmd());
+        core::DescriptorWriter(layout_)
+            .buffer(0, pc.buffer(d.uniforms).handle())
+            .image(1, pc.image(d.transmittance).view(), pc.layout(d.transmittance), d.sampler)
+            .image(2, pc.image(d.rayleigh).view(), pc.layout(d.rayleigh))
+            .image(3, pc.image(d.mie).view(), pc.layout(d.mie))
+            .push(pc.context(), pc.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE);
+        gpu::AtmospherePrecomputeConstants constants{};
+        constants.target_size = size4(d.size);
+        vkCmdPushConstants(pc.cmd(), layout_.handle(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(constants), &constants);
+        vkCmdDispatch(pc.cmd(), groups(d.size.nu * d.size.mu_s, 8), groups(d.size.mu, 8), d.size.r);
+      });
+  return {data.rayleigh, data.mie};
+}
+
+}  // namespace skyglass::passes::atmosphere

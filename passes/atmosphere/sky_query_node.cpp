@@ -1,0 +1,58 @@
+#include "passes/atmosphere/sky_query_node.hpp"
+
+#include "engine/core/buffer.hpp"
+#include "engine/core/image.hpp"
+#include "rendergraph/executor/pass_context.hpp"
+
+namespace skyglass::passes::atmosphere {
+
+SkyQueryNode::SkyQueryNode(core::Context& ctx)
+    : layout_(make_layout(ctx, "atmosphere.query",
+                          {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
+                           VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
+                           VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
+                          sizeof(gpu::AtmosphereQueryConstants))),
+      pipeline_(ctx, layout_, core::ComputePipelineDesc{"atmosphere.query", "atmosphere_query.comp"}) {}
+
+void SkyQueryNode::add(rg::RenderGraph& graph, const LutHandles& luts, VkSampler linear, rg::BufferHandle queries,
+                       rg::BufferHandle results, uint32_t count, QueryMode mode) const {
+  struct Data {
+    rg::BufferHandle uniforms, queries, results;
+    rg::ImageHandle transmittance, scattering, single_mie, irradiance;
+    VkSampler sampler = VK_NULL_HANDLE;
+    uint32_t count = 0, mode = 0;
+  };
+  graph.add_pass<Data>(
+      "atmosphere.query", rg::PassType::Compute,
+      [&](rg::PassBuilder& b, Data& d) {
+        d.uniforms = b.read(luts.uniforms, rg::Access::UniformBuffer, rg::Stage::Compute);
+        d.transmittance = b.read(luts.transmittance, rg::Access::Sampled, rg::Stage::Compute);
+        d.scattering = b.read(luts.scattering, rg::Access::Sampled, rg::Stage::Compute);
+        d.single_mie = b.read(luts.single_mie, rg::Access::Sampled, rg::Stage::Compute);
+        d.irradiance = b.read(luts.irradiance, rg::Access::Sampled, rg::Stage::Compute);
+        d.queries = b.read(queries, rg::Access::StorageBufferRead, rg::Stage::Compute);
+        d.results = b.write(results, rg::Access::StorageBufferWrite, rg::Stage::Compute);
+        d.sampler = linear;
+        d.count = count;
+        d.mode = static_cast<uint32_t>(mode);
+        b.set_side_effect();
+      },
+      [this](const Data& d, rg::PassContext& pc) {
+        pipeline_.bind(pc.cmd());
+        core::DescriptorWriter(layout_)
+            .buffer(0, pc.buffer(d.uniforms).handle())
+            .image(1, pc.image(d.transmittance).view(), pc.layout(d.transmittance), d.sampler)
+            .image(2, pc.image(d.scattering).view(), pc.layout(d.scattering), d.sampler)
+            .image(3, pc.image(d.single_mie).view(), pc.layout(d.single_mie), d.sampler)
+            .image(4, pc.image(d.irradiance).view(), pc.layout(d.irradiance), d.sampler)
+            .buffer(5, pc.buffer(d.queries).handle())
+            .buffer(6, pc.buffer(d.results).handle())
+            .push(pc.context(), pc.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE);
+        gpu::AtmosphereQueryConstants constants{};
+        constants.params = {d.count, d.mode, 0u, 0u};
+        vkCmdPushConstants(pc.cmd(), layout_.handle(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(constants), &constants);
+        vkCmdDispatch(pc.cmd(), groups(d.count, 64), 1, 1);
+      });
+}
+
+}  // namespace skyglass::passes::atmosphere

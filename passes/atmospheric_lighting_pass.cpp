@@ -1,0 +1,110 @@
+#include "passes/atmospheric_lighting_pass.hpp"
+
+#include "engine/core/buffer.hpp"
+#include "engine/core/context.hpp"
+#include "engine/core/image.hpp"
+#include "passes/render_target.hpp"
+#include "rendergraph/executor/pass_context.hpp"
+
+#include <array>
+
+namespace skyglass::passes {
+namespace {
+
+std::vector<core::DescriptorBinding> bindings() {
+  std::vector<core::DescriptorBinding> b;
+  for (uint32_t i = 0; i < 3; ++i) b.push_back({i, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_FRAGMENT_BIT});
+  for (uint32_t i = 3; i < 12; ++i)
+    b.push_back({i, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT});
+  return b;
+}
+
+}  // namespace
+
+AtmosphericLightingPass::AtmosphericLightingPass(core::Context& ctx)
+    : layout_(ctx, "atmospheric_lighting", bindings()),
+      nearest_(ctx, VK_FILTER_NEAREST, VK_FILTER_NEAREST, VK_SAMPLER_MIPMAP_MODE_NEAREST,
+               VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE, VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE,
+               VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE, 0.0f) {
+  core::GraphicsPipelineDesc desc;
+  desc.name = "atmospheric_lighting";
+  desc.vertex_shader = "fullscreen.vert";
+  desc.fragment_shader = "atmospheric_lighting.frag";
+  desc.color_formats = {DeferredLightingPass::k_radiance_format, DeferredLightingPass::k_distance_format};
+  pipeline_ = core::Pipeline(ctx, layout_, desc);
+}
+
+LightingOutputs AtmosphericLightingPass::add(rg::RenderGraph& graph, const GbufferOutputs& gbuffer,
+                                             rg::BufferHandle camera, rg::BufferHandle lighting,
+                                             const atmosphere::LutHandles& luts, VkSampler lut_sampler,
+                                             uint32_t width, uint32_t height) const {
+  struct Data {
+    GbufferOutputs gbuffer;
+    atmosphere::LutHandles luts;
+    rg::BufferHandle camera, lighting;
+    VkSampler lut_sampler = VK_NULL_HANDLE;
+    LightingOutputs out;
+    uint32_t width = 0, height = 0;
+  };
+  const Data& data = graph.add_pass<Data>(
+      "lighting", rg::PassType::Graphics,
+      [&](rg::PassBuilder& b, Data& d) {
+        d.width = width;
+        d.height = height;
+        d.lut_sampler = lut_sampler;
+        d.camera = b.read(camera, rg::Access::UniformBuffer, rg::Stage::Fragment);
+        d.lighting = b.read(lighting, rg::Access::UniformBuffer, rg::Stage::Fragment);
+        d.luts = luts;
+        d.luts.uniforms = b.read(luts.uniforms, rg::Access::UniformBuffer, rg::Stage::Fragment);
+        d.luts.transmittance = b.read(luts.transmittance, rg::Access::Sampled, rg::Stage::Fragment);
+        d.luts.scattering = b.read(luts.scattering, rg::Access::Sampled, rg::Stage::Fragment);
+        d.luts.single_mie = b.read(luts.single_mie, rg::Access::Sampled, rg::Stage::Fragment);
+        d.luts.irradiance = b.read(luts.irradiance, rg::Access::Sampled, rg::Stage::Fragment);
+        d.gbuffer.albedo = b.read(gbuffer.albedo, rg::Access::Sampled, rg::Stage::Fragment);
+        d.gbuffer.normal = b.read(gbuffer.normal, rg::Access::Sampled, rg::Stage::Fragment);
+        d.gbuffer.material = b.read(gbuffer.material, rg::Access::Sampled, rg::Stage::Fragment);
+        d.gbuffer.depth = b.read(gbuffer.depth, rg::Access::Sampled, rg::Stage::Fragment);
+        d.gbuffer.emissive = b.read(gbuffer.emissive, rg::Access::Sampled, rg::Stage::Fragment);
+        const auto image = [&](VkFormat f) { return rg::ImageDesc{width, height, 1, 1, 1, f}; };
+        d.out.radiance = b.write(b.create_image("hdr", image(DeferredLightingPass::k_radiance_format)),
+                                 rg::Access::ColorAttachmentWrite);
+        d.out.distance = b.write(b.create_image("distance", image(DeferredLightingPass::k_distance_format)),
+                                 rg::Access::ColorAttachmentWrite);
+      },
+      [this](const Data& d, rg::PassContext& pc) {
+        VkCommandBuffer cmd = pc.cmd();
+        std::array colors{color_attachment(pc.image(d.out.radiance).view(), false),
+                          color_attachment(pc.image(d.out.distance).view(), false)};
+        VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
+        rendering.renderArea = {{0, 0}, {d.width, d.height}};
+        rendering.layerCount = 1;
+        rendering.colorAttachmentCount = static_cast<uint32_t>(colors.size());
+        rendering.pColorAttachments = colors.data();
+        vkCmdBeginRendering(cmd, &rendering);
+        set_viewport(cmd, d.width, d.height);
+        vkCmdSetCullMode(cmd, VK_CULL_MODE_NONE);
+        vkCmdSetFrontFace(cmd, VK_FRONT_FACE_COUNTER_CLOCKWISE);
+        pipeline_.bind(cmd);
+        const VkSampler s = nearest_.handle();
+        const auto image = [&](rg::ImageHandle h) { return pc.image(h).view(); };
+        core::DescriptorWriter(layout_)
+            .buffer(0, pc.buffer(d.camera).handle())
+            .buffer(1, pc.buffer(d.lighting).handle())
+            .buffer(2, pc.buffer(d.luts.uniforms).handle())
+            .image(3, image(d.gbuffer.albedo), pc.layout(d.gbuffer.albedo), s)
+            .image(4, image(d.gbuffer.normal), pc.layout(d.gbuffer.normal), s)
+            .image(5, image(d.gbuffer.material), pc.layout(d.gbuffer.material), s)
+            .image(6, image(d.gbuffer.depth), pc.layout(d.gbuffer.depth), s)
+            .image(7, image(d.gbuffer.emissive), pc.layout(d.gbuffer.emissive), s)
+            .image(8, image(d.luts.transmittance), pc.layout(d.luts.transmittance), d.lut_sampler)
+            .image(9, image(d.luts.scattering), pc.layout(d.luts.scattering), d.lut_sampler)
+            .image(10, image(d.luts.single_mie), pc.layout(d.luts.single_mie), d.lut_sampler)
+            .image(11, image(d.luts.irradiance), pc.layout(d.luts.irradiance), d.lut_sampler)
+            .push(pc.context(), cmd, VK_PIPELINE_BIND_POINT_GRAPHICS);
+        vkCmdDraw(cmd, 3, 1, 0, 0);
+        vkCmdEndRendering(cmd);
+      });
+  return data.out;
+}
+
+}  // namespace skyglass::passes

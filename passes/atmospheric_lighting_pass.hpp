@@ -1,0 +1,32 @@
+#pragma once
+// Atmospheric deferred lighting pass (Bruneton & Neyret's equation 1 per pixel).
+// Reads: the G-buffer, camera and lighting uniforms, and the atmosphere's LUTs
+// (transmittance, scattering, single Mie, irradiance) with their uniforms.
+// Writes: spectral HDR radiance (RGBA32F) and the distance to the camera (R32F),
+// the same outputs as the plain DeferredLightingPass, so everything after it
+// (tonemap, readback, transparency) is shared by both modes.
+#include "engine/core/pipeline.hpp"
+#include "engine/core/sampler.hpp"
+#include "passes/atmosphere/atmosphere_luts.hpp"
+#include "passes/deferred_lighting_pass.hpp"
+#include "passes/gbuffer_pass.hpp"
+#include "rendergraph/graph.hpp"
+
+namespace skyglass::passes {
+
+class AtmosphericLightingPass {
+ public:
+  explicit AtmosphericLightingPass(core::Context& ctx);
+  /// `lighting` holds AtmosphericLightingUniforms; `lut_sampler` samples the LUTs
+  /// (linear, clamp to edge).
+  LightingOutputs add(rg::RenderGraph& graph, const GbufferOutputs& gbuffer, rg::BufferHandle camera,
+                      rg::BufferHandle lighting, const atmosphere::LutHandles& luts, VkSampler lut_sampler,
+                      uint32_t width, uint32_t height) const;
+
+ private:
+  core::PipelineLayout layout_;
+  core::Pipeline pipeline_;
+  core::Sampler nearest_;
+};
+
+}  // namespace skyglass::passes

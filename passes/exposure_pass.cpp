@@ -1,0 +1,52 @@
+#include "passes/exposure_pass.hpp"
+
+#include "engine/core/buffer.hpp"
+#include "engine/core/context.hpp"
+#include "engine/core/image.hpp"
+#include "rendergraph/executor/pass_context.hpp"
+#include "shaders/shared/gpu_types.hpp"
+
+namespace skyglass::passes {
+
+ExposurePass::ExposurePass(core::Context& ctx)
+    : layout_(ctx, "exposure",
+              {{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_COMPUTE_BIT},
+               {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT}},
+              sizeof(gpu::ExposureConstants), VK_SHADER_STAGE_COMPUTE_BIT),
+      nearest_(ctx, VK_FILTER_NEAREST, VK_FILTER_NEAREST, VK_SAMPLER_MIPMAP_MODE_NEAREST,
+               VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE, VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE,
+               VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE, 0.0f) {
+  pipeline_ = core::Pipeline(ctx, layout_, core::ComputePipelineDesc{"exposure", "exposure.comp"});
+}
+
+rg::BufferHandle ExposurePass::add(rg::RenderGraph& graph, rg::ImageHandle hdr, const ExposureSettings& s) const {
+  struct Data {
+    rg::ImageHandle hdr;
+    rg::BufferHandle exposure;
+    gpu::ExposureConstants constants{};
+  };
+  const Data& data = graph.add_pass<Data>(
+      "exposure", rg::PassType::Compute,
+      [&](rg::PassBuilder& b, Data& d) {
+        const bool automatic = s.mode == ExposureSettings::Mode::Auto;
+        d.constants.params = glm::vec4(automatic ? 1.0f : 0.0f, s.value, s.compensation_ev,
+                                       s.mode == ExposureSettings::Mode::Multiplier ? 1.0f : 0.0f);
+        d.constants.channel_scale = glm::vec4(s.channel_scale, 0.0f);
+        d.hdr = b.read(hdr, rg::Access::Sampled, rg::Stage::Compute);
+        d.exposure = b.write(b.create_buffer("exposure", rg::BufferDesc{16}), rg::Access::StorageBufferWrite,
+                             rg::Stage::Compute);
+      },
+      [this](const Data& d, rg::PassContext& pc) {
+        VkCommandBuffer cmd = pc.cmd();
+        pipeline_.bind(cmd);
+        core::DescriptorWriter(layout_)
+            .image(0, pc.image(d.hdr).view(), pc.layout(d.hdr), nearest_.handle())
+            .buffer(1, pc.buffer(d.exposure).handle())
+            .push(pc.context(), cmd, VK_PIPELINE_BIND_POINT_COMPUTE);
+        vkCmdPushConstants(cmd, layout_.handle(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(d.constants), &d.constants);
+        vkCmdDispatch(cmd, 1, 1, 1);
+      });
+  return data.exposure;
+}
+
+}  // namespace skyglass::passes

@@ -1,0 +1,84 @@
+// Density profiles, phase functions and the table lookups shared by the
+// precomputation and the renderer. Textures are passed as arguments so that each
+// caller binds them where it likes.
+#ifndef SKYGLASS_ATMOSPHERE_LOOKUPS_GLSL
+#define SKYGLASS_ATMOSPHERE_LOOKUPS_GLSL
+
+#include "atmosphere/parameterization.glsl"
+
+// ---- media ----
+float rayleigh_density(float altitude) { return exp(-altitude * atmosphere.rayleigh_scattering.w); }
+float mie_density(float altitude) { return exp(-altitude * atmosphere.mie_scattering.w); }
+float ozone_density(float altitude) {
+  vec3 p = atmosphere.absorption_profile.xyz;
+  float rise = (altitude - p.x) / (p.y - p.x), fall = (p.z - altitude) / (p.z - p.y);
+  return clamp(min(rise, fall), 0.0, 1.0);
+}
+vec3 extinction_at(float altitude) {
+  return atmosphere.rayleigh_scattering.rgb * rayleigh_density(altitude) +
+         atmosphere.mie_extinction.rgb * mie_density(altitude) +
+         atmosphere.absorption_extinction.rgb * ozone_density(altitude);
+}
+
+// Integral over [0, step] of a density known at both ends whose logarithm varies
+// linearly between them (exact for exponential profiles along vertical rays; the
+// trapezoid rule is 8 % off for Mie with 1.2 km steps). log_a, log_b: the logs.
+float log_linear_segment(float a, float b, float log_a, float log_b, float step) {
+  float dl = log_a - log_b;
+  return abs(dl) < 1e-3 ? step * 0.5 * (a + b) * (1.0 - dl * dl / 12.0) : step * (a - b) / dl;
+}
+
+// ---- phase functions (sr^-1) ----
+float rayleigh_phase(float nu) { return 3.0 / (16.0 * k_pi) * (1.0 + nu * nu); }
+float mie_phase(float g, float nu) {
+  float k = 3.0 / (8.0 * k_pi) * (1.0 - g * g) / (2.0 + g * g);
+  float t = max(1.0 + g * g - 2.0 * g * nu, 1e-8);
+  return k * (1.0 + nu * nu) / (t * sqrt(t));
+}
+
+// ---- transmittance ----
+// The table holds optical depth (filtered linearly, then exponentiated).
+vec3 optical_depth_to_top(sampler2D table, float r, float mu) {
+  return texture(table, transmittance_uv(clamp_radius(r), clamp_cosine(mu))).rgb;
+}
+// To the top of the atmosphere along a ray that does not hit the ground.
+vec3 transmittance_to_top(sampler2D table, float r, float mu) { return exp(-optical_depth_to_top(table, r, mu)); }
+
+// Between the point at r and the point d further along mu. `ground` says which
+// ray family the ray belongs to; decide it once per ray (never per sample).
+vec3 transmittance_segment(sampler2D table, float r, float mu, float d, bool ground) {
+  float r_d = clamp_radius(radius_after(r, mu, d));
+  float mu_d = clamp_cosine((r * mu + d) / r_d);
+  // Ground rays: read both ends looking up (-mu), where the table is defined.
+  vec3 near = ground ? optical_depth_to_top(table, r_d, -mu_d) : optical_depth_to_top(table, r, mu);
+  vec3 far = ground ? optical_depth_to_top(table, r, -mu) : optical_depth_to_top(table, r_d, mu_d);
+  return exp(-max(near - far, vec3(0.0)));  // a difference of depths: no division, never above 1
+}
+
+// Sunlight reaching radius r with sun cosine mu_s: the part of the sun disc above
+// the horizon (linear fade over the disc) times the transmittance.
+vec3 transmittance_to_sun(sampler2D table, float r, float mu_s) {
+  float sin_h = ATMO_BOTTOM / r;
+  float cos_h = -safe_sqrt(1.0 - sin_h * sin_h);
+  float alpha = atmosphere.solar_irradiance.w;
+  return transmittance_to_top(table, r, mu_s) * smoothstep(-sin_h * alpha, sin_h * alpha, mu_s - cos_h);
+}
+
+// ---- irradiance (sky only; the direct sun term is analytic) ----
+vec3 irradiance_lookup(sampler2D table, float r, float mu_s) {
+  return texture(table, irradiance_uv(clamp_radius(r), clamp_cosine(mu_s))).rgb;
+}
+
+// ---- 4D scattering tables ----
+vec3 scattering_lookup(sampler3D table, uvec4 size, float r, float mu, float mu_s, float nu, bool ground) {
+  vec4 uvwz = scattering_uvwz(size, clamp_radius(r), clamp_cosine(mu), clamp_cosine(mu_s), clamp_cosine(nu), ground);
+  float x = uvwz.x * float(size.w - 1u);
+  float slice = floor(x);
+  float f = x - slice;
+  float n = float(size.w);
+  vec3 a = texture(table, vec3((slice + uvwz.y) / n, uvwz.z, uvwz.w)).rgb;
+  vec3 b = texture(table, vec3((min(slice + 1.0, n - 1.0) + uvwz.y) / n, uvwz.z, uvwz.w)).rgb;
+  return mix(a, b, f);
+}
+
+#endif

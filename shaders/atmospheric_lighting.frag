@@ -1,0 +1,118 @@
+#version 460
+// Deferred atmospheric lighting, the seed paper's equation 1 per pixel:
+//   L = (L_direct + L_reflected) * T(camera, point) + L_inscattered(camera, point)
+// L_direct: the sun through the atmosphere's transmittance (sun disc fraction
+// above the horizon included); L_reflected: sky irradiance from the irradiance
+// LUT; L_inscattered: aerial perspective. Background pixels get the sky and the
+// sun disc; rays that hit the planet beyond the scene see its ground (albedo of
+// the atmosphere parameters). Output is spectral radiance (W m^-2 sr^-1 nm^-1 at
+// 680/550/440 nm) and the distance to the camera in metres.
+#extension GL_GOOGLE_include_directive : require
+#include "shared/gpu_types.h"
+#include "shared/lighting_types.h"
+#include "shared/atmosphere_types.h"
+#include "common/brdf.glsl"
+
+layout(set = 0, binding = 0) uniform Camera { CameraUniforms camera; };
+layout(set = 0, binding = 1) uniform Lighting { AtmosphericLightingUniforms lighting; };
+layout(std140, set = 0, binding = 2) uniform AtmosphereBlock { AtmosphereUniforms atmosphere; };
+layout(set = 0, binding = 3) uniform sampler2D gbuffer_albedo;
+layout(set = 0, binding = 4) uniform sampler2D gbuffer_normal;
+layout(set = 0, binding = 5) uniform sampler2D gbuffer_material;
+layout(set = 0, binding = 6) uniform sampler2D gbuffer_depth;
+layout(set = 0, binding = 7) uniform sampler2D gbuffer_emissive;
+layout(set = 0, binding = 8) uniform sampler2D transmittance_lut;
+layout(set = 0, binding = 9) uniform sampler3D scattering_lut;
+layout(set = 0, binding = 10) uniform sampler3D single_mie_lut;
+layout(set = 0, binding = 11) uniform sampler2D irradiance_lut;
+
+#include "atmosphere/functions.glsl"
+
+layout(location = 0) in vec2 in_uv;
+layout(location = 0) out vec4 out_radiance;  // RGBA32F spectral radiance
+layout(location = 1) out float out_distance; // R32F metres; +inf for sky
+
+// Radiance reflected by a surface at `p_km` (planet-centred km), lit by the sun
+// through the atmosphere and by the sky.
+vec3 shade_surface(vec3 p_km, vec3 n, vec3 v, vec3 albedo, float metallic, float roughness, float occlusion) {
+  vec3 sun = lighting.sun_direction.xyz;
+  vec3 sky_irradiance;
+  vec3 sun_irradiance = atmosphere_sun_and_sky_irradiance(transmittance_lut, irradiance_lut, p_km, n, sun, sky_irradiance);
+  SurfaceBrdf brdf = make_surface_brdf(albedo, metallic, roughness);
+  float ndl = max(dot(n, sun), 0.0);
+  // evaluate_brdf already includes n.l, and so does sun_irradiance: divide one out.
+  vec3 direct = ndl > 0.0 ? evaluate_brdf(brdf, n, v, sun) * sun_irradiance / ndl : vec3(0.0);
+  // Sky light: Lambert on the irradiance, plus the specular share approximated by
+  // the same irradiance weighted with Fresnel at normal incidence (no sky probe).
+  vec3 reflected = (brdf.diffuse_color + brdf.f0 * (1.0 - brdf.alpha)) * sky_irradiance / PI * occlusion;
+  return direct + reflected;
+}
+
+// The sun disc with Neckel & Labs-style limb darkening (u = 0.6, linear law).
+vec3 sun_disc(vec3 view_ray, vec3 transmittance_to_top) {
+  float cos_angle = dot(view_ray, lighting.sun_direction.xyz);
+  if (lighting.params.x == 0.0 || cos_angle < lighting.sun_direction.w) return vec3(0.0);
+  float angular_radius = acos(lighting.sun_direction.w);
+  float t = clamp(acos(clamp(cos_angle, -1.0, 1.0)) / max(angular_radius, 1e-6), 0.0, 1.0);
+  float mu = sqrt(max(1.0 - t * t, 0.0));
+  // Normalized so the disc's mean radiance stays the solar radiance: mean of (1 - u(1 - mu)) is 1 - u/3.
+  float darkening = lighting.params.y != 0.0 ? (1.0 - 0.6 * (1.0 - mu)) / (1.0 - 0.6 / 3.0) : 1.0;
+  return atmosphere_solar_radiance() * transmittance_to_top * darkening;
+}
+
+void main() {
+  ivec2 pixel = ivec2(gl_FragCoord.xy);
+  float depth = texelFetch(gbuffer_depth, pixel, 0).r;
+  vec2 ndc = (vec2(pixel) + 0.5) * camera.viewport.zw * 2.0 - 1.0;
+  vec3 camera_km = lighting.camera_km.xyz;
+  vec3 sun = lighting.sun_direction.xyz;
+
+  if (depth >= 1.0) {
+    vec4 far_h = camera.inverse_view_projection * vec4(ndc, 0.5, 1.0);
+    vec3 view_ray = normalize(far_h.xyz / far_h.w - camera.position.xyz);
+    vec3 transmittance;
+    vec3 radiance = atmosphere_sky_radiance(transmittance_lut, scattering_lut, single_mie_lut, camera_km, view_ray,
+                                            sun, transmittance);
+    // A ray that reaches the planet beyond the scene sees its ground.
+    float r = length(camera_km);
+    float r_mu = dot(camera_km, view_ray);
+    float disc = r_mu * r_mu - (r * r - ATMO_BOTTOM * ATMO_BOTTOM);
+    float t_ground = disc >= 0.0 ? -r_mu - sqrt(disc) : -1.0;
+    if (t_ground > 0.0) {
+      vec3 ground_km = camera_km + view_ray * t_ground;
+      vec3 n = normalize(ground_km);
+      vec3 to_ground_t;
+      vec3 inscatter = atmosphere_sky_radiance_to_point(transmittance_lut, scattering_lut, single_mie_lut, camera_km,
+                                                        ground_km, sun, to_ground_t);
+      vec3 ground = shade_surface(ground_km, n, -view_ray, atmosphere.ground_albedo.rgb, 0.0, 1.0, 1.0);
+      radiance = ground * to_ground_t + inscatter;
+    } else {
+      radiance += sun_disc(view_ray, transmittance);
+    }
+    out_radiance = vec4(radiance, 1.0);
+    out_distance = 1.0 / 0.0;
+    return;
+  }
+
+  vec4 world_h = camera.inverse_view_projection * vec4(ndc, depth, 1.0);
+  vec3 world = world_h.xyz / world_h.w;
+  vec3 to_camera = camera.position.xyz - world;
+  float distance_m = length(to_camera);
+  vec3 v = to_camera / max(distance_m, 1e-6);
+  // Camera-relative offsets keep float precision: the planet centre is 6360 km away.
+  vec3 point_km = camera_km - to_camera * 0.001;
+  if (length(point_km) < ATMO_BOTTOM) point_km = normalize(point_km) * ATMO_BOTTOM;  // geometry below the ground
+
+  vec3 albedo = texelFetch(gbuffer_albedo, pixel, 0).rgb;
+  vec3 n = normalize(texelFetch(gbuffer_normal, pixel, 0).xyz);
+  vec4 material = texelFetch(gbuffer_material, pixel, 0);  // metallic, roughness, occlusion, unlit
+  vec3 emitted = texelFetch(gbuffer_emissive, pixel, 0).rgb;
+
+  vec3 surface = shade_surface(point_km, n, v, albedo, material.x, material.y, material.z);
+  surface = surface * (1.0 - material.w) + emitted;
+  vec3 transmittance;
+  vec3 inscatter = atmosphere_sky_radiance_to_point(transmittance_lut, scattering_lut, single_mie_lut, camera_km,
+                                                    point_km, sun, transmittance);
+  out_radiance = vec4(surface * transmittance + inscatter, 1.0);
+  out_distance = distance_m;
+}
