@@ -1,9 +1,10 @@
 # Rendering on lavapipe with validation and synchronization validation on.
 add_executable(render_tests box_render_test.cpp frame_graph_test.cpp ray_box.cpp atmosphere_render_test.cpp
-  outdoor_scene.cpp)
+  outdoor_scene.cpp golden_image_test.cpp)
 skyglass_warnings(render_tests)
-target_link_libraries(render_tests PRIVATE skyglass_renderer skyglass_sun skyglass_test_support GTest::gtest_main)
-target_compile_definitions(render_tests PRIVATE SKYGLASS_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")
+target_link_libraries(render_tests PRIVATE skyglass_renderer skyglass_sun skyglass_io skyglass_test_support GTest::gtest_main)
+target_compile_definitions(render_tests PRIVATE SKYGLASS_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets"
+  SKYGLASS_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden")
 gtest_discover_tests(render_tests TEST_PREFIX "render." DISCOVERY_TIMEOUT 60
   PROPERTIES ENVIRONMENT "SKYGLASS_VALIDATION=1" TIMEOUT 600)
 
