@@ -70,14 +70,13 @@ void main() {
   if (depth >= 1.0) {
     vec4 far_h = camera.inverse_view_projection * vec4(ndc, 0.5, 1.0);
     vec3 view_ray = normalize(far_h.xyz / far_h.w - camera.position.xyz);
-    vec3 transmittance;
-    vec3 radiance = atmosphere_sky_radiance(transmittance_lut, scattering_lut, single_mie_lut, camera_km, view_ray,
-                                            sun, transmittance);
-    // A ray that reaches the planet beyond the scene sees its ground.
+    // A ray that reaches the planet beyond the scene sees its ground; only the
+    // others need the sky lookup (each scattering lookup is two 3D samples).
     float r = length(camera_km);
     float r_mu = dot(camera_km, view_ray);
     float disc = r_mu * r_mu - (r * r - ATMO_BOTTOM * ATMO_BOTTOM);
     float t_ground = disc >= 0.0 ? -r_mu - sqrt(disc) : -1.0;
+    vec3 radiance;
     if (t_ground > 0.0) {
       vec3 ground_km = camera_km + view_ray * t_ground;
       vec3 n = normalize(ground_km);
@@ -87,6 +86,9 @@ void main() {
       vec3 ground = shade_surface(ground_km, n, -view_ray, atmosphere.ground_albedo.rgb, 0.0, 1.0, 1.0);
       radiance = ground * to_ground_t + inscatter;
     } else {
+      vec3 transmittance;
+      radiance = atmosphere_sky_radiance(transmittance_lut, scattering_lut, single_mie_lut, camera_km, view_ray, sun,
+                                         transmittance);
       radiance += sun_disc(view_ray, transmittance);
     }
     out_radiance = vec4(radiance, 1.0);
