@@ -28,6 +28,21 @@ float log_linear_segment(float a, float b, float log_a, float log_b, float step)
   return abs(dl) < 1e-3 ? step * 0.5 * (a + b) * (1.0 - dl * dl / 12.0) : step * (a - b) / dl;
 }
 
+// Same rule for a positive integrand known by its values at both ends of the segment,
+// per channel; a zero end (the earth's shadow edge) falls back to the trapezoid.
+vec3 log_linear_integral(vec3 a, vec3 b, float step) {
+  vec3 out_value;
+  for (int c = 0; c < 3; ++c) {
+    if (a[c] <= 1e-35 || b[c] <= 1e-35) {
+      out_value[c] = 0.5 * step * (a[c] + b[c]);
+    } else {
+      float dl = log(a[c]) - log(b[c]);
+      out_value[c] = abs(dl) < 1e-3 ? step * 0.5 * (a[c] + b[c]) * (1.0 - dl * dl / 12.0) : step * (a[c] - b[c]) / dl;
+    }
+  }
+  return out_value;
+}
+
 // ---- phase functions (sr^-1) ----
 float rayleigh_phase(float nu) { return 3.0 / (16.0 * k_pi) * (1.0 + nu * nu); }
 float mie_phase(float g, float nu) {

@@ -4,15 +4,21 @@
 // Single scattering S1(r, mu, mu_s, nu) for Rayleigh and Mie, without the phase
 // functions (the renderer applies them, so the tables stay smooth in nu).
 // Reads the transmittance table; writes the two single-scattering tables.
-// Along the ray, each segment's scatterer density uses the log-linear rule and
-// the transmittance product the trapezoid rule.
+// Along the ray, each segment integrates the whole integrand (scatterer density x
+// transmittance to the viewer x transmittance to the sun) with the log-linear rule:
+// exact where the integrand decays exponentially along the segment. At twilight
+// the sun's transmittance changes by orders of magnitude within one segment, and
+// the former trapezoid rule on the transmittance product (convex in d) over 50
+// uniform segments read 5-50 % high there (issue 3; single_scattering_test.cpp).
+// 100 segments, half uniform and half crowded towards the ray's lowest point.
 layout(local_size_x = 8, local_size_y = 8, local_size_z = 1) in;
 #include "atmosphere/atmosphere_common.glsl"
 layout(set = 0, binding = 1) uniform sampler2D transmittance;
 layout(set = 0, binding = 2, TABLE_FORMAT) uniform writeonly image3D out_rayleigh;
 layout(set = 0, binding = 3, TABLE_FORMAT) uniform writeonly image3D out_mie;
 
-const int k_segments = 50;
+const int k_segments = 100;
+const float k_linear_part = 0.5;  // node spacing: this much uniform, the rest quadratic (not tuned: 0.25 at 50 segments hurt twilight Rayleigh)
 
 void main() {
   uvec4 size = pc.target_size;
@@ -21,23 +27,37 @@ void main() {
   float r, mu, mu_s, nu;
   bool ground;
   scattering_parameters(size, texel, r, mu, mu_s, nu, ground);
-  float step = distance_to_nearest_boundary(r, mu, ground) / float(k_segments);
+  // Nodes crowd quadratically towards the ray's lowest point (the start of upward
+  // rays, the tangent point of rays that dip, the end of ground rays), where the
+  // dense air is: the Mie integrand of a long ground ray lives in its last km.
+  float length_to_boundary = distance_to_nearest_boundary(r, mu, ground);
+  float d_low = clamp(-r * mu, 0.0, length_to_boundary);
+  int n_before = clamp(int(round(float(k_segments) * d_low / max(length_to_boundary, 1e-30))), 0, k_segments);
+  float d_prev = 0.0;
   float inv_hr = atmosphere.rayleigh_scattering.w, inv_hm = atmosphere.mie_scattering.w;
-  vec3 rayleigh = vec3(0.0), mie = vec3(0.0), g0 = vec3(0.0);
-  float h0 = 0.0;
+  vec3 rayleigh = vec3(0.0), mie = vec3(0.0), f_r0 = vec3(0.0), f_m0 = vec3(0.0);
   for (int i = 0; i <= k_segments; ++i) {
-    float d = float(i) * step;
+    float d;
+    if (i <= n_before) {
+      float t = float(n_before - i) / float(max(n_before, 1));
+      d = d_low - d_low * (k_linear_part * t + (1.0 - k_linear_part) * t * t);
+    } else {
+      float t = float(i - n_before) / float(k_segments - n_before);
+      d = d_low + (length_to_boundary - d_low) * (k_linear_part * t + (1.0 - k_linear_part) * t * t);
+    }
+    float step = d - d_prev;
+    d_prev = d;
     float r_d = clamp_radius(radius_after(r, mu, d));
     float h1 = altitude_after(r, mu, d);
     float mu_s_d = clamp_cosine((r * mu_s + d * nu) / r_d);
     vec3 g1 = transmittance_segment(transmittance, r, mu, d, ground) * transmittance_to_sun(transmittance, r_d, mu_s_d);
+    vec3 f_r1 = g1 * exp(-h1 * inv_hr), f_m1 = g1 * exp(-h1 * inv_hm);
     if (i > 0) {
-      vec3 g = 0.5 * (g0 + g1);
-      rayleigh += g * log_linear_segment(exp(-h0 * inv_hr), exp(-h1 * inv_hr), -h0 * inv_hr, -h1 * inv_hr, step);
-      mie += g * log_linear_segment(exp(-h0 * inv_hm), exp(-h1 * inv_hm), -h0 * inv_hm, -h1 * inv_hm, step);
+      rayleigh += log_linear_integral(f_r0, f_r1, step);
+      mie += log_linear_integral(f_m0, f_m1, step);
     }
-    g0 = g1;
-    h0 = h1;
+    f_r0 = f_r1;
+    f_m0 = f_m1;
   }
   vec3 sun = atmosphere.solar_irradiance.rgb;
   imageStore(out_rayleigh, ivec3(texel), vec4(rayleigh * sun * atmosphere.rayleigh_scattering.rgb, 1.0));

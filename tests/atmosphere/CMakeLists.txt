@@ -1,0 +1,16 @@
+# atmosphere_tests: CPU reference integrators and the issue-3 checks of the
+# Bruneton precomputation on lavapipe (validation + sync validation on).
+if(NOT TARGET skyglass_test_support)
+  add_subdirectory(${PROJECT_SOURCE_DIR}/tests/support ${CMAKE_BINARY_DIR}/tests/support)
+endif()
+
+add_executable(atmosphere_tests
+  cpu_reference.cpp
+  parameters_test.cpp
+  transmittance_test.cpp
+  single_scattering_test.cpp
+  smoke_test.cpp)
+skyglass_warnings(atmosphere_tests)
+target_link_libraries(atmosphere_tests PRIVATE skyglass_atmosphere_passes skyglass_test_support GTest::gtest_main)
+gtest_discover_tests(atmosphere_tests TEST_PREFIX "atmosphere." DISCOVERY_TIMEOUT 60
+  PROPERTIES ENVIRONMENT "SKYGLASS_VALIDATION=1" TIMEOUT 300)
