@@ -23,9 +23,7 @@ std::vector<core::DescriptorBinding> bindings() {
 
 AtmosphericLightingPass::AtmosphericLightingPass(core::Context& ctx)
     : layout_(ctx, "atmospheric_lighting", bindings()),
-      nearest_(ctx, VK_FILTER_NEAREST, VK_FILTER_NEAREST, VK_SAMPLER_MIPMAP_MODE_NEAREST,
-               VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE, VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE,
-               VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE, 0.0f) {
+      nearest_(nearest_clamp_sampler(ctx)) {
   core::GraphicsPipelineDesc desc;
   desc.name = "atmospheric_lighting";
   desc.vertex_shader = "fullscreen.vert";
@@ -75,15 +73,7 @@ LightingOutputs AtmosphericLightingPass::add(rg::RenderGraph& graph, const Gbuff
         VkCommandBuffer cmd = pc.cmd();
         std::array colors{color_attachment(pc.image(d.out.radiance).view(), false),
                           color_attachment(pc.image(d.out.distance).view(), false)};
-        VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
-        rendering.renderArea = {{0, 0}, {d.width, d.height}};
-        rendering.layerCount = 1;
-        rendering.colorAttachmentCount = static_cast<uint32_t>(colors.size());
-        rendering.pColorAttachments = colors.data();
-        vkCmdBeginRendering(cmd, &rendering);
-        set_viewport(cmd, d.width, d.height);
-        vkCmdSetCullMode(cmd, VK_CULL_MODE_NONE);
-        vkCmdSetFrontFace(cmd, VK_FRONT_FACE_COUNTER_CLOCKWISE);
+        begin_fullscreen(cmd, colors, d.width, d.height);
         pipeline_.bind(cmd);
         const VkSampler s = nearest_.handle();
         const auto image = [&](rg::ImageHandle h) { return pc.image(h).view(); };

@@ -19,9 +19,7 @@ DeferredLightingPass::DeferredLightingPass(core::Context& ctx)
                {4, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
                {5, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
                {6, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT}}),
-      nearest_(ctx, VK_FILTER_NEAREST, VK_FILTER_NEAREST, VK_SAMPLER_MIPMAP_MODE_NEAREST,
-               VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE, VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE,
-               VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE, 0.0f) {
+      nearest_(nearest_clamp_sampler(ctx)) {
   core::GraphicsPipelineDesc desc;
   desc.name = "deferred_lighting";
   desc.vertex_shader = "fullscreen.vert";
@@ -58,15 +56,7 @@ LightingOutputs DeferredLightingPass::add(rg::RenderGraph& graph, const GbufferO
         VkCommandBuffer cmd = pc.cmd();
         std::array colors{color_attachment(pc.image(d.out.radiance).view(), false),
                           color_attachment(pc.image(d.out.distance).view(), false)};
-        VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
-        rendering.renderArea = {{0, 0}, {d.width, d.height}};
-        rendering.layerCount = 1;
-        rendering.colorAttachmentCount = static_cast<uint32_t>(colors.size());
-        rendering.pColorAttachments = colors.data();
-        vkCmdBeginRendering(cmd, &rendering);
-        set_viewport(cmd, d.width, d.height);
-        vkCmdSetCullMode(cmd, VK_CULL_MODE_NONE);
-        vkCmdSetFrontFace(cmd, VK_FRONT_FACE_COUNTER_CLOCKWISE);
+        begin_fullscreen(cmd, colors, d.width, d.height);
         pipeline_.bind(cmd);
         const VkSampler s = nearest_.handle();
         core::DescriptorWriter(layout_)

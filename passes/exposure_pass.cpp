@@ -3,6 +3,7 @@
 #include "engine/core/buffer.hpp"
 #include "engine/core/context.hpp"
 #include "engine/core/image.hpp"
+#include "passes/render_target.hpp"
 #include "rendergraph/executor/pass_context.hpp"
 #include "shaders/shared/gpu_types.hpp"
 
@@ -13,9 +14,7 @@ ExposurePass::ExposurePass(core::Context& ctx)
               {{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_COMPUTE_BIT},
                {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT}},
               sizeof(gpu::ExposureConstants), VK_SHADER_STAGE_COMPUTE_BIT),
-      nearest_(ctx, VK_FILTER_NEAREST, VK_FILTER_NEAREST, VK_SAMPLER_MIPMAP_MODE_NEAREST,
-               VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE, VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE,
-               VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE, 0.0f) {
+      nearest_(nearest_clamp_sampler(ctx)) {
   pipeline_ = core::Pipeline(ctx, layout_, core::ComputePipelineDesc{"exposure", "exposure.comp"});
 }
 

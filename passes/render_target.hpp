@@ -1,8 +1,11 @@
 #pragma once
 // Small helpers for passes that draw with dynamic rendering.
+#include "engine/core/sampler.hpp"
+
 #include <vulkan/vulkan_core.h>
 
 #include <cstdint>
+#include <span>
 
 namespace skyglass::passes {
 
@@ -22,6 +25,28 @@ inline void set_viewport(VkCommandBuffer cmd, uint32_t width, uint32_t height) {
   VkRect2D scissor{{0, 0}, {width, height}};
   vkCmdSetViewport(cmd, 0, 1, &viewport);
   vkCmdSetScissor(cmd, 0, 1, &scissor);
+}
+
+/// Begins dynamic rendering of a full-screen pass (no depth) into `colors` and
+/// sets the dynamic state every full-screen triangle draw needs.
+inline void begin_fullscreen(VkCommandBuffer cmd, std::span<const VkRenderingAttachmentInfo> colors, uint32_t width,
+                             uint32_t height) {
+  VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
+  rendering.renderArea = {{0, 0}, {width, height}};
+  rendering.layerCount = 1;
+  rendering.colorAttachmentCount = static_cast<uint32_t>(colors.size());
+  rendering.pColorAttachments = colors.data();
+  vkCmdBeginRendering(cmd, &rendering);
+  set_viewport(cmd, width, height);
+  vkCmdSetCullMode(cmd, VK_CULL_MODE_NONE);
+  vkCmdSetFrontFace(cmd, VK_FRONT_FACE_COUNTER_CLOCKWISE);
+}
+
+/// Point sampling with clamped edges: how passes read other passes' images texel by texel.
+inline core::Sampler nearest_clamp_sampler(core::Context& ctx) {
+  return core::Sampler(ctx, VK_FILTER_NEAREST, VK_FILTER_NEAREST, VK_SAMPLER_MIPMAP_MODE_NEAREST,
+                       VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE, VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE,
+                       VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE, 0.0f);
 }
 
 }  // namespace skyglass::passes

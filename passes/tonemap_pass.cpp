@@ -14,9 +14,7 @@ TonemapPass::TonemapPass(core::Context& ctx)
               {{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
                {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_FRAGMENT_BIT}},
               sizeof(gpu::TonemapConstants), VK_SHADER_STAGE_FRAGMENT_BIT),
-      nearest_(ctx, VK_FILTER_NEAREST, VK_FILTER_NEAREST, VK_SAMPLER_MIPMAP_MODE_NEAREST,
-               VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE, VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE,
-               VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE, 0.0f) {
+      nearest_(nearest_clamp_sampler(ctx)) {
   core::GraphicsPipelineDesc desc;
   desc.name = "tonemap";
   desc.vertex_shader = "fullscreen.vert";
@@ -47,15 +45,7 @@ rg::ImageHandle TonemapPass::add(rg::RenderGraph& graph, rg::ImageHandle hdr, rg
       [this](const Data& d, rg::PassContext& pc) {
         VkCommandBuffer cmd = pc.cmd();
         VkRenderingAttachmentInfo color = color_attachment(pc.image(d.ldr).view(), false);
-        VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
-        rendering.renderArea = {{0, 0}, {d.width, d.height}};
-        rendering.layerCount = 1;
-        rendering.colorAttachmentCount = 1;
-        rendering.pColorAttachments = &color;
-        vkCmdBeginRendering(cmd, &rendering);
-        set_viewport(cmd, d.width, d.height);
-        vkCmdSetCullMode(cmd, VK_CULL_MODE_NONE);
-        vkCmdSetFrontFace(cmd, VK_FRONT_FACE_COUNTER_CLOCKWISE);
+        begin_fullscreen(cmd, std::span(&color, 1), d.width, d.height);
         pipeline_.bind(cmd);
         core::DescriptorWriter(layout_)
             .image(0, pc.image(d.hdr).view(), pc.layout(d.hdr), nearest_.handle())
