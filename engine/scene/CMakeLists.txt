@@ -10,7 +10,11 @@ skyglass_library(skyglass_scene STATIC
   gltf_material.cpp
   gltf_image.cpp
   gltf_nodes.cpp
-  tangents.cpp)
+  tangents.cpp
+  json_reader.cpp
+  scene_file_parse.cpp
+  scene_file_compose.cpp
+  visibility.cpp)
 target_link_libraries(skyglass_scene
   PUBLIC glm::glm
-  PRIVATE TinyGLTF::TinyGLTF)
+  PRIVATE TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json)

@@ -51,7 +51,8 @@ struct SceneFile {
   SunSpec sun;
   std::map<std::string, double> atmosphere;  ///< overrides by name, e.g. "mie_scattering_scale"
   std::optional<double> visibility_m;   ///< meteorological visibility
-  std::optional<double> exposure;       ///< exposure multiplier
+  std::optional<double> exposure_ev100; ///< "exposure": EV100 ...
+  bool exposure_auto = false;           ///< ... or "auto"
   /// The view called `name`; throws SceneError listing the names otherwise.
   const NamedView& view(const std::string& name) const;
 };

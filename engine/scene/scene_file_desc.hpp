@@ -55,7 +55,8 @@ struct Description {
   std::vector<NamedView> views;
   SunSpec sun;
   std::map<std::string, double> atmosphere;
-  std::optional<double> visibility_m, exposure;
+  std::optional<double> visibility_m, exposure_ev100;
+  bool exposure_auto = false;
 };
 
 /// Parses the JSON text of a scene file; `file` names it in messages.

@@ -255,7 +255,14 @@ Description parse(const std::string& text, const std::string& file) {
       d.atmosphere[it.key()] = Node(it.value(), a->path() + "." + it.key(), file).number();
   }
   if (const auto v = root.find("visibility_m")) d.visibility_m = v->number_in(1, 1e9);
-  if (const auto v = root.find("exposure")) d.exposure = v->number_in(1e-9, 1e9);
+  if (const auto v = root.find("exposure")) {
+    if (v->value().is_string()) {
+      if (v->string() != "auto") v->fail("expected an EV100 number or \"auto\", got \"" + v->string() + "\"");
+      d.exposure_auto = true;
+    } else {
+      d.exposure_ev100 = v->number_in(-20, 30);
+    }
+  }
   return d;
 }
 

@@ -9,11 +9,10 @@
 // by corner angle, so UV seams can show small differences from a MikkTSpace
 // baker.
 //
-// Handedness: glTF normal maps use +Y = up in the image, i.e. towards
-// decreasing v (glTF's v runs down the image). The bitangent the shader
-// rebuilds, cross(normal, tangent) * w, must therefore point along -dP/dv;
-// w is chosen so it does. This matches the Khronos sample viewer's fallback
-// and the tangents exporters store for unmirrored UVs (w = +1).
+// Handedness: as MikkTSpace computes it on the glTF texture coordinates
+// themselves (glTF 2.0 spec 3.7.2.1), the bitangent cross(normal, tangent) * w
+// points along +dP/dv. The tangents stored in TwoSidedPlane (an exporter's
+// MikkTSpace output) agree; a test compares them.
 #include "engine/scene/tangents.hpp"
 
 #include <cmath>
@@ -67,7 +66,7 @@ void generate_tangents(std::vector<Vertex>& vertices, const std::vector<uint32_t
   for (std::size_t i = 0; i < vertices.size(); ++i) {
     const glm::vec3 n = unit_normal(vertices[i]);
     const glm::vec3 t = tangent_against(n, du[i]);
-    const float w = glm::dot(glm::cross(n, t), dv[i]) > 0.0f ? -1.0f : 1.0f;
+    const float w = glm::dot(glm::cross(n, t), dv[i]) < 0.0f ? -1.0f : 1.0f;
     vertices[i].tangent = glm::vec4(t, w);
   }
 }

@@ -9,8 +9,12 @@ add_executable(atmosphere_tests
   parameters_test.cpp
   transmittance_test.cpp
   single_scattering_test.cpp
-  smoke_test.cpp)
+  smoke_test.cpp
+  cache_test.cpp
+  physics_test.cpp
+  extremes_test.cpp)
 skyglass_warnings(atmosphere_tests)
+target_compile_definitions(atmosphere_tests PRIVATE SKYGLASS_SHADER_SOURCE_DIR="${PROJECT_SOURCE_DIR}/shaders")
 target_link_libraries(atmosphere_tests PRIVATE skyglass_atmosphere_passes skyglass_test_support GTest::gtest_main)
 gtest_discover_tests(atmosphere_tests TEST_PREFIX "atmosphere." DISCOVERY_TIMEOUT 60
   PROPERTIES ENVIRONMENT "SKYGLASS_VALIDATION=1" TIMEOUT 300)

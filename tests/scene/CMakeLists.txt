@@ -5,7 +5,8 @@ add_executable(scene_tests
   view_test.cpp
   loader_models_test.cpp
   loader_errors_test.cpp
-  loader_synthetic_test.cpp)
+  loader_synthetic_test.cpp
+  loader_extensions_test.cpp)
 skyglass_warnings(scene_tests)
 target_link_libraries(scene_tests PRIVATE skyglass_scene nlohmann_json::nlohmann_json GTest::gtest_main)
 # The shared model pool sits next to the checkout; its sweep skips itself

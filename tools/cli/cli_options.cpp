@@ -43,20 +43,22 @@ std::array<float, 3> parse_vec3(const std::string& flag, const std::string& valu
 
 std::string usage() {
   return "usage:\n"
-         "  skyglass render --scene PATH.gltf|.glb --width W --height H --out FILE.exr [--png FILE.png]\n"
+         "  skyglass render --scene PATH.gltf|.glb|.json [--view NAME] --width W --height H --out FILE.exr [--png FILE.png]\n"
          "                  [--camera N] [--exposure EV100|auto] [--timings [--frames N]]\n"
          "                  [--atmosphere on|off] [--sun-elevation DEG --sun-azimuth DEG |\n"
          "                   --time ISO8601 --lat DEG --lon DEG] [--visibility-km X] [--altitude-offset M]\n"
          "                  [--eye X,Y,Z --look-at X,Y,Z [--fov DEG]]\n"
          "  skyglass graph  --scene PATH.gltf|.glb --dot FILE.dot [--width W --height H]\n"
+         "  skyglass stats  --scene PATH.gltf|.glb|.json [--view NAME] [--camera N] [--width W --height H]\n"
+         "  (--scene FILE.json reads a scene file; --view NAME picks one of its views, default the first)\n"
          "environment: SKYGLASS_VALIDATION=1 (Khronos validation), SKYGLASS_DEVICE=<name substring>\n";
 }
 
 Options parse_options(const std::vector<std::string>& args) {
-  if (args.empty()) throw UsageError("missing command (render or graph)");
+  if (args.empty()) throw UsageError("missing command (render, graph or stats)");
   Options o;
   o.command = args[0];
-  if (o.command != "render" && o.command != "graph") throw UsageError("unknown command '" + o.command + "'");
+  if (o.command != "render" && o.command != "graph" && o.command != "stats") throw UsageError("unknown command '" + o.command + "'");
   for (size_t i = 1; i < args.size(); ++i) {
     const std::string& flag = args[i];
     const auto value = [&]() -> const std::string& {
@@ -91,6 +93,7 @@ Options parse_options(const std::vector<std::string>& args) {
     else if (flag == "--look-at") o.look_at = parse_vec3(flag, value());
     else if (flag == "--fov") o.fov_deg = float(parse_number(flag, value(), 1.0, 179.0));
     else if (flag == "--altitude-offset") o.altitude_offset_m = parse_number(flag, value(), -1e4, 1e8);
+    else if (flag == "--view") o.view = value();
     else if (flag == "--frames") o.frames = parse_uint(flag, value(), 1, 100000);
     else if (flag == "--timings") o.timings = true;
     else throw UsageError("unknown option '" + flag + "' for '" + o.command + "'");
@@ -105,6 +108,9 @@ Options parse_options(const std::vector<std::string>& args) {
   if (!o.time_iso.empty() && (!o.latitude_deg || !o.longitude_deg))
     throw UsageError("--time needs --lat and --lon");
   if (!o.time_iso.empty() && o.sun_elevation_deg) throw UsageError("give either --time or --sun-elevation, not both");
+  if (!o.view.empty() && !ends_with(o.scene, ".json"))
+    throw UsageError("--view NAME needs a scene file (--scene FILE.json); use --camera N for glTF cameras");
+  if (!o.view.empty() && o.camera) throw UsageError("give --view or --camera, not both");
   if (!o.out_exr.empty() && !ends_with(o.out_exr, ".exr")) throw UsageError("--out must name a .exr file");
   if (!o.out_png.empty() && !ends_with(o.out_png, ".png")) throw UsageError("--png must name a .png file");
   return o;

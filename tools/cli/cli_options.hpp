@@ -17,8 +17,9 @@ class UsageError : public std::runtime_error {
 };
 
 struct Options {
-  std::string command;           ///< "render" or "graph"
-  std::string scene;             ///< --scene PATH.gltf|.glb
+  std::string command;           ///< "render", "graph" or "stats"
+  std::string scene;             ///< --scene PATH.gltf|.glb|.json (a scene file)
+  std::string view;              ///< --view NAME: a named view of a scene file
   uint32_t width = 1280;         ///< --width
   uint32_t height = 720;         ///< --height
   std::string out_exr;           ///< --out FILE.exr (render)

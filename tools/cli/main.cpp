@@ -8,6 +8,8 @@
 #include "engine/io/png.hpp"
 #include "engine/renderer/renderer.hpp"
 #include "engine/scene/scene.hpp"
+#include "engine/scene/scene_file.hpp"
+#include "engine/scene/visibility.hpp"
 #include "engine/sun/solar_position.hpp"
 #include "tools/cli/cli_options.hpp"
 #include "tools/cli/timing_report.hpp"
@@ -15,6 +17,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <exception>
 #include <fstream>
@@ -50,6 +53,68 @@ scene::ViewSetup pick_view(const scene::Scene& s, const cli::Options& o) {
   return scene::camera_view(scene::frame_bounds(s.bounds, 0.8f, aspect), aspect);
 }
 
+bool is_scene_file(const std::string& path) {
+  return path.size() >= 5 && path.compare(path.size() - 5, 5, ".json") == 0;
+}
+
+// A glTF file is loaded as a scene file with one object per draw and no views.
+scene::SceneFile load(const cli::Options& o) {
+  if (is_scene_file(o.scene)) return scene::load_scene_file(o.scene);
+  scene::SceneFile f;
+  f.source = o.scene;
+  f.scene = scene::load_gltf(o.scene);
+  f.objects = scene::objects_of(f.scene);
+  return f;
+}
+
+// A scene file's named view (--view, default its first) unless --eye overrides it.
+scene::ViewSetup pick_view(const scene::SceneFile& f, const cli::Options& o) {
+  if (f.views.empty() || o.eye) return pick_view(f.scene, o);
+  const scene::NamedView& v = o.view.empty() ? f.views.front() : f.view(o.view);
+  return scene::camera_view(v.camera, float(o.width) / float(o.height));
+}
+
+// Sun, exposure and visibility from a scene file, where the command line gives none.
+void apply_scene_file(const scene::SceneFile& f, const cli::Options& o, renderer::FrameSettings& s) {
+  if (o.time_iso.empty() && !o.sun_elevation_deg) {
+    if (f.sun.direction) {
+      s.sun_direction = *f.sun.direction;
+    } else if (f.sun.has_date_time()) {
+      const int offset_min = static_cast<int>(std::lround(f.sun.utc_offset_hours * 60.0));
+      char zone[16];
+      std::snprintf(zone, sizeof zone, "%c%02d:%02d", offset_min < 0 ? '-' : '+', std::abs(offset_min) / 60,
+                    std::abs(offset_min) % 60);
+      const sun::SolarPosition p = sun::solar_position(sun::parse_iso8601(f.sun.date + "T" + f.sun.time + zone),
+                                                       sun::Observer{f.sun.latitude_deg, f.sun.longitude_deg});
+      s.sun_direction = sun::sun_direction(p.apparent_elevation_deg, p.azimuth_deg);
+    }
+  }
+  if (!o.exposure_ev100 && !o.auto_exposure) {
+    if (f.exposure_auto) {
+      s.exposure_mode = passes::ExposureSettings::Mode::Auto;
+    } else if (f.exposure_ev100) {
+      s.exposure_mode = passes::ExposureSettings::Mode::Ev100;
+      s.exposure = static_cast<float>(*f.exposure_ev100);
+    }
+  }
+  if (!o.visibility_km && f.visibility_m) s.atmosphere = atmosphere::with_visibility_km(s.atmosphere, *f.visibility_m / 1000.0);
+}
+
+int print_stats(const scene::SceneFile& f, const cli::Options& o) {
+  const scene::ViewSetup view = pick_view(f, o);
+  const scene::ViewCounts c = scene::count_visible(f.scene, f.objects, view);
+  const std::string name = !o.view.empty() ? o.view : f.views.empty() ? "(default camera)" : f.views.front().name;
+  std::cout << "scene " << f.source << ", view '" << name << "', " << o.width << "x" << o.height
+            << " (frustum culling, no occlusion culling)\n"
+            << "  visible objects        " << c.objects << " of " << f.objects.size() << "\n"
+            << "  visible draws          " << c.draws << " of " << f.scene.draws.size() << "\n"
+            << "  visible triangles      " << c.triangles << "\n"
+            << "  visible vertices       " << c.vertices << "\n"
+            << "  transparent draws      " << c.blend_draws << " (" << c.blend_triangles << " triangles)\n"
+            << "  transparent fragments  n/a (counted by the transparency pass, not built yet)\n";
+  return 0;
+}
+
 // Lighting, sun and exposure from the command line.
 renderer::FrameSettings frame_settings(const cli::Options& o) {
   renderer::FrameSettings s;
@@ -80,11 +145,14 @@ renderer::FrameSettings frame_settings(const cli::Options& o) {
 
 int run(const cli::Options& o) {
   // Load before touching Vulkan: a bad file fails fast with the loader's message.
-  const scene::Scene s = scene::load_gltf(o.scene);
+  const scene::SceneFile file = load(o);
+  const scene::Scene& s = file.scene;
+  if (o.command == "stats") return print_stats(file, o);
   core::Context ctx(core::ContextOptions::from_environment());
   renderer::Renderer r(ctx);
   r.load_scene(s);
   renderer::FrameSettings settings = frame_settings(o);
+  apply_scene_file(file, o, settings);
 
   if (o.command == "graph") {
     const std::string dot = r.graph_dot(settings);
@@ -97,7 +165,7 @@ int run(const cli::Options& o) {
     return 0;
   }
 
-  const scene::ViewSetup view = pick_view(s, o);
+  const scene::ViewSetup view = pick_view(file, o);
   settings.time_each_pass = o.timings;
   renderer::Frame frame = r.render(view, settings);
   if (o.timings) {
