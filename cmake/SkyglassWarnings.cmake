@@ -1,6 +1,6 @@
 # Warnings are errors on our own code (never on the third-party headers, which
 # come in as SYSTEM includes through their imported targets).
-# -Wno-missing-field-initializers: `VkXxxInfo info{VK_STRUCTURE_TYPE_XXX};` is the
+# -Wno-missing-field-initializers: `VkBufferCreateInfo info{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};` is the
 # idiomatic way to zero a Vulkan struct and set its sType; C++ guarantees the
 # remaining members are value-initialized, so that warning only adds noise.
 function(skyglass_warnings target)
