@@ -47,6 +47,10 @@ TEST(CliOptions, RejectsBadArgumentsWithTheirName) {
   EXPECT_NE(rejection({"graph", "--scene", "a.glb"}).find("--dot"), std::string::npos);
   EXPECT_NE(rejection({"render", "--scene", "a.glb", "--out", "x.exr", "--exposure", "bright"}).find("--exposure"),
             std::string::npos);
+  EXPECT_NE(rejection({"render", "--scene", "a.glb", "--out", "x.exr", "--orders", "0"}).find("--orders"),
+            std::string::npos);
+  EXPECT_NE(rejection({"render", "--scene", "a.glb", "--out", "x.exr", "--eye", "1,2"}).find("--eye"),
+            std::string::npos);
   EXPECT_NE(rejection({"render", "--scene", "a.glb", "--out", "x.exr", "--atmosphere", "maybe"}).find("maybe"),
             std::string::npos);
   EXPECT_NE(rejection({"render", "--scene", "a.glb", "--out", "x.exr", "--time", "2024-06-21T12:00Z"}).find("--lat"),

@@ -47,7 +47,7 @@ std::string usage() {
          "                  [--camera N] [--exposure EV100|auto] [--timings [--frames N]]\n"
          "                  [--atmosphere on|off] [--sun-elevation DEG --sun-azimuth DEG |\n"
          "                   --time ISO8601 --lat DEG --lon DEG] [--visibility-km X] [--altitude-offset M]\n"
-         "                  [--eye X,Y,Z --look-at X,Y,Z [--fov DEG]]\n"
+         "                  [--eye X,Y,Z --look-at X,Y,Z [--fov DEG]] [--orders N] [--lut-fp32]\n"
          "  skyglass graph  --scene PATH.gltf|.glb --dot FILE.dot [--width W --height H]\n"
          "  skyglass stats  --scene PATH.gltf|.glb|.json [--view NAME] [--camera N] [--width W --height H]\n"
          "  (--scene FILE.json reads a scene file; --view NAME picks one of its views, default the first)\n"
@@ -89,6 +89,8 @@ Options parse_options(const std::vector<std::string>& args) {
     else if (flag == "--lat") o.latitude_deg = parse_number(flag, value(), -90.0, 90.0);
     else if (flag == "--lon") o.longitude_deg = parse_number(flag, value(), -180.0, 180.0);
     else if (flag == "--visibility-km") o.visibility_km = parse_number(flag, value(), 0.01, 1000.0);
+    else if (flag == "--orders") o.orders = parse_uint(flag, value(), 1, 32);
+    else if (flag == "--lut-fp32") o.fp32_luts = true;
     else if (flag == "--eye") o.eye = parse_vec3(flag, value());
     else if (flag == "--look-at") o.look_at = parse_vec3(flag, value());
     else if (flag == "--fov") o.fov_deg = float(parse_number(flag, value(), 1.0, 179.0));

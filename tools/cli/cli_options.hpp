@@ -41,6 +41,8 @@ struct Options {
   /// --eye X,Y,Z --look-at X,Y,Z [--fov DEG]: an explicit camera (world metres, +Y up).
   std::optional<std::array<float, 3>> eye, look_at;
   float fov_deg = 50.0f;
+  std::optional<uint32_t> orders;  ///< --orders N: scattering orders of the atmosphere LUTs
+  bool fp32_luts = false;          ///< --lut-fp32: RGBA32F scattering tables
 };
 
 /// Parses argv (without the program name). Throws UsageError with a message

@@ -140,6 +140,8 @@ renderer::FrameSettings frame_settings(const cli::Options& o) {
   }
   if (o.visibility_km) s.atmosphere = atmosphere::with_visibility_km(s.atmosphere, *o.visibility_km);
   s.altitude_offset_m = o.altitude_offset_m;
+  if (o.orders) s.luts.orders = *o.orders;
+  s.luts.fp32_scattering = o.fp32_luts;
   return s;
 }
 
@@ -169,7 +171,11 @@ int run(const cli::Options& o) {
   settings.time_each_pass = o.timings;
   renderer::Frame frame = r.render(view, settings);
   if (o.timings) {
-    // The first frame pays for shader JIT and allocation; report the timed ones.
+    // The first frame pays for shader JIT, allocation and the atmosphere
+    // precompute (its cached LUT passes run only then): report it on its own.
+    cli::TimingReport first;
+    first.add(frame.stats);
+    std::cout << "first frame (shader JIT, allocation, LUT precompute):\n" << first.format(o.width, o.height);
     cli::TimingReport report;
     for (uint32_t i = 0; i < o.frames; ++i) {
       frame = r.render(view, settings);

@@ -27,15 +27,15 @@ std::string TimingReport::format(uint32_t width, uint32_t height) const {
   std::snprintf(line, sizeof line, "timings at %ux%u over %zu frame(s), wall clock per pass (ms):\n", width, height,
                 frame_ms_.size());
   out += line;
-  std::snprintf(line, sizeof line, "  %-20s %10s %10s %10s\n", "pass", "median", "min", "max");
+  std::snprintf(line, sizeof line, "  %-34s %10s %10s %10s\n", "pass", "median", "min", "max");
   out += line;
   for (const std::string& name : order_) {
     const std::vector<double>& v = pass_ms_.at(name);
-    std::snprintf(line, sizeof line, "  %-20s %10.3f %10.3f %10.3f\n", name.c_str(), median(v),
+    std::snprintf(line, sizeof line, "  %-34s %10.3f %10.3f %10.3f\n", name.c_str(), median(v),
                   *std::min_element(v.begin(), v.end()), *std::max_element(v.begin(), v.end()));
     out += line;
   }
-  std::snprintf(line, sizeof line, "  %-20s %10.3f %10.3f %10.3f\n", "frame", median(frame_ms_),
+  std::snprintf(line, sizeof line, "  %-34s %10.3f %10.3f %10.3f\n", "frame", median(frame_ms_),
                 *std::min_element(frame_ms_.begin(), frame_ms_.end()), *std::max_element(frame_ms_.begin(), frame_ms_.end()));
   out += line;
   std::snprintf(line, sizeof line, "  transient memory: %.1f MiB\n", double(transient_bytes_) / (1024.0 * 1024.0));
