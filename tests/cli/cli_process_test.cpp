@@ -12,6 +12,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <algorithm>
 #include <sstream>
 
 namespace fs = std::filesystem;
@@ -126,6 +127,39 @@ TEST_F(CliProcessTest, GraphCommandWritesDotThatGraphvizAccepts) {
   const std::string cmd = "dot -Tsvg " + dot.string() + " -o " + (dir_ / "frame.svg").string();
   EXPECT_EQ(std::system(cmd.c_str()), 0);
   EXPECT_GT(fs::file_size(dir_ / "frame.svg"), 500u);
+}
+
+TEST_F(CliProcessTest, SkyCommandWritesOneRowPerQuery) {
+  std::ofstream(dir_ / "q.csv") << "altitude_m,view_zenith_deg,sun_zenith_deg,view_sun_azimuth_deg\n"
+                                   "1.5,0,30,0\n1.5,95,30,0\n1000000,90,30,0\n";
+  const Result r = run("sky --orders 1 --in " + (dir_ / "q.csv").string() + " --out " + (dir_ / "r.csv").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::ifstream f(dir_ / "r.csv");
+  std::string header, line;
+  std::getline(f, header);
+  EXPECT_EQ(std::count(header.begin(), header.end(), ','), 16);
+  std::vector<std::vector<double>> rows;
+  while (std::getline(f, line)) {
+    std::vector<double> values;
+    std::stringstream ss(line);
+    for (std::string cell; std::getline(ss, cell, ',');) values.push_back(std::stod(cell));
+    ASSERT_EQ(values.size(), 17u) << line;
+    for (double v : values) EXPECT_TRUE(std::isfinite(v)) << line;
+    rows.push_back(values);
+  }
+  ASSERT_EQ(rows.size(), 3u);
+  EXPECT_GT(rows[0][5], 0.0);    // the zenith sky is lit
+  EXPECT_EQ(rows[1][9], 0.0);    // a ray into the ground has no transmittance to the top
+  EXPECT_EQ(rows[2][4], 0.0);    // from 1000 km, a horizontal ray misses the atmosphere
+  EXPECT_EQ(rows[2][8], 1.0);
+}
+
+TEST_F(CliProcessTest, SkyCommandRejectsABadRowAndWritesNothing) {
+  std::ofstream(dir_ / "q.csv") << "1.5,0,30,0\n1.5,zero,30\n";
+  const Result r = run("sky --in " + (dir_ / "q.csv").string() + " --out " + (dir_ / "r.csv").string());
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.output.find("q.csv:2"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir_ / "r.csv"));
 }
 
 }  // namespace

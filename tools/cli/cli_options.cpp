@@ -49,6 +49,7 @@ std::string usage() {
          "                   --time ISO8601 --lat DEG --lon DEG] [--visibility-km X] [--altitude-offset M]\n"
          "                  [--eye X,Y,Z --look-at X,Y,Z [--fov DEG]] [--orders N] [--lut-fp32]\n"
          "  skyglass graph  --scene PATH.gltf|.glb --dot FILE.dot [--width W --height H]\n"
+         "  skyglass sky    --in QUERIES.csv --out RESULT.csv [--orders N] [--lut-fp32] [--visibility-km X]\n"
          "  skyglass stats  --scene PATH.gltf|.glb|.json [--view NAME] [--camera N] [--width W --height H]\n"
          "  (--scene FILE.json reads a scene file; --view NAME picks one of its views, default the first)\n"
          "environment: SKYGLASS_VALIDATION=1 (Khronos validation), SKYGLASS_DEVICE=<name substring>\n";
@@ -58,7 +59,8 @@ Options parse_options(const std::vector<std::string>& args) {
   if (args.empty()) throw UsageError("missing command (render, graph or stats)");
   Options o;
   o.command = args[0];
-  if (o.command != "render" && o.command != "graph" && o.command != "stats") throw UsageError("unknown command '" + o.command + "'");
+  if (o.command != "render" && o.command != "graph" && o.command != "stats" && o.command != "sky")
+    throw UsageError("unknown command '" + o.command + "'");
   for (size_t i = 1; i < args.size(); ++i) {
     const std::string& flag = args[i];
     const auto value = [&]() -> const std::string& {
@@ -70,6 +72,8 @@ Options parse_options(const std::vector<std::string>& args) {
     else if (flag == "--width") o.width = parse_uint(flag, value(), 1, 16384);
     else if (flag == "--height") o.height = parse_uint(flag, value(), 1, 16384);
     else if (flag == "--out" && o.command == "render") o.out_exr = value();
+    else if (flag == "--in" && o.command == "sky") o.sky_in = value();
+    else if (flag == "--out" && o.command == "sky") o.sky_out = value();
     else if (flag == "--png" && o.command == "render") o.out_png = value();
     else if (flag == "--dot" && o.command == "graph") o.out_dot = value();
     else if (flag == "--camera") o.camera = parse_uint(flag, value(), 0, 1u << 20);
@@ -99,6 +103,10 @@ Options parse_options(const std::vector<std::string>& args) {
     else if (flag == "--frames") o.frames = parse_uint(flag, value(), 1, 100000);
     else if (flag == "--timings") o.timings = true;
     else throw UsageError("unknown option '" + flag + "' for '" + o.command + "'");
+  }
+  if (o.command == "sky") {
+    if (o.sky_in.empty() || o.sky_out.empty()) throw UsageError("sky needs --in QUERIES.csv and --out RESULT.csv");
+    return o;
   }
   if (o.scene.empty()) throw UsageError("--scene PATH is required");
   if (o.command == "render" && o.out_exr.empty()) throw UsageError("--out FILE.exr is required");

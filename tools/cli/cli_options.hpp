@@ -43,6 +43,7 @@ struct Options {
   float fov_deg = 50.0f;
   std::optional<uint32_t> orders;  ///< --orders N: scattering orders of the atmosphere LUTs
   bool fp32_luts = false;          ///< --lut-fp32: RGBA32F scattering tables
+  std::string sky_in, sky_out;     ///< sky: --in QUERIES.csv --out RESULT.csv
 };
 
 /// Parses argv (without the program name). Throws UsageError with a message

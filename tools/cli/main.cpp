@@ -12,6 +12,7 @@
 #include "engine/scene/visibility.hpp"
 #include "engine/sun/solar_position.hpp"
 #include "tools/cli/cli_options.hpp"
+#include "tools/cli/sky_command.hpp"
 #include "tools/cli/timing_report.hpp"
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -146,6 +147,10 @@ renderer::FrameSettings frame_settings(const cli::Options& o) {
 }
 
 int run(const cli::Options& o) {
+  if (o.command == "sky") {
+    const renderer::FrameSettings s = frame_settings(o);
+    return cli::run_sky_command(o.sky_in, o.sky_out, s.atmosphere, s.luts);
+  }
   // Load before touching Vulkan: a bad file fails fast with the loader's message.
   const scene::SceneFile file = load(o);
   const scene::Scene& s = file.scene;
