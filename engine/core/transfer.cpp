@@ -44,6 +44,23 @@ VkImageMemoryBarrier2 image_barrier(const Image& image, VkImageLayout from, VkIm
   return b;
 }
 
+VkBufferMemoryBarrier2 buffer_barrier(VkBuffer buffer, VkPipelineStageFlags2 src_stage, VkAccessFlags2 src_access,
+                                      VkPipelineStageFlags2 dst_stage, VkAccessFlags2 dst_access,
+                                      VkDeviceSize offset = 0, VkDeviceSize size = VK_WHOLE_SIZE) {
+  VkBufferMemoryBarrier2 b{};
+  b.sType = VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER_2;
+  b.srcStageMask = src_stage;
+  b.srcAccessMask = src_access;
+  b.dstStageMask = dst_stage;
+  b.dstAccessMask = dst_access;
+  b.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;  // one queue: no ownership transfer
+  b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+  b.buffer = buffer;
+  b.offset = offset;
+  b.size = size;
+  return b;
+}
+
 // Whatever the caller does next (sample, attach, copy, host read) sees our writes.
 constexpr VkPipelineStageFlags2 k_any_stage = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT;
 constexpr VkAccessFlags2 k_any_access = VK_ACCESS_2_MEMORY_READ_BIT | VK_ACCESS_2_MEMORY_WRITE_BIT;
@@ -93,16 +110,9 @@ void upload_buffer(Context& ctx, const Buffer& dst, std::span<const std::byte> d
   ctx.immediate([&](VkCommandBuffer cmd) {
     const VkBufferCopy region{0, dst_offset, data.size()};
     vkCmdCopyBuffer(cmd, staging.handle(), dst.handle(), 1, &region);
-    VkBufferMemoryBarrier2 after{};
-    after.sType = VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER_2;
-    after.srcStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
-    after.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
-    after.dstStageMask = k_any_stage;
-    after.dstAccessMask = k_any_access;
-    after.srcQueueFamilyIndex = after.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-    after.buffer = dst.handle();
-    after.offset = dst_offset;
-    after.size = data.size();
+    const VkBufferMemoryBarrier2 after = buffer_barrier(dst.handle(), VK_PIPELINE_STAGE_2_COPY_BIT,
+                                                        VK_ACCESS_2_TRANSFER_WRITE_BIT, k_any_stage, k_any_access,
+                                                        dst_offset, data.size());
     barrier(cmd, {}, std::span(&after, 1));
   });
 }
@@ -277,16 +287,9 @@ std::vector<std::byte> read_image(Context& ctx, const Image& src, VkImageLayout 
     region.imageExtent = extent;
     vkCmdCopyImageToBuffer(cmd, src.handle(), copy_layout, readback.handle(), 1, &region);
 
-    VkBufferMemoryBarrier2 to_host{};
-
-    to_host.sType = VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER_2;
-    to_host.srcStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
-    to_host.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
-    to_host.dstStageMask = VK_PIPELINE_STAGE_2_HOST_BIT;
-    to_host.dstAccessMask = VK_ACCESS_2_HOST_READ_BIT;
-    to_host.srcQueueFamilyIndex = to_host.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-    to_host.buffer = readback.handle();
-    to_host.size = VK_WHOLE_SIZE;
+    const VkBufferMemoryBarrier2 to_host =
+        buffer_barrier(readback.handle(), VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                       VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
     // Back to the caller's layout; the copy only read, so an execution dependency suffices.
     const VkImageMemoryBarrier2 after =
         image_barrier(src, copy_layout, current_layout, VK_PIPELINE_STAGE_2_COPY_BIT,
