@@ -6,7 +6,7 @@
 
 namespace skyglass::rg {
 
-void Executor::record_barriers(VkCommandBuffer cmd, const RenderGraph& graph, const std::vector<Barrier>& barriers) const {
+void Executor::record_barriers(VkCommandBuffer cmd, const std::vector<Barrier>& barriers) const {
   if (barriers.empty()) return;
   std::vector<VkImageMemoryBarrier2> images;
   std::vector<VkBufferMemoryBarrier2> buffers;
@@ -43,7 +43,6 @@ void Executor::record_barriers(VkCommandBuffer cmd, const RenderGraph& graph, co
       buffers.push_back(bb);
     }
   }
-  (void)graph;
   VkDependencyInfo dep{};
   dep.sType = VK_STRUCTURE_TYPE_DEPENDENCY_INFO;
   dep.imageMemoryBarrierCount = static_cast<uint32_t>(images.size());
@@ -66,12 +65,12 @@ FrameStats Executor::execute(const RenderGraph& graph, const CompiledGraph& comp
     const CompiledPass& cp = compiled.order[i];
     const PassNode& pass = graph.passes()[cp.pass];
     if (cmd == VK_NULL_HANDLE) cmd = ctx_.begin_commands();
-    record_barriers(cmd, graph, cp.barriers);
+    record_barriers(cmd, cp.barriers);
     PassContext pass_ctx(ctx_, cmd, graph, pass, pool_);
     pass.execute(pass_ctx);
     PassTiming timing{pass.name, 0.0};
     const bool last = i + 1 == compiled.order.size();
-    if (last) record_barriers(cmd, graph, compiled.final_barriers);
+    if (last) record_barriers(cmd, compiled.final_barriers);
     if (options.time_each_pass || last) {
       // One submission per pass gives its exact wall-clock time on any driver.
       const double ms = ctx_.submit_and_wait(cmd);
@@ -82,7 +81,7 @@ FrameStats Executor::execute(const RenderGraph& graph, const CompiledGraph& comp
   }
   if (compiled.order.empty() && !compiled.final_barriers.empty()) {
     cmd = ctx_.begin_commands();
-    record_barriers(cmd, graph, compiled.final_barriers);
+    record_barriers(cmd, compiled.final_barriers);
     ctx_.submit_and_wait(cmd);
   }
   pool_.commit_frame(graph, compiled);

@@ -47,7 +47,7 @@ class Executor {
   FrameStats execute(const RenderGraph& graph, const CompiledGraph& compiled, const ExecuteOptions& options = {});
 
  private:
-  void record_barriers(VkCommandBuffer cmd, const RenderGraph& graph, const std::vector<Barrier>& barriers) const;
+  void record_barriers(VkCommandBuffer cmd, const std::vector<Barrier>& barriers) const;
   core::Context& ctx_;
   ResourcePool pool_;
 };

@@ -1,6 +1,6 @@
 #include "rendergraph/executor/pass_context.hpp"
 
-#include "engine/core/image.hpp"
+#include "rendergraph/access_info.hpp"
 #include "rendergraph/executor/resource_pool.hpp"
 
 #include <stdexcept>
@@ -26,28 +26,10 @@ const core::Buffer& PassContext::buffer(BufferHandle h) const {
 }
 
 VkImageLayout PassContext::layout(ImageHandle h) const {
+  // The compiler's own access table, so a descriptor's layout can never
+  // disagree with the layout the barriers put the image in.
   const AccessRecord& a = declared(ResourceKind::Image, h.index);
-  switch (a.access) {
-    case Access::Sampled:
-      // Must match the compiler's choice (rendergraph/access_info): depth images
-      // are sampled in the depth read-only layout.
-      return core::is_depth_format(graph_.resources()[h.index].image.format) ? VK_IMAGE_LAYOUT_DEPTH_READ_ONLY_OPTIMAL
-                                                                             : VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
-    case Access::StorageImageRead:
-    case Access::StorageImageWrite:
-    case Access::StorageImageReadWrite:
-      return VK_IMAGE_LAYOUT_GENERAL;
-    case Access::TransferSrc:
-      return VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
-    case Access::TransferDst:
-      return VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL;
-    case Access::DepthAttachmentRead:
-      return VK_IMAGE_LAYOUT_DEPTH_READ_ONLY_OPTIMAL;
-    case Access::DepthAttachmentWrite:
-      return VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
-    default:
-      return VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-  }
+  return access_info(a.access, a.stages, pass_.type, graph_.resources()[h.index].image.format).layout;
 }
 
 }  // namespace skyglass::rg

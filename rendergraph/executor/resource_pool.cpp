@@ -112,8 +112,6 @@ void ResourcePool::realize_transients(const RenderGraph& graph, const CompiledGr
 }
 
 void ResourcePool::realize(const RenderGraph& graph, const CompiledGraph& compiled) {
-  const size_t count = graph.resources().size();
-  if (transient_images_.size() != count) transient_signature_.clear();
   realize_transients(graph, compiled);
   images_ = transient_images_;
   buffers_ = transient_buffers_;
