@@ -31,6 +31,7 @@ struct CacheKeys {
   /// order policy (fixed N, or adaptive with its epsilon).
   uint64_t multiple_base = 0;
   uint64_t for_order(uint64_t base, uint32_t order, uint32_t step) const;
+  friend bool operator==(const CacheKeys&, const CacheKeys&) = default;
 };
 
 CacheKeys cache_keys(const AtmosphereParameters& p, const LutSettings& s);

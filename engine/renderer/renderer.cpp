@@ -44,11 +44,7 @@ void Renderer::configure_atmosphere(const FrameSettings& s) {
   // Re-upload only when something the tables depend on changed: the cached LUT
   // nodes then see unchanged keys and stay out of the frame.
   const atmosphere::CacheKeys keys = atmosphere::cache_keys(s.atmosphere, s.luts);
-  const bool same = luts_configured_ && keys.transmittance == luts_keys_.transmittance &&
-                    keys.direct_irradiance == luts_keys_.direct_irradiance &&
-                    keys.single_scattering == luts_keys_.single_scattering &&
-                    keys.multiple_base == luts_keys_.multiple_base;
-  if (same) return;
+  if (luts_configured_ && keys == luts_keys_) return;
   luts_.configure(s.atmosphere, s.luts);
   luts_keys_ = keys;
   luts_configured_ = true;
