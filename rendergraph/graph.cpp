@@ -222,55 +222,62 @@ void PassBuilder::run_after(std::string pass_name, std::source_location where) {
   graph_.passes_[pass_].run_after_where.push_back(where);
 }
 
-ImageHandle RenderGraph::persistent_image(std::string name, const ImageDesc& desc,
-                                          std::source_location where) {
+namespace {
+
+// Graph-level resources differ only in kind, lifetime, description and states.
+ResourceNode graph_resource(std::string name, Lifetime lifetime, std::source_location where) {
   ResourceNode node;
   node.name = std::move(name);
-  node.kind = ResourceKind::Image;
-  node.lifetime = Lifetime::Persistent;
-  node.image = desc;
+  node.lifetime = lifetime;
   node.where = where;
-  return ImageHandle{add_resource(std::move(node)), 0};
+  return node;
+}
+
+void set_import_states(ResourceNode& node, ResourceState initial, std::optional<ResourceState> final) {
+  node.initial_state = initial;
+  node.has_final_state = final.has_value();
+  node.final_state = final.value_or(ResourceState{});
+}
+
+ResourceNode image_node(std::string name, Lifetime lifetime, const ImageDesc& desc, std::source_location where) {
+  ResourceNode node = graph_resource(std::move(name), lifetime, where);
+  node.kind = ResourceKind::Image;
+  node.image = desc;
+  return node;
+}
+
+ResourceNode buffer_node(std::string name, Lifetime lifetime, const BufferDesc& desc, std::source_location where) {
+  ResourceNode node = graph_resource(std::move(name), lifetime, where);
+  node.kind = ResourceKind::Buffer;
+  node.buffer = desc;
+  return node;
+}
+
+}  // namespace
+
+ImageHandle RenderGraph::persistent_image(std::string name, const ImageDesc& desc,
+                                          std::source_location where) {
+  return ImageHandle{add_resource(image_node(std::move(name), Lifetime::Persistent, desc, where)), 0};
 }
 
 BufferHandle RenderGraph::persistent_buffer(std::string name, const BufferDesc& desc,
                                             std::source_location where) {
-  ResourceNode node;
-  node.name = std::move(name);
-  node.kind = ResourceKind::Buffer;
-  node.lifetime = Lifetime::Persistent;
-  node.buffer = desc;
-  node.where = where;
-  return BufferHandle{add_resource(std::move(node)), 0};
+  return BufferHandle{add_resource(buffer_node(std::move(name), Lifetime::Persistent, desc, where)), 0};
 }
 
 ImageHandle RenderGraph::import_image(std::string name, const ImageDesc& desc, ResourceState initial,
                                       std::optional<ResourceState> final,
                                       std::source_location where) {
-  ResourceNode node;
-  node.name = std::move(name);
-  node.kind = ResourceKind::Image;
-  node.lifetime = Lifetime::Imported;
-  node.image = desc;
-  node.initial_state = initial;
-  node.has_final_state = final.has_value();
-  node.final_state = final.value_or(ResourceState{});
-  node.where = where;
+  ResourceNode node = image_node(std::move(name), Lifetime::Imported, desc, where);
+  set_import_states(node, initial, final);
   return ImageHandle{add_resource(std::move(node)), 0};
 }
 
 BufferHandle RenderGraph::import_buffer(std::string name, const BufferDesc& desc,
                                         ResourceState initial, std::optional<ResourceState> final,
                                         std::source_location where) {
-  ResourceNode node;
-  node.name = std::move(name);
-  node.kind = ResourceKind::Buffer;
-  node.lifetime = Lifetime::Imported;
-  node.buffer = desc;
-  node.initial_state = initial;
-  node.has_final_state = final.has_value();
-  node.final_state = final.value_or(ResourceState{});
-  node.where = where;
+  ResourceNode node = buffer_node(std::move(name), Lifetime::Imported, desc, where);
+  set_import_states(node, initial, final);
   return BufferHandle{add_resource(std::move(node)), 0};
 }
 
