@@ -19,6 +19,8 @@ struct DrawItem {
   uint32_t material = 0;
   bool flips_winding = false;  ///< mirrored transform: front faces are clockwise
   bool double_sided = false;   ///< no back-face culling
+  /// Centre of the draw's world-space bounds: the forward technique's sort key.
+  glm::vec3 world_center{0.0f};
   /// One texture per material slot (MATERIAL_SLOT_* in shaders/shared/gpu_types.h:
   /// base colour, metallic-roughness, normal, occlusion, emissive). Always
   /// valid: a slot without a texture holds a 1x1 fallback (white, or a flat

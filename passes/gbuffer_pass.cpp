@@ -5,6 +5,7 @@
 #include "engine/core/image.hpp"
 #include "engine/scene/scene.hpp"
 #include "passes/render_target.hpp"
+#include "passes/scene_vertex_input.hpp"
 #include "rendergraph/executor/pass_context.hpp"
 #include "shaders/shared/gpu_types.hpp"
 
@@ -27,16 +28,9 @@ GbufferPass::GbufferPass(core::Context& ctx)
               sizeof(gpu::DrawConstants), VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT) {
   core::GraphicsPipelineDesc desc;
   desc.name = "gbuffer";
-  desc.vertex_shader = "gbuffer.vert";
+  set_scene_vertex_input(desc);
   desc.fragment_shader = "gbuffer.frag";
-  desc.vertex_bindings = {{0, sizeof(scene::Vertex), VK_VERTEX_INPUT_RATE_VERTEX}};
-  desc.vertex_attributes = {
-      {0, 0, VK_FORMAT_R32G32B32_SFLOAT, static_cast<uint32_t>(offsetof(scene::Vertex, position))},
-      {1, 0, VK_FORMAT_R32G32B32_SFLOAT, static_cast<uint32_t>(offsetof(scene::Vertex, normal))},
-      {2, 0, VK_FORMAT_R32G32_SFLOAT, static_cast<uint32_t>(offsetof(scene::Vertex, uv))},
-      {3, 0, VK_FORMAT_R32G32_SFLOAT, static_cast<uint32_t>(offsetof(scene::Vertex, uv1))},
-      {4, 0, VK_FORMAT_R32G32B32A32_SFLOAT, static_cast<uint32_t>(offsetof(scene::Vertex, tangent))},
-  };
+
   desc.depth_test = true;
   desc.depth_write = true;
   desc.depth_compare = VK_COMPARE_OP_LESS;

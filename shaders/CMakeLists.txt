@@ -17,4 +17,16 @@ skyglass_compile_shaders(skyglass_shaders
   atmosphere/atmosphere_multiple_scattering_fp16.comp
   atmosphere/atmosphere_multiple_scattering_fp32.comp
   atmosphere/atmosphere_query.comp
+  # Transparency (issue 5): one geometry shader per technique and lighting mode, and the resolves.
+  transparency/transparent_forward_plain.frag
+  transparency/transparent_forward_atmosphere.frag
+  transparency/transparent_wboit_accumulate_plain.frag
+  transparency/transparent_wboit_accumulate_atmosphere.frag
+  transparency/transparent_wboit_composite.frag
+  transparency/transparent_list_insert_plain.frag
+  transparency/transparent_list_insert_atmosphere.frag
+  transparency/transparent_list_resolve.frag
+  transparency/transparent_reference_insert_plain.frag
+  transparency/transparent_reference_insert_atmosphere.frag
+  transparency/transparent_reference_resolve.frag
 )

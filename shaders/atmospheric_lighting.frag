@@ -27,25 +27,14 @@ layout(set = 0, binding = 10) uniform sampler3D single_mie_lut;
 layout(set = 0, binding = 11) uniform sampler2D irradiance_lut;
 
 #include "atmosphere/functions.glsl"
+#include "atmosphere/surface_lighting.glsl"
 
 layout(location = 0) in vec2 in_uv;
 layout(location = 0) out vec4 out_radiance;  // RGBA32F spectral radiance
 layout(location = 1) out float out_distance; // R32F metres; +inf for sky
 
-// Radiance reflected by a surface at `p_km` (planet-centred km), lit by the sun
-// through the atmosphere and by the sky.
 vec3 shade_surface(vec3 p_km, vec3 n, vec3 v, vec3 albedo, float metallic, float roughness, float occlusion) {
-  vec3 sun = lighting.sun_direction.xyz;
-  vec3 sky_irradiance;
-  vec3 sun_irradiance = atmosphere_sun_and_sky_irradiance(transmittance_lut, irradiance_lut, p_km, n, sun, sky_irradiance);
-  SurfaceBrdf brdf = make_surface_brdf(albedo, metallic, roughness);
-  float ndl = max(dot(n, sun), 0.0);
-  // evaluate_brdf already includes n.l, and so does sun_irradiance: divide one out.
-  vec3 direct = ndl > 0.0 ? evaluate_brdf(brdf, n, v, sun) * sun_irradiance / ndl : vec3(0.0);
-  // Sky light: Lambert on the irradiance, plus the specular share approximated by
-  // the same irradiance weighted with Fresnel at normal incidence (no sky probe).
-  vec3 reflected = (brdf.diffuse_color + brdf.f0 * (1.0 - brdf.alpha)) * sky_irradiance / PI * occlusion;
-  return direct + reflected;
+  return atmosphere_surface_radiance(p_km, n, v, lighting.sun_direction.xyz, albedo, metallic, roughness, occlusion);
 }
 
 // The sun disc with Neckel & Labs-style limb darkening (u = 0.6, linear law).
@@ -101,9 +90,7 @@ void main() {
   vec3 to_camera = camera.position.xyz - world;
   float distance_m = length(to_camera);
   vec3 v = to_camera / max(distance_m, 1e-6);
-  // Camera-relative offsets keep float precision: the planet centre is 6360 km away.
-  vec3 point_km = camera_km - to_camera * 0.001;
-  if (length(point_km) < ATMO_BOTTOM) point_km = normalize(point_km) * ATMO_BOTTOM;  // geometry below the ground
+  vec3 point_km = atmosphere_point_km(camera_km, camera.position.xyz, world);
 
   vec3 albedo = texelFetch(gbuffer_albedo, pixel, 0).rgb;
   vec3 n = normalize(texelFetch(gbuffer_normal, pixel, 0).xyz);

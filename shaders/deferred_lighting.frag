@@ -5,6 +5,7 @@
 #extension GL_GOOGLE_include_directive : require
 #include "shared/gpu_types.h"
 #include "common/brdf.glsl"
+#include "common/plain_lighting.glsl"
 
 layout(set = 0, binding = 0) uniform Camera { CameraUniforms camera; };
 layout(set = 0, binding = 1) uniform Lighting { PlainLightingUniforms lighting; };
@@ -35,13 +36,8 @@ void main() {
   vec3 albedo = texelFetch(gbuffer_albedo, pixel, 0).rgb;
   vec3 n = normalize(texelFetch(gbuffer_normal, pixel, 0).xyz);
   vec4 material = texelFetch(gbuffer_material, pixel, 0);  // metallic, roughness, occlusion, unlit
-  vec2 mr = material.xy;
-  SurfaceBrdf brdf = make_surface_brdf(albedo, mr.x, mr.y);
-
   vec3 v = to_camera / max(distance_m, 1e-6);
-  vec3 l = lighting.sun_direction.xyz;
-  vec3 radiance = evaluate_brdf(brdf, n, v, l) * lighting.sun_illuminance.rgb;
-  radiance += brdf.diffuse_color * lighting.ambient.rgb * material.z;  // occlusion: indirect light only
+  vec3 radiance = plain_surface_radiance(lighting, albedo, n, v, material.x, material.y, material.z);
   // Unlit surfaces (KHR_materials_unlit) carry their colour in the emissive target.
   radiance = radiance * (1.0 - material.w) + texelFetch(gbuffer_emissive, pixel, 0).rgb;
 

@@ -1,7 +1,8 @@
 #version 460
-// G-buffer vertex stage: object -> world -> clip. Normals go through the
-// inverse transpose; the tangent frame is built in object space and then
-// transformed, so mirrored (negative-determinant) transforms stay correct.
+// Scene vertex stage, shared by the G-buffer and every transparency pass:
+// object -> world -> clip. Normals go through the inverse transpose; the
+// tangent frame is built in object space and then transformed, so mirrored
+// (negative-determinant) transforms stay correct.
 #extension GL_GOOGLE_include_directive : require
 #include "shared/gpu_types.h"
 
@@ -13,12 +14,15 @@ layout(location = 1) in vec3 in_normal;
 layout(location = 2) in vec2 in_uv;
 layout(location = 3) in vec2 in_uv1;
 layout(location = 4) in vec4 in_tangent;  // xyz tangent, w bitangent sign
+layout(location = 5) in vec4 in_color;    // COLOR_0, linear
 
 layout(location = 0) out vec3 out_normal;
 layout(location = 1) out vec2 out_uv;
 layout(location = 2) out vec2 out_uv1;
 layout(location = 3) out vec3 out_tangent;
 layout(location = 4) out vec3 out_bitangent;
+layout(location = 5) out vec4 out_color;
+layout(location = 6) out vec3 out_world;  // world metres (lighting of transparent fragments)
 
 void main() {
   vec4 world = draw.world * vec4(in_position, 1.0);
@@ -30,5 +34,7 @@ void main() {
   out_bitangent = m * (cross(in_normal, in_tangent.xyz) * in_tangent.w);
   out_uv = in_uv;
   out_uv1 = in_uv1;
+  out_color = in_color;
+  out_world = world.xyz;
   gl_Position = camera.view_projection * world;
 }

@@ -70,4 +70,14 @@ void Buffer::release() noexcept {
   allocation_ = {};
 }
 
+VkDeviceAddress Buffer::device_address() const {
+  if ((usage_ & VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT) == 0 || !ctx_ || !ctx_->has_feature_buffer_device_address())
+    throw std::logic_error("buffer '" + name_ +
+                           "' has no device address: create it with SHADER_DEVICE_ADDRESS usage on a device "
+                           "with bufferDeviceAddress");
+  VkBufferDeviceAddressInfo info{VK_STRUCTURE_TYPE_BUFFER_DEVICE_ADDRESS_INFO};
+  info.buffer = buffer_;
+  return vkGetBufferDeviceAddress(ctx_->device(), &info);
+}
+
 }  // namespace skyglass::core

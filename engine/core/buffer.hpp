@@ -29,6 +29,9 @@ class Buffer {
   void* mapped() const { return allocation_.mapped; }
   const Allocation& allocation() const { return allocation_; }
   const std::string& name() const { return name_; }
+  /// GPU address for GL_EXT_buffer_reference. Needs the bufferDeviceAddress feature and
+  /// VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT; throws std::logic_error naming the buffer otherwise.
+  VkDeviceAddress device_address() const;
 
  private:
   void release() noexcept;

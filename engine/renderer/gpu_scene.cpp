@@ -45,7 +45,9 @@ gpu::MaterialData material_data(const scene::Material& m) {
   g.emissive_factor = glm::vec4(m.emissive_factor * m.emissive_strength, 0.0f);
   const float mode = m.alpha_mode == scene::AlphaMode::Opaque ? 0.0f : m.alpha_mode == scene::AlphaMode::Mask ? 1.0f : 2.0f;
   g.params = glm::vec4(m.metallic_factor, m.roughness_factor, m.alpha_cutoff, mode);
-  g.params2 = glm::vec4(m.normal_scale, m.occlusion_strength, m.transmission, 0.0f);
+  // w: the MASK cutoff a transmission material keeps as BLEND (0 = none).
+  g.params2 = glm::vec4(m.normal_scale, m.occlusion_strength, m.transmission,
+                        m.mask_cutoff_in_blend ? m.alpha_cutoff : 0.0f);
   const scene::TextureRef* slots[MATERIAL_SLOT_COUNT] = {&m.base_color_texture, &m.metallic_roughness_texture,
                                                          &m.normal_texture, &m.occlusion_texture,
                                                          &m.emissive_texture};
@@ -103,6 +105,7 @@ GpuScene::GpuScene(core::Context& ctx, const scene::Scene& scene) : ctx_(ctx) {
     item.material = p.material;
     item.flips_winding = draw.flips_winding;
     item.double_sided = m.double_sided;
+    item.world_center = glm::vec3(draw.world * glm::vec4(p.bounds.center(), 1.0f));
     const scene::TextureRef* slots[passes::DrawItem::k_texture_slots] = {
         &m.base_color_texture, &m.metallic_roughness_texture, &m.normal_texture, &m.occlusion_texture,
         &m.emissive_texture};

@@ -81,6 +81,19 @@ int64_t convert_primitive(const Context& ctx, const tinygltf::Primitive& src, ui
   };
   const AccessorData uvs = optional_attribute("TEXCOORD_0", 2);
   const AccessorData uvs1 = optional_attribute("TEXCOORD_1", 2);
+  // COLOR_0 is VEC3 or VEC4 (float or normalized integers, which read_accessor scales).
+  AccessorData colors;
+  if (const int i = attribute(src, "COLOR_0"); i >= 0) {
+    ctx.check_index(i, ctx.model.accessors.size(), "accessor", who + " COLOR_0");
+    const auto type = ctx.model.accessors[static_cast<std::size_t>(i)].type;
+    colors = optional_attribute("COLOR_0", type == TINYGLTF_TYPE_VEC3 ? 3 : 4);
+    for (double v : colors.values)
+      if (!std::isfinite(v)) {
+        ctx.warn(who + " COLOR_0 has a non-finite value; the vertex colours are ignored");
+        colors = AccessorData{};
+        break;
+      }
+  }
   // TANGENT is only trusted together with NORMAL (the spec requires both).
   AccessorData tangents = normals.count != 0 ? optional_attribute("TANGENT", 4) : AccessorData{};
   for (double v : tangents.values)
@@ -121,6 +134,11 @@ int64_t convert_primitive(const Context& ctx, const tinygltf::Primitive& src, ui
       v.uv = {static_cast<float>(uvs.values[2 * i]), static_cast<float>(uvs.values[2 * i + 1])};
     if (uvs1.count != 0)
       v.uv1 = {static_cast<float>(uvs1.values[2 * i]), static_cast<float>(uvs1.values[2 * i + 1])};
+    if (colors.count != 0) {
+      const std::size_t c = static_cast<std::size_t>(colors.components);
+      v.color = {static_cast<float>(colors.values[c * i]), static_cast<float>(colors.values[c * i + 1]),
+                 static_cast<float>(colors.values[c * i + 2]), c == 4 ? static_cast<float>(colors.values[c * i + 3]) : 1.0f};
+    }
     if (tangents.count != 0)
       v.tangent = {static_cast<float>(tangents.values[4 * i]), static_cast<float>(tangents.values[4 * i + 1]),
                    static_cast<float>(tangents.values[4 * i + 2]),

@@ -21,7 +21,7 @@
 
 namespace skyglass::scene {
 
-/// One vertex as the vertex shader reads it (binding 0, 56-byte stride).
+/// One vertex as the vertex shader reads it (binding 0, 72-byte stride).
 struct Vertex {
   glm::vec3 position{0.0f};
   glm::vec3 normal{0.0f, 0.0f, 1.0f};
@@ -31,8 +31,10 @@ struct Vertex {
   /// (bitangent = cross(normal, tangent.xyz) * w). Generated from the normal
   /// map's UV set when the file has none (see gltf_tangents.cpp).
   glm::vec4 tangent{1.0f, 0.0f, 0.0f, 1.0f};
+  /// glTF COLOR_0 (linear RGBA; VEC3 files get alpha 1): multiplies the base colour.
+  glm::vec4 color{1.0f};
 };
-static_assert(sizeof(Vertex) == 56, "Vertex must stay tightly packed: it is uploaded as is");
+static_assert(sizeof(Vertex) == 72, "Vertex must stay tightly packed: it is uploaded as is");
 
 struct Primitive {
   uint32_t first_index = 0;    ///< into Scene::indices

@@ -22,7 +22,7 @@ struct DrawConstants {
   vec4 normal_row0;   // rows of the inverse-transpose of world's upper 3x3
   vec4 normal_row1;
   vec4 normal_row2;
-  uvec4 material;     // x: material index
+  uvec4 material;     // x: material index, y: draw index (transparency tie-breaks)
 };
 
 // Texture slots of a material: bit i of MaterialData.flags.x / .z and the
@@ -41,7 +41,8 @@ struct MaterialData {
   vec4 params;             // x metallic, y roughness, z alpha cutoff, w alpha mode (0 opaque, 1 mask, 2 blend)
   uvec4 flags;             // x: bit per slot with a texture, y: double sided, z: bit per slot reading TEXCOORD_1,
                            // w: 1 = KHR_materials_unlit
-  vec4 params2;            // x normal scale, y occlusion strength, z transmission, w unused
+  vec4 params2;            // x normal scale, y occlusion strength, z transmission, w MASK cutoff kept by a BLEND
+                           // (transmission) material, 0 = none
   // KHR_texture_transform per slot: rows 2*slot and 2*slot+1 (xyz) of the 2x3
   // affine matrix, uv' = (dot(row0, (uv, 1)), dot(row1, (uv, 1))).
   vec4 uv_transform[2 * MATERIAL_SLOT_COUNT];

@@ -1,0 +1,33 @@
+// Atmospheric surface lighting, shared by the deferred atmospheric pass and the
+// transparency passes: the sun through the transmittance LUT and the sky's
+// irradiance from the irradiance LUT, on a glTF metallic-roughness BRDF.
+// Needs common/brdf.glsl and atmosphere/functions.glsl included first, and the
+// samplers transmittance_lut and irradiance_lut declared.
+#ifndef SKYGLASS_ATMOSPHERE_SURFACE_LIGHTING_GLSL
+#define SKYGLASS_ATMOSPHERE_SURFACE_LIGHTING_GLSL
+
+// Radiance reflected towards `v` by a surface at `p_km` (planet-centred km).
+vec3 atmosphere_surface_radiance(vec3 p_km, vec3 n, vec3 v, vec3 sun, vec3 albedo, float metallic, float roughness,
+                                 float occlusion) {
+  vec3 sky_irradiance;
+  vec3 sun_irradiance = atmosphere_sun_and_sky_irradiance(transmittance_lut, irradiance_lut, p_km, n, sun, sky_irradiance);
+  SurfaceBrdf brdf = make_surface_brdf(albedo, metallic, roughness);
+  float ndl = max(dot(n, sun), 0.0);
+  // evaluate_brdf already includes n.l, and so does sun_irradiance: divide one out.
+  vec3 direct = ndl > 0.0 ? evaluate_brdf(brdf, n, v, sun) * sun_irradiance / ndl : vec3(0.0);
+  // Sky light: Lambert on the irradiance, plus the specular share approximated by
+  // the same irradiance weighted with Fresnel at normal incidence (no sky probe).
+  vec3 reflected = (brdf.diffuse_color + brdf.f0 * (1.0 - brdf.alpha)) * sky_irradiance / PI * occlusion;
+  return direct + reflected;
+}
+
+// Planet-centred km of a world point, from camera-relative offsets (float keeps
+// its precision that way: the planet centre is 6360 km away). Geometry below
+// the ground is lifted onto it, where the tables end.
+vec3 atmosphere_point_km(vec3 camera_km, vec3 camera_world, vec3 world) {
+  vec3 point_km = camera_km + (world - camera_world) * 0.001;
+  if (length(point_km) < ATMO_BOTTOM) point_km = normalize(point_km) * ATMO_BOTTOM;
+  return point_km;
+}
+
+#endif

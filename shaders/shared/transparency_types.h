@@ -1,0 +1,32 @@
+// Structs of the linked-list (A-buffer) transparency shared by C++ and GLSL
+// (same conventions as gpu_types.h: uvec4 members only, so std140, std430 and
+// C++ agree). The node layout is here too, so the host sizes the pool with the
+// stride the shader indexes it with (public samples allocate with a smaller
+// host sizeof and write past the end).
+#ifndef SKYGLASS_TRANSPARENCY_TYPES_H
+#define SKYGLASS_TRANSPARENCY_TYPES_H
+
+// Uniforms of the list passes (binding 13 of the insert pass, 0 of the resolve).
+struct ListUniforms {
+  uvec4 pool;    // xy: node pool device address (lo, hi); z: capacity in nodes; w: image width
+  uvec4 params;  // x: image height; y: nodes per pixel K kept sorted; z: 1 = fp32 nodes; w: unused
+};
+
+// Counters (storage buffer, zeroed each frame; read by the host after it).
+#define LIST_COUNTER_ALLOCATED 0  // fragments that asked for a node (may exceed the capacity)
+#define LIST_COUNTER_MERGED 1     // fragments beyond K nearest, merged into the tail
+#define LIST_COUNTER_MAX_DEPTH 2  // longest per-pixel list seen by the resolve
+#define LIST_COUNTER_COUNT 4
+
+// Node of the linked list (16 bytes): next index, distance (float bits),
+// premultiplied fogged colour and transmittance (1 - alpha) as fp16.
+//   x next (0xffffffff ends a list), y floatBitsToUint(distance_m),
+//   z packHalf2x16(alpha*c.r, alpha*c.g), w packHalf2x16(alpha*c.b, 1 - alpha)
+#define LIST_NODE_BYTES 16
+// Node of the reference list (32 bytes): the same first uvec4 (its z/w keep the
+// fp16-packed colour as the tie-break key, so both lists sort alike), then the
+// fp32 colour and transmittance as float bits.
+#define LIST_NODE_FP32_BYTES 32
+#define LIST_END 0xffffffffu
+
+#endif
