@@ -35,7 +35,7 @@ endif()
 # (Each folder is added only once it has a CMakeLists.txt, so modules can be
 # brought up one at a time.)
 foreach(dir shaders engine/core rendergraph rendergraph/executor engine/scene engine/io engine/sun engine/atmosphere
-            passes passes/atmosphere engine/renderer tools/cli tools/scenegen samples benchmarks)
+            passes passes/atmosphere passes/transparency engine/renderer tools/cli tools/scenegen samples benchmarks)
   if(EXISTS ${PROJECT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

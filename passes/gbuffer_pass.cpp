@@ -4,6 +4,7 @@
 #include "engine/core/context.hpp"
 #include "engine/core/image.hpp"
 #include "engine/scene/scene.hpp"
+#include "passes/draw_constants.hpp"
 #include "passes/render_target.hpp"
 #include "passes/scene_vertex_input.hpp"
 #include "rendergraph/executor/pass_context.hpp"
@@ -92,21 +93,15 @@ GbufferOutputs GbufferPass::add(rg::RenderGraph& graph, const GbufferInputs& in)
         const VkBuffer camera = pc.buffer(d.in.camera).handle();
         const VkBuffer materials = pc.buffer(d.in.materials).handle();
 
-        for (const DrawItem& item : d.in.draws->items) {
+        for (uint32_t draw_index = 0; draw_index < d.in.draws->items.size(); ++draw_index) {
+          const DrawItem& item = d.in.draws->items[draw_index];
           core::DescriptorWriter writer(layout_);
           writer.buffer(0, camera).buffer(1, materials);
           for (uint32_t slot = 0; slot < DrawItem::k_texture_slots; ++slot)
             writer.image(k_first_texture_binding + slot, item.texture_views[slot],
                          VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, item.texture_samplers[slot]);
           writer.push(pc.context(), cmd, VK_PIPELINE_BIND_POINT_GRAPHICS);
-          gpu::DrawConstants constants{};
-          constants.world = item.world;
-          const glm::mat3 normal = glm::transpose(glm::inverse(glm::mat3(item.world)));
-          // Rows of the normal matrix (the shader rebuilds it with transpose()).
-          constants.normal_row0 = glm::vec4(normal[0][0], normal[1][0], normal[2][0], 0.0f);
-          constants.normal_row1 = glm::vec4(normal[0][1], normal[1][1], normal[2][1], 0.0f);
-          constants.normal_row2 = glm::vec4(normal[0][2], normal[1][2], normal[2][2], 0.0f);
-          constants.material = glm::uvec4(item.material, 0, 0, 0);
+          const gpu::DrawConstants constants = draw_constants(item, draw_index);
           vkCmdPushConstants(cmd, layout_.handle(), layout_.push_constant_stages(), 0, sizeof(constants), &constants);
           // glTF front faces are counter-clockwise; a mirrored transform reverses them.
           vkCmdSetCullMode(cmd, item.double_sided ? VK_CULL_MODE_NONE : VK_CULL_MODE_BACK_BIT);

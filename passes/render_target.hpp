@@ -19,6 +19,13 @@ inline VkRenderingAttachmentInfo color_attachment(VkImageView view, bool clear, 
   return a;
 }
 
+/// A color attachment whose contents are kept and blended onto.
+inline VkRenderingAttachmentInfo blend_attachment(VkImageView view) {
+  VkRenderingAttachmentInfo a = color_attachment(view, false);
+  a.loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;
+  return a;
+}
+
 /// Sets a full-image viewport (y down, depth 0..1) and scissor.
 inline void set_viewport(VkCommandBuffer cmd, uint32_t width, uint32_t height) {
   VkViewport viewport{0.0f, 0.0f, static_cast<float>(width), static_cast<float>(height), 0.0f, 1.0f};

@@ -3,4 +3,4 @@ skyglass_library(skyglass_renderer STATIC
   gpu_scene.cpp
   renderer.cpp
 )
-target_link_libraries(skyglass_renderer PUBLIC skyglass_lighting_passes skyglass_passes skyglass_scene skyglass_core)
+target_link_libraries(skyglass_renderer PUBLIC skyglass_lighting_passes skyglass_transparency_passes skyglass_passes skyglass_scene skyglass_core)

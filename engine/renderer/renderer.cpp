@@ -4,6 +4,7 @@
 #include "engine/core/context.hpp"
 #include "shaders/shared/gpu_types.hpp"
 #include "shaders/shared/lighting_types.hpp"
+#include "passes/transparency/make_transparency.hpp"
 
 #include <cmath>
 
@@ -79,7 +80,7 @@ void Renderer::ensure_readback(uint32_t width, uint32_t height) {
   readback_height_ = height;
 }
 
-void Renderer::declare_frame(rg::RenderGraph& graph, const FrameSettings& s) {
+void Renderer::declare_frame(rg::RenderGraph& graph, const FrameSettings& s, const glm::vec3& camera_position) {
   const auto buffer_desc = [](const core::Buffer& b) { return rg::BufferDesc{b.size()}; };
   const rg::BufferHandle camera = graph.import_buffer("camera", buffer_desc(camera_ubo_), k_host_written);
   const rg::BufferHandle vertices = graph.import_buffer("scene.vertices", buffer_desc(scene_->vertices()), k_uploaded);
@@ -89,15 +90,36 @@ void Renderer::declare_frame(rg::RenderGraph& graph, const FrameSettings& s) {
   passes::GbufferInputs in{camera, vertices, indices, materials, &scene_->opaque_draws(), s.width, s.height};
   const passes::GbufferOutputs gbuffer = gbuffer_.add(graph, in);
   passes::LightingOutputs lit;
+  passes::TransparencyInputs transparent;
   if (s.lighting == LightingMode::Atmosphere) {
     const rg::BufferHandle atmo_lighting = graph.import_buffer(
         "atmospheric_lighting", buffer_desc(atmospheric_lighting_ubo_), k_host_written);
     const passes::atmosphere::LutHandles luts = luts_.add(graph);
     lit = atmospheric_lighting_.add(graph, gbuffer, camera, atmo_lighting, luts, luts_.sampler().handle(), s.width,
                                     s.height);
+    transparent.lighting = atmo_lighting;
+    transparent.atmosphere = true;
+    transparent.luts = luts;
+    transparent.lut_sampler = luts_.sampler().handle();
   } else {
     const rg::BufferHandle lighting = graph.import_buffer("lighting", buffer_desc(lighting_ubo_), k_host_written);
     lit = lighting_.add(graph, gbuffer, camera, lighting, s.width, s.height);
+    transparent.lighting = lighting;
+  }
+  // Only a scene with BLEND draws gets a transparency technique in its graph.
+  if (!scene_->blend_draws().items.empty()) {
+    ensure_transparency(s.transparency);
+    transparent.camera = camera;
+    transparent.vertices = vertices;
+    transparent.indices = indices;
+    transparent.materials = materials;
+    transparent.radiance = lit.radiance;
+    transparent.depth = gbuffer.depth;
+    transparent.draws = &scene_->blend_draws();
+    transparent.camera_position = camera_position;
+    transparent.width = s.width;
+    transparent.height = s.height;
+    lit.radiance = transparency_->add(graph, transparent);
   }
   const glm::vec3 scale = channel_scale(s);
   const rg::BufferHandle exposure = exposure_.add(
@@ -116,6 +138,34 @@ rg::CompiledGraph Renderer::compile(const rg::RenderGraph& graph) {
   rg::CompileResult result = rg::compile(graph, executor_.compile_context(graph));
   if (!result.ok()) throw std::logic_error("frame graph does not compile:\n" + result.error_text());
   return std::move(*result.graph);
+}
+
+void Renderer::import_resources(const FrameSettings& s) {
+  rg::ResourcePool& pool = executor_.pool();
+  pool.import_buffer("camera", camera_ubo_);
+  pool.import_buffer("lighting", lighting_ubo_);
+  pool.import_buffer("atmospheric_lighting", atmospheric_lighting_ubo_);
+  if (s.lighting == LightingMode::Atmosphere) luts_.import_into(pool);
+  pool.import_buffer("scene.vertices", scene_->vertices());
+  pool.import_buffer("scene.indices", scene_->indices());
+  pool.import_buffer("scene.materials", scene_->materials());
+  pool.import_buffer("readback.radiance", readback_radiance_);
+  pool.import_buffer("readback.distance", readback_distance_);
+  pool.import_buffer("readback.ldr", readback_ldr_);
+  if (transparency_ && !scene_->blend_draws().items.empty()) transparency_->import_into(pool);
+}
+
+void Renderer::ensure_transparency(const passes::TransparencySettings& t) {
+  const bool same = transparency_ && t.technique == transparency_settings_.technique &&
+                    t.list_depth == transparency_settings_.list_depth &&
+                    t.list_rounds == transparency_settings_.list_rounds &&
+                    t.initial_nodes_per_pixel == transparency_settings_.initial_nodes_per_pixel &&
+                    t.pool_budget_bytes == transparency_settings_.pool_budget_bytes &&
+                    t.rerender_on_overflow == transparency_settings_.rerender_on_overflow;
+  if (same) return;
+  transparency_.reset();  // free the old technique's memory first
+  transparency_ = passes::make_transparency(ctx_, t);
+  transparency_settings_ = t;
 }
 
 Frame Renderer::render(const scene::ViewSetup& view, const FrameSettings& s) {
@@ -154,24 +204,23 @@ Frame Renderer::render(const scene::ViewSetup& view, const FrameSettings& s) {
     std::memcpy(atmospheric_lighting_ubo_.mapped(), &atmo, sizeof(atmo));
   }
 
-  rg::RenderGraph graph;
-  declare_frame(graph, s);
-  const rg::CompiledGraph compiled = compile(graph);
-
-  rg::ResourcePool& pool = executor_.pool();
-  pool.import_buffer("camera", camera_ubo_);
-  pool.import_buffer("lighting", lighting_ubo_);
-  pool.import_buffer("atmospheric_lighting", atmospheric_lighting_ubo_);
-  if (s.lighting == LightingMode::Atmosphere) luts_.import_into(pool);
-  pool.import_buffer("scene.vertices", scene_->vertices());
-  pool.import_buffer("scene.indices", scene_->indices());
-  pool.import_buffer("scene.materials", scene_->materials());
-  pool.import_buffer("readback.radiance", readback_radiance_);
-  pool.import_buffer("readback.distance", readback_distance_);
-  pool.import_buffer("readback.ldr", readback_ldr_);
-
   Frame frame;
-  frame.stats = executor_.execute(graph, compiled, rg::ExecuteOptions{s.time_each_pass});
+  frame.has_transparency = !scene_->blend_draws().items.empty();
+  if (frame.has_transparency) {
+    ensure_transparency(s.transparency);
+    transparency_->begin_frame();
+  }
+  // A linked-list frame whose fragments overflowed the pool is rendered again
+  // into the grown pool (same inputs, so the same image with every fragment).
+  for (uint32_t attempt = 0;; ++attempt) {
+    rg::RenderGraph graph;
+    declare_frame(graph, s, view.position);
+    const rg::CompiledGraph compiled = compile(graph);
+    import_resources(s);
+    frame.stats = executor_.execute(graph, compiled, rg::ExecuteOptions{s.time_each_pass});
+    if (!frame.has_transparency || !transparency_->after_frame() || attempt >= 3) break;
+  }
+  if (frame.has_transparency) frame.transparency = transparency_->stats();
   frame.width = s.width;
   frame.height = s.height;
   frame.radiance_units = s.lighting == LightingMode::Atmosphere ? "W m^-2 sr^-1 nm^-1" : "relative";
@@ -191,7 +240,7 @@ std::string Renderer::graph_dot(const FrameSettings& settings) {
   ensure_readback(settings.width, settings.height);
   if (settings.lighting == LightingMode::Atmosphere) configure_atmosphere(settings);
   rg::RenderGraph graph;
-  declare_frame(graph, settings);
+  declare_frame(graph, settings, glm::vec3(0.0f));
   return compile(graph).to_dot(graph);
 }
 

@@ -15,6 +15,7 @@
 #include "passes/gbuffer_pass.hpp"
 #include "passes/readback_pass.hpp"
 #include "passes/tonemap_pass.hpp"
+#include "passes/transparency/transparency.hpp"
 #include "rendergraph/compiled_graph.hpp"
 #include "rendergraph/executor/executor.hpp"
 
@@ -50,6 +51,8 @@ struct FrameSettings {
   double altitude_offset_m = 0.0;  ///< world y = 0 is this altitude above the ground
   bool sun_disc = true;
   bool time_each_pass = false;  ///< exact per-pass wall-clock times (one submit per pass)
+  /// How BLEND materials are drawn; a scene without any adds no transparency pass.
+  passes::TransparencySettings transparency;
 };
 
 struct Frame {
@@ -62,7 +65,9 @@ struct Frame {
   /// at the wavelengths named by `wavelengths_nm`).
   std::string radiance_units;
   std::string wavelengths_nm;
-  rg::FrameStats stats;
+  rg::FrameStats stats;  ///< of the final render (a frame re-rendered after a pool overflow reports the last)
+  bool has_transparency = false;  ///< the scene had BLEND draws, so a transparency technique ran
+  passes::TransparencyStats transparency;
 };
 
 class Renderer {
@@ -77,11 +82,13 @@ class Renderer {
   std::string graph_dot(const FrameSettings& settings);
 
  private:
-  void declare_frame(rg::RenderGraph& graph, const FrameSettings& settings);
+  void declare_frame(rg::RenderGraph& graph, const FrameSettings& settings, const glm::vec3& camera_position);
   void configure_atmosphere(const FrameSettings& settings);
   glm::vec3 channel_scale(const FrameSettings& settings) const;
   rg::CompiledGraph compile(const rg::RenderGraph& graph);
   void ensure_readback(uint32_t width, uint32_t height);
+  void ensure_transparency(const passes::TransparencySettings& settings);
+  void import_resources(const FrameSettings& settings);
 
   core::Context& ctx_;
   passes::GbufferPass gbuffer_;
@@ -95,6 +102,8 @@ class Renderer {
   passes::ReadbackPass readback_;
   rg::Executor executor_;
   std::unique_ptr<GpuScene> scene_;
+  std::unique_ptr<passes::TransparencyNode> transparency_;
+  passes::TransparencySettings transparency_settings_;
   core::Buffer camera_ubo_;
   core::Buffer lighting_ubo_;
   core::Buffer atmospheric_lighting_ubo_;

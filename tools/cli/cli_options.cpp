@@ -1,5 +1,7 @@
 #include "tools/cli/cli_options.hpp"
 
+#include "passes/transparency/transparency.hpp"
+
 #include <charconv>
 #include <cmath>
 
@@ -48,6 +50,7 @@ std::string usage() {
          "                  [--atmosphere on|off] [--sun-elevation DEG --sun-azimuth DEG |\n"
          "                   --time ISO8601 --lat DEG --lon DEG] [--visibility-km X] [--altitude-offset M]\n"
          "                  [--eye X,Y,Z --look-at X,Y,Z [--fov DEG]] [--orders N] [--lut-fp32]\n"
+         "                  [--transparency forward|wboit|linked-list|reference] [--list-depth K]\n"
          "  skyglass graph  --scene PATH.gltf|.glb --dot FILE.dot [--width W --height H]\n"
          "  skyglass sky    --in QUERIES.csv --out RESULT.csv [--orders N] [--lut-fp32] [--visibility-km X]\n"
          "  skyglass stats  --scene PATH.gltf|.glb|.json [--view NAME] [--camera N] [--width W --height H]\n"
@@ -102,6 +105,13 @@ Options parse_options(const std::vector<std::string>& args) {
     else if (flag == "--view") o.view = value();
     else if (flag == "--frames") o.frames = parse_uint(flag, value(), 1, 100000);
     else if (flag == "--timings") o.timings = true;
+    else if (flag == "--transparency") {
+      o.transparency = value();
+      if (!passes::parse_technique(o.transparency))
+        throw UsageError("--transparency expects forward, wboit, linked-list or reference, got '" + o.transparency +
+                         "'");
+    }
+    else if (flag == "--list-depth") o.list_depth = parse_uint(flag, value(), 1, 64);
     else throw UsageError("unknown option '" + flag + "' for '" + o.command + "'");
   }
   if (o.command == "sky") {

@@ -44,6 +44,9 @@ struct Options {
   std::optional<uint32_t> orders;  ///< --orders N: scattering orders of the atmosphere LUTs
   bool fp32_luts = false;          ///< --lut-fp32: RGBA32F scattering tables
   std::string sky_in, sky_out;     ///< sky: --in QUERIES.csv --out RESULT.csv
+  /// --transparency forward|wboit|linked-list|reference: how BLEND materials are drawn.
+  std::string transparency = "linked-list";
+  uint32_t list_depth = 16;        ///< --list-depth K: linked-list fragments kept sorted per pixel
 };
 
 /// Parses argv (without the program name). Throws UsageError with a message

@@ -111,8 +111,22 @@ int print_stats(const scene::SceneFile& f, const cli::Options& o) {
             << "  visible draws          " << c.draws << " of " << f.scene.draws.size() << "\n"
             << "  visible triangles      " << c.triangles << "\n"
             << "  visible vertices       " << c.vertices << "\n"
-            << "  transparent draws      " << c.blend_draws << " (" << c.blend_triangles << " triangles)\n"
-            << "  transparent fragments  n/a (counted by the transparency pass, not built yet)\n";
+            << "  transparent draws      " << c.blend_draws << " (" << c.blend_triangles << " triangles)\n";
+  if (c.blend_draws == 0) {
+    std::cout << "  transparent fragments  0\n";
+    return 0;
+  }
+  // Fragments are counted by rendering the view once with the linked list
+  // (plain lighting: the count does not depend on it).
+  core::Context ctx(core::ContextOptions::from_environment());
+  renderer::Renderer r(ctx);
+  r.load_scene(f.scene);
+  renderer::FrameSettings settings;
+  settings.width = o.width;
+  settings.height = o.height;
+  const renderer::Frame frame = r.render(view, settings);
+  std::cout << "  transparent fragments  " << frame.transparency.fragments << " (" << frame.transparency.lost
+            << " lost, measured by the linked-list insert pass)\n";
   return 0;
 }
 
@@ -143,6 +157,8 @@ renderer::FrameSettings frame_settings(const cli::Options& o) {
   s.altitude_offset_m = o.altitude_offset_m;
   if (o.orders) s.luts.orders = *o.orders;
   s.luts.fp32_scattering = o.fp32_luts;
+  s.transparency.technique = *passes::parse_technique(o.transparency);
+  s.transparency.list_depth = o.list_depth;
   return s;
 }
 
@@ -187,6 +203,15 @@ int run(const cli::Options& o) {
       report.add(frame.stats);
     }
     std::cout << report.format(o.width, o.height);
+  }
+  if (frame.has_transparency) {
+    const passes::TransparencyStats& t = frame.transparency;
+    std::cerr << "skyglass: transparency " << t.technique;
+    if (t.capacity_nodes > 0)
+      std::cerr << ": " << t.fragments << " fragments, " << t.lost << " lost, " << t.merged << " merged beyond K, pool "
+                << t.capacity_nodes << " nodes (" << double(t.pool_bytes) / (1024.0 * 1024.0) << " MiB, "
+                << int(t.occupancy * 100.0 + 0.5) << " % used), " << t.renders << " render(s)";
+    std::cerr << "\n";
   }
   std::map<std::string, std::string> attributes = {
       {"skyglassRadianceUnits", frame.radiance_units},

@@ -1,0 +1,233 @@
+#include "passes/transparency/list_transparency.hpp"
+
+#include "engine/core/context.hpp"
+#include "engine/core/image.hpp"
+#include "engine/core/transfer.hpp"
+#include "passes/deferred_lighting_pass.hpp"
+#include "passes/render_target.hpp"
+#include "passes/transparency/composite_blend.hpp"
+#include "rendergraph/executor/pass_context.hpp"
+#include "rendergraph/executor/resource_pool.hpp"
+#include "shaders/shared/transparency_types.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstring>
+#include <stdexcept>
+
+namespace skyglass::passes {
+namespace {
+
+constexpr VkDeviceSize k_guard_bytes = 256;
+constexpr uint32_t k_guard_word = 0x5eed5eedu;
+
+// Scene buffers and host-written uniforms need no barrier before the frame.
+constexpr rg::ResourceState k_ready{VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE, VK_IMAGE_LAYOUT_UNDEFINED};
+constexpr rg::ResourceState k_host_written{VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_WRITE_BIT,
+                                           VK_IMAGE_LAYOUT_UNDEFINED};
+constexpr rg::ResourceState k_host_read{VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT,
+                                        VK_IMAGE_LAYOUT_UNDEFINED};
+
+std::vector<core::DescriptorBinding> insert_bindings() {
+  constexpr VkShaderStageFlags fs = VK_SHADER_STAGE_FRAGMENT_BIT;
+  constexpr uint32_t first = TransparentGeometry::k_first_extra_binding;
+  return {{first, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, fs},
+          {first + 1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, fs},
+          {first + 2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, fs}};
+}
+
+}  // namespace
+
+ListTransparency::ListTransparency(core::Context& ctx, bool reference, const TransparencySettings& settings)
+    : ctx_(ctx),
+      reference_(reference),
+      settings_(settings),
+      geometry_(ctx, TransparentGeometryDesc{reference ? "transparency.reference" : "transparency.linked_list",
+                                             reference ? "transparent_reference_insert" : "transparent_list_insert",
+                                             {},
+                                             {},
+                                             insert_bindings()}),
+      resolve_layout_(ctx, reference ? "transparency.reference.resolve" : "transparency.linked_list.resolve",
+                      {{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_FRAGMENT_BIT},
+                       {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_FRAGMENT_BIT},
+                       {2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_FRAGMENT_BIT}}),
+      counters_(ctx, LIST_COUNTER_COUNT * sizeof(uint32_t),
+                VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT, core::MemoryUsage::Readback,
+                "list.counters"),
+      uniforms_(ctx, sizeof(gpu::ListUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, core::MemoryUsage::Upload,
+                "list.uniforms") {
+  if (!ctx.has_feature_buffer_device_address())
+    throw std::runtime_error("the " + std::string(reference ? "reference" : "linked-list") +
+                             " transparency needs the bufferDeviceAddress feature, which device '" +
+                             ctx.info().name + "' lacks; use --transparency wboit or forward");
+  if (settings.list_depth < 1 || settings.list_depth > 64)
+    throw std::invalid_argument("linked-list depth K must be in 1..64, got " + std::to_string(settings.list_depth));
+  if (settings.list_rounds < 1 || settings.list_rounds > 1024)
+    throw std::invalid_argument("linked-list rounds must be in 1..1024, got " + std::to_string(settings.list_rounds));
+  core::GraphicsPipelineDesc desc;
+  desc.name = reference ? "transparency.reference.resolve" : "transparency.linked_list.resolve";
+  desc.vertex_shader = "fullscreen.vert";
+  desc.fragment_shader = reference ? "transparent_reference_resolve.frag" : "transparent_list_resolve.frag";
+  desc.color_formats = {DeferredLightingPass::k_radiance_format};
+  desc.blend = {blend_under_transmittance()};
+  if (!reference) desc.fragment_constants = {settings.list_depth, settings.list_rounds};
+  resolve_ = core::Pipeline(ctx, resolve_layout_, desc);
+  stats_.technique = reference ? "reference" : "linked-list";
+}
+
+uint32_t ListTransparency::node_bytes() const { return reference_ ? LIST_NODE_FP32_BYTES : LIST_NODE_BYTES; }
+
+void ListTransparency::allocate_pool(uint64_t capacity) {
+  pool_ = core::Buffer();  // free the old pool first: the budget counts one pool
+  const VkDeviceSize bytes = capacity * node_bytes() + k_guard_bytes;
+  pool_ = core::Buffer(ctx_, bytes,
+                       VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT |
+                           VK_BUFFER_USAGE_TRANSFER_SRC_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                       core::MemoryUsage::DeviceLocal, stats_.technique + ".pool");
+  std::vector<uint32_t> guard(k_guard_bytes / sizeof(uint32_t), k_guard_word);
+  core::upload_buffer(ctx_, pool_, std::as_bytes(std::span(guard)), capacity * node_bytes());
+  pool_capacity_ = capacity;
+}
+
+void ListTransparency::ensure_buffers(uint32_t width, uint32_t height) {
+  if (!sizer_) {
+    const uint64_t pixels = uint64_t(width) * height;
+    const uint64_t budget_nodes = std::min<uint64_t>(settings_.pool_budget_bytes / node_bytes(), 0xfffffffeull);
+    sizer_ = std::make_unique<FragmentPoolSizer>(
+        uint64_t(std::ceil(double(settings_.initial_nodes_per_pixel) * double(pixels))), budget_nodes,
+        std::min<uint64_t>(4096, budget_nodes));
+  }
+  if (!pool_.handle() || pool_capacity_ != sizer_->capacity()) allocate_pool(sizer_->capacity());
+  if (width != width_ || height != height_) {
+    heads_ = core::Buffer(ctx_, VkDeviceSize(width) * height * sizeof(uint32_t),
+                          VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                          core::MemoryUsage::DeviceLocal, "list.heads");
+    width_ = width;
+    height_ = height;
+  }
+  gpu::ListUniforms u{};
+  const VkDeviceAddress address = pool_.device_address();
+  u.pool = glm::uvec4(uint32_t(address), uint32_t(address >> 32), uint32_t(pool_capacity_), width);
+  u.params = glm::uvec4(height, settings_.list_depth, reference_ ? 1u : 0u, 0u);
+  std::memcpy(uniforms_.mapped(), &u, sizeof(u));
+}
+
+rg::ImageHandle ListTransparency::add(rg::RenderGraph& graph, const TransparencyInputs& in) {
+  ensure_buffers(in.width, in.height);
+  const std::string prefix = reference_ ? "reference" : "list";
+  const rg::BufferHandle heads = graph.import_buffer(prefix + ".heads", {heads_.size()}, k_ready);
+  const rg::BufferHandle counters = graph.import_buffer(prefix + ".counters", {counters_.size()}, k_ready, k_host_read);
+  const rg::BufferHandle uniforms = graph.import_buffer(prefix + ".uniforms", {uniforms_.size()}, k_host_written);
+  const rg::BufferHandle pool = graph.import_buffer(prefix + ".pool", {pool_.size()}, k_ready);
+
+  struct Clear {
+    rg::BufferHandle heads, counters;
+  };
+  const Clear& clear = graph.add_pass<Clear>(
+      prefix + ".clear", rg::PassType::Transfer,
+      [&](rg::PassBuilder& b, Clear& d) {
+        d.heads = b.write(heads, rg::Access::TransferDst);
+        d.counters = b.write(counters, rg::Access::TransferDst);
+      },
+      [](const Clear& d, rg::PassContext& pc) {
+        vkCmdFillBuffer(pc.cmd(), pc.buffer(d.heads).handle(), 0, VK_WHOLE_SIZE, LIST_END);
+        vkCmdFillBuffer(pc.cmd(), pc.buffer(d.counters).handle(), 0, VK_WHOLE_SIZE, 0u);
+      });
+
+  struct Insert {
+    TransparencyInputs in;
+    std::vector<uint32_t> order;
+    rg::BufferHandle heads, counters, uniforms, pool;
+  };
+  const Insert& insert = graph.add_pass<Insert>(
+      prefix + ".insert", rg::PassType::Graphics,
+      [&](rg::PassBuilder& b, Insert& d) {
+        d.in = geometry_.declare(b, in);
+        d.order = scene_order(*in.draws);
+        d.uniforms = b.read(uniforms, rg::Access::UniformBuffer, rg::Stage::Fragment);
+        d.heads = b.write(clear.heads, rg::Access::StorageBufferWrite, rg::Stage::Fragment);
+        d.counters = b.write(clear.counters, rg::Access::StorageBufferWrite, rg::Stage::Fragment);
+        d.pool = b.write(pool, rg::Access::StorageBufferWrite, rg::Stage::Fragment);
+      },
+      [this](const Insert& d, rg::PassContext& pc) {
+        constexpr uint32_t first = TransparentGeometry::k_first_extra_binding;
+        geometry_.draw(pc, d.in, {}, d.order, [&](core::DescriptorWriter& w) {
+          w.buffer(first, pc.buffer(d.uniforms).handle())
+              .buffer(first + 1, pc.buffer(d.heads).handle())
+              .buffer(first + 2, pc.buffer(d.counters).handle());
+        });
+      });
+
+  struct Resolve {
+    rg::BufferHandle heads, counters, uniforms, pool;
+    rg::ImageHandle radiance;
+    uint32_t width = 0, height = 0;
+  };
+  const Resolve& resolve = graph.add_pass<Resolve>(
+      prefix + ".resolve", rg::PassType::Graphics,
+      [&](rg::PassBuilder& b, Resolve& d) {
+        d.width = in.width;
+        d.height = in.height;
+        d.uniforms = b.read(uniforms, rg::Access::UniformBuffer, rg::Stage::Fragment);
+        d.heads = b.read(insert.heads, rg::Access::StorageBufferRead, rg::Stage::Fragment);
+        d.pool = b.read(insert.pool, rg::Access::StorageBufferRead, rg::Stage::Fragment);
+        d.counters = b.write(insert.counters, rg::Access::StorageBufferWrite, rg::Stage::Fragment);
+        d.radiance = b.write(in.radiance, rg::Access::ColorAttachmentBlend);
+      },
+      [this](const Resolve& d, rg::PassContext& pc) {
+        VkCommandBuffer cmd = pc.cmd();
+        std::array colors{blend_attachment(pc.image(d.radiance).view())};
+        begin_fullscreen(cmd, colors, d.width, d.height);
+        resolve_.bind(cmd);
+        core::DescriptorWriter(resolve_layout_)
+            .buffer(0, pc.buffer(d.uniforms).handle())
+            .buffer(1, pc.buffer(d.heads).handle())
+            .buffer(2, pc.buffer(d.counters).handle())
+            .push(pc.context(), cmd, VK_PIPELINE_BIND_POINT_GRAPHICS);
+        vkCmdDraw(cmd, 3, 1, 0, 0);
+        vkCmdEndRendering(cmd);
+      });
+  return resolve.radiance;
+}
+
+void ListTransparency::import_into(rg::ResourcePool& pool) const {
+  const std::string prefix = reference_ ? "reference" : "list";
+  pool.import_buffer(prefix + ".heads", heads_);
+  pool.import_buffer(prefix + ".counters", counters_);
+  pool.import_buffer(prefix + ".uniforms", uniforms_);
+  pool.import_buffer(prefix + ".pool", pool_);
+}
+
+bool ListTransparency::after_frame() {
+  uint32_t counters[LIST_COUNTER_COUNT];
+  std::memcpy(counters, counters_.mapped(), sizeof(counters));
+  const uint64_t requested = counters[LIST_COUNTER_ALLOCATED];
+  const uint64_t rendered_capacity = pool_capacity_;
+  stats_.fragments = requested;
+  stats_.lost = requested > rendered_capacity ? requested - rendered_capacity : 0;
+  stats_.merged = counters[LIST_COUNTER_MERGED];
+  stats_.capacity_nodes = rendered_capacity;
+  stats_.pool_bytes = pool_.size();
+  stats_.memory_bytes = pool_.size() + heads_.size() + counters_.size() + uniforms_.size();
+  stats_.occupancy = rendered_capacity ? double(std::min(requested, rendered_capacity)) / double(rendered_capacity) : 0.0;
+  const FragmentPoolDecision decision = sizer_->after_frame(requested);
+  // The pool is resized in the next add(); a lost fragment makes this frame render again.
+  if (decision.rerender && settings_.rerender_on_overflow) {
+    ++stats_.renders;
+    return true;
+  }
+  return false;
+}
+
+bool ListTransparency::guard_intact() const {
+  const std::vector<std::byte> guard = core::read_buffer(ctx_, pool_, pool_capacity_ * node_bytes(), k_guard_bytes);
+  for (size_t i = 0; i + sizeof(uint32_t) <= guard.size(); i += sizeof(uint32_t)) {
+    uint32_t word;
+    std::memcpy(&word, guard.data() + i, sizeof(word));
+    if (word != k_guard_word) return false;
+  }
+  return true;
+}
+
+}  // namespace skyglass::passes

@@ -1,0 +1,142 @@
+#include "passes/transparency/transparent_geometry.hpp"
+
+#include "engine/core/buffer.hpp"
+#include "engine/core/context.hpp"
+#include "engine/core/image.hpp"
+#include "passes/gbuffer_pass.hpp"
+#include "passes/draw_constants.hpp"
+#include "passes/render_target.hpp"
+#include "passes/scene_vertex_input.hpp"
+#include "rendergraph/executor/pass_context.hpp"
+#include "shaders/shared/gpu_types.hpp"
+
+#include <numeric>
+
+namespace skyglass::passes {
+namespace {
+
+constexpr VkShaderStageFlags k_fragment = VK_SHADER_STAGE_FRAGMENT_BIT;
+
+std::vector<core::DescriptorBinding> bindings(bool atmosphere, const std::vector<core::DescriptorBinding>& extra) {
+  std::vector<core::DescriptorBinding> b{
+      {0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_VERTEX_BIT | k_fragment},
+      {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, k_fragment}};
+  for (uint32_t slot = 0; slot < DrawItem::k_texture_slots; ++slot)
+    b.push_back({GbufferPass::k_first_texture_binding + slot, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, k_fragment});
+  b.push_back({7, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, k_fragment});
+  if (atmosphere) {
+    b.push_back({8, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, k_fragment});
+    for (uint32_t i = 9; i <= 12; ++i) b.push_back({i, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, k_fragment});
+  }
+  b.insert(b.end(), extra.begin(), extra.end());
+  return b;
+}
+
+core::Pipeline make_pipeline(core::Context& ctx, const core::PipelineLayout& layout, const TransparentGeometryDesc& d,
+                             const char* variant) {
+  core::GraphicsPipelineDesc desc;
+  desc.name = d.name + "." + variant;
+  set_scene_vertex_input(desc);
+  desc.fragment_shader = d.shader_base + "_" + variant + ".frag";
+  desc.depth_test = true;
+  desc.depth_write = false;
+  // Strictly in front of the opaque surface, as the G-buffer's own LESS test.
+  desc.depth_compare = VK_COMPARE_OP_LESS;
+  desc.depth_format = GbufferPass::k_depth_format;
+  desc.color_formats = d.color_formats;
+  desc.blend = d.blend;
+  return core::Pipeline(ctx, layout, desc);
+}
+
+}  // namespace
+
+TransparentGeometry::TransparentGeometry(core::Context& ctx, const TransparentGeometryDesc& desc)
+    : plain_layout_(ctx, desc.name + ".plain", bindings(false, desc.extra_bindings), sizeof(gpu::DrawConstants),
+                    VK_SHADER_STAGE_VERTEX_BIT | k_fragment),
+      atmosphere_layout_(ctx, desc.name + ".atmosphere", bindings(true, desc.extra_bindings),
+                         sizeof(gpu::DrawConstants), VK_SHADER_STAGE_VERTEX_BIT | k_fragment),
+      plain_(make_pipeline(ctx, plain_layout_, desc, "plain")),
+      atmosphere_(make_pipeline(ctx, atmosphere_layout_, desc, "atmosphere")) {}
+
+TransparencyInputs TransparentGeometry::declare(rg::PassBuilder& b, const TransparencyInputs& in) const {
+  TransparencyInputs d = in;
+  d.camera = b.read(in.camera, rg::Access::UniformBuffer, rg::Stage::Vertex | rg::Stage::Fragment);
+  d.vertices = b.read(in.vertices, rg::Access::VertexBuffer);
+  d.indices = b.read(in.indices, rg::Access::IndexBuffer);
+  d.materials = b.read(in.materials, rg::Access::StorageBufferRead, rg::Stage::Fragment);
+  d.lighting = b.read(in.lighting, rg::Access::UniformBuffer, rg::Stage::Fragment);
+  if (in.atmosphere) {
+    d.luts.uniforms = b.read(in.luts.uniforms, rg::Access::UniformBuffer, rg::Stage::Fragment);
+    d.luts.transmittance = b.read(in.luts.transmittance, rg::Access::Sampled, rg::Stage::Fragment);
+    d.luts.scattering = b.read(in.luts.scattering, rg::Access::Sampled, rg::Stage::Fragment);
+    d.luts.single_mie = b.read(in.luts.single_mie, rg::Access::Sampled, rg::Stage::Fragment);
+    d.luts.irradiance = b.read(in.luts.irradiance, rg::Access::Sampled, rg::Stage::Fragment);
+  }
+  d.depth = b.read(in.depth, rg::Access::DepthAttachmentRead);
+  return d;
+}
+
+void TransparentGeometry::draw(rg::PassContext& pc, const TransparencyInputs& in,
+                               std::span<const VkRenderingAttachmentInfo> colors, std::span<const uint32_t> order,
+                               const std::function<void(core::DescriptorWriter&)>& extra) const {
+  VkCommandBuffer cmd = pc.cmd();
+  VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+  depth.imageView = pc.image(in.depth).view();
+  depth.imageLayout = pc.layout(in.depth);
+  depth.loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;
+  depth.storeOp = VK_ATTACHMENT_STORE_OP_NONE;  // read only: nothing to store
+  VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
+  rendering.renderArea = {{0, 0}, {in.width, in.height}};
+  rendering.layerCount = 1;
+  rendering.colorAttachmentCount = static_cast<uint32_t>(colors.size());
+  rendering.pColorAttachments = colors.data();
+  rendering.pDepthAttachment = &depth;
+  vkCmdBeginRendering(cmd, &rendering);
+  set_viewport(cmd, in.width, in.height);
+
+  const core::Pipeline& pipeline = in.atmosphere ? atmosphere_ : plain_;
+  const core::PipelineLayout& layout = in.atmosphere ? atmosphere_layout_ : plain_layout_;
+  pipeline.bind(cmd);
+  const VkBuffer vertex_buffer = pc.buffer(in.vertices).handle();
+  const VkDeviceSize zero = 0;
+  vkCmdBindVertexBuffers(cmd, 0, 1, &vertex_buffer, &zero);
+  vkCmdBindIndexBuffer(cmd, pc.buffer(in.indices).handle(), 0, VK_INDEX_TYPE_UINT32);
+
+  for (const uint32_t index : order) {
+    const DrawItem& item = in.draws->items.at(index);
+    core::DescriptorWriter writer(layout);
+    writer.buffer(0, pc.buffer(in.camera).handle())
+        .buffer(1, pc.buffer(in.materials).handle())
+        .buffer(7, pc.buffer(in.lighting).handle());
+    for (uint32_t slot = 0; slot < DrawItem::k_texture_slots; ++slot)
+      writer.image(GbufferPass::k_first_texture_binding + slot, item.texture_views[slot],
+                   VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, item.texture_samplers[slot]);
+    if (in.atmosphere) {
+      const auto lut = [&](uint32_t binding, rg::ImageHandle h) {
+        writer.image(binding, pc.image(h).view(), pc.layout(h), in.lut_sampler);
+      };
+      writer.buffer(8, pc.buffer(in.luts.uniforms).handle());
+      lut(9, in.luts.transmittance);
+      lut(10, in.luts.scattering);
+      lut(11, in.luts.single_mie);
+      lut(12, in.luts.irradiance);
+    }
+    if (extra) extra(writer);
+    writer.push(pc.context(), cmd, VK_PIPELINE_BIND_POINT_GRAPHICS);
+
+    const gpu::DrawConstants constants = draw_constants(item, index);
+    vkCmdPushConstants(cmd, layout.handle(), layout.push_constant_stages(), 0, sizeof(constants), &constants);
+    vkCmdSetCullMode(cmd, item.double_sided ? VK_CULL_MODE_NONE : VK_CULL_MODE_BACK_BIT);
+    vkCmdSetFrontFace(cmd, item.flips_winding ? VK_FRONT_FACE_CLOCKWISE : VK_FRONT_FACE_COUNTER_CLOCKWISE);
+    vkCmdDrawIndexed(cmd, item.index_count, 1, item.first_index, item.vertex_offset, 0);
+  }
+  vkCmdEndRendering(cmd);
+}
+
+std::vector<uint32_t> scene_order(const DrawList& draws) {
+  std::vector<uint32_t> order(draws.items.size());
+  std::iota(order.begin(), order.end(), 0u);
+  return order;
+}
+
+}  // namespace skyglass::passes

@@ -1,0 +1,55 @@
+#pragma once
+// The part every transparency technique shares: pipelines that draw the BLEND
+// draws with shaders/transparency/transparent_surface.glsl (one per lighting
+// mode), the resources those draws read, and the draw loop. Techniques differ
+// in their fragment shader's output, attachments and blending.
+#include "engine/core/pipeline.hpp"
+#include "passes/transparency/transparency.hpp"
+
+#include <functional>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace skyglass::rg {
+class PassBuilder;
+class PassContext;
+}  // namespace skyglass::rg
+
+namespace skyglass::passes {
+
+struct TransparentGeometryDesc {
+  std::string name;         ///< pipeline names: name + ".plain" / ".atmosphere"
+  std::string shader_base;  ///< fragment shaders shader_base + "_plain.frag" / "_atmosphere.frag"
+  std::vector<VkFormat> color_formats;
+  std::vector<VkPipelineColorBlendAttachmentState> blend;
+  /// The technique's own bindings, from binding 13 on (fragment stage).
+  std::vector<core::DescriptorBinding> extra_bindings;
+};
+
+class TransparentGeometry {
+ public:
+  static constexpr uint32_t k_first_extra_binding = 13;
+
+  TransparentGeometry(core::Context& ctx, const TransparentGeometryDesc& desc);
+
+  /// Declares every read of the draws (scene buffers, lighting, LUTs) and the
+  /// opaque depth as a read-only depth attachment. Returns the inputs with the
+  /// handles the pass may use.
+  TransparencyInputs declare(rg::PassBuilder& b, const TransparencyInputs& in) const;
+
+  /// Begins rendering into `colors` with the opaque depth (test only, no write),
+  /// binds the pipeline of the inputs' lighting mode and draws the BLEND draws in
+  /// `order` (indices into the draw list). `extra` writes the technique's bindings.
+  void draw(rg::PassContext& pc, const TransparencyInputs& in, std::span<const VkRenderingAttachmentInfo> colors,
+            std::span<const uint32_t> order, const std::function<void(core::DescriptorWriter&)>& extra) const;
+
+ private:
+  core::PipelineLayout plain_layout_, atmosphere_layout_;
+  core::Pipeline plain_, atmosphere_;
+};
+
+/// 0, 1, ..., n - 1: the scene's draw order.
+std::vector<uint32_t> scene_order(const DrawList& draws);
+
+}  // namespace skyglass::passes
