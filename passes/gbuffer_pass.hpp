@@ -3,7 +3,7 @@
 // Reads: camera uniforms, vertex/index/material buffers, material textures.
 // Writes: depth (D32), base colour (RGBA8 sRGB), world normal (RGBA16F),
 // material (RGBA8: metallic, roughness, occlusion, unlit) and emitted radiance
-// (RGBA16F), the inputs of every deferred lighting mode. Normal maps,
+// (RGBA32F), the inputs of every deferred lighting mode. Normal maps,
 // KHR_texture_transform and TEXCOORD_1 are resolved here, so lighting never
 // sees a texture.
 #include "engine/core/pipeline.hpp"
@@ -36,7 +36,8 @@ class GbufferPass {
   static constexpr VkFormat k_albedo_format = VK_FORMAT_R8G8B8A8_SRGB;
   static constexpr VkFormat k_normal_format = VK_FORMAT_R16G16B16A16_SFLOAT;
   static constexpr VkFormat k_material_format = VK_FORMAT_R8G8B8A8_UNORM;
-  static constexpr VkFormat k_emissive_format = VK_FORMAT_R16G16B16A16_SFLOAT;
+  // fp32: an unlit material's colour is its output radiance and must come out exactly.
+  static constexpr VkFormat k_emissive_format = VK_FORMAT_R32G32B32A32_SFLOAT;
   /// Binding of MATERIAL_SLOT_BASE_COLOR; the other slots follow in order.
   static constexpr uint32_t k_first_texture_binding = 2;
 

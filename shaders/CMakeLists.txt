@@ -25,8 +25,10 @@ skyglass_compile_shaders(skyglass_shaders
   transparency/transparent_wboit_composite.frag
   transparency/transparent_list_insert_plain.frag
   transparency/transparent_list_insert_atmosphere.frag
-  transparency/transparent_list_resolve.frag
+  transparency/transparent_list_resolve_k8.comp
+  transparency/transparent_list_resolve_k16.comp
+  transparency/transparent_list_resolve_k32.comp
   transparency/transparent_reference_insert_plain.frag
   transparency/transparent_reference_insert_atmosphere.frag
-  transparency/transparent_reference_resolve.frag
+  transparency/transparent_reference_resolve.comp
 )

@@ -27,7 +27,7 @@ layout(location = 5) in vec4 in_color;
 layout(location = 0) out vec4 out_albedo;    // RGBA8_SRGB: linear base colour, a = 1
 layout(location = 1) out vec4 out_normal;    // RGBA16F: world normal, a = 1 marks geometry
 layout(location = 2) out vec4 out_material;  // RGBA8: metallic, roughness, occlusion, unlit
-layout(location = 3) out vec4 out_emissive;  // RGBA16F: emitted radiance (linear), a = 0
+layout(location = 3) out vec4 out_emissive;  // RGBA32F: emitted radiance (linear), a = 0
 
 void main() {
   MaterialData m = materials[draw.material.x];

@@ -62,13 +62,6 @@ Pipeline::Pipeline(Context& ctx, const PipelineLayout& layout, const GraphicsPip
   ShaderModule vs(device_, desc.vertex_shader);
   ShaderModule fs(device_, desc.fragment_shader);
   std::array stages{stage(VK_SHADER_STAGE_VERTEX_BIT, vs.module), stage(VK_SHADER_STAGE_FRAGMENT_BIT, fs.module)};
-  std::vector<VkSpecializationMapEntry> entries;
-  for (uint32_t i = 0; i < desc.fragment_constants.size(); ++i)
-    entries.push_back({i, i * uint32_t(sizeof(uint32_t)), sizeof(uint32_t)});
-  VkSpecializationInfo specialization{static_cast<uint32_t>(entries.size()), entries.data(),
-                                      desc.fragment_constants.size() * sizeof(uint32_t),
-                                      desc.fragment_constants.data()};
-  if (!entries.empty()) stages[1].pSpecializationInfo = &specialization;
 
   VkPipelineVertexInputStateCreateInfo vertex_input{};
 

@@ -28,8 +28,6 @@ struct GraphicsPipelineDesc {
   VkFormat depth_format = VK_FORMAT_UNDEFINED;
   /// One entry per color attachment; empty means "no blending" for all.
   std::vector<VkPipelineColorBlendAttachmentState> blend;
-  /// Fragment-stage specialization constants: entry i sets constant_id i (32-bit each).
-  std::vector<uint32_t> fragment_constants;
 };
 
 struct ComputePipelineDesc {

@@ -78,6 +78,8 @@ class Renderer {
   void load_scene(const scene::Scene& scene);
   /// Renders one frame from `view` and waits for it.
   Frame render(const scene::ViewSetup& view, const FrameSettings& settings);
+  /// The transparency technique of the last frame with BLEND draws (null before one).
+  const passes::TransparencyNode* transparency() const { return transparency_.get(); }
   /// The compiled frame graph for these settings, as Graphviz.
   std::string graph_dot(const FrameSettings& settings);
 

@@ -3,9 +3,6 @@
 #include "engine/core/context.hpp"
 #include "engine/core/image.hpp"
 #include "engine/core/transfer.hpp"
-#include "passes/deferred_lighting_pass.hpp"
-#include "passes/render_target.hpp"
-#include "passes/transparency/composite_blend.hpp"
 #include "rendergraph/executor/pass_context.hpp"
 #include "rendergraph/executor/resource_pool.hpp"
 #include "shaders/shared/transparency_types.hpp"
@@ -49,9 +46,10 @@ ListTransparency::ListTransparency(core::Context& ctx, bool reference, const Tra
                                              {},
                                              insert_bindings()}),
       resolve_layout_(ctx, reference ? "transparency.reference.resolve" : "transparency.linked_list.resolve",
-                      {{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_FRAGMENT_BIT},
-                       {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_FRAGMENT_BIT},
-                       {2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_FRAGMENT_BIT}}),
+                      {{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT},
+                       {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT},
+                       {2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT},
+                       {3, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT}}),
       counters_(ctx, LIST_COUNTER_COUNT * sizeof(uint32_t),
                 VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT, core::MemoryUsage::Readback,
                 "list.counters"),
@@ -61,17 +59,17 @@ ListTransparency::ListTransparency(core::Context& ctx, bool reference, const Tra
     throw std::runtime_error("the " + std::string(reference ? "reference" : "linked-list") +
                              " transparency needs the bufferDeviceAddress feature, which device '" +
                              ctx.info().name + "' lacks; use --transparency wboit or forward");
-  if (settings.list_depth < 1 || settings.list_depth > 64)
-    throw std::invalid_argument("linked-list depth K must be in 1..64, got " + std::to_string(settings.list_depth));
+  if (settings.list_depth != 8 && settings.list_depth != 16 && settings.list_depth != 32)
+    throw std::invalid_argument("linked-list depth K must be 8, 16 or 32, got " + std::to_string(settings.list_depth));
   if (settings.list_rounds < 1 || settings.list_rounds > 1024)
     throw std::invalid_argument("linked-list rounds must be in 1..1024, got " + std::to_string(settings.list_rounds));
-  core::GraphicsPipelineDesc desc;
+  // The resolve is a compute pass: llvmpipe 22.3 mis-executed every list walk
+  // after the first one in a fragment shader (it stopped after one node), while
+  // compute invocations walk the same lists correctly.
+  core::ComputePipelineDesc desc;
   desc.name = reference ? "transparency.reference.resolve" : "transparency.linked_list.resolve";
-  desc.vertex_shader = "fullscreen.vert";
-  desc.fragment_shader = reference ? "transparent_reference_resolve.frag" : "transparent_list_resolve.frag";
-  desc.color_formats = {DeferredLightingPass::k_radiance_format};
-  desc.blend = {blend_under_transmittance()};
-  if (!reference) desc.fragment_constants = {settings.list_depth, settings.list_rounds};
+  desc.shader = reference ? "transparent_reference_resolve.comp"
+                          : "transparent_list_resolve_k" + std::to_string(settings.list_depth) + ".comp";
   resolve_ = core::Pipeline(ctx, resolve_layout_, desc);
   stats_.technique = reference ? "reference" : "linked-list";
 }
@@ -109,7 +107,7 @@ void ListTransparency::ensure_buffers(uint32_t width, uint32_t height) {
   gpu::ListUniforms u{};
   const VkDeviceAddress address = pool_.device_address();
   u.pool = glm::uvec4(uint32_t(address), uint32_t(address >> 32), uint32_t(pool_capacity_), width);
-  u.params = glm::uvec4(height, settings_.list_depth, reference_ ? 1u : 0u, 0u);
+  u.params = glm::uvec4(height, settings_.list_depth, reference_ ? 1u : 0u, settings_.list_rounds);
   std::memcpy(uniforms_.mapped(), &u, sizeof(u));
 }
 
@@ -165,28 +163,26 @@ rg::ImageHandle ListTransparency::add(rg::RenderGraph& graph, const Transparency
     uint32_t width = 0, height = 0;
   };
   const Resolve& resolve = graph.add_pass<Resolve>(
-      prefix + ".resolve", rg::PassType::Graphics,
+      prefix + ".resolve", rg::PassType::Compute,
       [&](rg::PassBuilder& b, Resolve& d) {
         d.width = in.width;
         d.height = in.height;
-        d.uniforms = b.read(uniforms, rg::Access::UniformBuffer, rg::Stage::Fragment);
-        d.heads = b.read(insert.heads, rg::Access::StorageBufferRead, rg::Stage::Fragment);
-        d.pool = b.read(insert.pool, rg::Access::StorageBufferRead, rg::Stage::Fragment);
-        d.counters = b.write(insert.counters, rg::Access::StorageBufferWrite, rg::Stage::Fragment);
-        d.radiance = b.write(in.radiance, rg::Access::ColorAttachmentBlend);
+        d.uniforms = b.read(uniforms, rg::Access::UniformBuffer, rg::Stage::Compute);
+        d.heads = b.read(insert.heads, rg::Access::StorageBufferRead, rg::Stage::Compute);
+        d.pool = b.read(insert.pool, rg::Access::StorageBufferRead, rg::Stage::Compute);
+        d.counters = b.write(insert.counters, rg::Access::StorageBufferWrite, rg::Stage::Compute);
+        d.radiance = b.write(in.radiance, rg::Access::StorageImageReadWrite, rg::Stage::Compute);
       },
       [this](const Resolve& d, rg::PassContext& pc) {
         VkCommandBuffer cmd = pc.cmd();
-        std::array colors{blend_attachment(pc.image(d.radiance).view())};
-        begin_fullscreen(cmd, colors, d.width, d.height);
         resolve_.bind(cmd);
         core::DescriptorWriter(resolve_layout_)
             .buffer(0, pc.buffer(d.uniforms).handle())
             .buffer(1, pc.buffer(d.heads).handle())
             .buffer(2, pc.buffer(d.counters).handle())
-            .push(pc.context(), cmd, VK_PIPELINE_BIND_POINT_GRAPHICS);
-        vkCmdDraw(cmd, 3, 1, 0, 0);
-        vkCmdEndRendering(cmd);
+            .image(3, pc.image(d.radiance).view(), pc.layout(d.radiance))
+            .push(pc.context(), cmd, VK_PIPELINE_BIND_POINT_COMPUTE);
+        vkCmdDispatch(cmd, (d.width + 7) / 8, (d.height + 7) / 8, 1);
       });
   return resolve.radiance;
 }

@@ -9,7 +9,7 @@
 // Uniforms of the list passes (binding 13 of the insert pass, 0 of the resolve).
 struct ListUniforms {
   uvec4 pool;    // xy: node pool device address (lo, hi); z: capacity in nodes; w: image width
-  uvec4 params;  // x: image height; y: nodes per pixel K kept sorted; z: 1 = fp32 nodes; w: unused
+  uvec4 params;  // x: image height; y: K entries sorted per walk; z: 1 = fp32 nodes; w: R walks before the tail merge
 };
 
 // Counters (storage buffer, zeroed each frame; read by the host after it).
@@ -19,9 +19,10 @@ struct ListUniforms {
 #define LIST_COUNTER_COUNT 4
 
 // Node of the linked list (16 bytes): next index, distance (float bits),
-// premultiplied fogged colour and transmittance (1 - alpha) as fp16.
+// premultiplied fogged colour as fp16 and transmittance (1 - alpha) as unorm16:
 //   x next (0xffffffff ends a list), y floatBitsToUint(distance_m),
-//   z packHalf2x16(alpha*c.r, alpha*c.g), w packHalf2x16(alpha*c.b, 1 - alpha)
+//   z packHalf2x16(alpha*c.r, alpha*c.g), w low half fp16 alpha*c.b, high half unorm16 1 - alpha
+// (unorm16 keeps 1 - alpha to 8e-6: an fp16 0.95 is 2e-4 off, which 64 layers compound to 1 %).
 #define LIST_NODE_BYTES 16
 // Node of the reference list (32 bytes): the same first uvec4 (its z/w keep the
 // fp16-packed colour as the tie-break key, so both lists sort alike), then the

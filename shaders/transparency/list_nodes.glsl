@@ -1,18 +1,22 @@
 // Reading the linked lists the insert pass built (transparent_list_insert.glsl).
-// Bindings of the resolve passes (set 0): 0 ListUniforms, 1 heads, 2 counters.
+// Bindings of the resolve passes (compute, set 0): 0 ListUniforms, 1 heads, 2 counters,
+// 3 the lit opaque radiance (rgba32f storage image), composited in place.
 #ifndef SKYGLASS_LIST_NODES_GLSL
 #define SKYGLASS_LIST_NODES_GLSL
 
 #extension GL_EXT_buffer_reference : require
 #extension GL_EXT_buffer_reference_uvec2 : require
 #include "shared/transparency_types.h"
+#include "transparency/list_packing.glsl"
 
 layout(std140, set = 0, binding = 0) uniform ListBlock { ListUniforms list; };
 layout(std430, set = 0, binding = 1) readonly buffer Heads { uint heads[]; };
 layout(std430, set = 0, binding = 2) buffer Counters { uint counters[]; };
 layout(buffer_reference, std430, buffer_reference_align = 16) readonly buffer NodePool { uvec4 nodes[]; };
 
-layout(location = 0) out vec4 out_radiance;  // blended: dst = src.rgb + dst * src.a
+layout(set = 0, binding = 3, rgba32f) uniform image2D radiance;
+
+layout(local_size_x = 8, local_size_y = 8) in;
 
 // The sort order of every list technique: distance, then the packed fp16
 // colour and transmittance bits. It is a total order on distinct fragments, so
@@ -24,9 +28,18 @@ bool key_less(uvec3 a, uvec3 b) {
   return a.z < b.z;
 }
 
-uint list_head() {
-  uvec2 pixel = uvec2(gl_FragCoord.xy);
-  return heads[pixel.y * list.pool.w + pixel.x];
+// The pixel of this invocation; false outside the image.
+bool list_pixel(out uvec2 pixel) {
+  pixel = gl_GlobalInvocationID.xy;
+  return pixel.x < list.pool.w && pixel.y < list.params.x;
+}
+
+uint list_head(uvec2 pixel) { return heads[pixel.y * list.pool.w + pixel.x]; }
+
+// The layers' colour C and transmittance T over the opaque radiance: dst = C + T * dst.
+void composite_over_opaque(uvec2 pixel, vec3 color, float transmittance) {
+  vec4 dst = imageLoad(radiance, ivec2(pixel));
+  imageStore(radiance, ivec2(pixel), vec4(color + transmittance * dst.rgb, dst.a));
 }
 
 #endif

@@ -9,6 +9,7 @@
 #extension GL_EXT_buffer_reference_uvec2 : require
 #include "transparency/transparent_surface.glsl"
 #include "shared/transparency_types.h"
+#include "transparency/list_packing.glsl"
 
 layout(early_fragment_tests) in;
 
@@ -27,7 +28,7 @@ void main() {
   // fp16 range: HDR beyond 65504 (a sun glint) is clamped rather than turned into inf.
   vec3 c = min(f.premultiplied.rgb, vec3(65504.0));
   float t = 1.0 - f.premultiplied.a;
-  uvec4 node = uvec4(next, floatBitsToUint(f.distance_m), packHalf2x16(c.rg), packHalf2x16(vec2(c.b, t)));
+  uvec4 node = uvec4(next, floatBitsToUint(f.distance_m), packHalf2x16(c.rg), pack_blue_transmittance(c.b, t));
   NodePool pool = NodePool(list.pool.xy);
 #ifdef LIST_NODES_FP32
   pool.nodes[2u * index] = node;

@@ -35,6 +35,8 @@ struct ShotOptions {
   float margin = 1.1f;  ///< fraction of the bounds' extent that fills the frame
   /// Towards the sun; by default from over the camera's shoulder.
   std::optional<glm::vec3> sun;
+  /// How BLEND materials are drawn.
+  passes::TransparencySettings transparency;
 };
 
 /// Renders `s` looking at its bounds from `o.from`.

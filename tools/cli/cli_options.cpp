@@ -111,7 +111,11 @@ Options parse_options(const std::vector<std::string>& args) {
         throw UsageError("--transparency expects forward, wboit, linked-list or reference, got '" + o.transparency +
                          "'");
     }
-    else if (flag == "--list-depth") o.list_depth = parse_uint(flag, value(), 1, 64);
+    else if (flag == "--list-depth") {
+      o.list_depth = parse_uint(flag, value(), 8, 32);
+      if (o.list_depth != 8 && o.list_depth != 16 && o.list_depth != 32)
+        throw UsageError("--list-depth expects 8, 16 or 32, got " + std::to_string(o.list_depth));
+    }
     else throw UsageError("unknown option '" + flag + "' for '" + o.command + "'");
   }
   if (o.command == "sky") {

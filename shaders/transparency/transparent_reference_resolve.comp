@@ -1,7 +1,7 @@
 #version 460
 // Reference resolve: the exact oracle. Lists are unbounded (the pool grows
 // until every fragment fits), nodes hold fp32 colour, and the sort is complete:
-// each round scans the whole list for the smallest key above the previous one
+// each walk scans the whole list for the smallest key above the previous one
 // (selection by rounds, O(n^2) per pixel, no register limit), so nothing is
 // merged or approximated. Identical fragments (same key and colour) are
 // composited once per copy.
@@ -18,15 +18,17 @@ bool full_less(uvec4 a0, uvec4 a1, uvec4 b0, uvec4 b1) {
 }
 
 void main() {
-  uint head = list_head();
-  if (head == LIST_END) discard;
+  uvec2 pixel;
+  if (!list_pixel(pixel)) return;
+  uint head = list_head(pixel);
+  if (head == LIST_END) return;
   NodePool pool = NodePool(list.pool.xy);
 
   vec3 color = vec3(0.0);
   float transmittance = 1.0;
+  // Below every fragment's key: distances are > 0, so their float bits are > 0.
   uvec4 last0 = uvec4(0), last1 = uvec4(0);
-  bool first = true;
-  for (uint round = 0u; round < list.pool.z; ++round) {
+  for (uint walk = 0u; walk < list.pool.z; ++walk) {
     uvec4 best0 = uvec4(0), best1 = uvec4(0);
     uint copies = 0u;
     uint index = head;
@@ -34,7 +36,7 @@ void main() {
       uvec4 a0 = pool.nodes[2u * index];
       uvec4 a1 = pool.nodes[2u * index + 1u];
       index = a0.x;
-      if (!first && !full_less(last0, last1, a0, a1)) continue;
+      if (!full_less(last0, last1, a0, a1)) continue;  // composited in an earlier walk
       if (copies == 0u || full_less(a0, a1, best0, best1)) {
         best0 = a0;
         best1 = a1;
@@ -52,7 +54,6 @@ void main() {
     }
     last0 = best0;
     last1 = best1;
-    first = false;
   }
-  out_radiance = vec4(color, transmittance);
+  composite_over_opaque(pixel, color, transmittance);
 }

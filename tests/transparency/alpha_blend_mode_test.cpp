@@ -1,0 +1,61 @@
+// AlphaBlendModeTest (glTF sample model) in every transparency mode. Its README:
+// the BLEND box's red "X" has zero alpha and must blend away, revealing a green
+// check mark; MASK boxes cut the alpha ramp at their cutoffs; OPAQUE ignores alpha.
+#include "model_render.hpp"
+
+#include "engine/scene/scene.hpp"
+#include "tests/support/vulkan_test.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+
+namespace skyglass::test {
+namespace {
+
+class AlphaBlendMode : public VulkanTest {};
+
+ShotOptions options(passes::TransparencyTechnique t) {
+  ShotOptions o;
+  o.width = 1200;  // the check marks under the boxes are small
+  o.height = 360;
+  o.margin = 1.02f;
+  o.transparency.technique = t;
+  return o;
+}
+
+double mean_ldr_difference(const ModelShot& a, const ModelShot& b) {
+  double sum = 0.0;
+  for (size_t i = 0; i < a.frame.ldr.size(); ++i) sum += std::abs(int(a.frame.ldr[i]) - int(b.frame.ldr[i]));
+  return sum / double(a.frame.ldr.size());
+}
+
+TEST_F(AlphaBlendMode, EveryTechniqueBlendsTheBlendBoxAndShowsNoRed) {
+  const std::filesystem::path path = shared_model("AlphaBlendModeTest/glTF-Binary/AlphaBlendModeTest.glb");
+  if (!std::filesystem::exists(path)) GTEST_SKIP() << "no model " << path;
+  const scene::Scene s = scene::load_gltf(path);
+  ASSERT_TRUE(s.has_blend_materials());
+
+  const ModelShot reference = shoot(ctx(), s, options(passes::TransparencyTechnique::Reference));
+  for (passes::TransparencyTechnique t : {passes::TransparencyTechnique::Forward, passes::TransparencyTechnique::Wboit,
+                                          passes::TransparencyTechnique::LinkedList,
+                                          passes::TransparencyTechnique::Reference}) {
+    const ModelShot shot = shoot(ctx(), s, options(t));
+    const ColourCounts c = count_colours(shot);
+    EXPECT_EQ(c.red, 0u) << passes::technique_name(t);
+    EXPECT_GT(c.green, c.geometry / 1000) << passes::technique_name(t);
+    ASSERT_TRUE(shot.frame.has_transparency);
+    // One transparent layer per pixel: every technique is exact up to storage precision.
+    EXPECT_LT(mean_ldr_difference(shot, reference), 0.05) << passes::technique_name(t);
+  }
+
+  // Drawing the BLEND materials as OPAQUE shows the red X: the check above can fail.
+  scene::Scene opaque = s;
+  for (scene::Material& m : opaque.materials)
+    if (m.alpha_mode == scene::AlphaMode::Blend) m.alpha_mode = scene::AlphaMode::Opaque;
+  EXPECT_GT(count_colours(shoot(ctx(), opaque, options(passes::TransparencyTechnique::LinkedList))).red, 0u);
+}
+
+}  // namespace
+}  // namespace skyglass::test
