@@ -14,7 +14,8 @@ skyglass_library(skyglass_scene STATIC
   json_reader.cpp
   scene_file_parse.cpp
   scene_file_compose.cpp
-  visibility.cpp)
+  visibility.cpp
+  layer_stack.cpp)
 target_link_libraries(skyglass_scene
   PUBLIC glm::glm
   PRIVATE TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json)
