@@ -17,4 +17,5 @@ skyglass_compile_shaders(skyglass_shaders
   atmosphere/atmosphere_multiple_scattering_fp16.comp
   atmosphere/atmosphere_multiple_scattering_fp32.comp
   atmosphere/atmosphere_query.comp
+  atmosphere/atmosphere_order_contribution.comp
 )

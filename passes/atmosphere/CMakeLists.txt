@@ -8,6 +8,7 @@ skyglass_library(skyglass_atmosphere_passes STATIC
   scattering_density_node.cpp
   indirect_irradiance_node.cpp
   multiple_scattering_node.cpp
+  order_contribution_node.cpp
   atmosphere_luts.cpp
   sky_query_node.cpp
   lut_readback.cpp)

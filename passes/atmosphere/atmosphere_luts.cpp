@@ -26,19 +26,40 @@ AtmosphereLuts::AtmosphereLuts(core::Context& ctx)
       single_scattering_(ctx),
       density_(ctx),
       indirect_irradiance_(ctx),
-      multiple_scattering_(ctx) {
+      multiple_scattering_(ctx),
+      order_contribution_(ctx) {
   configure(atmo::earth(), atmo::LutSettings{});
 }
 
 void AtmosphereLuts::configure(const atmo::AtmosphereParameters& params, const atmo::LutSettings& settings) {
   const gpu::AtmosphereUniforms u = atmo::make_uniforms(params, settings);  // validates both
   std::memcpy(uniforms_.mapped(), &u, sizeof u);
+  const atmo::CacheKeys keys = atmo::cache_keys(params, settings);
+  if (!(keys == keys_)) adaptive_orders_ = 0;  // new tables: the old count says nothing about them
   params_ = params;
   settings_ = settings;
-  keys_ = atmo::cache_keys(params, settings);
+  keys_ = keys;
 }
 
-LutHandles AtmosphereLuts::add(rg::RenderGraph& graph) const { return add(graph, settings_.orders); }
+LutHandles AtmosphereLuts::add(rg::RenderGraph& graph) const {
+  if (!settings_.adaptive) return add(graph, settings_.orders);
+  if (adaptive_orders_ == 0)
+    throw std::logic_error(
+        "AtmosphereLuts::add: adaptive orders are not resolved yet; run passes::atmosphere::run_frame() once "
+        "(it measures each order) or use a fixed LutSettings::orders");
+  return add(graph, adaptive_orders_);
+}
+
+void AtmosphereLuts::add_order_contribution(rg::RenderGraph& graph, const LutHandles& h,
+                                            rg::BufferHandle result) const {
+  if (h.orders < 2 || !h.last_delta.valid())
+    throw std::invalid_argument("AtmosphereLuts::add_order_contribution: needs the handles of orders >= 2");
+  NodeInputs in;
+  in.uniforms = h.uniforms;
+  in.linear = linear_.handle();
+  in.settings = &settings_;
+  order_contribution_.add(graph, in, h.orders, h.last_delta, h.scattering, result);
+}
 
 LutHandles AtmosphereLuts::add(rg::RenderGraph& graph, uint32_t orders) const {
   if (orders < 1) throw std::invalid_argument("AtmosphereLuts::add: orders must be >= 1");
@@ -74,6 +95,7 @@ LutHandles AtmosphereLuts::add(rg::RenderGraph& graph, uint32_t orders) const {
         multiple_scattering_.add(graph, in, multiple_in, keys_.for_order(keys_.multiple_base, k, 2));
     out.scattering = multiple.scattering;
     previous_multiple = multiple.delta;
+    out.last_delta = multiple.delta;
   }
   return out;
 }

@@ -18,6 +18,7 @@
 #include "passes/atmosphere/direct_irradiance_node.hpp"
 #include "passes/atmosphere/indirect_irradiance_node.hpp"
 #include "passes/atmosphere/multiple_scattering_node.hpp"
+#include "passes/atmosphere/order_contribution_node.hpp"
 #include "passes/atmosphere/scattering_density_node.hpp"
 #include "passes/atmosphere/single_scattering_node.hpp"
 #include "passes/atmosphere/transmittance_node.hpp"
@@ -34,6 +35,7 @@ struct LutHandles {
   rg::ImageHandle scattering;     ///< 3D: single Rayleigh + multiple / Rayleigh phase (all orders)
   rg::ImageHandle single_mie;     ///< 3D: single Mie without phase
   rg::ImageHandle irradiance;     ///< 2D RGBA32F, sky only (orders 2..N)
+  rg::ImageHandle last_delta;     ///< 3D RGBA32F: the last order's contribution (orders >= 2 only)
   uint32_t orders = 0;
 };
 
@@ -44,14 +46,21 @@ class AtmosphereLuts {
   explicit AtmosphereLuts(core::Context& ctx);
 
   /// Validates (std::invalid_argument naming the field) and uploads the uniforms.
-  /// Adaptive settings are not handled here: see precompute_adaptive().
   void configure(const atmo::AtmosphereParameters& params, const atmo::LutSettings& settings);
-  /// Declares every node for settings().orders orders.
+  /// Declares every node for settings().orders orders, or, with adaptive settings,
+  /// for the orders an adaptive precompute chose (run_frame() runs one; until then
+  /// this throws std::logic_error, since the count is only known after measuring).
   LutHandles add(rg::RenderGraph& graph) const;
   /// Same, for `orders` orders (adaptive runs add one order at a time).
   LutHandles add(rg::RenderGraph& graph, uint32_t orders) const;
   /// Registers the imported uniform buffer; call before executing a graph from add().
   void import_into(rg::ResourcePool& pool) const;
+  /// Adaptive orders: declares the measurement of the last order of `h` (h.orders >= 2)
+  /// into `result` (OrderContributionNode::k_result_bytes, zeroed by the host).
+  void add_order_contribution(rg::RenderGraph& graph, const LutHandles& h, rg::BufferHandle result) const;
+  /// Records the orders an adaptive precompute settled on (0 = not known yet).
+  void set_adaptive_orders(uint32_t orders) { adaptive_orders_ = orders; }
+  uint32_t adaptive_orders() const { return adaptive_orders_; }
 
   const core::Buffer& uniforms() const { return uniforms_; }
   const core::Sampler& sampler() const { return linear_; }
@@ -69,9 +78,11 @@ class AtmosphereLuts {
   ScatteringDensityNode density_;
   IndirectIrradianceNode indirect_irradiance_;
   MultipleScatteringNode multiple_scattering_;
+  OrderContributionNode order_contribution_;
   atmo::AtmosphereParameters params_;
   atmo::LutSettings settings_;
   atmo::CacheKeys keys_;
+  uint32_t adaptive_orders_ = 0;
 };
 
 }  // namespace skyglass::passes::atmosphere

@@ -4,6 +4,7 @@
 #include "engine/core/image.hpp"
 #include "rendergraph/executor/pass_context.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <memory>
@@ -60,6 +61,46 @@ void add_readback(rg::RenderGraph& graph, const std::vector<Copy>& copies) {
 
 uint32_t texel_bytes(VkFormat f) { return f == VK_FORMAT_R16G16B16A16_SFLOAT ? 8u : 16u; }
 
+// Appends one frame's statistics to a run's (adaptive runs execute several frames).
+void append(rg::FrameStats& total, const rg::FrameStats& frame) {
+  total.passes.insert(total.passes.end(), frame.passes.begin(), frame.passes.end());
+  total.culled.insert(total.culled.end(), frame.culled.begin(), frame.culled.end());
+  total.skipped.insert(total.skipped.end(), frame.skipped.begin(), frame.skipped.end());
+  total.frame_wall_ms += frame.frame_wall_ms;
+  total.transient_bytes = std::max(total.transient_bytes, frame.transient_bytes);
+  total.persistent_bytes = std::max(total.persistent_bytes, frame.persistent_bytes);
+}
+
+// Adaptive orders: one frame per order k = 2, 3, ... Earlier orders keep their
+// cache keys, so frame k runs only order k's three nodes (plus, in frame 2, the
+// single-scattering steps) and the measurement of its contribution, read back
+// after the frame. Stops at the first order whose largest relative contribution
+// is below epsilon (that order is kept: it has been computed), or at max_orders.
+void resolve_adaptive_orders(core::Context& ctx, rg::Executor& executor, AtmosphereLuts& luts, bool time_each_pass,
+                             PrecomputeRun& run) {
+  const atmo::LutSettings& s = luts.settings();
+  const char* name = "atmosphere.order_contribution";
+  core::Buffer result(ctx, OrderContributionNode::k_result_bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
+                      core::MemoryUsage::Readback, name);
+  uint32_t k = 2;
+  for (;; ++k) {
+    std::memset(result.mapped(), 0, OrderContributionNode::k_result_bytes);
+    rg::RenderGraph graph;
+    const LutHandles h = luts.add(graph, k);
+    luts.add_order_contribution(graph, h,
+                                graph.import_buffer(name, rg::BufferDesc{result.size()}, k_host_written, k_host_read));
+    const rg::CompileResult compiled = rg::compile(graph, executor.compile_context(graph));
+    if (!compiled.ok()) throw std::logic_error("adaptive atmosphere graph does not compile:\n" + compiled.error_text());
+    luts.import_into(executor.pool());
+    executor.pool().import_buffer(name, result);
+    append(run.stats, executor.execute(graph, *compiled.graph, rg::ExecuteOptions{time_each_pass}));
+    const double c = OrderContributionNode::contribution(result.mapped());
+    run.order_contributions.push_back(c);
+    if (!(c >= s.epsilon) || k >= s.max_orders) break;  // NaN stops too rather than looping to the cap
+  }
+  luts.set_adaptive_orders(k);
+}
+
 }  // namespace
 
 std::vector<float> table_floats(const void* data, size_t texels, VkFormat format) {
@@ -73,10 +114,14 @@ std::vector<float> table_floats(const void* data, size_t texels, VkFormat format
   return out;
 }
 
-PrecomputeRun run_frame(core::Context& ctx, rg::Executor& executor, const AtmosphereLuts& luts,
+PrecomputeRun run_frame(core::Context& ctx, rg::Executor& executor, AtmosphereLuts& luts,
                         const SkyQueryNode* query_node, const RunRequest& request) {
+  PrecomputeRun run;
+  if (luts.settings().adaptive && !request.orders && luts.adaptive_orders() == 0)
+    resolve_adaptive_orders(ctx, executor, luts, request.time_each_pass, run);
   rg::RenderGraph graph;
-  const uint32_t orders = request.orders.value_or(luts.settings().orders);
+  const uint32_t orders =
+      request.orders.value_or(luts.settings().adaptive ? luts.adaptive_orders() : luts.settings().orders);
   const LutHandles h = luts.add(graph, orders);
   std::vector<std::pair<std::string, std::unique_ptr<core::Buffer>>> buffers;
   const auto make_buffer = [&](const std::string& name, VkDeviceSize size, VkBufferUsageFlags usage,
@@ -126,9 +171,8 @@ PrecomputeRun run_frame(core::Context& ctx, rg::Executor& executor, const Atmosp
   luts.import_into(executor.pool());
   for (const auto& [name, buffer] : buffers) executor.pool().import_buffer(name, *buffer);
 
-  PrecomputeRun run;
   run.orders = orders;
-  run.stats = executor.execute(graph, *compiled.graph, rg::ExecuteOptions{request.time_each_pass});
+  append(run.stats, executor.execute(graph, *compiled.graph, rg::ExecuteOptions{request.time_each_pass}));
   if (results) {
     run.results.resize(request.queries.size() * SkyQueryNode::k_vec4_per_result);
     std::memcpy(run.results.data(), results->mapped(), run.results.size() * sizeof(glm::vec4));

@@ -25,7 +25,9 @@ struct HostLuts {
 
 struct PrecomputeRun {
   rg::FrameStats stats;
-  uint32_t orders = 0;
+  uint32_t orders = 0;               ///< orders in the tables (adaptive: the orders used)
+  /// Adaptive runs: order k's largest relative contribution at index k - 2.
+  std::vector<double> order_contributions;
   std::optional<HostLuts> tables;    ///< with read_tables
   std::vector<glm::vec4> results;    ///< query results (5 vec4 per query)
 };
@@ -35,12 +37,15 @@ struct RunRequest {
   bool time_each_pass = false;
   std::vector<glm::vec4> queries;
   QueryMode mode = QueryMode::SkyView;
-  std::optional<uint32_t> orders;  ///< override of settings().orders (adaptive runs)
+  std::optional<uint32_t> orders;  ///< override of settings().orders (or of the adaptive count)
 };
 
 /// Declares, compiles and executes one frame: the LUT nodes, then the queries and
 /// the readback if requested. Cached nodes whose key is unchanged do not run.
-PrecomputeRun run_frame(core::Context& ctx, rg::Executor& executor, const AtmosphereLuts& luts,
+/// With adaptive settings (and no `orders` override), the first call first runs one
+/// frame per order until the last order's contribution is below epsilon, records
+/// the count in `luts` (set_adaptive_orders) and in the result, then the frame.
+PrecomputeRun run_frame(core::Context& ctx, rg::Executor& executor, AtmosphereLuts& luts,
                         const SkyQueryNode* query_node, const RunRequest& request);
 
 /// Converts fp16 / fp32 table bytes to floats.

@@ -1,0 +1,68 @@
+#include "passes/atmosphere/order_contribution_node.hpp"
+
+#include "engine/core/buffer.hpp"
+#include "engine/core/image.hpp"
+#include "rendergraph/executor/pass_context.hpp"
+
+#include <algorithm>
+#include <cstring>
+
+namespace skyglass::passes::atmosphere {
+
+OrderContributionNode::OrderContributionNode(core::Context& ctx)
+    : layout_(make_layout(ctx, "atmosphere.order_contribution",
+                          {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
+                           VK_DESCRIPTOR_TYPE_STORAGE_BUFFER})),
+      pipeline_(ctx, layout_,
+                core::ComputePipelineDesc{"atmosphere.order_contribution", "atmosphere_order_contribution.comp"}) {}
+
+void OrderContributionNode::add(rg::RenderGraph& graph, const NodeInputs& in, uint32_t order, rg::ImageHandle delta,
+                                rg::ImageHandle scattering, rg::BufferHandle result) const {
+  struct Data {
+    rg::BufferHandle uniforms, result;
+    rg::ImageHandle delta, scattering;
+    VkSampler sampler = VK_NULL_HANDLE;
+    atmo::ScatteringSize size;
+    uint32_t mode = 0;
+  };
+  rg::BufferHandle current = result;
+  for (uint32_t mode = 0; mode < 2; ++mode) {
+    const Data& data = graph.add_pass<Data>(
+        "atmosphere.order_contribution." + std::to_string(order) + (mode == 0 ? ".scale" : ""),
+        rg::PassType::Compute,
+        [&](rg::PassBuilder& b, Data& d) {
+          d.uniforms = b.read(in.uniforms, rg::Access::UniformBuffer, rg::Stage::Compute);
+          d.delta = b.read(delta, rg::Access::Sampled, rg::Stage::Compute);
+          d.scattering = b.read(scattering, rg::Access::Sampled, rg::Stage::Compute);
+          d.result = b.write(current, rg::Access::StorageBufferWrite, rg::Stage::Compute);
+          d.sampler = in.linear;
+          d.size = in.settings->scattering;
+          d.mode = mode;
+          b.set_side_effect();
+        },
+        [this](const Data& d, rg::PassContext& pc) {
+          pipeline_.bind(pc.cmd());
+          core::DescriptorWriter(layout_)
+              .buffer(0, pc.buffer(d.uniforms).handle())
+              .image(1, pc.image(d.delta).view(), pc.layout(d.delta), d.sampler)
+              .image(2, pc.image(d.scattering).view(), pc.layout(d.scattering), d.sampler)
+              .buffer(3, pc.buffer(d.result).handle())
+              .push(pc.context(), pc.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE);
+          gpu::AtmospherePrecomputeConstants constants{};
+          constants.target_size = size4(d.size);
+          constants.params = {d.mode, 0u, 0u, 0u};
+          vkCmdPushConstants(pc.cmd(), layout_.handle(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(constants),
+                             &constants);
+          vkCmdDispatch(pc.cmd(), groups(d.size.nu * d.size.mu_s, 8), groups(d.size.mu, 8), d.size.r);
+        });
+    current = data.result;
+  }
+}
+
+double OrderContributionNode::contribution(const void* result_bytes) {
+  float v[8];
+  std::memcpy(v, result_bytes, sizeof v);
+  return double(std::max({v[3], v[4], v[5]}));
+}
+
+}  // namespace skyglass::passes::atmosphere
