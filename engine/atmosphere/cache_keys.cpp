@@ -63,6 +63,7 @@ CacheKeys cache_keys(const AtmosphereParameters& p, const LutSettings& s) {
                             .add(uint64_t(z.mu_s))
                             .add(uint64_t(z.nu))
                             .add(uint64_t(s.fp32_scattering))
+                            .add(uint64_t(s.single_segments))
                             .value();
   const ScatteringSize d = resolved_density_size(s);
   Hasher m;
@@ -74,7 +75,8 @@ CacheKeys cache_keys(const AtmosphereParameters& p, const LutSettings& s) {
       .add(uint64_t(d.mu))
       .add(uint64_t(d.mu_s))
       .add(uint64_t(d.nu))
-      .add(uint64_t(s.density_directions));
+      .add(uint64_t(s.density_directions))
+      .add(uint64_t(s.multiple_segments));
   // Accumulating nodes must rerun from order 2 when the number of orders drops
   // (the tables would otherwise keep the higher orders of the last run).
   if (s.adaptive)

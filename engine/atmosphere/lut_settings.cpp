@@ -7,6 +7,16 @@
 
 namespace skyglass::atmosphere {
 
+LutSettings LutSettings::fast() {
+  LutSettings s;
+  s.density = {16, 64, 16, 8};
+  s.density_directions = 8;
+  s.single_segments = 50;
+  s.multiple_segments = 30;
+  s.orders = 3;
+  return s;
+}
+
 ScatteringSize resolved_density_size(const LutSettings& s) {
   ScatteringSize d = s.density;
   if (d.r == 0) d.r = s.scattering.r;
@@ -38,6 +48,10 @@ void validate(const LutSettings& s) {
   size4(s.scattering, "scattering");
   size4(resolved_density_size(s), "density");
   at_least(s.density_directions, 2, "density_directions");
+  at_least(s.single_segments, 4, "single_segments");
+  at_least(s.multiple_segments, 2, "multiple_segments");
+  if (s.single_segments > 1000 || s.multiple_segments > 1000)
+    e.push_back("single_segments / multiple_segments: must be <= 1000 (cost grows linearly)");
   if (s.density_directions > 16)
     e.push_back("density_directions = " + std::to_string(s.density_directions) +
                 ": must be <= 16 (the directions live in 32 KiB of shared memory)");
@@ -77,7 +91,8 @@ std::string describe(const LutSettings& s) {
   std::ostringstream o;
   o << "scattering " << s.scattering.r << "x" << s.scattering.mu << "x" << s.scattering.mu_s << "x" << s.scattering.nu
     << (s.fp32_scattering ? " fp32" : " fp16") << ", density " << d.r << "x" << d.mu << "x" << d.mu_s << "x" << d.nu
-    << " with " << s.density_directions << "x" << 2 * s.density_directions << " directions, ";
+    << " with " << s.density_directions << "x" << 2 * s.density_directions << " directions, "
+    << s.single_segments << "/" << s.multiple_segments << " segments (single/multiple), ";
   if (s.adaptive)
     o << "adaptive orders (eps " << s.epsilon << ", max " << s.max_orders << ")";
   else

@@ -25,6 +25,10 @@ struct LutSettings {
   ScatteringSize density{0, 0, 0, 0};
   /// Directions of the density's sphere integral: theta samples (phi gets twice as many).
   uint32_t density_directions = 16;
+  /// Integration segments along each table ray: single scattering (log-linear rule,
+  /// crowded towards the ray's lowest point) and multiple scattering (trapezoid).
+  uint32_t single_segments = 100;
+  uint32_t multiple_segments = 50;
   /// Scattering orders (1 = single scattering only). Ignored when adaptive.
   uint32_t orders = 4;
   /// Adaptive orders: keep adding orders until the largest relative contribution
@@ -37,6 +41,12 @@ struct LutSettings {
   bool fp32_scattering = false;
   /// Wavelengths (only 3 are supported: 680, 550, 440 nm).
   uint32_t wavelengths = 3;
+
+  /// The documented fast setting (issue 3: a tenth of the reference's order-4 time
+  /// on lavapipe): default table sizes, a coarser density grid, fewer density
+  /// directions, fewer segments per ray and fewer orders. Its measured cost and
+  /// error against the defaults are in docs/atmosphere-luts.md.
+  static LutSettings fast();
 };
 
 /// `density` with zero fields filled from `scattering`.

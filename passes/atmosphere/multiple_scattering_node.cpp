@@ -21,7 +21,7 @@ MultipleScattering MultipleScatteringNode::add(rg::RenderGraph& graph, const Nod
     rg::ImageHandle transmittance, density, single_rayleigh, delta, scattering;
     VkSampler sampler = VK_NULL_HANDLE;
     atmo::ScatteringSize target, density_size;
-    uint32_t order = 2;
+    uint32_t order = 2, segments = 50;
     bool fp32 = false;
   };
   const atmo::LutSettings& s = *in.settings;
@@ -47,6 +47,7 @@ MultipleScattering MultipleScatteringNode::add(rg::RenderGraph& graph, const Nod
         d.target = s.scattering;
         d.density_size = atmo::resolved_density_size(s);
         d.order = inputs.order;
+        d.segments = s.multiple_segments;
         b.set_cache_key(cache_key);
       },
       [this](const Data& d, rg::PassContext& pc) {
@@ -62,7 +63,7 @@ MultipleScattering MultipleScatteringNode::add(rg::RenderGraph& graph, const Nod
         gpu::AtmospherePrecomputeConstants constants{};
         constants.target_size = size4(d.target);
         constants.source_size = size4(d.density_size);
-        constants.params = {d.order, 0u, d.order == 2 ? 1u : 0u, 0u};
+        constants.params = {d.order, 0u, d.order == 2 ? 1u : 0u, d.segments};
         vkCmdPushConstants(pc.cmd(), layout_.handle(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(constants), &constants);
         vkCmdDispatch(pc.cmd(), groups(d.target.nu * d.target.mu_s, 8), groups(d.target.mu, 8), d.target.r);
       });

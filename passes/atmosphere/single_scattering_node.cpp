@@ -20,6 +20,7 @@ SingleScattering SingleScatteringNode::add(rg::RenderGraph& graph, const NodeInp
     rg::ImageHandle transmittance, rayleigh, mie;
     VkSampler sampler = VK_NULL_HANDLE;
     atmo::ScatteringSize size;
+    uint32_t segments = 100;
     bool fp32 = false;
   };
   const atmo::LutSettings& s = *in.settings;
@@ -36,6 +37,7 @@ SingleScattering SingleScatteringNode::add(rg::RenderGraph& graph, const NodeInp
         d.sampler = in.linear;
         d.fp32 = s.fp32_scattering;
         d.size = s.scattering;
+        d.segments = s.single_segments;
         b.set_cache_key(cache_key);
       },
       [this](const Data& d, rg::PassContext& pc) {
@@ -48,6 +50,7 @@ SingleScattering SingleScatteringNode::add(rg::RenderGraph& graph, const NodeInp
             .push(pc.context(), pc.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE);
         gpu::AtmospherePrecomputeConstants constants{};
         constants.target_size = size4(d.size);
+        constants.params = {1u, 0u, 0u, d.segments};
         vkCmdPushConstants(pc.cmd(), layout_.handle(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(constants), &constants);
         vkCmdDispatch(pc.cmd(), groups(d.size.nu * d.size.mu_s, 8), groups(d.size.mu, 8), d.size.r);
       });

@@ -2,7 +2,7 @@
 // (rgba16f or rgba32f), since storage images need their format in the shader
 // (lavapipe lacks shaderStorageImage{Read,Write}WithoutFormat).
 // Multiple scattering of order k: the density J_k integrated along each ray
-// (trapezoid rule over 50 segments, attenuated by the transmittance from the
+// (trapezoid rule over LutSettings::multiple_segments segments, default 50, attenuated by the transmittance from the
 // ray's origin). Writes the order's delta (with phase, the input of order k+1)
 // and adds delta / rayleigh_phase(nu) to the scattering table; order 2 starts
 // the table from single Rayleigh, so that a skipped single-scattering node never
@@ -15,24 +15,24 @@ layout(set = 0, binding = 3, rgba32f) uniform writeonly image3D out_delta;
 layout(set = 0, binding = 4, TABLE_FORMAT) uniform image3D scattering;       // read-write accumulation
 layout(set = 0, binding = 5, TABLE_FORMAT) uniform readonly image3D single_rayleigh;  // order 2 only
 
-const int k_segments = 50;
 
 void main() {
   uvec4 size = pc.target_size;
+  int segments = int(pc.params.w);
   uvec3 texel;
   if (!texel_in_table(size, texel)) return;
   float r, mu, mu_s, nu;
   bool ground;
   scattering_parameters(size, texel, r, mu, mu_s, nu, ground);
-  float step = distance_to_nearest_boundary(r, mu, ground) / float(k_segments);
+  float step = distance_to_nearest_boundary(r, mu, ground) / float(segments);
   vec3 sum = vec3(0.0);
-  for (int i = 0; i <= k_segments; ++i) {
+  for (int i = 0; i <= segments; ++i) {
     float d = float(i) * step;
     float r_d = clamp_radius(radius_after(r, mu, d));
     float mu_d = clamp_cosine((r * mu + d) / r_d);
     float mu_s_d = clamp_cosine((r * mu_s + d * nu) / r_d);
     vec3 j = scattering_lookup(density, pc.source_size, r_d, mu_d, mu_s_d, nu, ground);
-    float w = (i == 0 || i == k_segments) ? 0.5 : 1.0;
+    float w = (i == 0 || i == segments) ? 0.5 : 1.0;
     sum += w * j * transmittance_segment(transmittance, r, mu, d, ground);
   }
   vec3 delta = sum * step;

@@ -10,18 +10,19 @@
 // the sun's transmittance changes by orders of magnitude within one segment, and
 // the former trapezoid rule on the transmittance product (convex in d) over 50
 // uniform segments read 5-50 % high there (issue 3; single_scattering_test.cpp).
-// 100 segments, half uniform and half crowded towards the ray's lowest point.
+// LutSettings::single_segments segments (default 100), half uniform and half
+// crowded towards the ray's lowest point.
 layout(local_size_x = 8, local_size_y = 8, local_size_z = 1) in;
 #include "atmosphere/atmosphere_common.glsl"
 layout(set = 0, binding = 1) uniform sampler2D transmittance;
 layout(set = 0, binding = 2, TABLE_FORMAT) uniform writeonly image3D out_rayleigh;
 layout(set = 0, binding = 3, TABLE_FORMAT) uniform writeonly image3D out_mie;
 
-const int k_segments = 100;
 const float k_linear_part = 0.5;  // node spacing: this much uniform, the rest quadratic (not tuned: 0.25 at 50 segments hurt twilight Rayleigh)
 
 void main() {
   uvec4 size = pc.target_size;
+  int segments = int(pc.params.w);
   uvec3 texel;
   if (!texel_in_table(size, texel)) return;
   float r, mu, mu_s, nu;
@@ -32,17 +33,17 @@ void main() {
   // dense air is: the Mie integrand of a long ground ray lives in its last km.
   float length_to_boundary = distance_to_nearest_boundary(r, mu, ground);
   float d_low = clamp(-r * mu, 0.0, length_to_boundary);
-  int n_before = clamp(int(round(float(k_segments) * d_low / max(length_to_boundary, 1e-30))), 0, k_segments);
+  int n_before = clamp(int(round(float(segments) * d_low / max(length_to_boundary, 1e-30))), 0, segments);
   float d_prev = 0.0;
   float inv_hr = atmosphere.rayleigh_scattering.w, inv_hm = atmosphere.mie_scattering.w;
   vec3 rayleigh = vec3(0.0), mie = vec3(0.0), f_r0 = vec3(0.0), f_m0 = vec3(0.0);
-  for (int i = 0; i <= k_segments; ++i) {
+  for (int i = 0; i <= segments; ++i) {
     float d;
     if (i <= n_before) {
       float t = float(n_before - i) / float(max(n_before, 1));
       d = d_low - d_low * (k_linear_part * t + (1.0 - k_linear_part) * t * t);
     } else {
-      float t = float(i - n_before) / float(k_segments - n_before);
+      float t = float(i - n_before) / float(segments - n_before);
       d = d_low + (length_to_boundary - d_low) * (k_linear_part * t + (1.0 - k_linear_part) * t * t);
     }
     float step = d - d_prev;

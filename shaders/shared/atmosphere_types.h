@@ -26,7 +26,8 @@ struct AtmosphereUniforms {
 struct AtmospherePrecomputeConstants {
   uvec4 target_size;  // 4D size of the table this dispatch writes (r, mu, mu_s, nu) or (w, h, 0, 0)
   uvec4 source_size;  // 4D size of the table it samples (density grid for multiple scattering)
-  uvec4 params;       // x: order, y: density theta samples, z: 1 = first order of an accumulation, w: unused
+  uvec4 params;       // x: order, y: density theta samples, z: 1 = first order of an accumulation,
+                      // w: integration segments along each ray (single / multiple scattering)
 };
 
 // Push constants of the query dispatch (skyglass sky, tests).
