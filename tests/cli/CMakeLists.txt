@@ -1,5 +1,5 @@
 # The `skyglass` executable end to end: argument errors, bad files, outputs.
-add_executable(cli_tests cli_options_test.cpp cli_process_test.cpp)
+add_executable(cli_tests cli_options_test.cpp cli_process_test.cpp luts_process_test.cpp)
 skyglass_warnings(cli_tests)
 target_link_libraries(cli_tests PRIVATE skyglass_cli_lib skyglass_io GTest::gtest_main)
 add_dependencies(cli_tests skyglass)

@@ -1,5 +1,6 @@
 // Argument parsing: every rejection names the offending argument.
 #include "tools/cli/cli_options.hpp"
+#include "tools/cli/lut_knobs.hpp"
 
 #include <gtest/gtest.h>
 
@@ -56,6 +57,33 @@ TEST(CliOptions, RejectsBadArgumentsWithTheirName) {
   EXPECT_NE(rejection({"render", "--scene", "a.glb", "--out", "x.exr", "--time", "2024-06-21T12:00Z"}).find("--lat"),
             std::string::npos);
   EXPECT_NE(rejection({"render", "--scene", "a.glb", "--out", "x.exr", "--sun-elevation", "95"}).find("--sun-elevation"),
+            std::string::npos);
+}
+
+TEST(CliOptions, LutKnobsParseAndApplyOntoThePreset) {
+  const Options o = parse_options({"luts", "--out", "dir", "--lut-preset", "fast", "--adaptive", "0.02", "--max-orders",
+                                   "6", "--scattering-size", "16,64,16,4", "--density-directions", "4", "--lut-fp32"});
+  EXPECT_EQ(o.luts_out, "dir");
+  const atmosphere::LutSettings s = apply_lut_knobs(o, atmosphere::LutSettings{});
+  const atmosphere::LutSettings fast = atmosphere::LutSettings::fast();
+  EXPECT_TRUE(s.adaptive);
+  EXPECT_DOUBLE_EQ(s.epsilon, 0.02);
+  EXPECT_EQ(s.max_orders, 6u);
+  EXPECT_TRUE(s.fp32_scattering);
+  EXPECT_EQ(s.scattering, (atmosphere::ScatteringSize{16, 64, 16, 4}));
+  EXPECT_EQ(s.density_directions, 4u);
+  EXPECT_EQ(s.density, fast.density);  // untouched knobs keep the preset's values
+  EXPECT_EQ(s.multiple_segments, fast.multiple_segments);
+}
+
+TEST(CliOptions, LutKnobRejectionsNameTheFlag) {
+  EXPECT_NE(rejection({"luts"}).find("--out DIR"), std::string::npos);
+  EXPECT_NE(rejection({"luts", "--out", "d", "--scattering-size", "8,16"}).find("R,MU,MU_S,NU"), std::string::npos);
+  EXPECT_NE(rejection({"luts", "--out", "d", "--orders", "3", "--adaptive", "0.1"}).find("not both"),
+            std::string::npos);
+  EXPECT_NE(rejection({"luts", "--out", "d", "--max-orders", "3"}).find("--adaptive"), std::string::npos);
+  EXPECT_NE(rejection({"luts", "--out", "d", "--lut-preset", "turbo"}).find("turbo"), std::string::npos);
+  EXPECT_NE(rejection({"render", "--scene", "a.glb", "--out", "x.exr", "--adaptive", "0.1"}).find("--orders N"),
             std::string::npos);
 }
 

@@ -39,6 +39,18 @@ std::array<float, 3> parse_vec3(const std::string& flag, const std::string& valu
   return v;
 }
 
+std::array<uint32_t, 4> parse_size4(const std::string& flag, const std::string& value) {
+  std::array<uint32_t, 4> v{};
+  size_t start = 0;
+  for (int i = 0; i < 4; ++i) {
+    const size_t comma = value.find(',', start);
+    if ((i < 3) != (comma != std::string::npos)) throw UsageError(flag + " expects R,MU,MU_S,NU, got '" + value + "'");
+    v[size_t(i)] = parse_uint(flag, value.substr(start, comma - start), 2, 16384);
+    start = comma + 1;
+  }
+  return v;
+}
+
 }  // namespace
 
 std::string usage() {
@@ -49,17 +61,21 @@ std::string usage() {
          "                   --time ISO8601 --lat DEG --lon DEG] [--visibility-km X] [--altitude-offset M]\n"
          "                  [--eye X,Y,Z --look-at X,Y,Z [--fov DEG]] [--orders N] [--lut-fp32]\n"
          "  skyglass graph  --scene PATH.gltf|.glb --dot FILE.dot [--width W --height H]\n"
-         "  skyglass sky    --in QUERIES.csv --out RESULT.csv [--orders N] [--lut-fp32] [--visibility-km X]\n"
+         "  skyglass sky    --in QUERIES.csv --out RESULT.csv [LUT knobs] [--visibility-km X]\n"
+         "  skyglass luts   --out DIR [LUT knobs] [--visibility-km X]   (EXR tables + per-step times)\n"
          "  skyglass stats  --scene PATH.gltf|.glb|.json [--view NAME] [--camera N] [--width W --height H]\n"
+         "  LUT knobs: [--lut-preset default|fast] [--orders N | --adaptive EPS [--max-orders N]] [--lut-fp32]\n"
+         "             [--scattering-size R,MU,MU_S,NU] [--density-size R,MU,MU_S,NU] [--density-directions N]\n"
          "  (--scene FILE.json reads a scene file; --view NAME picks one of its views, default the first)\n"
          "environment: SKYGLASS_VALIDATION=1 (Khronos validation), SKYGLASS_DEVICE=<name substring>\n";
 }
 
 Options parse_options(const std::vector<std::string>& args) {
-  if (args.empty()) throw UsageError("missing command (render, graph or stats)");
+  if (args.empty()) throw UsageError("missing command (render, graph, stats, sky or luts)");
   Options o;
   o.command = args[0];
-  if (o.command != "render" && o.command != "graph" && o.command != "stats" && o.command != "sky")
+  if (o.command != "render" && o.command != "graph" && o.command != "stats" && o.command != "sky" &&
+      o.command != "luts")
     throw UsageError("unknown command '" + o.command + "'");
   for (size_t i = 1; i < args.size(); ++i) {
     const std::string& flag = args[i];
@@ -74,6 +90,7 @@ Options parse_options(const std::vector<std::string>& args) {
     else if (flag == "--out" && o.command == "render") o.out_exr = value();
     else if (flag == "--in" && o.command == "sky") o.sky_in = value();
     else if (flag == "--out" && o.command == "sky") o.sky_out = value();
+    else if (flag == "--out" && o.command == "luts") o.luts_out = value();
     else if (flag == "--png" && o.command == "render") o.out_png = value();
     else if (flag == "--dot" && o.command == "graph") o.out_dot = value();
     else if (flag == "--camera") o.camera = parse_uint(flag, value(), 0, 1u << 20);
@@ -95,6 +112,16 @@ Options parse_options(const std::vector<std::string>& args) {
     else if (flag == "--visibility-km") o.visibility_km = parse_number(flag, value(), 0.01, 1000.0);
     else if (flag == "--orders") o.orders = parse_uint(flag, value(), 1, 32);
     else if (flag == "--lut-fp32") o.fp32_luts = true;
+    else if (flag == "--scattering-size") o.scattering_size = parse_size4(flag, value());
+    else if (flag == "--density-size") o.density_size = parse_size4(flag, value());
+    else if (flag == "--density-directions") o.density_directions = parse_uint(flag, value(), 2, 16);
+    else if (flag == "--adaptive") o.adaptive_epsilon = parse_number(flag, value(), 1e-9, 1.0);
+    else if (flag == "--lut-preset") {
+      o.lut_preset = value();
+      if (o.lut_preset != "default" && o.lut_preset != "fast")
+        throw UsageError("--lut-preset expects default or fast, got '" + o.lut_preset + "'");
+    }
+    else if (flag == "--max-orders") o.max_orders = parse_uint(flag, value(), 2, 64);
     else if (flag == "--eye") o.eye = parse_vec3(flag, value());
     else if (flag == "--look-at") o.look_at = parse_vec3(flag, value());
     else if (flag == "--fov") o.fov_deg = float(parse_number(flag, value(), 1.0, 179.0));
@@ -104,8 +131,16 @@ Options parse_options(const std::vector<std::string>& args) {
     else if (flag == "--timings") o.timings = true;
     else throw UsageError("unknown option '" + flag + "' for '" + o.command + "'");
   }
+  if (o.adaptive_epsilon && o.orders) throw UsageError("give --orders N or --adaptive EPS, not both");
+  if (o.max_orders && !o.adaptive_epsilon) throw UsageError("--max-orders needs --adaptive EPS");
+  if (o.adaptive_epsilon && o.command != "sky" && o.command != "luts")
+    throw UsageError("--adaptive EPS applies to sky and luts (they measure each order); render takes --orders N");
   if (o.command == "sky") {
     if (o.sky_in.empty() || o.sky_out.empty()) throw UsageError("sky needs --in QUERIES.csv and --out RESULT.csv");
+    return o;
+  }
+  if (o.command == "luts") {
+    if (o.luts_out.empty()) throw UsageError("luts needs --out DIR");
     return o;
   }
   if (o.scene.empty()) throw UsageError("--scene PATH is required");

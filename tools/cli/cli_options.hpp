@@ -17,7 +17,7 @@ class UsageError : public std::runtime_error {
 };
 
 struct Options {
-  std::string command;           ///< "render", "graph" or "stats"
+  std::string command;           ///< "render", "graph", "stats", "sky" or "luts"
   std::string scene;             ///< --scene PATH.gltf|.glb|.json (a scene file)
   std::string view;              ///< --view NAME: a named view of a scene file
   uint32_t width = 1280;         ///< --width
@@ -44,6 +44,14 @@ struct Options {
   std::optional<uint32_t> orders;  ///< --orders N: scattering orders of the atmosphere LUTs
   bool fp32_luts = false;          ///< --lut-fp32: RGBA32F scattering tables
   std::string sky_in, sky_out;     ///< sky: --in QUERIES.csv --out RESULT.csv
+  std::string luts_out;            ///< luts: --out DIR
+  // Further LUT knobs (tools/cli/lut_knobs.hpp turns them into LutSettings):
+  std::optional<std::array<uint32_t, 4>> scattering_size;  ///< --scattering-size R,MU,MU_S,NU
+  std::optional<std::array<uint32_t, 4>> density_size;     ///< --density-size R,MU,MU_S,NU
+  std::optional<uint32_t> density_directions;              ///< --density-directions N
+  std::optional<double> adaptive_epsilon;                  ///< --adaptive EPS: adaptive orders
+  std::optional<uint32_t> max_orders;                      ///< --max-orders N (with --adaptive)
+  std::string lut_preset = "default";                      ///< --lut-preset default|fast (the base the knobs modify)
 };
 
 /// Parses argv (without the program name). Throws UsageError with a message

@@ -12,6 +12,8 @@
 #include "engine/scene/visibility.hpp"
 #include "engine/sun/solar_position.hpp"
 #include "tools/cli/cli_options.hpp"
+#include "tools/cli/lut_knobs.hpp"
+#include "tools/cli/luts_command.hpp"
 #include "tools/cli/sky_command.hpp"
 #include "tools/cli/timing_report.hpp"
 
@@ -141,8 +143,7 @@ renderer::FrameSettings frame_settings(const cli::Options& o) {
   }
   if (o.visibility_km) s.atmosphere = atmosphere::with_visibility_km(s.atmosphere, *o.visibility_km);
   s.altitude_offset_m = o.altitude_offset_m;
-  if (o.orders) s.luts.orders = *o.orders;
-  s.luts.fp32_scattering = o.fp32_luts;
+  s.luts = cli::apply_lut_knobs(o, s.luts);
   return s;
 }
 
@@ -150,6 +151,10 @@ int run(const cli::Options& o) {
   if (o.command == "sky") {
     const renderer::FrameSettings s = frame_settings(o);
     return cli::run_sky_command(o.sky_in, o.sky_out, s.atmosphere, s.luts);
+  }
+  if (o.command == "luts") {
+    const renderer::FrameSettings s = frame_settings(o);
+    return cli::run_luts_command(o.luts_out, s.atmosphere, s.luts);
   }
   // Load before touching Vulkan: a bad file fails fast with the loader's message.
   const scene::SceneFile file = load(o);

@@ -1,0 +1,100 @@
+#include "tools/cli/luts_command.hpp"
+
+#include "engine/core/context.hpp"
+#include "engine/core/validation.hpp"
+#include "engine/io/exr.hpp"
+#include "engine/io/io_error.hpp"
+#include "passes/atmosphere/atmosphere_luts.hpp"
+#include "passes/atmosphere/lut_readback.hpp"
+#include "passes/atmosphere/sky_query_node.hpp"
+#include "rendergraph/executor/executor.hpp"
+
+#include <cstdio>
+#include <iostream>
+#include <map>
+#include <string>
+
+namespace skyglass::cli {
+namespace {
+
+namespace pa = passes::atmosphere;
+
+// A 3D table (x, y, z) as a 2D image of x columns and y * z rows: slice z is the
+// band of rows [z * y, (z + 1) * y). The host tables are already in that order
+// (x fastest, then y, then z), so the bytes need no shuffling.
+void write_table(const std::filesystem::path& path, const pa::HostTable& t, const std::string& layout,
+                 const std::string& units) {
+  const std::map<std::string, std::string> attributes = {{"skyglassLutLayout", layout}, {"skyglassLutUnits", units}};
+  io::write_exr(path, t.width, t.height * t.depth, t.rgba, {}, attributes);
+}
+
+}  // namespace
+
+int run_luts_command(const std::filesystem::path& out_dir, const atmosphere::AtmosphereParameters& params,
+                     const atmosphere::LutSettings& settings) {
+  atmosphere::validate(settings);  // before anything touches the disk
+  std::error_code ec;
+  std::filesystem::create_directories(out_dir, ec);
+  if (ec || !std::filesystem::is_directory(out_dir))
+    throw io::IoError("cannot create the output folder " + out_dir.string() + ": " + ec.message());
+  core::Context ctx(core::ContextOptions::from_environment());
+  pa::AtmosphereLuts luts(ctx);
+  luts.configure(params, settings);
+  pa::SkyQueryNode query_node(ctx);
+  rg::Executor executor(ctx);
+  pa::RunRequest request;
+  request.read_tables = true;
+  request.time_each_pass = true;  // one submit per step: its wall clock is its time
+  const pa::PrecomputeRun run = pa::run_frame(ctx, executor, luts, &query_node, request);
+
+  const atmosphere::ScatteringSize& z = settings.scattering;
+  const std::string n = [&] {
+    char b[160];
+    std::snprintf(b, sizeof b, "r %u, mu %u (ground half %u, sky half %u), mu_s %u, nu %u", z.r, z.mu, z.mu / 2,
+                  z.mu / 2, z.mu_s, z.nu);
+    return std::string(b);
+  }();
+  const std::string layout4d =
+      "4D (r, mu, mu_s, nu) packed as 2D: column = nu_index * N_mu_s + mu_s_index, row = r_index * N_mu + mu_index; " +
+      n + "; parameterization in shaders/atmosphere/parameterization.glsl, docs/atmosphere-luts.md";
+  const pa::HostLuts& t = *run.tables;
+  write_table(out_dir / "transmittance.exr", t.transmittance,
+              "2D: column = mu (distance-to-top mapping, sky rays only), row = r (rho / H)",
+              "RGB: optical depth to the top of the atmosphere (transmittance = exp(-value)) at 680/550/440 nm; A: 1");
+  write_table(out_dir / "scattering.exr", t.scattering, layout4d,
+              "RGB: single Rayleigh + multiple scattering / Rayleigh phase, W m^-2 nm^-1 (multiply by the phase "
+              "function in sr^-1 to get W m^-2 sr^-1 nm^-1) at 680/550/440 nm; A: 1");
+  write_table(out_dir / "single_mie.exr", t.single_mie, layout4d,
+              "RGB: single Mie scattering without phase, W m^-2 nm^-1 (multiply by the Cornette-Shanks phase); A: 1");
+  write_table(out_dir / "irradiance.exr", t.irradiance,
+              "2D: column = (mu_s + 1) / 2, row = (r - bottom) / (top - bottom)",
+              "RGB: sky (indirect, orders 2..N) irradiance on a horizontal surface, W m^-2 nm^-1; A: 1");
+
+  // Per-step wall clock: every atmosphere node that ran (the readback is not a step).
+  double total = 0.0;
+  std::printf("atmosphere precompute: %s\n  orders used: %u%s\n", atmosphere::describe(settings).c_str(), run.orders,
+              settings.adaptive ? " (adaptive)" : "");
+  for (size_t k = 0; k < run.order_contributions.size(); ++k)
+    std::printf("  order %zu: largest relative contribution %.3e\n", k + 2, run.order_contributions[k]);
+  std::printf("  %-40s %10s\n", "step", "wall ms");
+  for (const rg::PassTiming& p : run.stats.passes) {
+    if (p.name == "atmosphere.readback") continue;
+    std::printf("  %-40s %10.1f\n", p.name.c_str(), p.wall_ms);
+    total += p.wall_ms;
+  }
+  std::printf("  %-40s %10.1f\n", "total", total);
+  std::printf("  tables %.2f MiB (renderer) + %.2f MiB (cached intermediates)\n",
+              double(atmosphere::output_bytes(settings)) / (1024.0 * 1024.0),
+              double(atmosphere::intermediate_bytes(settings)) / (1024.0 * 1024.0));
+  std::cerr << "skyglass: wrote transmittance.exr, scattering.exr, single_mie.exr, irradiance.exr to "
+            << out_dir.string() << "\n";
+  ctx.save_pipeline_cache();
+  if (ctx.options().validation && (ctx.validation().error_count() > 0 || ctx.validation().warning_count() > 0)) {
+    std::cerr << "skyglass: the validation layer reported " << ctx.validation().error_count() << " error(s) and "
+              << ctx.validation().warning_count() << " warning(s)\n";
+    return 3;
+  }
+  return 0;
+}
+
+}  // namespace skyglass::cli
