@@ -1,0 +1,11 @@
+# skyglass-bench: benchmark executables (not tests). Each subcommand prints a
+# Markdown table and writes CSV with --csv FILE. A CTest smoke run checks the
+# output format at tiny sizes (tests/cli/bench_process_test.cpp); no timing
+# is asserted anywhere.
+add_executable(skyglass-bench skyglass_bench.cpp precompute_bench.cpp)
+skyglass_warnings(skyglass-bench)
+target_include_directories(skyglass-bench PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(skyglass-bench PRIVATE skyglass_atmosphere_passes)
+target_compile_definitions(skyglass-bench PRIVATE SKYGLASS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+set_target_properties(skyglass-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
