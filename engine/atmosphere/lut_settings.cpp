@@ -8,12 +8,17 @@
 namespace skyglass::atmosphere {
 
 LutSettings LutSettings::fast() {
+  // Measured one knob at a time against the defaults (sky luminance on a grid of
+  // viewers, tools/atmosphere/sky_error.py; mean / max relative error, sun up):
+  // 50 single-scattering segments 1e-4 / 1.2e-2; 30 multiple-scattering segments
+  // 1.3e-3 / 2.4e-2; halving the density grid's r and mu 2.5e-3 / 3.4e-2 (halving
+  // mu_s too costs 130 % at twilight); 8 density directions 1.6e-2 / 5.2e-2 and
+  // 3 orders 1.1e-2 / 4.1e-2 cost too much accuracy for the time they save, so
+  // they stay at 16 and 4.
   LutSettings s;
-  s.density = {16, 64, 16, 8};
-  s.density_directions = 8;
+  s.density = {16, 64, 32, 8};
   s.single_segments = 50;
   s.multiple_segments = 30;
-  s.orders = 3;
   return s;
 }
 

@@ -43,9 +43,10 @@ struct LutSettings {
   uint32_t wavelengths = 3;
 
   /// The documented fast setting (issue 3: a tenth of the reference's order-4 time
-  /// on lavapipe): default table sizes, a coarser density grid, fewer density
-  /// directions, fewer segments per ray and fewer orders. Its measured cost and
-  /// error against the defaults are in docs/atmosphere-luts.md.
+  /// on lavapipe): default table sizes and 4 orders, a density grid of half the r
+  /// and mu resolution, half the single- and 30 % fewer multiple-scattering
+  /// segments per ray. Its measured cost and error against the defaults are in
+  /// docs/atmosphere-luts.md.
   static LutSettings fast();
 };
 

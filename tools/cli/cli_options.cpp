@@ -66,6 +66,7 @@ std::string usage() {
          "  skyglass stats  --scene PATH.gltf|.glb|.json [--view NAME] [--camera N] [--width W --height H]\n"
          "  LUT knobs: [--lut-preset default|fast] [--orders N | --adaptive EPS [--max-orders N]] [--lut-fp32]\n"
          "             [--scattering-size R,MU,MU_S,NU] [--density-size R,MU,MU_S,NU] [--density-directions N]\n"
+         "             [--segments SINGLE,MULTIPLE]\n"
          "  (--scene FILE.json reads a scene file; --view NAME picks one of its views, default the first)\n"
          "environment: SKYGLASS_VALIDATION=1 (Khronos validation), SKYGLASS_DEVICE=<name substring>\n";
 }
@@ -115,6 +116,13 @@ Options parse_options(const std::vector<std::string>& args) {
     else if (flag == "--scattering-size") o.scattering_size = parse_size4(flag, value());
     else if (flag == "--density-size") o.density_size = parse_size4(flag, value());
     else if (flag == "--density-directions") o.density_directions = parse_uint(flag, value(), 2, 16);
+    else if (flag == "--segments") {
+      const std::string& v = value();
+      const size_t comma = v.find(',');
+      if (comma == std::string::npos) throw UsageError("--segments expects SINGLE,MULTIPLE, got '" + v + "'");
+      o.segments = std::array<uint32_t, 2>{parse_uint(flag, v.substr(0, comma), 4, 1000),
+                                           parse_uint(flag, v.substr(comma + 1), 2, 1000)};
+    }
     else if (flag == "--adaptive") o.adaptive_epsilon = parse_number(flag, value(), 1e-9, 1.0);
     else if (flag == "--lut-preset") {
       o.lut_preset = value();
