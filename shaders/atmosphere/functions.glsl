@@ -58,8 +58,8 @@ bool atmosphere_enter(inout vec3 camera, vec3 view_ray, out float r, out float r
 vec3 atmosphere_inscatter(sampler3D scattering, sampler3D single_mie, float r, float mu, float mu_s, float nu,
                           bool ground, float mie_scale) {
   uvec4 size = atmosphere.scattering_size;
-  vec3 s = scattering_lookup(scattering, size, r, mu, mu_s, nu, ground);
-  vec3 m = scattering_lookup(single_mie, size, r, mu, mu_s, nu, ground) * mie_scale;
+  vec3 s = ray_scattering_lookup(scattering, size, r, mu, mu_s, nu, ground);
+  vec3 m = ray_scattering_lookup(single_mie, size, r, mu, mu_s, nu, ground) * mie_scale;
   return s * rayleigh_phase(nu) + m * mie_phase(atmosphere.mie_extinction.w, nu);
 }
 
@@ -102,10 +102,10 @@ vec3 atmosphere_sky_radiance_to_point(sampler2D transmittance, sampler3D scatter
   // With the sun below the horizon, single Mie is tiny and its difference noisy: fade it.
   float mie_scale = smoothstep(0.0, 0.01, mu_s);
   uvec4 size = atmosphere.scattering_size;
-  vec3 s = scattering_lookup(scattering, size, r, mu, mu_s, nu, ground) -
-           transmittance_out * scattering_lookup(scattering, size, r_p, mu_p, mu_s_p, nu, ground);
-  vec3 m = scattering_lookup(single_mie, size, r, mu, mu_s, nu, ground) -
-           transmittance_out * scattering_lookup(single_mie, size, r_p, mu_p, mu_s_p, nu, ground);
+  vec3 s = ray_scattering_lookup(scattering, size, r, mu, mu_s, nu, ground) -
+           transmittance_out * ray_scattering_lookup(scattering, size, r_p, mu_p, mu_s_p, nu, ground);
+  vec3 m = ray_scattering_lookup(single_mie, size, r, mu, mu_s, nu, ground) -
+           transmittance_out * ray_scattering_lookup(single_mie, size, r_p, mu_p, mu_s_p, nu, ground);
   s = max(s, vec3(0.0));
   m = max(m, vec3(0.0)) * mie_scale;
   return s * rayleigh_phase(nu) + m * mie_phase(atmosphere.mie_extinction.w, nu);

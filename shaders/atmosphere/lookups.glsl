@@ -96,4 +96,22 @@ vec3 scattering_lookup(sampler3D table, uvec4 size, float r, float mu, float mu_
   return mix(a, b, f);
 }
 
+// The ray-integrated tables (single Rayleigh and Mie, multiple scattering and its
+// per-order deltas) store ground rays divided by s(d) = d / (1 + d / 1 km), d the
+// distance to the ground. Near the ground S ~ beta T_sun d, with d ~ altitude for
+// nadir rays but ~ sqrt(altitude) for grazing ones, so S itself is far from linear
+// between the first r texels (ground, 62 m up) and read 1.5-7x too high a few
+// metres up; S / d is smooth there and tends to the local scattering at the
+// ground. s saturates at 1 km so that long ground rays keep their magnitude (S / d
+// of a 300 km ray underflows fp16).
+const float k_ground_scale_km = 1.0;
+float ground_ray_scale(float r, float mu, bool ground) {
+  if (!ground) return 1.0;
+  float d = distance_to_bottom(clamp_radius(r), clamp_cosine(mu));
+  return d / (1.0 + d / k_ground_scale_km);
+}
+vec3 ray_scattering_lookup(sampler3D table, uvec4 size, float r, float mu, float mu_s, float nu, bool ground) {
+  return scattering_lookup(table, size, r, mu, mu_s, nu, ground) * ground_ray_scale(r, mu, ground);
+}
+
 #endif

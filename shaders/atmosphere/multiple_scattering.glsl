@@ -35,7 +35,10 @@ void main() {
     float w = (i == 0 || i == segments) ? 0.5 : 1.0;
     sum += w * j * transmittance_segment(transmittance, r, mu, d, ground);
   }
-  vec3 delta = sum * step;
+  // Ground rays are stored divided by ground_ray_scale (lookups.glsl): sum * step /
+  // (d / (1 + d / 1 km)) = sum / segments * (1 + d / 1 km), defined even for d = 0.
+  float length_to_boundary = step * float(segments);
+  vec3 delta = ground ? sum / float(segments) * (1.0 + length_to_boundary / k_ground_scale_km) : sum * step;
   imageStore(out_delta, ivec3(texel), vec4(delta, 1.0));
   vec3 base = pc.params.z == 1u ? imageLoad(single_rayleigh, ivec3(texel)).rgb : imageLoad(scattering, ivec3(texel)).rgb;
   imageStore(scattering, ivec3(texel), vec4(base + delta / rayleigh_phase(nu), 1.0));

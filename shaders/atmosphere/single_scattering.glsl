@@ -37,6 +37,7 @@ void main() {
   float d_prev = 0.0;
   float inv_hr = atmosphere.rayleigh_scattering.w, inv_hm = atmosphere.mie_scattering.w;
   vec3 rayleigh = vec3(0.0), mie = vec3(0.0), f_r0 = vec3(0.0), f_m0 = vec3(0.0);
+  vec3 f_r_start = vec3(0.0), f_m_start = vec3(0.0);
   for (int i = 0; i <= segments; ++i) {
     float d;
     if (i <= n_before) {
@@ -56,9 +57,19 @@ void main() {
     if (i > 0) {
       rayleigh += log_linear_integral(f_r0, f_r1, step);
       mie += log_linear_integral(f_m0, f_m1, step);
+    } else {
+      f_r_start = f_r1;
+      f_m_start = f_m1;
     }
     f_r0 = f_r1;
     f_m0 = f_m1;
+  }
+  // Ground rays are stored divided by ground_ray_scale (lookups.glsl); at the
+  // ground itself (zero length) the limit is the integrand at the start.
+  if (ground) {
+    float scale = length_to_boundary / (1.0 + length_to_boundary / k_ground_scale_km);
+    rayleigh = scale > 0.0 ? rayleigh / scale : f_r_start;
+    mie = scale > 0.0 ? mie / scale : f_m_start;
   }
   vec3 sun = atmosphere.solar_irradiance.rgb;
   imageStore(out_rayleigh, ivec3(texel), vec4(rayleigh * sun * atmosphere.rayleigh_scattering.rgb, 1.0));

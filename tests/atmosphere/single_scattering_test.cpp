@@ -1,7 +1,7 @@
 // Single scattering tables (default size) vs the CPU integrator, at texel
 // centres (read back) and between texels (through the renderer's lookup).
 // Issue limits: 1 % away from the horizon, 2 % within 2 degrees of it (asserted so far:
-// the 99th percentile at texel centres, see the end of the test).
+// the 99th percentile at texel centres and looser between-texel bounds, see the end).
 #include "tests/atmosphere/atmosphere_test_support.hpp"
 #include "tests/atmosphere/cpu_reference.hpp"
 #include "tests/atmosphere/table_coords.hpp"
@@ -129,6 +129,7 @@ TEST_F(AtmosphereSingleScatteringTest, MatchesReferenceAtTexelCentresAndBetween)
 
   std::vector<Sample> centres;
   std::vector<size_t> index;
+  std::vector<double> length;  // ground texels hold radiance / ground_ray_scale
   for (uint32_t zz = 0; zz < z.r; zz += 3)
     for (uint32_t y = 0; y < z.mu; y += 5)
       for (uint32_t x = 0; x < z.nu * z.mu_s; x += 7) {
@@ -136,25 +137,30 @@ TEST_F(AtmosphereSingleScatteringTest, MatchesReferenceAtTexelCentresAndBetween)
         geo.scattering_texel(x, y, zz, z.r, z.mu, z.mu_s, z.nu, c.r, c.mu, c.mu_s, c.nu, c.ground);
         centres.push_back(c);
         index.push_back((size_t(zz) * z.mu + y) * z.nu * z.mu_s + x);
+        length.push_back(geo.ground_ray_scale(c.r, c.mu, c.ground));
       }
   const Summary sc = compare(ref, centres, [&](size_t i, double* r, double* m) {
-    for (int c = 0; c < 3; ++c) r[c] = ray.rgba[4 * index[i] + c], m[c] = mie.rgba[4 * index[i] + c];
+    for (int c = 0; c < 3; ++c)
+      r[c] = ray.rgba[4 * index[i] + c] * length[i], m[c] = mie.rgba[4 * index[i] + c] * length[i];
   }, "texel centres");
   const Summary b = compare(ref, between, [&](size_t i, double* r, double* m) {
     for (int c = 0; c < 3; ++c) r[c] = out.results[5 * i + 1][c], m[c] = out.results[5 * i + 2][c];
   }, "between texels");
   // What holds today (issue 3 targets: 1 % / 2 % max everywhere; NOT met yet): texel
   // centres, 99th percentile within the targets in every region, with the 1e-3 floor
-  // (radiance below 1e-3 of the channel's maximum counts as absolute error). The max
-  // and the between-texel statistics are printed, not asserted: interpolation between
-  // texels (mu_s at twilight, r for metre-long ground rays near r = bottom) is far
-  // beyond the target with this parameterization; see the issue-3 report.
+  // (radiance below 1e-3 of the channel's maximum counts as absolute error).
   for (int t = 0; t < 2; ++t)
     for (int w = 0; w < 2; ++w) {
       EXPECT_LE(sc.s[t][0][w][1].p99, 0.01) << "texel centres, far from horizon, type " << t << " twilight " << w;
       EXPECT_LE(sc.s[t][1][w][1].p99, 0.02) << "texel centres, near horizon, type " << t << " twilight " << w;
     }
-  (void)b;
+  // Between texels, sun up, far from the horizon: what storing ground rays divided
+  // by d / (1 + d / 1 km) bought (before it: Rayleigh p99 6.9e-2, Mie max 0.46, from
+  // metre-long ground rays near r = bottom). Still above the issue's 1 %: the rest
+  // comes from high viewers' rays that graze the ground (Mie lives at their tangent
+  // point) and from mu_s near the horizon and at twilight; see the issue-3 report.
+  EXPECT_LE(b.s[0][0][0][1].p99, 0.02) << "Rayleigh between texels, far from horizon, sun up";
+  EXPECT_LE(b.s[1][0][0][1].max, 0.15) << "Mie between texels, far from horizon, sun up";
 }
 
 }  // namespace
