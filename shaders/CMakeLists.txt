@@ -17,6 +17,7 @@ skyglass_compile_shaders(skyglass_shaders
   atmosphere/atmosphere_multiple_scattering_fp16.comp
   atmosphere/atmosphere_multiple_scattering_fp32.comp
   atmosphere/atmosphere_query.comp
+  atmosphere/atmosphere_order_contribution.comp
   # Transparency (issue 5): one geometry shader per technique and lighting mode, and the resolves.
   transparency/transparent_forward_plain.frag
   transparency/transparent_forward_atmosphere.frag

@@ -7,6 +7,21 @@
 
 namespace skyglass::atmosphere {
 
+LutSettings LutSettings::fast() {
+  // Measured one knob at a time against the defaults (sky luminance on a grid of
+  // viewers, tools/atmosphere/sky_error.py; mean / max relative error, sun up):
+  // 50 single-scattering segments 1e-4 / 1.2e-2; 30 multiple-scattering segments
+  // 1.3e-3 / 2.4e-2; halving the density grid's r and mu 2.5e-3 / 3.4e-2 (halving
+  // mu_s too costs 130 % at twilight); 8 density directions 1.6e-2 / 5.2e-2 and
+  // 3 orders 1.1e-2 / 4.1e-2 cost too much accuracy for the time they save, so
+  // they stay at 16 and 4.
+  LutSettings s;
+  s.density = {16, 64, 32, 8};
+  s.single_segments = 50;
+  s.multiple_segments = 30;
+  return s;
+}
+
 ScatteringSize resolved_density_size(const LutSettings& s) {
   ScatteringSize d = s.density;
   if (d.r == 0) d.r = s.scattering.r;
@@ -38,6 +53,10 @@ void validate(const LutSettings& s) {
   size4(s.scattering, "scattering");
   size4(resolved_density_size(s), "density");
   at_least(s.density_directions, 2, "density_directions");
+  at_least(s.single_segments, 4, "single_segments");
+  at_least(s.multiple_segments, 2, "multiple_segments");
+  if (s.single_segments > 1000 || s.multiple_segments > 1000)
+    e.push_back("single_segments / multiple_segments: must be <= 1000 (cost grows linearly)");
   if (s.density_directions > 16)
     e.push_back("density_directions = " + std::to_string(s.density_directions) +
                 ": must be <= 16 (the directions live in 32 KiB of shared memory)");
@@ -77,7 +96,8 @@ std::string describe(const LutSettings& s) {
   std::ostringstream o;
   o << "scattering " << s.scattering.r << "x" << s.scattering.mu << "x" << s.scattering.mu_s << "x" << s.scattering.nu
     << (s.fp32_scattering ? " fp32" : " fp16") << ", density " << d.r << "x" << d.mu << "x" << d.mu_s << "x" << d.nu
-    << " with " << s.density_directions << "x" << 2 * s.density_directions << " directions, ";
+    << " with " << s.density_directions << "x" << 2 * s.density_directions << " directions, "
+    << s.single_segments << "/" << s.multiple_segments << " segments (single/multiple), ";
   if (s.adaptive)
     o << "adaptive orders (eps " << s.epsilon << ", max " << s.max_orders << ")";
   else
