@@ -4,5 +4,6 @@ skyglass_library(skyglass_atmosphere STATIC
   atmosphere_parameters.cpp
   lut_settings.cpp
   cache_keys.cpp
-  gpu_uniforms.cpp)
+  gpu_uniforms.cpp
+  atmosphere_overrides.cpp)
 target_link_libraries(skyglass_atmosphere PUBLIC glm::glm)

@@ -1,6 +1,7 @@
 // skyglass: command-line front end. Renders a glTF scene to EXR (+ PNG), or
 // dumps the compiled frame graph as Graphviz. Every failure ends with one
 // message and a non-zero exit; outputs are written atomically.
+#include "engine/atmosphere/atmosphere_overrides.hpp"
 #include "engine/core/context.hpp"
 #include "engine/io/atomic_write.hpp"
 #include "engine/io/exr.hpp"
@@ -100,6 +101,7 @@ void apply_scene_file(const scene::SceneFile& f, const cli::Options& o, renderer
       s.exposure = static_cast<float>(*f.exposure_ev100);
     }
   }
+  if (!f.atmosphere.empty()) s.atmosphere = atmosphere::apply_overrides(s.atmosphere, f.atmosphere);
   if (!o.visibility_km && f.visibility_m) s.atmosphere = atmosphere::with_visibility_km(s.atmosphere, *f.visibility_m / 1000.0);
 }
 
