@@ -12,6 +12,8 @@ endif()
 
 option(SKYGLASS_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(SKYGLASS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# The libFuzzer targets in tests/fuzz (clang only; see tools/run-fuzz.sh).
+option(SKYGLASS_FUZZ "Build the libFuzzer targets (clang, with ASan + UBSan)" OFF)
 
 # Every dependency comes from a Debian 12 package (tools/install-deps.sh).
 find_package(Vulkan 1.3 REQUIRED)
@@ -30,6 +32,18 @@ if(SKYGLASS_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
+if(SKYGLASS_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "SKYGLASS_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  # Every library gets coverage instrumentation; only the fuzz executables
+  # link libFuzzer's main (-fsanitize=fuzzer, in tests/fuzz).
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+# After the sanitizer flags: add_compile_options only reaches targets made later.
+include(cmake/SkyglassTinyGltf.cmake)
 
 # Layers, bottom to top; nothing includes upward.
 # (Each folder is added only once it has a CMakeLists.txt, so modules can be
@@ -50,4 +64,8 @@ if(SKYGLASS_BUILD_TESTS)
       add_subdirectory(tests/${dir})
     endif()
   endforeach()
+endif()
+if(SKYGLASS_FUZZ)
+  enable_testing()
+  add_subdirectory(tests/fuzz)
 endif()

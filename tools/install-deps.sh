@@ -2,6 +2,8 @@
 # Installs every Debian 12 package Skyglass builds, tests and renders with.
 # Idempotent: packages already present are skipped by apt-get, and the package
 # index is refreshed only when something is missing.
+# clang-14 + libclang-rt-14-dev: the libFuzzer targets (tools/run-fuzz.sh);
+# libFuzzer's runtime is only a Recommends of clang-14, so it is named here.
 set -euo pipefail
 
 packages=(
@@ -11,6 +13,7 @@ packages=(
   libglm-dev libtinygltf-dev libopenexr-dev libglfw3-dev libstb-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   graphviz xvfb
+  clang-14 libclang-rt-14-dev
 )
 
 missing=()

@@ -10,3 +10,5 @@ export XDG_RUNTIME_DIR="${XDG_RUNTIME_DIR:-/tmp/skyglass-runtime}"
 export MESA_SHADER_CACHE_DIR="${MESA_SHADER_CACHE_DIR:-$HOME/.cache/skyglass-mesa}"
 mkdir -p "$XDG_RUNTIME_DIR" "$MESA_SHADER_CACHE_DIR"
 ctest --test-dir build --output-on-failure -j2 --timeout 900
+# The fuzz targets, 60 s each from the committed seeds (clang build in build-fuzz/).
+bash tools/run-fuzz.sh

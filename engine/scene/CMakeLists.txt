@@ -15,6 +15,10 @@ skyglass_library(skyglass_scene STATIC
   scene_file_parse.cpp
   scene_file_compose.cpp
   visibility.cpp)
+# libstb: stbi_info_from_memory, to check an image's size before tinygltf
+# decodes it (gltf_image.cpp). SYSTEM: third-party headers must not trip -Werror.
+find_library(STB_LIBRARY stb REQUIRED)
+target_include_directories(skyglass_scene SYSTEM PRIVATE ${STB_INCLUDE_DIR})
 target_link_libraries(skyglass_scene
   PUBLIC glm::glm
-  PRIVATE TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json)
+  PRIVATE skyglass_tinygltf nlohmann_json::nlohmann_json ${STB_LIBRARY})

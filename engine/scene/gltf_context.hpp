@@ -27,6 +27,18 @@ struct Context {
   void check_index(int index, std::size_t size, const char* kind, const std::string& user) const;
 };
 
+/// Images larger than this (per side, or in total) are refused before they
+/// are decoded: a few bytes of PNG header can ask stb_image for gigabytes.
+constexpr int k_max_image_dimension = 16384;             // Vulkan's common maxImageDimension2D
+constexpr int64_t k_max_image_pixels = int64_t{1} << 26;  // 8192 x 8192: 256 MiB as RGBA8
+
+/// tinygltf's image callback (TinyGLTF::SetImageLoader): checks the declared
+/// size against the limits above, then decodes with tinygltf's default
+/// loader. Throws SceneError naming the image and its size; `user_data` is
+/// the file name (a const std::string*).
+bool load_image_checked(tinygltf::Image* image, int image_index, std::string* err, std::string* warn,
+                        int req_width, int req_height, const unsigned char* bytes, int size, void* user_data);
+
 // --- the conversion steps, in the order load_gltf() runs them ---
 
 /// Scene::images, one per glTF image, decoded to RGBA8.

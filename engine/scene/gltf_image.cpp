@@ -4,6 +4,8 @@
 // renderer uploads.
 #include "engine/scene/gltf_context.hpp"
 
+#include <stb_image.h>
+
 #include <cstring>
 
 namespace skyglass::scene::gltf {
@@ -89,7 +91,49 @@ Wrap wrap(const Context& ctx, int value, const std::string& who) {
   }
 }
 
+uint32_t be32(const unsigned char* p) {
+  return uint32_t{p[0]} << 24 | uint32_t{p[1]} << 16 | uint32_t{p[2]} << 8 | uint32_t{p[3]};
+}
+
+// stb_image trusts a PNG chunk's length and grows its buffer to it before
+// reading the data, so 8 bytes claiming a 2 GB IDAT cost 2 GB (found by
+// fuzz_gltf). Returns a message for the first chunk that claims more bytes
+// than the image has, else "".
+std::string png_chunk_overrun(const unsigned char* bytes, std::size_t size) {
+  static const unsigned char k_signature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  if (size < 8 || std::memcmp(bytes, k_signature, 8) != 0) return "";
+  for (std::size_t at = 8; size - at >= 12;) {  // length, type, data, CRC
+    const std::size_t length = be32(bytes + at);
+    if (length > size - at - 12)
+      return "its PNG chunk at byte " + std::to_string(at) + " declares " + std::to_string(length) +
+             " bytes of data but only " + std::to_string(size - at - 12) + " follow";
+    if (std::memcmp(bytes + at + 4, "IEND", 4) == 0) break;
+    at += 12 + length;
+  }
+  return "";
+}
+
 }  // namespace
+
+bool load_image_checked(tinygltf::Image* image, int image_index, std::string* err, std::string* warn,
+                        int req_width, int req_height, const unsigned char* bytes, int size, void* user_data) {
+  const auto& file = *static_cast<const std::string*>(user_data);
+  const std::string who =
+      file + ": image '" + (!image->name.empty() ? image->name : "image " + std::to_string(image_index)) + "'";
+  if (size < 0) throw SceneError(who + " has a negative size");
+  if (const std::string overrun = png_chunk_overrun(bytes, static_cast<std::size_t>(size)); !overrun.empty())
+    throw SceneError(who + " is a corrupt PNG: " + overrun + "; re-export it");
+  int w = 0, h = 0, channels = 0;
+  // stbi_info reads only the header; an undecodable image is left to the
+  // default loader, which reports it.
+  if (stbi_info_from_memory(bytes, size, &w, &h, &channels) != 0 &&
+      (w > k_max_image_dimension || h > k_max_image_dimension ||
+       int64_t{w} * int64_t{h} > k_max_image_pixels))
+    throw SceneError(who + " is " + std::to_string(w) + " x " + std::to_string(h) + " pixels; at most " +
+                     std::to_string(k_max_image_dimension) + " per side and " +
+                     std::to_string(k_max_image_pixels) + " in total are supported: downscale it");
+  return tinygltf::LoadImageData(image, image_index, err, warn, req_width, req_height, bytes, size, nullptr);
+}
 
 void convert_images(const Context& ctx, Scene& out) {
   out.images.reserve(ctx.model.images.size());

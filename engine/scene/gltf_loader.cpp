@@ -9,6 +9,7 @@
 #include <fstream>
 #include <cctype>
 #include <iterator>
+#include <string_view>
 #include <limits>
 #include <system_error>
 
@@ -32,7 +33,7 @@ namespace {
 // A GLB starts with magic, version, total length (all little-endian uint32).
 constexpr std::size_t k_glb_header = 12;
 
-uint32_t le32(const std::string& bytes, std::size_t at) {
+uint32_t le32(std::string_view bytes, std::size_t at) {
   return static_cast<uint32_t>(static_cast<unsigned char>(bytes[at])) |
          static_cast<uint32_t>(static_cast<unsigned char>(bytes[at + 1])) << 8 |
          static_cast<uint32_t>(static_cast<unsigned char>(bytes[at + 2])) << 16 |
@@ -56,7 +57,7 @@ std::string read_file(const std::filesystem::path& path, const std::string& name
 
 // Checked here rather than left to tinygltf so a cut-off download gets a
 // message that says so.
-void check_glb_header(const std::string& bytes, const std::string& name) {
+void check_glb_header(std::string_view bytes, const std::string& name) {
   if (bytes.size() < 20)
     throw SceneError(name + " is truncated: a GLB needs at least 20 bytes, the file has " +
                      std::to_string(bytes.size()) + "; re-download or re-export it");
@@ -70,25 +71,26 @@ void check_glb_header(const std::string& bytes, const std::string& name) {
     throw SceneError(name + " is corrupt: its GLB header declares a length of " + std::to_string(length) + " bytes");
 }
 
-std::string extension_of(const std::filesystem::path& path) {
-  std::string ext = path.extension().string();
+std::string extension_of(const std::string& name) {
+  std::string ext = std::filesystem::path(name).extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return ext;
 }
 
-tinygltf::Model parse(const std::filesystem::path& path, const std::string& name, std::vector<std::string>& warnings) {
-  const std::string bytes = read_file(path, name);
+tinygltf::Model parse(std::string_view bytes, const std::string& name, const std::filesystem::path& base,
+                      std::vector<std::string>& warnings) {
   const bool glb = bytes.size() >= 4 && bytes.compare(0, 4, "glTF") == 0;
-  if (!glb && extension_of(path) == ".glb")
+  if (!glb && extension_of(name) == ".glb")
     throw SceneError(name + " is not a glTF/GLB file: it does not start with the GLB magic 'glTF'");
   if (glb) check_glb_header(bytes, name);
   if (bytes.size() > std::numeric_limits<unsigned int>::max())
     throw SceneError(name + " is larger than 4 GiB, which tinygltf cannot load");
 
   tinygltf::TinyGLTF loader;
+  loader.SetImageLoader(&gltf::load_image_checked, const_cast<std::string*>(&name));
   tinygltf::Model model;
   std::string err, warn;
-  const std::string base_dir = path.parent_path().string();
+  const std::string base_dir = base.string();
   bool ok = false;
   try {
     ok = glb ? loader.LoadBinaryFromMemory(&model, &err, &warn,
@@ -96,6 +98,8 @@ tinygltf::Model parse(const std::filesystem::path& path, const std::string& name
                                            static_cast<unsigned int>(bytes.size()), base_dir)
              : loader.LoadASCIIFromString(&model, &err, &warn, bytes.data(),
                                           static_cast<unsigned int>(bytes.size()), base_dir);
+  } catch (const SceneError&) {  // from load_image_checked: already says what is wrong
+    throw;
   } catch (const std::exception& e) {  // e.g. a JSON type error deep in tinygltf
     ok = false;
     err = e.what();
@@ -152,9 +156,13 @@ const std::vector<std::string>& handled_extensions() {
 
 Scene load_gltf(const std::filesystem::path& path) {
   const std::string name = path.string();
+  return load_gltf_from_memory(read_file(path, name), name, path.parent_path());
+}
+
+Scene load_gltf_from_memory(std::string_view bytes, const std::string& name, const std::filesystem::path& base_dir) {
   Scene scene;
   scene.source = name;
-  const tinygltf::Model model = parse(path, name, scene.warnings);
+  const tinygltf::Model model = parse(bytes, name, base_dir, scene.warnings);
 
   const gltf::Context ctx{model, name, scene.warnings};
   check_extensions(ctx);

@@ -17,6 +17,7 @@
 #include <filesystem>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace skyglass::scene {
@@ -176,5 +177,11 @@ const std::vector<std::string>& handled_extensions();
 /// missing, unreadable, not glTF, truncated, requires an unsupported
 /// extension, or has nothing to draw.
 Scene load_gltf(const std::filesystem::path& path);
+
+/// load_gltf() on bytes already in memory (the fuzz targets use it). `name`
+/// stands for the file in messages and its extension says whether a GLB is
+/// expected; external buffers and images are resolved relative to `base_dir`.
+Scene load_gltf_from_memory(std::string_view bytes, const std::string& name,
+                            const std::filesystem::path& base_dir);
 
 }  // namespace skyglass::scene

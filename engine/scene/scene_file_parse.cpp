@@ -203,7 +203,9 @@ Description parse(const std::string& text, const std::string& file) {
   nlohmann::json doc;
   try {
     doc = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {
+    // parse_error, and out_of_range for a number too large for a double
+    // (e.g. 1e999, found by fuzz_scene_file).
     throw SceneError(file + ": not valid JSON: " + e.what());
   }
   const Node root(doc, "$", file);
