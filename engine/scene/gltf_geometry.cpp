@@ -39,6 +39,39 @@ glm::vec3 face_normal(glm::vec3 a, glm::vec3 b, glm::vec3 c) {
   return len > 0.0f && std::isfinite(len) ? n / len : glm::vec3(0.0f, 0.0f, 1.0f);
 }
 
+bool all_finite(const AccessorData& a) {
+  for (double v : a.values)
+    if (!std::isfinite(v) || std::abs(v) > static_cast<double>(std::numeric_limits<float>::max())) return false;
+  return true;
+}
+
+// Normals the shaders can normalize: finite and not zero.
+bool usable_normals(const AccessorData& normals) {
+  if (!all_finite(normals)) return false;
+  for (std::size_t i = 0; i < normals.count; ++i)
+    if (!(glm::length(vec3_at(normals, i)) > 0.0f)) return false;
+  return true;
+}
+
+// Triangles of exactly zero area (a repeated corner, or three corners on a
+// line) cover no pixel and have no normal, so flat normals and tangents must
+// not come from them. They are removed without a warning: real exports have
+// them (Kenney's buildings, a dozen per mesh) and nothing visible is lost.
+// Returns how many were removed.
+std::size_t drop_zero_area_triangles(const AccessorData& positions, std::vector<uint32_t>& indices) {
+  std::size_t kept = 0;
+  for (std::size_t t = 0; t < indices.size(); t += 3) {
+    const glm::vec3 a = vec3_at(positions, indices[t]), b = vec3_at(positions, indices[t + 1]),
+                    c = vec3_at(positions, indices[t + 2]);
+    if (glm::cross(b - a, c - a) == glm::vec3(0.0f)) continue;
+    for (std::size_t k = 0; k < 3; ++k) indices[kept + k] = indices[t + k];
+    kept += 3;
+  }
+  const std::size_t dropped = (indices.size() - kept) / 3;
+  indices.resize(kept);
+  return dropped;
+}
+
 // Returns the index of the new Scene::primitives entry, or -1 when the
 // primitive is skipped (with a warning).
 int64_t convert_primitive(const Context& ctx, const tinygltf::Primitive& src, uint32_t material,
@@ -67,6 +100,10 @@ int64_t convert_primitive(const Context& ctx, const tinygltf::Primitive& src, ui
     if (normals.count != n)
       ctx.fail(who + " NORMAL has " + std::to_string(normals.count) + " elements but POSITION has " +
                std::to_string(n));
+    if (!usable_normals(normals)) {
+      ctx.warn(who + " NORMAL has a non-finite or zero-length normal; flat normals are generated instead");
+      normals = AccessorData{};
+    }
   }
   // Optional per-vertex attributes; each must match POSITION's count.
   auto optional_attribute = [&](const char* name, int components) {
@@ -79,8 +116,17 @@ int64_t convert_primitive(const Context& ctx, const tinygltf::Primitive& src, ui
     }
     return data;
   };
-  const AccessorData uvs = optional_attribute("TEXCOORD_0", 2);
-  const AccessorData uvs1 = optional_attribute("TEXCOORD_1", 2);
+  // A non-finite UV would make every sample of its texture undefined.
+  auto finite_uvs = [&](const char* name) {
+    AccessorData data = optional_attribute(name, 2);
+    if (!all_finite(data)) {
+      ctx.warn(who + " " + name + " has a non-finite value; it is ignored (the set reads as 0, 0)");
+      data = AccessorData{};
+    }
+    return data;
+  };
+  const AccessorData uvs = finite_uvs("TEXCOORD_0");
+  const AccessorData uvs1 = finite_uvs("TEXCOORD_1");
   // TANGENT is only trusted together with NORMAL (the spec requires both).
   AccessorData tangents = normals.count != 0 ? optional_attribute("TANGENT", 4) : AccessorData{};
   for (double v : tangents.values)
@@ -108,8 +154,11 @@ int64_t convert_primitive(const Context& ctx, const tinygltf::Primitive& src, ui
              " indices, not a multiple of 3; the incomplete last triangle was dropped");
     indices.resize(indices.size() - indices.size() % 3);
   }
+  const std::size_t zero_area = drop_zero_area_triangles(positions, indices);
   if (indices.empty()) {
-    ctx.warn(who + " has no triangles, so it was skipped");
+    ctx.warn(who + " has no triangles" +
+             (zero_area ? " (only " + std::to_string(zero_area) + " zero-area ones)" : std::string()) +
+             ", so it was skipped");
     return -1;
   }
 
