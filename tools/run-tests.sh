@@ -9,6 +9,7 @@ export XDG_RUNTIME_DIR="${XDG_RUNTIME_DIR:-/tmp/skyglass-runtime}"
 # Mesa's shader cache: llvmpipe JITs every pipeline at first use (25-90 ms each).
 export MESA_SHADER_CACHE_DIR="${MESA_SHADER_CACHE_DIR:-$HOME/.cache/skyglass-mesa}"
 mkdir -p "$XDG_RUNTIME_DIR" "$MESA_SHADER_CACHE_DIR"
-ctest --test-dir build --output-on-failure -j2 --timeout 900
+# -LE soak: the soak test is long; run it with `ctest --test-dir build -L soak`.
+ctest --test-dir build --output-on-failure -j2 --timeout 900 -LE soak
 # The fuzz targets, 60 s each from the committed seeds (clang build in build-fuzz/).
 bash tools/run-fuzz.sh
