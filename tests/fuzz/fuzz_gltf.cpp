@@ -16,8 +16,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size) {
   // External buffers and images resolve against a folder that does not
   // exist, so no input can make the fuzzer read files from disk.
   try {
-    (void)skyglass::scene::load_gltf_from_memory(bytes, glb ? "fuzz.glb" : "fuzz.gltf",
-                                                 "/nonexistent-skyglass-fuzz");
+    (void)skyglass::scene::load_gltf_from_memory(bytes, glb ? "fuzz.glb" : "fuzz.gltf", "/nonexistent-skyglass-fuzz");
   } catch (const skyglass::scene::SceneError&) {
   }
   return 0;
