@@ -13,5 +13,5 @@ mkdir -p "$XDG_RUNTIME_DIR" "$MESA_SHADER_CACHE_DIR"
 ctest --test-dir build --output-on-failure -j2 --timeout 900 -LE soak
 # The fuzz targets, 60 s each from the committed seeds (clang build in build-fuzz/).
 bash tools/run-fuzz.sh
-# The CPU suites and the Vulkan core suite under ASan + UBSan (build-asan/).
+# The CPU suites, the Vulkan core suite and four box renders under ASan + UBSan (build-asan/).
 bash tools/run-sanitizers.sh
