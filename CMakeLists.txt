@@ -11,6 +11,10 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(SKYGLASS_BUILD_TESTS "Build the GoogleTest suite" ON)
+# The public engine library (engine/api) is a shared library built from the
+# static layers below it, so every object must be position independent.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+
 option(SKYGLASS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
 # Every dependency comes from a Debian 12 package (tools/install-deps.sh).
@@ -35,7 +39,7 @@ endif()
 # (Each folder is added only once it has a CMakeLists.txt, so modules can be
 # brought up one at a time.)
 foreach(dir shaders engine/core rendergraph rendergraph/executor engine/scene engine/io engine/sun engine/atmosphere
-            passes passes/atmosphere passes/transparency engine/renderer tools/cli tools/scenegen samples benchmarks)
+            passes passes/atmosphere passes/transparency engine/renderer engine/api tools/cli tools/scenegen samples benchmarks)
   if(EXISTS ${PROJECT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()
@@ -45,7 +49,7 @@ if(SKYGLASS_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   include(GoogleTest)
-  foreach(dir support rendergraph core scene io sun atmosphere render transparency cli scenegen scenes)
+  foreach(dir support rendergraph core scene io sun atmosphere render transparency cli scenegen scenes api)
     if(EXISTS ${PROJECT_SOURCE_DIR}/tests/${dir}/CMakeLists.txt)
       add_subdirectory(tests/${dir})
     endif()

@@ -1,0 +1,311 @@
+// skyglass::Engine: a thin layer over renderer::Renderer. It owns the Vulkan
+// context, turns FrameRequests into the renderer's view and settings, maps every
+// internal exception to skyglass::Error at the boundary, and runs render_async()
+// requests on one worker thread.
+#include "skyglass/engine.hpp"
+
+#include "engine/api/frame_request.hpp"
+#include "engine/api/half.hpp"
+#include "engine/core/context.hpp"
+#include "engine/core/errors.hpp"
+#include "engine/core/validation.hpp"
+#include "engine/renderer/renderer.hpp"
+#include "engine/scene/scene.hpp"
+#include "engine/scene/scene_file.hpp"
+#include "engine/scene/visibility.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <cctype>
+#include <chrono>
+#include <cmath>
+#include <condition_variable>
+#include <cstdlib>
+#include <deque>
+#include <mutex>
+#include <thread>
+
+namespace skyglass {
+namespace {
+
+bool env_true(const char* name) {
+  const char* v = std::getenv(name);
+  if (!v) return false;
+  std::string s(v);
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  return s == "1" || s == "true" || s == "on" || s == "yes";
+}
+
+// Runs `f`, turning every exception from the layers below into skyglass::Error.
+template <typename F>
+auto guarded(ErrorCode fallback, const std::string& context, F&& f) -> decltype(f()) {
+  try {
+    return f();
+  } catch (const Error&) {
+    throw;
+  } catch (const core::ValidationFailure& e) {
+    throw Error(ErrorCode::Validation, context + e.what());
+  } catch (const core::VulkanError& e) {
+    throw Error(ErrorCode::Device, context + e.what());
+  } catch (const scene::SceneError& e) {
+    throw Error(ErrorCode::InvalidScene, context + e.what());
+  } catch (const std::invalid_argument& e) {
+    throw Error(fallback == ErrorCode::Internal ? ErrorCode::InvalidRequest : fallback, context + e.what());
+  } catch (const std::bad_alloc&) {
+    throw Error(ErrorCode::Device, context + "out of host memory");
+  } catch (const std::exception& e) {
+    throw Error(fallback, context + e.what());
+  }
+}
+
+bool has_extension(const std::filesystem::path& p, std::initializer_list<const char*> exts) {
+  std::string e = p.extension().string();
+  std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  return std::any_of(exts.begin(), exts.end(), [&](const char* x) { return e == x; });
+}
+
+scene::SceneFile read_scene(const std::filesystem::path& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec))
+    throw Error(ErrorCode::InvalidScene, path.string() + ": no such file (give a .gltf, .glb or scene .json path)");
+  if (has_extension(path, {".json"})) return scene::load_scene_file(path);
+  if (!has_extension(path, {".gltf", ".glb"}))
+    throw Error(ErrorCode::InvalidScene, path.string() + ": unknown scene type '" + path.extension().string() +
+                                             "'; Skyglass loads .gltf, .glb and scene files (.json)");
+  scene::SceneFile f;
+  f.source = path.string();
+  f.scene = scene::load_gltf(path);
+  f.objects = scene::objects_of(f.scene);
+  return f;
+}
+
+core::ContextOptions context_options(const EngineOptions& o) {
+  core::ContextOptions c;
+  c.validation = o.validation;
+  c.sync_validation = true;
+  c.fatal_validation = o.validation && o.validation_fatal;
+  c.device_name = o.device;
+  c.pipeline_cache_path = o.pipeline_cache_path;
+  c.verbose = o.verbose;
+  return c;
+}
+
+void check_options(const EngineOptions& o) {
+  constexpr uint32_t k_max_size = 16384;
+  if (o.width == 0 || o.height == 0 || o.width > k_max_size || o.height > k_max_size)
+    throw Error(ErrorCode::InvalidOptions, "EngineOptions width and height must be in [1, 16384] pixels, not " +
+                                               std::to_string(o.width) + "x" + std::to_string(o.height));
+  if (!(std::isfinite(o.atmosphere.ground_altitude_m) && o.atmosphere.ground_altitude_m >= 0.0 &&
+        o.atmosphere.ground_altitude_m < 100000.0))
+    throw Error(ErrorCode::InvalidOptions, "EngineOptions.atmosphere.ground_altitude_m must be in [0, 100 km)");
+  if (!(std::isfinite(o.atmosphere.visibility_km) && o.atmosphere.visibility_km >= 0.0))
+    throw Error(ErrorCode::InvalidOptions,
+                "EngineOptions.atmosphere.visibility_km must be >= 0 (0 = clear atmosphere)");
+}
+
+}  // namespace
+
+EngineOptions EngineOptions::from_environment() {
+  EngineOptions o;
+  if (const char* d = std::getenv("SKYGLASS_DEVICE")) o.device = d;
+  o.validation = env_true("SKYGLASS_VALIDATION");
+  o.validation_fatal = o.validation;
+  if (const char* c = std::getenv("SKYGLASS_PIPELINE_CACHE")) o.pipeline_cache_path = c;
+  return o;
+}
+
+struct Engine::Impl {
+  explicit Impl(const EngineOptions& o) : options(o) {
+    check_options(o);
+    guarded(ErrorCode::Device, "cannot start Skyglass: ", [&] {
+      context = std::make_unique<core::Context>(context_options(o));
+      renderer = std::make_unique<renderer::Renderer>(*context);
+    });
+  }
+
+  ~Impl() {
+    {
+      std::unique_lock lock(queue_mutex);
+      stopping = true;
+    }
+    queue_cv.notify_all();
+    if (worker.joinable()) worker.join();
+    renderer.reset();  // before the context it was made with
+    try {
+      if (context) context->save_pipeline_cache();
+    } catch (const std::exception&) {
+      // A cache that cannot be written costs the next start time, nothing else.
+    }
+  }
+
+  bool on_worker() const { return std::this_thread::get_id() == worker_id.load(); }
+
+  void load(const std::filesystem::path& path) {
+    if (on_worker()) throw Error(ErrorCode::InvalidRequest, "load_scene() cannot be called from a render_async callback");
+    wait_idle();
+    // Parse first: a bad file throws here and leaves the loaded scene alone.
+    auto file = std::make_unique<scene::SceneFile>(
+        guarded(ErrorCode::InvalidScene, path.string() + ": ", [&] { return read_scene(path); }));
+    std::lock_guard lock(render_mutex);
+    guarded(ErrorCode::Device, "cannot upload " + path.string() + ": ", [&] {
+      try {
+        renderer->load_scene(file->scene);
+      } catch (...) {
+        scene_file.reset();  // the renderer dropped the old scene before the upload failed
+        throw;
+      }
+    });
+    scene_file = std::move(file);
+  }
+
+  Frame render(const FrameRequest& request) {
+    const auto start = std::chrono::steady_clock::now();
+    std::lock_guard lock(render_mutex);
+    if (!scene_file) throw Error(ErrorCode::InvalidRequest, "render() before a scene loaded: call load_scene() first");
+    const scene::ViewSetup view = api::view_of(request, options.width, options.height);
+    const renderer::FrameSettings settings = api::settings_of(request, options, scene_file.get());
+    renderer::Frame f = guarded(ErrorCode::Internal, "render: ", [&] {
+      renderer::Frame rendered = renderer->render(view, settings);
+      context->validation().throw_if_fatal();
+      return rendered;
+    });
+
+    Frame out;
+    out.width = f.width;
+    out.height = f.height;
+    out.radiance_units = f.radiance_units;
+    out.wavelengths_nm = f.wavelengths_nm;
+    const Outputs& want = request.outputs;
+    if (want.linear_rgba16f) {
+      out.rgba16f.resize(f.radiance.size());
+      api::floats_to_halves(f.radiance, out.rgba16f);
+    }
+    if (want.linear_rgba32f) out.rgba32f = std::move(f.radiance);
+    if (want.distance) out.distance_m = std::move(f.distance);
+    if (want.tonemapped_rgba8) out.rgba8 = std::move(f.ldr);
+
+    FrameStats& s = out.stats;
+    s.frame_index = frames++;
+    s.frame_ms = f.stats.frame_wall_ms;
+    for (const auto& p : f.stats.passes) {
+      s.passes.push_back(PassTime{p.name, p.wall_ms});
+      if (p.name.rfind("atmosphere.", 0) == 0) s.precompute_ran = true;
+    }
+    s.culled = f.stats.culled;
+    s.skipped = f.stats.skipped;
+    s.transient_bytes = f.stats.transient_bytes;
+    s.persistent_bytes = f.stats.persistent_bytes;
+    s.device_bytes_used = context->memory().stats().used_bytes;
+    s.has_transparency = f.has_transparency;
+    if (f.has_transparency) {
+      s.transparency = f.transparency.technique;
+      s.transparent_fragments = f.transparency.fragments;
+      s.transparent_fragments_lost = f.transparency.lost;
+      s.renders = f.transparency.renders;
+    }
+    s.total_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    return out;
+  }
+
+  void submit(const FrameRequest& request, FrameCallback callback) {
+    {
+      std::lock_guard lock(queue_mutex);
+      if (!worker.joinable()) worker = std::thread([this] { run_worker(); });
+      queue.push_back({request, std::move(callback)});
+      ++pending;
+    }
+    queue_cv.notify_all();
+  }
+
+  void run_worker() {
+    worker_id.store(std::this_thread::get_id());
+    for (;;) {
+      Job job;
+      {
+        std::unique_lock lock(queue_mutex);
+        queue_cv.wait(lock, [&] { return stopping || !queue.empty(); });
+        if (queue.empty()) return;  // stopping, and every queued frame done
+        job = std::move(queue.front());
+        queue.pop_front();
+      }
+      FrameResult result;
+      try {
+        result.frame = render(job.request);
+      } catch (const Error& e) {
+        result.error = e;
+      } catch (const std::exception& e) {
+        result.error = Error(ErrorCode::Internal, e.what());
+      }
+      // A callback's exception has nowhere to go on this thread: it must not
+      // take the process down, so it is dropped (documented in the header).
+      try {
+        if (job.callback) job.callback(std::move(result));
+      } catch (...) {
+      }
+      {
+        std::lock_guard lock(queue_mutex);
+        --pending;
+      }
+      idle_cv.notify_all();
+    }
+  }
+
+  void wait_idle() {
+    if (on_worker()) throw Error(ErrorCode::InvalidRequest, "wait_idle() cannot be called from a render_async callback");
+    std::unique_lock lock(queue_mutex);
+    idle_cv.wait(lock, [&] { return pending == 0; });
+  }
+
+  struct Job {
+    FrameRequest request;
+    FrameCallback callback;
+  };
+
+  EngineOptions options;
+  std::unique_ptr<core::Context> context;
+  std::unique_ptr<renderer::Renderer> renderer;
+  std::unique_ptr<scene::SceneFile> scene_file;  // null: no scene loaded
+  uint64_t frames = 0;
+
+  mutable std::mutex render_mutex;  // serializes the renderer (and scene_file)
+  std::mutex queue_mutex;
+  std::condition_variable queue_cv, idle_cv;
+  std::deque<Job> queue;
+  size_t pending = 0;  // queued or rendering, callback not yet returned
+  bool stopping = false;
+  std::thread worker;
+  std::atomic<std::thread::id> worker_id{};  // default id (no thread) until the worker starts
+};
+
+Engine::Engine(const EngineOptions& options) : impl_(std::make_unique<Impl>(options)) {}
+Engine::~Engine() = default;
+
+void Engine::load_scene(const std::filesystem::path& path) { impl_->load(path); }
+
+bool Engine::has_scene() const {
+  std::lock_guard lock(impl_->render_mutex);
+  return impl_->scene_file != nullptr;
+}
+
+std::vector<SceneView> Engine::views() const {
+  std::lock_guard lock(impl_->render_mutex);
+  std::vector<SceneView> out;
+  if (!impl_->scene_file) return out;
+  for (const scene::NamedView& v : impl_->scene_file->views)
+    out.push_back(SceneView{v.name, api::pose_of(v.camera.world), v.camera.yfov, v.camera.znear, v.camera.zfar});
+  return out;
+}
+
+Frame Engine::render(const FrameRequest& request) { return impl_->render(request); }
+
+void Engine::render_async(const FrameRequest& request, FrameCallback callback) {
+  impl_->submit(request, std::move(callback));
+}
+
+void Engine::wait_idle() { impl_->wait_idle(); }
+
+const EngineOptions& Engine::options() const { return impl_->options; }
+
+std::string Engine::device_name() const { return impl_->context->info().name; }
+
+}  // namespace skyglass

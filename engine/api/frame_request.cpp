@@ -1,0 +1,197 @@
+#include "engine/api/frame_request.hpp"
+
+#include "engine/sun/solar_position.hpp"
+#include "skyglass/error.hpp"
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/quaternion.hpp>
+
+#include <cmath>
+#include <numbers>
+#include <sstream>
+
+namespace skyglass::api {
+namespace {
+
+[[noreturn]] void invalid(const std::string& what) { throw Error(ErrorCode::InvalidRequest, what); }
+
+bool finite(const Vec3& v) { return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]); }
+glm::dvec3 to_glm(const Vec3& v) { return {v[0], v[1], v[2]}; }
+
+std::string str(const Vec3& v) {
+  std::ostringstream s;
+  s << "(" << v[0] << ", " << v[1] << ", " << v[2] << ")";
+  return s.str();
+}
+
+glm::dquat rotation_of(const CameraPose& pose) {
+  const Quat& q = pose.orientation;
+  const double norm = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+  if (!std::isfinite(norm) || norm < 1e-9)
+    invalid("FrameRequest.pose.orientation must be a unit quaternion (w, x, y, z); it has length " +
+            std::to_string(norm));
+  return glm::dquat(q[0] / norm, q[1] / norm, q[2] / norm, q[3] / norm);
+}
+
+glm::vec3 sun_of_time(const SolarTime& t) {
+  try {
+    const sun::SolarPosition p =
+        sun::solar_position(sun::parse_iso8601(t.iso8601), sun::Observer{t.latitude_deg, t.longitude_deg});
+    return sun::sun_direction(p.apparent_elevation_deg, p.azimuth_deg - t.north_offset_deg);
+  } catch (const std::exception& e) {
+    invalid(std::string("FrameRequest.solar_time: ") + e.what());
+  }
+}
+
+glm::vec3 sun_of_scene(const scene::SunSpec& sun) {
+  if (sun.direction) return *sun.direction;
+  const int offset_min = static_cast<int>(std::lround(sun.utc_offset_hours * 60.0));
+  char zone[16];
+  std::snprintf(zone, sizeof zone, "%c%02d:%02d", offset_min < 0 ? '-' : '+', std::abs(offset_min) / 60,
+                std::abs(offset_min) % 60);
+  const sun::SolarPosition p = sun::solar_position(sun::parse_iso8601(sun.date + "T" + sun.time + zone),
+                                                   sun::Observer{sun.latitude_deg, sun.longitude_deg});
+  return sun::sun_direction(p.apparent_elevation_deg, p.azimuth_deg);
+}
+
+}  // namespace
+
+CameraPose pose_of(const glm::mat4& m) {
+  glm::dmat3 r(m);
+  for (int c = 0; c < 3; ++c) {
+    const double len = glm::length(r[c]);
+    if (len > 0.0) r[c] /= len;
+  }
+  const glm::dquat q = glm::quat_cast(r);
+  return CameraPose{Vec3{m[3][0], m[3][1], m[3][2]}, Quat{q.w, q.x, q.y, q.z}};
+}
+
+glm::mat4 intrinsics_projection(const Intrinsics& k, uint32_t width, uint32_t height, float znear, float zfar) {
+  // Clip x = ndc_x * w with w = -z_view and ndc_x = 2 (u + 0.5) / width - 1, where
+  // u = fx x / (-z) + cx (view x right, y up; OpenCV's Y is -y): solve for the
+  // matrix entries. The same for y with v down. Depth rows as the symmetric case.
+  glm::mat4 p = scene::vulkan_perspective(1.0f, 1.0f, znear, zfar);
+  const double w = width, h = height;
+  p[0][0] = float(2.0 * k.fx / w);
+  p[2][0] = float(1.0 - 2.0 * (k.cx + 0.5) / w);
+  p[1][1] = float(-2.0 * k.fy / h);
+  p[2][1] = float(1.0 - 2.0 * (k.cy + 0.5) / h);
+  return p;
+}
+
+scene::ViewSetup view_of(const FrameRequest& r, uint32_t width, uint32_t height) {
+  if (!finite(r.pose.position)) invalid("FrameRequest.pose.position must be finite, not " + str(r.pose.position));
+  const glm::dquat q = rotation_of(r.pose);
+  if (!(std::isfinite(r.near_m) && r.near_m > 0.0))
+    invalid("FrameRequest.near_m must be > 0 (metres), not " + std::to_string(r.near_m));
+  if (!(r.far_m == 0.0 || (std::isfinite(r.far_m) && r.far_m > r.near_m)) && !std::isinf(r.far_m))
+    invalid("FrameRequest.far_m must be 0 (infinite) or greater than near_m (" + std::to_string(r.near_m) + "), not " +
+            std::to_string(r.far_m));
+  glm::dmat4 world = glm::mat4_cast(q);
+  world[3] = glm::dvec4(to_glm(r.pose.position), 1.0);
+
+  scene::ViewSetup v;
+  v.view = glm::mat4(glm::inverse(world));
+  v.position = glm::vec3(to_glm(r.pose.position));
+  v.znear = float(r.near_m);
+  v.zfar = std::isinf(r.far_m) ? 0.0f : float(r.far_m);
+  if (r.intrinsics) {
+    const Intrinsics& k = *r.intrinsics;
+    if (!(std::isfinite(k.fx) && std::isfinite(k.fy) && k.fx > 0.0 && k.fy > 0.0))
+      invalid("FrameRequest.intrinsics: fx and fy must be > 0 pixels, not " + std::to_string(k.fx) + ", " +
+              std::to_string(k.fy));
+    if (!(std::isfinite(k.cx) && std::isfinite(k.cy)))
+      invalid("FrameRequest.intrinsics: cx and cy must be finite");
+    v.yfov = float(2.0 * std::atan(0.5 * height / k.fy));
+    v.projection = intrinsics_projection(k, width, height, v.znear, v.zfar);
+  } else {
+    if (!(std::isfinite(r.vertical_fov_rad) && r.vertical_fov_rad > 0.0 && r.vertical_fov_rad < std::numbers::pi))
+      invalid("FrameRequest.vertical_fov_rad must be in (0, pi) radians, not " + std::to_string(r.vertical_fov_rad));
+    v.yfov = float(r.vertical_fov_rad);
+    v.projection = scene::vulkan_perspective(v.yfov, float(width) / float(height), v.znear, v.zfar);
+  }
+  return v;
+}
+
+renderer::FrameSettings settings_of(const FrameRequest& r, const EngineOptions& o, const scene::SceneFile* file) {
+  renderer::FrameSettings s;
+  s.width = o.width;
+  s.height = o.height;
+  const bool atmosphere = o.atmosphere.enabled;
+  s.lighting = atmosphere ? renderer::LightingMode::Atmosphere : renderer::LightingMode::Plain;
+  s.luts = o.atmosphere.fast_luts ? atmosphere::LutSettings::fast() : atmosphere::LutSettings{};
+  s.altitude_offset_m = o.atmosphere.ground_altitude_m;
+  s.sun_disc = o.atmosphere.sun_disc;
+  s.time_each_pass = r.time_each_pass;
+
+  // The sun: the request's direction or time, else the scene file's, else a
+  // mid-morning default.
+  if (r.sun_direction && r.solar_time)
+    invalid("FrameRequest: give sun_direction or solar_time, not both");
+  if (r.sun_direction) {
+    const Vec3& d = *r.sun_direction;
+    const double len = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+    if (!std::isfinite(len) || len < 1e-9) invalid("FrameRequest.sun_direction must be a non-zero finite vector, not " + str(d));
+    s.sun_direction = glm::vec3(float(d[0] / len), float(d[1] / len), float(d[2] / len));
+  } else if (r.solar_time) {
+    s.sun_direction = sun_of_time(*r.solar_time);
+  } else if (file && (file->sun.direction || file->sun.has_date_time())) {
+    s.sun_direction = sun_of_scene(file->sun);
+  } else {
+    s.sun_direction = sun::sun_direction(35.0, 200.0);
+  }
+
+  // Visibility (atmosphere only): request, scene file, options.
+  double visibility_km = o.atmosphere.visibility_km;
+  if (file && file->visibility_m) visibility_km = *file->visibility_m / 1000.0;
+  if (r.visibility_km) {
+    if (!(std::isfinite(*r.visibility_km) && *r.visibility_km > 0.0))
+      invalid("FrameRequest.visibility_km must be > 0 km, not " + std::to_string(*r.visibility_km));
+    visibility_km = *r.visibility_km;
+  }
+  if (atmosphere && visibility_km > 0.0) s.atmosphere = atmosphere::with_visibility_km(s.atmosphere, visibility_km);
+
+  // Exposure: request, scene file, then auto (atmosphere) or x1 (plain).
+  using Mode = passes::ExposureSettings::Mode;
+  std::optional<ExposureMode> mode = r.exposure.mode;
+  double value = r.exposure.value;
+  if (!mode && file && (file->exposure_auto || file->exposure_ev100)) {
+    mode = file->exposure_auto ? ExposureMode::Auto : ExposureMode::Ev100;
+    if (file->exposure_ev100) value = *file->exposure_ev100;
+  }
+  if (!mode) mode = atmosphere ? ExposureMode::Auto : ExposureMode::Multiplier;
+  if (!std::isfinite(value) || (*mode == ExposureMode::Multiplier && value <= 0.0))
+    invalid("FrameRequest.exposure.value must be finite (and > 0 as a multiplier), not " + std::to_string(value));
+  if (!std::isfinite(r.exposure.compensation_ev)) invalid("FrameRequest.exposure.compensation_ev must be finite");
+  s.exposure_mode = *mode == ExposureMode::Auto ? Mode::Auto : *mode == ExposureMode::Ev100 ? Mode::Ev100 : Mode::Multiplier;
+  s.exposure = float(value);
+  s.exposure_compensation_ev = float(r.exposure.compensation_ev);
+
+  switch (o.transparency) {
+    case Transparency::Forward: s.transparency.technique = passes::TransparencyTechnique::Forward; break;
+    case Transparency::Wboit: s.transparency.technique = passes::TransparencyTechnique::Wboit; break;
+    case Transparency::LinkedList: s.transparency.technique = passes::TransparencyTechnique::LinkedList; break;
+    case Transparency::Reference: s.transparency.technique = passes::TransparencyTechnique::Reference; break;
+  }
+  return s;
+}
+
+}  // namespace skyglass::api
+
+namespace skyglass {
+
+CameraPose CameraPose::look_at(const Vec3& eye, const Vec3& target, const Vec3& up) {
+  using api::invalid, api::finite, api::to_glm, api::str;
+  if (!finite(eye) || !finite(target) || !finite(up)) invalid("CameraPose::look_at: eye, target and up must be finite");
+  const glm::dvec3 forward = to_glm(target) - to_glm(eye);
+  if (glm::length(forward) < 1e-9) invalid("CameraPose::look_at: eye and target are both " + str(eye) + "; they must differ");
+  const glm::dvec3 f = glm::normalize(forward);
+  const glm::dvec3 side = glm::cross(f, to_glm(up));
+  if (glm::length(side) < 1e-9 * std::max(1.0, glm::length(to_glm(up))))
+    invalid("CameraPose::look_at: up " + str(up) + " is parallel to the view direction; give another up vector");
+  const glm::dmat4 world = glm::inverse(glm::lookAt(to_glm(eye), to_glm(target), to_glm(up)));
+  const glm::dquat q = glm::quat_cast(glm::dmat3(world));
+  return CameraPose{eye, Quat{q.w, q.x, q.y, q.z}};
+}
+
+}  // namespace skyglass

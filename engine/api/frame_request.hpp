@@ -1,0 +1,27 @@
+#pragma once
+// FrameRequest -> what the renderer takes: the camera's ViewSetup and the
+// FrameSettings, with every value checked (Error InvalidRequest otherwise) and
+// the scene file's sun, visibility and exposure filling what the request leaves
+// unset. Pure CPU code, unit-tested without a device.
+#include "engine/renderer/renderer.hpp"
+#include "engine/scene/scene_file.hpp"
+#include "engine/scene/view.hpp"
+#include "skyglass/types.hpp"
+
+namespace skyglass::api {
+
+/// The view of `request` for an image of width x height.
+scene::ViewSetup view_of(const FrameRequest& request, uint32_t width, uint32_t height);
+
+/// Pinhole projection to Vulkan clip space from OpenCV intrinsics (pixel centres
+/// at integers, v down); depth as scene::vulkan_perspective.
+glm::mat4 intrinsics_projection(const Intrinsics& k, uint32_t width, uint32_t height, float znear, float zfar);
+
+/// Frame settings for `request`; `scene_file` (may be null) supplies defaults.
+renderer::FrameSettings settings_of(const FrameRequest& request, const EngineOptions& options,
+                                    const scene::SceneFile* scene_file);
+
+/// The pose of a glTF camera-to-world matrix (scale removed).
+CameraPose pose_of(const glm::mat4& camera_to_world);
+
+}  // namespace skyglass::api

@@ -1,0 +1,101 @@
+#pragma once
+// skyglass::Engine: the embeddable renderer for camera-in-the-loop rigs.
+//
+//   skyglass::EngineOptions options;             // device, size, transparency, atmosphere
+//   skyglass::Engine engine(options);            // throws skyglass::Error
+//   engine.load_scene("traffic.json");           // glTF, GLB or a scene file
+//   skyglass::FrameRequest request;              // camera, sun, exposure, outputs
+//   request.pose = skyglass::CameraPose::look_at({0, 1.5, 10}, {0, 1, 0});
+//   skyglass::Frame frame = engine.render(request);
+//
+// Determinism: the same scene, options and request give bit-identical images on
+// the same device and driver, whatever was rendered before.
+//
+// Thread safety:
+//  * One Engine may be shared by threads: every public call is serialized by an
+//    internal mutex, so calls from different threads never overlap on the GPU.
+//  * render_async() queues the request and returns at once. Queued requests are
+//    rendered in submission order on the Engine's own worker thread, which then
+//    calls the callback (on that worker thread). A render() from another thread
+//    may run between two queued frames.
+//  * load_scene() and wait_idle() first wait until every request queued before
+//    them has been rendered and its callback has returned, so those frames see
+//    the old scene. Do not call load_scene() or wait_idle() from a callback (it
+//    would wait for itself: they throw Error InvalidRequest there instead);
+//    render() and render_async() from a callback are fine. An exception a callback
+//    throws is caught and dropped (there is no caller to hand it to): handle
+//    errors inside the callback.
+//  * The destructor renders every queued request and runs its callback, then
+//    releases the device.
+//  * Distinct Engines are independent (each has its own Vulkan device).
+#include "skyglass/error.hpp"
+#include "skyglass/types.hpp"
+
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace skyglass {
+
+/// What render_async() hands its callback: a frame, or the error that stopped it.
+struct FrameResult {
+  Frame frame;                 ///< empty when `error` is set
+  std::optional<Error> error;  ///< the Error render() would have thrown
+  bool ok() const { return !error.has_value(); }
+};
+
+using FrameCallback = std::function<void(FrameResult&&)>;
+
+/// A named camera view of a scene file, as a pose and field of view.
+struct SceneView {
+  std::string name;
+  CameraPose pose;
+  double vertical_fov_rad = 0.8;
+  double near_m = 0.05;
+  double far_m = 0.0;
+};
+
+class SKYGLASS_API Engine {
+ public:
+  /// Creates the Vulkan device and the renderer. Throws Error: InvalidOptions
+  /// (bad size, ...) or Device (no device matches EngineOptions::device, no Vulkan
+  /// 1.3 driver, the validation layer missing).
+  explicit Engine(const EngineOptions& options);
+  ~Engine();
+  Engine(const Engine&) = delete;
+  Engine& operator=(const Engine&) = delete;
+
+  /// Loads a glTF 2.0 file (.gltf, .glb) or a Skyglass scene file (.json, see
+  /// docs/scene-file.md) and makes it the scene of the following frames. A scene
+  /// file also brings named views, the sun, visibility and exposure, which frames
+  /// use where their request leaves them unset. Throws Error InvalidScene naming
+  /// the file and the problem; the previously loaded scene then stays loaded and
+  /// the Engine stays usable.
+  void load_scene(const std::filesystem::path& path);
+  /// True once a scene has loaded.
+  bool has_scene() const;
+  /// The scene file's named views (empty for glTF files and before a scene).
+  std::vector<SceneView> views() const;
+
+  /// Renders one frame and returns it in host memory. Throws Error
+  /// (InvalidRequest, Device, Validation); the Engine stays usable after an
+  /// InvalidRequest.
+  Frame render(const FrameRequest& request);
+  /// Queues a frame; `callback` receives it (or its error) on the worker thread.
+  /// The request is copied; validation of the request happens when it renders.
+  void render_async(const FrameRequest& request, FrameCallback callback);
+  /// Waits until every queued frame has been rendered and its callback returned.
+  void wait_idle();
+
+  const EngineOptions& options() const;
+  /// The Vulkan device in use, e.g. "llvmpipe (LLVM 15.0.6, 256 bits)".
+  std::string device_name() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace skyglass

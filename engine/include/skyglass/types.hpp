@@ -1,0 +1,189 @@
+#pragma once
+// The plain data of the public API: what an Engine is created with
+// (EngineOptions), what each frame asks for (FrameRequest), and what comes back
+// (Frame with FrameStats). No Vulkan, glm or other third-party type appears here,
+// so a host needs only these headers and the Skyglass::engine library.
+//
+// Conventions (the same as glTF's and the renderer's):
+//  * World space is right-handed, metres, +Y up. World y = 0 is the ground.
+//  * A camera looks down its local -Z with +Y up and +X right.
+//  * Images are row-major, top row first, RGBA interleaved.
+//  * Pixel coordinates follow OpenCV: pixel (0, 0)'s centre is at (0, 0), u to
+//    the right, v down; the image spans [-0.5, width - 0.5] x [-0.5, height - 0.5].
+#include "skyglass/export.hpp"
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace skyglass {
+
+using Vec3 = std::array<double, 3>;
+/// A unit quaternion (w, x, y, z).
+using Quat = std::array<double, 4>;
+
+enum class Transparency {
+  Forward,     ///< objects sorted back to front, blended over (per-object sorting errors)
+  Wboit,       ///< weighted blended order-independent transparency (approximate, fast)
+  LinkedList,  ///< per-pixel linked lists, exact for up to 64 layers per pixel
+  Reference,   ///< exact oracle (unbounded lists, full sort): for tests, slow
+};
+
+/// Atmosphere (Bruneton precomputed scattering) or a plain sun + ambient light.
+struct AtmosphereOptions {
+  /// false: one sun + constant ambient, black background (fastest, no precompute).
+  bool enabled = true;
+  /// true: the fast LUT preset (half-resolution tables, 4 scattering orders,
+  /// ~1 % error); false: the full tables (adaptive orders).
+  bool fast_luts = true;
+  /// World y = 0 lies this high above the planet's surface, metres.
+  double ground_altitude_m = 0.0;
+  /// Draw the sun's disc in the sky.
+  bool sun_disc = true;
+  /// Default meteorological visibility in km when a frame gives none (and the
+  /// scene file neither); 0 = the clear Earth atmosphere (no extra haze).
+  double visibility_km = 0.0;
+};
+
+struct SKYGLASS_API EngineOptions {
+  /// Case-insensitive substring of the Vulkan device name ("llvmpipe", "NVIDIA");
+  /// empty = the best device (discrete first).
+  std::string device;
+  /// Output size in pixels (each at least 1, at most 16384).
+  uint32_t width = 1280;
+  uint32_t height = 720;
+  /// How BLEND materials are drawn. Scenes without any pay nothing for it.
+  Transparency transparency = Transparency::LinkedList;
+  AtmosphereOptions atmosphere;
+  /// The Khronos validation layer with synchronization validation (slow; needs
+  /// the vulkan-validationlayers package).
+  bool validation = false;
+  /// With `validation`: the first validation message fails the call that caused
+  /// it with ErrorCode::Validation (tests use this).
+  bool validation_fatal = false;
+  /// On-disk Vulkan pipeline cache; empty = none.
+  std::string pipeline_cache_path;
+  /// One line on stderr naming the device when the Engine starts.
+  bool verbose = false;
+
+  /// Defaults, overridden by SKYGLASS_DEVICE=<substring>, SKYGLASS_VALIDATION=1
+  /// (which also makes validation fatal) and SKYGLASS_PIPELINE_CACHE=<path>.
+  static EngineOptions from_environment();
+};
+
+/// Where the camera is and where it looks.
+struct SKYGLASS_API CameraPose {
+  Vec3 position{0.0, 1.5, 0.0};
+  /// Camera-to-world rotation (w, x, y, z). Identity looks down world -Z.
+  Quat orientation{1.0, 0.0, 0.0, 0.0};
+
+  /// A pose at `eye` looking at `target`, `up` giving the roll. Throws Error
+  /// (InvalidRequest) when eye == target or up is parallel to the view direction.
+  static CameraPose look_at(const Vec3& eye, const Vec3& target, const Vec3& up = {0.0, 1.0, 0.0});
+};
+
+/// Pinhole intrinsics in pixels (OpenCV's K matrix, pixel-centre convention as in
+/// the file comment): u = fx * X / Z + cx, v = fy * Y / Z + cy with X right, Y down,
+/// Z forward in camera space.
+struct Intrinsics {
+  double fx = 0.0, fy = 0.0, cx = 0.0, cy = 0.0;
+};
+
+/// The sun by date, time and place (NOAA solar position, with refraction).
+struct SolarTime {
+  /// ISO 8601 with a zone: "2024-06-21T12:00:00Z", "2024-06-21T14:00+02:00".
+  std::string iso8601;
+  double latitude_deg = 0.0;   ///< north positive
+  double longitude_deg = 0.0;  ///< east positive
+  /// World -Z points this many degrees clockwise from true north (0: -Z is north,
+  /// +X east).
+  double north_offset_deg = 0.0;
+};
+
+enum class ExposureMode {
+  Auto,        ///< from the frame's average log luminance
+  Ev100,       ///< manual exposure value at ISO 100
+  Multiplier,  ///< radiance times `exposure` (plain lighting's default: 1)
+};
+
+struct Exposure {
+  /// Unset: the scene file's exposure if it has one, else Auto with the
+  /// atmosphere and Multiplier 1 without.
+  std::optional<ExposureMode> mode;
+  double value = 1.0;            ///< EV100 or multiplier
+  double compensation_ev = 0.0;  ///< added to auto exposure
+};
+
+/// Which images a frame returns (each costs a copy out of device memory).
+struct Outputs {
+  bool linear_rgba32f = true;   ///< Frame::rgba32f
+  bool linear_rgba16f = false;  ///< Frame::rgba16f (IEEE half bits, round to nearest even)
+  bool distance = false;        ///< Frame::distance_m
+  bool tonemapped_rgba8 = false;  ///< Frame::rgba8
+};
+
+/// Everything that may change from one frame to the next.
+struct FrameRequest {
+  CameraPose pose;
+  /// Full vertical field of view in radians, in (0, pi); ignored with `intrinsics`.
+  double vertical_fov_rad = 0.8;
+  /// Pinhole intrinsics for the EngineOptions resolution; overrides the field of view.
+  std::optional<Intrinsics> intrinsics;
+  double near_m = 0.05;
+  /// 0 = infinite far plane (outdoor views reach the horizon).
+  double far_m = 0.0;
+  /// Unit vector towards the sun (world); or `solar_time`; neither: the scene
+  /// file's sun, else elevation 35 deg, azimuth 200 deg. Giving both is an error.
+  std::optional<Vec3> sun_direction;
+  std::optional<SolarTime> solar_time;
+  /// Meteorological visibility in km (atmosphere only); unset: the scene file's,
+  /// else AtmosphereOptions::visibility_km. A change rebuilds the atmosphere tables.
+  std::optional<double> visibility_km;
+  Exposure exposure;
+  Outputs outputs;
+  /// Exact per-pass wall-clock times (each pass submitted and waited for on its
+  /// own: slower frames, same image).
+  bool time_each_pass = false;
+};
+
+struct PassTime {
+  std::string name;
+  double wall_ms = 0.0;  ///< only with FrameRequest::time_each_pass, else 0
+};
+
+struct FrameStats {
+  uint64_t frame_index = 0;  ///< frames rendered by this Engine before this one
+  double frame_ms = 0.0;     ///< record + submit + GPU + wait of the frame
+  double total_ms = 0.0;     ///< the whole render() call, readback and conversion included
+  std::vector<PassTime> passes;           ///< passes that ran, in order
+  std::vector<std::string> culled;        ///< passes the graph compiler removed
+  std::vector<std::string> skipped;       ///< cached passes (atmosphere tables) that did not run
+  /// The atmosphere tables were computed in this frame (first frame, or the
+  /// atmosphere or visibility changed); false when they were reused or off.
+  bool precompute_ran = false;
+  uint64_t transient_bytes = 0;   ///< per-frame render targets
+  uint64_t persistent_bytes = 0;  ///< tables and history kept across frames
+  uint64_t device_bytes_used = 0; ///< all device memory the Engine's resources use
+  bool has_transparency = false;  ///< the scene had BLEND draws, so a technique ran
+  std::string transparency;       ///< its name ("linked-list", ...)
+  uint64_t transparent_fragments = 0;  ///< linked list / reference: visible transparent fragments
+  uint64_t transparent_fragments_lost = 0;  ///< fragments over the memory budget (0 normally)
+  uint32_t renders = 1;  ///< > 1: the fragment pool grew and the frame was rendered again
+};
+
+struct Frame {
+  uint32_t width = 0, height = 0;
+  std::vector<float> rgba32f;      ///< linear HDR radiance, 4 floats a pixel
+  std::vector<uint16_t> rgba16f;   ///< the same as IEEE half floats
+  std::vector<float> distance_m;   ///< metres from the camera centre along the ray; +inf for sky
+  std::vector<uint8_t> rgba8;      ///< exposed, tonemapped, sRGB-encoded
+  /// "relative" (plain lighting) or "W m^-2 sr^-1 nm^-1" (atmosphere: spectral
+  /// radiance at the wavelengths in `wavelengths_nm`, "680 550 440").
+  std::string radiance_units;
+  std::string wavelengths_nm;
+  FrameStats stats;
+};
+
+}  // namespace skyglass

@@ -1,0 +1,145 @@
+// The API's CPU side, no device: request checking, the pinhole intrinsics
+// projection (OpenCV pixel convention), look-at poses, and fp16 conversion.
+#include "engine/api/frame_request.hpp"
+#include "engine/api/half.hpp"
+#include "skyglass/error.hpp"
+
+#include <gtest/gtest.h>
+#include <glm/gtc/quaternion.hpp>
+
+#include <bit>
+#include <cmath>
+#include <limits>
+
+namespace {
+
+using namespace skyglass;
+
+// Where the view's matrices put world point p, in OpenCV pixel coordinates.
+glm::dvec2 project(const scene::ViewSetup& v, const glm::dvec3& p, uint32_t w, uint32_t h) {
+  const glm::dvec4 clip = glm::dmat4(v.projection) * glm::dmat4(v.view) * glm::dvec4(p, 1.0);
+  const glm::dvec2 ndc(clip.x / clip.w, clip.y / clip.w);
+  return {(ndc.x + 1.0) * 0.5 * w - 0.5, (ndc.y + 1.0) * 0.5 * h - 0.5};
+}
+
+TEST(ApiRequest, IntrinsicsProjectLikeOpenCv) {
+  FrameRequest r;
+  r.pose = CameraPose::look_at({1.0, 2.0, 3.0}, {1.0, 2.0, -10.0});  // looks down -Z
+  r.intrinsics = Intrinsics{400.0, 380.0, 310.25, 250.75};
+  const uint32_t w = 640, h = 480;
+  const scene::ViewSetup v = api::view_of(r, w, h);
+  for (const glm::dvec3 cam : {glm::dvec3(0.0, 0.0, 5.0), glm::dvec3(1.0, -0.5, 4.0), glm::dvec3(-2.0, 1.0, 7.0)}) {
+    // OpenCV camera space: X right, Y down, Z forward = world (x, -y, -z) here.
+    const glm::dvec3 world(1.0 + cam.x, 2.0 - cam.y, 3.0 - cam.z);
+    const glm::dvec2 expected(400.0 * cam.x / cam.z + 310.25, 380.0 * cam.y / cam.z + 250.75);
+    const glm::dvec2 got = project(v, world, w, h);
+    EXPECT_NEAR(got.x, expected.x, 1e-3);
+    EXPECT_NEAR(got.y, expected.y, 1e-3);
+  }
+  EXPECT_NEAR(v.yfov, 2.0 * std::atan(240.0 / 380.0), 1e-6);
+}
+
+TEST(ApiRequest, CentredIntrinsicsEqualTheFieldOfView) {
+  FrameRequest a;
+  a.vertical_fov_rad = 0.9;
+  FrameRequest b = a;
+  const double f = 240.0 / std::tan(0.45);
+  b.intrinsics = Intrinsics{f, f, 319.5, 239.5};
+  const glm::mat4 pa = api::view_of(a, 640, 480).projection, pb = api::view_of(b, 640, 480).projection;
+  for (int c = 0; c < 4; ++c)
+    for (int row = 0; row < 4; ++row) EXPECT_NEAR(pa[c][row], pb[c][row], 1e-6) << c << "," << row;
+}
+
+TEST(ApiRequest, LookAtPointsMinusZAtTheTarget) {
+  const CameraPose p = CameraPose::look_at({3.0, 1.0, 2.0}, {-1.0, 0.5, -4.0});
+  const glm::dquat q(p.orientation[0], p.orientation[1], p.orientation[2], p.orientation[3]);
+  const glm::dvec3 forward = q * glm::dvec3(0, 0, -1);
+  const glm::dvec3 want = glm::normalize(glm::dvec3(-4.0, -0.5, -6.0));
+  EXPECT_NEAR(glm::length(forward - want), 0.0, 1e-9);
+  EXPECT_GT((q * glm::dvec3(0, 1, 0)).y, 0.0);  // no roll: camera up stays up
+}
+
+TEST(ApiRequest, BadValuesAreInvalidRequestsNamingTheField) {
+  const auto code_of = [](auto&& f) {
+    try {
+      f();
+    } catch (const Error& e) {
+      EXPECT_FALSE(e.message().empty());
+      return e.code();
+    }
+    return ErrorCode::Internal;
+  };
+  const auto message_of = [](auto&& f) -> std::string {
+    try {
+      f();
+    } catch (const Error& e) {
+      return e.what();
+    }
+    return "";
+  };
+  EngineOptions o;
+  FrameRequest r;
+  r.vertical_fov_rad = 3.2;
+  EXPECT_EQ(code_of([&] { api::view_of(r, 64, 36); }), ErrorCode::InvalidRequest);
+  EXPECT_NE(message_of([&] { api::view_of(r, 64, 36); }).find("vertical_fov_rad"), std::string::npos);
+  r = {};
+  r.near_m = 0.0;
+  EXPECT_NE(message_of([&] { api::view_of(r, 64, 36); }).find("near_m"), std::string::npos);
+  r = {};
+  r.far_m = 0.01;
+  EXPECT_NE(message_of([&] { api::view_of(r, 64, 36); }).find("far_m"), std::string::npos);
+  r = {};
+  r.pose.orientation = {0, 0, 0, 0};
+  EXPECT_NE(message_of([&] { api::view_of(r, 64, 36); }).find("orientation"), std::string::npos);
+  r = {};
+  r.intrinsics = Intrinsics{-1.0, 100.0, 32.0, 18.0};
+  EXPECT_NE(message_of([&] { api::view_of(r, 64, 36); }).find("intrinsics"), std::string::npos);
+  r = {};
+  r.sun_direction = Vec3{0, 1, 0};
+  r.solar_time = SolarTime{"2024-06-21T12:00:00Z", 48.0, 11.0};
+  EXPECT_NE(message_of([&] { api::settings_of(r, o, nullptr); }).find("not both"), std::string::npos);
+  r = {};
+  r.solar_time = SolarTime{"yesterday", 48.0, 11.0};
+  EXPECT_EQ(code_of([&] { api::settings_of(r, o, nullptr); }), ErrorCode::InvalidRequest);
+  r = {};
+  r.visibility_km = -3.0;
+  EXPECT_NE(message_of([&] { api::settings_of(r, o, nullptr); }).find("visibility_km"), std::string::npos);
+  EXPECT_EQ(code_of([] { CameraPose::look_at({1, 2, 3}, {1, 2, 3}); }), ErrorCode::InvalidRequest);
+  EXPECT_EQ(code_of([] { CameraPose::look_at({0, 0, 0}, {0, 5, 0}); }), ErrorCode::InvalidRequest);
+}
+
+TEST(ApiRequest, SolarTimeAtNoonPutsTheSunHighInTheSouth) {
+  EngineOptions o;
+  FrameRequest r;
+  r.solar_time = SolarTime{"2024-06-21T11:15:00Z", 48.14, 11.58};  // ~ solar noon in Munich
+  const renderer::FrameSettings s = api::settings_of(r, o, nullptr);
+  EXPECT_GT(s.sun_direction.y, 0.9f);   // elevation ~65 deg
+  EXPECT_GT(s.sun_direction.z, 0.2f);   // south = +Z
+  r.solar_time->north_offset_deg = 90.0;  // world -Z points east: the sun turns about +Y
+  const renderer::FrameSettings t = api::settings_of(r, o, nullptr);
+  EXPECT_NEAR(t.sun_direction.y, s.sun_direction.y, 1e-6);
+  EXPECT_NE(t.sun_direction.x, s.sun_direction.x);
+}
+
+TEST(ApiHalf, MatchesTheCompilersConversion) {
+  // Every fp32 bit pattern with a 16-bit stride through the range, plus edge cases.
+  size_t checked = 0;
+  for (uint64_t bits = 0; bits <= 0xffffffffull; bits += 0x10001ull) {
+    const float f = std::bit_cast<float>(uint32_t(bits));
+    const uint16_t ours = api::float_to_half(f);
+    const uint16_t theirs = std::bit_cast<uint16_t>(static_cast<_Float16>(f));
+    if (std::isnan(f)) {
+      EXPECT_EQ(ours & 0x7c00u, 0x7c00u);
+      EXPECT_NE(ours & 0x3ffu, 0u);
+    } else {
+      ASSERT_EQ(ours, theirs) << "fp32 bits 0x" << std::hex << bits;
+    }
+    ++checked;
+  }
+  EXPECT_GT(checked, 60000u);
+  for (const float f : {0.0f, -0.0f, 1.0f, 65504.0f, 65519.99f, 65520.0f, 6.0e-8f, 2.98e-8f, 5.96e-8f,
+                        std::numeric_limits<float>::infinity()})
+    EXPECT_EQ(api::float_to_half(f), std::bit_cast<uint16_t>(static_cast<_Float16>(f))) << f;
+}
+
+}  // namespace
