@@ -5,6 +5,7 @@ skyglass_library(skyglass_passes STATIC
   tonemap_pass.cpp
   readback_pass.cpp
   exposure_pass.cpp
+  lens_warp_pass.cpp
 )
 target_link_libraries(skyglass_passes PUBLIC skyglass_rendergraph_executor skyglass_core skyglass_scene skyglass_shaders glm::glm)
 

@@ -6,6 +6,7 @@ skyglass_compile_shaders(skyglass_shaders
   deferred_lighting.frag
   tonemap.frag
   exposure.comp
+  lens_warp.comp
   atmospheric_lighting.frag
   # Atmosphere (issue 3): precomputation nodes and the query used by `skyglass sky` and the tests.
   atmosphere/atmosphere_transmittance.comp

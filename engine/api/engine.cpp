@@ -6,6 +6,7 @@
 
 #include "engine/api/frame_request.hpp"
 #include "engine/api/half.hpp"
+#include "engine/api/lens.hpp"
 #include "engine/core/context.hpp"
 #include "engine/core/errors.hpp"
 #include "engine/core/validation.hpp"
@@ -15,6 +16,7 @@
 #include "engine/scene/visibility.hpp"
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <cctype>
 #include <chrono>
@@ -162,8 +164,21 @@ struct Engine::Impl {
     const auto start = std::chrono::steady_clock::now();
     std::lock_guard lock(render_mutex);
     if (!scene_file) throw Error(ErrorCode::InvalidRequest, "render() before a scene loaded: call load_scene() first");
-    const scene::ViewSetup view = api::view_of(request, options.width, options.height);
-    const renderer::FrameSettings settings = api::settings_of(request, options, scene_file.get());
+    renderer::FrameSettings settings = api::settings_of(request, options, scene_file.get());
+    scene::ViewSetup view;
+    if (request.distortion && request.distortion->model != LensModel::Pinhole) {
+      // A distorted camera: render the wide pinhole view the warp needs, then
+      // resample it (the warp is cached while the lens and size stay the same).
+      if (!request.intrinsics)
+        throw Error(ErrorCode::InvalidRequest, "FrameRequest.distortion needs FrameRequest.intrinsics (fx, fy, cx, cy)");
+      const api::LensWarp& warp = lens_warp(*request.intrinsics, *request.distortion);
+      FrameRequest pinhole = request;
+      pinhole.intrinsics = warp.source;
+      view = api::view_of(pinhole, warp.source_width, warp.source_height);
+      settings.lens_warp = renderer::FrameSettings::LensWarp{warp.source_width, warp.source_height, warp.map};
+    } else {
+      view = api::view_of(request, options.width, options.height);
+    }
     renderer::Frame f = guarded(ErrorCode::Internal, "render: ", [&] {
       renderer::Frame rendered = renderer->render(view, settings);
       context->validation().throw_if_fatal();
@@ -205,6 +220,18 @@ struct Engine::Impl {
     }
     s.total_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     return out;
+  }
+
+  const api::LensWarp& lens_warp(const Intrinsics& k, const Distortion& d) {
+    const std::array<double, 11> key{k.fx, k.fy, k.cx, k.cy, double(int(d.model)), d.k1, d.k2, d.k3, d.k4, d.p1, d.p2};
+    for (const double x : key)
+      if (!std::isfinite(x)) throw Error(ErrorCode::InvalidRequest, "FrameRequest.intrinsics and distortion must be finite");
+    if (!(k.fx > 0.0 && k.fy > 0.0)) throw Error(ErrorCode::InvalidRequest, "FrameRequest.intrinsics: fx and fy must be > 0");
+    if (!cached_warp || warp_key != key) {
+      cached_warp = api::make_lens_warp(k, d, options.width, options.height);
+      warp_key = key;
+    }
+    return *cached_warp;
   }
 
   void submit(const FrameRequest& request, FrameCallback callback) {
@@ -266,6 +293,8 @@ struct Engine::Impl {
   std::unique_ptr<renderer::Renderer> renderer;
   std::unique_ptr<scene::SceneFile> scene_file;  // null: no scene loaded
   uint64_t frames = 0;
+  std::optional<api::LensWarp> cached_warp;  // the last distorted camera's warp
+  std::array<double, 11> warp_key{};
 
   mutable std::mutex render_mutex;  // serializes the renderer (and scene_file)
   std::mutex queue_mutex;

@@ -32,6 +32,7 @@ Renderer::Renderer(core::Context& ctx)
       atmospheric_lighting_(ctx),
       exposure_(ctx),
       tonemap_(ctx),
+      lens_warp_(ctx),
       luts_(ctx),
       executor_(ctx),
       camera_ubo_(ctx, sizeof(gpu::CameraUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, core::MemoryUsage::Upload,
@@ -80,7 +81,20 @@ void Renderer::ensure_readback(uint32_t width, uint32_t height) {
   readback_height_ = height;
 }
 
-void Renderer::declare_frame(rg::RenderGraph& graph, const FrameSettings& s, const glm::vec3& camera_position) {
+namespace {
+// The size the scene is drawn at: the output's, or the wide pinhole view a lens warp resamples.
+glm::uvec2 render_size(const FrameSettings& s) {
+  return s.lens_warp ? glm::uvec2(s.lens_warp->source_width, s.lens_warp->source_height)
+                     : glm::uvec2(s.width, s.height);
+}
+}  // namespace
+
+void Renderer::declare_frame(rg::RenderGraph& graph, const FrameSettings& frame, const glm::vec3& camera_position) {
+  // Everything up to the lens warp runs at the render size.
+  FrameSettings s = frame;
+  const glm::uvec2 size = render_size(frame);
+  s.width = size.x;
+  s.height = size.y;
   const auto buffer_desc = [](const core::Buffer& b) { return rg::BufferDesc{b.size()}; };
   const rg::BufferHandle camera = graph.import_buffer("camera", buffer_desc(camera_ubo_), k_host_written);
   const rg::BufferHandle vertices = graph.import_buffer("scene.vertices", buffer_desc(scene_->vertices()), k_uploaded);
@@ -121,6 +135,12 @@ void Renderer::declare_frame(rg::RenderGraph& graph, const FrameSettings& s, con
     transparent.height = s.height;
     lit.radiance = transparency_->add(graph, transparent);
   }
+  if (frame.lens_warp) {
+    const rg::BufferHandle map = graph.import_buffer("lens_map", buffer_desc(lens_map_), k_host_written);
+    lit = lens_warp_.add(graph, lit, map, s.width, s.height, frame.width, frame.height);
+  }
+  s.width = frame.width;
+  s.height = frame.height;
   const glm::vec3 scale = channel_scale(s);
   const rg::BufferHandle exposure = exposure_.add(
       graph, lit.radiance, passes::ExposureSettings{s.exposure_mode, s.exposure, s.exposure_compensation_ev, scale});
@@ -153,6 +173,23 @@ void Renderer::import_resources(const FrameSettings& s) {
   pool.import_buffer("readback.distance", readback_distance_);
   pool.import_buffer("readback.ldr", readback_ldr_);
   if (transparency_ && !scene_->blend_draws().items.empty()) transparency_->import_into(pool);
+  if (s.lens_warp) pool.import_buffer("lens_map", lens_map_);
+}
+
+void Renderer::ensure_lens_map(const FrameSettings& s) {
+  if (!s.lens_warp) return;
+  const auto& map = s.lens_warp->map;
+  if (!map || map->size() != size_t(s.width) * s.height)
+    throw std::invalid_argument("FrameSettings::lens_warp.map must hold width * height source positions");
+  if (s.lens_warp->source_width == 0 || s.lens_warp->source_height == 0)
+    throw std::invalid_argument("FrameSettings::lens_warp source size must be at least 1x1");
+  if (map.get() == lens_map_source_) return;
+  const VkDeviceSize bytes = map->size() * sizeof(glm::vec2);
+  if (lens_map_.size() != bytes)
+    lens_map_ = core::Buffer(ctx_, bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, core::MemoryUsage::Upload, "lens_map");
+  std::memcpy(lens_map_.mapped(), map->data(), bytes);
+  lens_map_source_ = map.get();
+  lens_map_keep_ = map;  // keeps the pointer's identity valid as the cache key
 }
 
 void Renderer::ensure_transparency(const passes::TransparencySettings& t) {
@@ -172,6 +209,8 @@ Frame Renderer::render(const scene::ViewSetup& view, const FrameSettings& s) {
   if (!scene_) throw std::logic_error("Renderer::render called before load_scene");
   if (s.width == 0 || s.height == 0) throw std::invalid_argument("frame size must be at least 1x1");
   ensure_readback(s.width, s.height);
+  ensure_lens_map(s);
+  const glm::uvec2 size = render_size(s);
 
   gpu::CameraUniforms camera{};
   camera.view = view.view;
@@ -179,7 +218,7 @@ Frame Renderer::render(const scene::ViewSetup& view, const FrameSettings& s) {
   camera.view_projection = view.projection * view.view;
   camera.inverse_view_projection = glm::inverse(camera.view_projection);
   camera.position = glm::vec4(view.position, 1.0f);
-  camera.viewport = glm::vec4(float(s.width), float(s.height), 1.0f / float(s.width), 1.0f / float(s.height));
+  camera.viewport = glm::vec4(float(size.x), float(size.y), 1.0f / float(size.x), 1.0f / float(size.y));
   std::memcpy(camera_ubo_.mapped(), &camera, sizeof(camera));
 
   gpu::PlainLightingUniforms lighting{};
@@ -238,6 +277,7 @@ Frame Renderer::render(const scene::ViewSetup& view, const FrameSettings& s) {
 std::string Renderer::graph_dot(const FrameSettings& settings) {
   if (!scene_) throw std::logic_error("Renderer::graph_dot called before load_scene");
   ensure_readback(settings.width, settings.height);
+  ensure_lens_map(settings);
   if (settings.lighting == LightingMode::Atmosphere) configure_atmosphere(settings);
   rg::RenderGraph graph;
   declare_frame(graph, settings, glm::vec3(0.0f));

@@ -13,6 +13,7 @@
 #include "passes/deferred_lighting_pass.hpp"
 #include "passes/exposure_pass.hpp"
 #include "passes/gbuffer_pass.hpp"
+#include "passes/lens_warp_pass.hpp"
 #include "passes/readback_pass.hpp"
 #include "passes/tonemap_pass.hpp"
 #include "passes/transparency/transparency.hpp"
@@ -22,6 +23,7 @@
 #include <glm/glm.hpp>
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -53,6 +55,15 @@ struct FrameSettings {
   bool time_each_pass = false;  ///< exact per-pass wall-clock times (one submit per pass)
   /// How BLEND materials are drawn; a scene without any adds no transparency pass.
   passes::TransparencySettings transparency;
+  /// A distorted camera: the frame is rendered as a pinhole view of
+  /// source_width x source_height (the ViewSetup's projection must be that
+  /// view's), then LensWarpPass resamples it into width x height through `map`
+  /// (width * height source pixel positions; negative = outside the lens).
+  struct LensWarp {
+    uint32_t source_width = 0, source_height = 0;
+    std::shared_ptr<const std::vector<glm::vec2>> map;  ///< uploaded again only when the pointer changes
+  };
+  std::optional<LensWarp> lens_warp;
 };
 
 struct Frame {
@@ -91,6 +102,7 @@ class Renderer {
   void ensure_readback(uint32_t width, uint32_t height);
   void ensure_transparency(const passes::TransparencySettings& settings);
   void import_resources(const FrameSettings& settings);
+  void ensure_lens_map(const FrameSettings& settings);
 
   core::Context& ctx_;
   passes::GbufferPass gbuffer_;
@@ -98,6 +110,7 @@ class Renderer {
   passes::AtmosphericLightingPass atmospheric_lighting_;
   passes::ExposurePass exposure_;
   passes::TonemapPass tonemap_;
+  passes::LensWarpPass lens_warp_;
   passes::atmosphere::AtmosphereLuts luts_;
   bool luts_configured_ = false;
   atmosphere::CacheKeys luts_keys_;
@@ -113,6 +126,9 @@ class Renderer {
   core::Buffer readback_distance_;
   core::Buffer readback_ldr_;
   uint32_t readback_width_ = 0, readback_height_ = 0;
+  core::Buffer lens_map_;
+  const std::vector<glm::vec2>* lens_map_source_ = nullptr;  // the map lens_map_ holds
+  std::shared_ptr<const std::vector<glm::vec2>> lens_map_keep_;
 };
 
 }  // namespace skyglass::renderer

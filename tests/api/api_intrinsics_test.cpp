@@ -1,7 +1,9 @@
-// Pinhole intrinsics end to end: unlit rectangles on black (plain lighting, no
-// atmosphere) at known 3D points; the CPU projects each centre with OpenCV's
-// model (u = fx X/Z + cx, v = fy Y/Z + cy, pixel centres at integers) and the
-// rendered marker's centroid must lie within 0.5 px of it.
+// Pinhole intrinsics and lens distortion end to end: unlit rectangles on black
+// (plain lighting, no atmosphere) at known 3D points; the CPU projects each
+// centre with OpenCV's model (skyglass::project_point: u = fx x' + cx with x'
+// the distorted X/Z, pixel centres at integers) and the rendered marker's
+// centroid must lie within 0.5 px of it. Distorted cameras are rendered as a
+// wide pinhole view and resampled by the lens warp pass.
 //
 // Metric: radiance-weighted centroid of each marker's pixels (all lit pixels in
 // a window of +-6 px around the prediction; the markers lie further apart). Each marker is sized to cover 6.5 pixels in
@@ -12,13 +14,26 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <ostream>
 #include <sstream>
+#include <string>
 #include <unistd.h>
 #include <vector>
+
+namespace skyglass {
+// Readable test names in CTest instead of the parameter's bytes.
+void PrintTo(const Distortion& d, std::ostream* os) {
+  *os << (d.model == LensModel::Pinhole ? "pinhole" : d.model == LensModel::BrownConrady ? "brown-conrady" : "kannala-brandt")
+      << " k1 " << d.k1 << " k2 " << d.k2 << " k3 " << d.k3 << " k4 " << d.k4 << " p1 " << d.p1 << " p2 " << d.p2;
+}
+}  // namespace skyglass
 
 namespace {
 
@@ -69,9 +84,13 @@ std::filesystem::path write_markers(const std::filesystem::path& dir, const std:
   return dir / "markers.gltf";
 }
 
-TEST(ApiIntrinsics, MarkersLandAtTheProjectedPixels) {
+class ApiIntrinsics : public ::testing::TestWithParam<Distortion> {};
+
+TEST_P(ApiIntrinsics, MarkersLandAtTheProjectedPixels) {
+  const Distortion lens = GetParam();
   const std::vector<Marker> markers = {{0.0, 0.0, -10.0},  {-4.0, 2.5, -12.0}, {3.5, -2.0, -9.0},
-                                       {-2.2, -2.6, -8.0}, {6.0, 3.0, -15.0},  {-1.0, 3.0, -20.0}};
+                                       {-2.2, -2.6, -8.0}, {6.0, 3.0, -15.0},  {-1.0, 3.0, -20.0},
+                                       {5.0, -3.5, -10.0}};  // near the corner: the lenses move it most
   const auto dir = std::filesystem::temp_directory_path() / ("skyglass-intrinsics-" + std::to_string(::getpid()));
   const std::filesystem::path path = write_markers(dir, markers);
 
@@ -84,6 +103,7 @@ TEST(ApiIntrinsics, MarkersLandAtTheProjectedPixels) {
   FrameRequest r;
   r.pose = CameraPose{{0.0, 0.0, 0.0}, {1.0, 0.0, 0.0, 0.0}};
   r.intrinsics = k_k;
+  r.distortion = lens;
   r.sun_direction = Vec3{0.0, 1.0, 0.0};
   const Frame f = engine.render(r);
   std::filesystem::remove_all(dir);
@@ -91,12 +111,16 @@ TEST(ApiIntrinsics, MarkersLandAtTheProjectedPixels) {
   // Every pixel is either black background or a white marker.
   size_t lit = 0;
   for (size_t p = 0; p < size_t(k_width) * k_height; ++p) lit += f.rgba32f[p * 4] > 0.5f ? 1 : 0;
-  EXPECT_GT(lit, markers.size() * 36);
+  EXPECT_GT(lit, markers.size() * 20);
 
+  double max_error = 0.0, max_shift = 0.0;
   for (const Marker& m : markers) {
     // OpenCV camera space: X right, Y down, Z forward.
     const double X = m.x, Y = -m.y, Z = -m.z;
-    const double u = k_k.fx * X / Z + k_k.cx, v = k_k.fy * Y / Z + k_k.cy;
+    const std::array<double, 2> uv = *project_point(k_k, lens, {X, Y, Z});
+    const double u = uv[0], v = uv[1];
+    const std::array<double, 2> pinhole = *project_point(k_k, Distortion{}, {X, Y, Z});
+    max_shift = std::max(max_shift, std::hypot(u - pinhole[0], v - pinhole[1]));
     double sum = 0.0, su = 0.0, sv = 0.0;
     for (int y = int(std::floor(v)) - 6; y <= int(std::ceil(v)) + 6; ++y)
       for (int x = int(std::floor(u)) - 6; x <= int(std::ceil(u)) + 6; ++x) {
@@ -106,10 +130,28 @@ TEST(ApiIntrinsics, MarkersLandAtTheProjectedPixels) {
         su += w * x;
         sv += w * y;
       }
-    ASSERT_GT(sum, 30.0) << "no marker near (" << u << ", " << v << ")";
+    ASSERT_GT(sum, 15.0) << "no marker near (" << u << ", " << v << ")";
     EXPECT_NEAR(su / sum, u, 0.5) << "marker at " << m.x << ", " << m.y << ", " << m.z;
     EXPECT_NEAR(sv / sum, v, 0.5) << "marker at " << m.x << ", " << m.y << ", " << m.z;
+    max_error = std::max({max_error, std::abs(su / sum - u), std::abs(sv / sum - v)});
   }
+  // The lens really moved the markers (else this would only test the pinhole).
+  if (lens.model != LensModel::Pinhole) {
+    EXPECT_GT(max_shift, 2.0);
+  }
+  std::printf("largest centroid error %.3f px; the lens moves markers up to %.1f px\n", max_error, max_shift);
 }
+
+INSTANTIATE_TEST_SUITE_P(Lenses, ApiIntrinsics,
+                         ::testing::Values(Distortion{},  // pinhole
+                                           // Barrel with tangential terms, as a wide automotive camera.
+                                           Distortion{LensModel::BrownConrady, -0.25, 0.06, 0.0, 0.0, 0.002, -0.001},
+                                           // Equidistant fisheye.
+                                           Distortion{LensModel::KannalaBrandt, 0.03, -0.01, 0.002, 0.0}),
+                         [](const ::testing::TestParamInfo<Distortion>& p) {
+                           return p.param.model == LensModel::Pinhole        ? std::string("Pinhole")
+                                  : p.param.model == LensModel::BrownConrady ? std::string("BrownConrady")
+                                                                             : std::string("KannalaBrandt");
+                         });
 
 }  // namespace

@@ -91,6 +91,34 @@ struct Intrinsics {
   double fx = 0.0, fy = 0.0, cx = 0.0, cy = 0.0;
 };
 
+enum class LensModel {
+  Pinhole,        ///< no distortion
+  BrownConrady,   ///< radial k1, k2, k3 and tangential p1, p2 (OpenCV cv::projectPoints)
+  KannalaBrandt,  ///< equidistant fisheye, theta_d = theta (1 + k1 theta^2 + ... + k4 theta^8) (OpenCV cv::fisheye)
+};
+
+/// Lens distortion on top of FrameRequest::intrinsics, with OpenCV's parameter
+/// names and meaning. For normalized pinhole coordinates x = X / Z, y = Y / Z:
+///  * BrownConrady: r^2 = x^2 + y^2, radial = 1 + k1 r^2 + k2 r^4 + k3 r^6,
+///    x' = x radial + 2 p1 x y + p2 (r^2 + 2 x^2), y' = y radial + p1 (r^2 + 2 y^2) + 2 p2 x y.
+///  * KannalaBrandt: theta = atan(r), theta_d as above, x' = x theta_d / r.
+/// Then u = fx x' + cx, v = fy y' + cy. The image is rendered as a wider pinhole
+/// view (at most twice the output size per axis) and resampled (bilinear
+/// radiance, nearest distance); output pixels whose ray is more than 80 degrees
+/// off the axis, or where the model does not invert, are black with infinite
+/// distance.
+struct Distortion {
+  LensModel model = LensModel::Pinhole;
+  double k1 = 0.0, k2 = 0.0, k3 = 0.0, k4 = 0.0;  ///< k4: Kannala-Brandt only
+  double p1 = 0.0, p2 = 0.0;                      ///< Brown-Conrady only
+};
+
+/// Pixel coordinates of camera-space point (X right, Y down, Z forward, OpenCV's
+/// frame) through `k` and `distortion`; nullopt behind the camera (Z <= 0).
+/// The same model the renderer warps with: rigs and tests use it as ground truth.
+SKYGLASS_API std::optional<std::array<double, 2>> project_point(const Intrinsics& k, const Distortion& distortion,
+                                                                const Vec3& camera_point);
+
 /// The sun by date, time and place (NOAA solar position, with refraction).
 struct SolarTime {
   /// ISO 8601 with a zone: "2024-06-21T12:00:00Z", "2024-06-21T14:00+02:00".
@@ -131,6 +159,8 @@ struct FrameRequest {
   double vertical_fov_rad = 0.8;
   /// Pinhole intrinsics for the EngineOptions resolution; overrides the field of view.
   std::optional<Intrinsics> intrinsics;
+  /// Lens distortion (needs `intrinsics`); unset or Pinhole: none.
+  std::optional<Distortion> distortion;
   double near_m = 0.05;
   /// 0 = infinite far plane (outdoor views reach the horizon).
   double far_m = 0.0;
