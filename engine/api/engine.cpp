@@ -143,7 +143,8 @@ struct Engine::Impl {
   bool on_worker() const { return std::this_thread::get_id() == worker_id.load(); }
 
   void load(const std::filesystem::path& path) {
-    if (on_worker()) throw Error(ErrorCode::InvalidRequest, "load_scene() cannot be called from a render_async callback");
+    if (on_worker())
+      throw Error(ErrorCode::InvalidRequest, "load_scene() cannot be called from a render_async callback");
     wait_idle();
     // Parse first: a bad file throws here and leaves the loaded scene alone.
     auto file = std::make_unique<scene::SceneFile>(
@@ -170,7 +171,8 @@ struct Engine::Impl {
       // A distorted camera: render the wide pinhole view the warp needs, then
       // resample it (the warp is cached while the lens and size stay the same).
       if (!request.intrinsics)
-        throw Error(ErrorCode::InvalidRequest, "FrameRequest.distortion needs FrameRequest.intrinsics (fx, fy, cx, cy)");
+        throw Error(ErrorCode::InvalidRequest,
+                    "FrameRequest.distortion needs FrameRequest.intrinsics (fx, fy, cx, cy)");
       const api::LensWarp& warp = lens_warp(*request.intrinsics, *request.distortion);
       FrameRequest pinhole = request;
       pinhole.intrinsics = warp.source;
@@ -225,8 +227,10 @@ struct Engine::Impl {
   const api::LensWarp& lens_warp(const Intrinsics& k, const Distortion& d) {
     const std::array<double, 11> key{k.fx, k.fy, k.cx, k.cy, double(int(d.model)), d.k1, d.k2, d.k3, d.k4, d.p1, d.p2};
     for (const double x : key)
-      if (!std::isfinite(x)) throw Error(ErrorCode::InvalidRequest, "FrameRequest.intrinsics and distortion must be finite");
-    if (!(k.fx > 0.0 && k.fy > 0.0)) throw Error(ErrorCode::InvalidRequest, "FrameRequest.intrinsics: fx and fy must be > 0");
+      if (!std::isfinite(x))
+        throw Error(ErrorCode::InvalidRequest, "FrameRequest.intrinsics and distortion must be finite");
+    if (!(k.fx > 0.0 && k.fy > 0.0))
+      throw Error(ErrorCode::InvalidRequest, "FrameRequest.intrinsics: fx and fy must be > 0");
     if (!cached_warp || warp_key != key) {
       cached_warp = api::make_lens_warp(k, d, options.width, options.height);
       warp_key = key;
@@ -278,7 +282,8 @@ struct Engine::Impl {
   }
 
   void wait_idle() {
-    if (on_worker()) throw Error(ErrorCode::InvalidRequest, "wait_idle() cannot be called from a render_async callback");
+    if (on_worker())
+      throw Error(ErrorCode::InvalidRequest, "wait_idle() cannot be called from a render_async callback");
     std::unique_lock lock(queue_mutex);
     idle_cv.wait(lock, [&] { return pending == 0; });
   }
@@ -309,7 +314,9 @@ struct Engine::Impl {
 Engine::Engine(const EngineOptions& options) : impl_(std::make_unique<Impl>(options)) {}
 Engine::~Engine() = default;
 
-void Engine::load_scene(const std::filesystem::path& path) { impl_->load(path); }
+void Engine::load_scene(const std::filesystem::path& path) {
+  impl_->load(path);
+}
 
 bool Engine::has_scene() const {
   std::lock_guard lock(impl_->render_mutex);
@@ -325,16 +332,24 @@ std::vector<SceneView> Engine::views() const {
   return out;
 }
 
-Frame Engine::render(const FrameRequest& request) { return impl_->render(request); }
+Frame Engine::render(const FrameRequest& request) {
+  return impl_->render(request);
+}
 
 void Engine::render_async(const FrameRequest& request, FrameCallback callback) {
   impl_->submit(request, std::move(callback));
 }
 
-void Engine::wait_idle() { impl_->wait_idle(); }
+void Engine::wait_idle() {
+  impl_->wait_idle();
+}
 
-const EngineOptions& Engine::options() const { return impl_->options; }
+const EngineOptions& Engine::options() const {
+  return impl_->options;
+}
 
-std::string Engine::device_name() const { return impl_->context->info().name; }
+std::string Engine::device_name() const {
+  return impl_->context->info().name;
+}
 
 }  // namespace skyglass

@@ -4,12 +4,18 @@ namespace skyglass {
 
 const char* error_code_name(ErrorCode code) noexcept {
   switch (code) {
-    case ErrorCode::InvalidOptions: return "invalid-options";
-    case ErrorCode::InvalidScene: return "invalid-scene";
-    case ErrorCode::InvalidRequest: return "invalid-request";
-    case ErrorCode::Device: return "device";
-    case ErrorCode::Validation: return "validation";
-    case ErrorCode::Internal: return "internal";
+    case ErrorCode::InvalidOptions:
+      return "invalid-options";
+    case ErrorCode::InvalidScene:
+      return "invalid-scene";
+    case ErrorCode::InvalidRequest:
+      return "invalid-request";
+    case ErrorCode::Device:
+      return "device";
+    case ErrorCode::Validation:
+      return "validation";
+    case ErrorCode::Internal:
+      return "internal";
   }
   return "unknown";
 }

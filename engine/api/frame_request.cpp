@@ -13,10 +13,16 @@
 namespace skyglass::api {
 namespace {
 
-[[noreturn]] void invalid(const std::string& what) { throw Error(ErrorCode::InvalidRequest, what); }
+[[noreturn]] void invalid(const std::string& what) {
+  throw Error(ErrorCode::InvalidRequest, what);
+}
 
-bool finite(const Vec3& v) { return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]); }
-glm::dvec3 to_glm(const Vec3& v) { return {v[0], v[1], v[2]}; }
+bool finite(const Vec3& v) {
+  return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]);
+}
+glm::dvec3 to_glm(const Vec3& v) {
+  return {v[0], v[1], v[2]};
+}
 
 std::string str(const Vec3& v) {
   std::ostringstream s;
@@ -100,8 +106,7 @@ scene::ViewSetup view_of(const FrameRequest& r, uint32_t width, uint32_t height)
     if (!(std::isfinite(k.fx) && std::isfinite(k.fy) && k.fx > 0.0 && k.fy > 0.0))
       invalid("FrameRequest.intrinsics: fx and fy must be > 0 pixels, not " + std::to_string(k.fx) + ", " +
               std::to_string(k.fy));
-    if (!(std::isfinite(k.cx) && std::isfinite(k.cy)))
-      invalid("FrameRequest.intrinsics: cx and cy must be finite");
+    if (!(std::isfinite(k.cx) && std::isfinite(k.cy))) invalid("FrameRequest.intrinsics: cx and cy must be finite");
     v.yfov = float(2.0 * std::atan(0.5 * height / k.fy));
     v.projection = intrinsics_projection(k, width, height, v.znear, v.zfar);
   } else {
@@ -126,12 +131,12 @@ renderer::FrameSettings settings_of(const FrameRequest& r, const EngineOptions& 
 
   // The sun: the request's direction or time, else the scene file's, else a
   // mid-morning default.
-  if (r.sun_direction && r.solar_time)
-    invalid("FrameRequest: give sun_direction or solar_time, not both");
+  if (r.sun_direction && r.solar_time) invalid("FrameRequest: give sun_direction or solar_time, not both");
   if (r.sun_direction) {
     const Vec3& d = *r.sun_direction;
     const double len = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
-    if (!std::isfinite(len) || len < 1e-9) invalid("FrameRequest.sun_direction must be a non-zero finite vector, not " + str(d));
+    if (!std::isfinite(len) || len < 1e-9)
+      invalid("FrameRequest.sun_direction must be a non-zero finite vector, not " + str(d));
     s.sun_direction = glm::vec3(float(d[0] / len), float(d[1] / len), float(d[2] / len));
   } else if (r.solar_time) {
     s.sun_direction = sun_of_time(*r.solar_time);
@@ -163,15 +168,25 @@ renderer::FrameSettings settings_of(const FrameRequest& r, const EngineOptions& 
   if (!std::isfinite(value) || (*mode == ExposureMode::Multiplier && value <= 0.0))
     invalid("FrameRequest.exposure.value must be finite (and > 0 as a multiplier), not " + std::to_string(value));
   if (!std::isfinite(r.exposure.compensation_ev)) invalid("FrameRequest.exposure.compensation_ev must be finite");
-  s.exposure_mode = *mode == ExposureMode::Auto ? Mode::Auto : *mode == ExposureMode::Ev100 ? Mode::Ev100 : Mode::Multiplier;
+  s.exposure_mode = *mode == ExposureMode::Auto    ? Mode::Auto
+                    : *mode == ExposureMode::Ev100 ? Mode::Ev100
+                                                   : Mode::Multiplier;
   s.exposure = float(value);
   s.exposure_compensation_ev = float(r.exposure.compensation_ev);
 
   switch (o.transparency) {
-    case Transparency::Forward: s.transparency.technique = passes::TransparencyTechnique::Forward; break;
-    case Transparency::Wboit: s.transparency.technique = passes::TransparencyTechnique::Wboit; break;
-    case Transparency::LinkedList: s.transparency.technique = passes::TransparencyTechnique::LinkedList; break;
-    case Transparency::Reference: s.transparency.technique = passes::TransparencyTechnique::Reference; break;
+    case Transparency::Forward:
+      s.transparency.technique = passes::TransparencyTechnique::Forward;
+      break;
+    case Transparency::Wboit:
+      s.transparency.technique = passes::TransparencyTechnique::Wboit;
+      break;
+    case Transparency::LinkedList:
+      s.transparency.technique = passes::TransparencyTechnique::LinkedList;
+      break;
+    case Transparency::Reference:
+      s.transparency.technique = passes::TransparencyTechnique::Reference;
+      break;
   }
   return s;
 }
@@ -184,7 +199,8 @@ CameraPose CameraPose::look_at(const Vec3& eye, const Vec3& target, const Vec3& 
   using api::invalid, api::finite, api::to_glm, api::str;
   if (!finite(eye) || !finite(target) || !finite(up)) invalid("CameraPose::look_at: eye, target and up must be finite");
   const glm::dvec3 forward = to_glm(target) - to_glm(eye);
-  if (glm::length(forward) < 1e-9) invalid("CameraPose::look_at: eye and target are both " + str(eye) + "; they must differ");
+  if (glm::length(forward) < 1e-9)
+    invalid("CameraPose::look_at: eye and target are both " + str(eye) + "; they must differ");
   const glm::dvec3 f = glm::normalize(forward);
   const glm::dvec3 side = glm::cross(f, to_glm(up));
   if (glm::length(side) < 1e-9 * std::max(1.0, glm::length(to_glm(up))))

@@ -17,7 +17,8 @@ double kb_theta_d(const Distortion& d, double theta) {
 
 glm::dvec2 distort(const Distortion& d, glm::dvec2 p) {
   switch (d.model) {
-    case LensModel::Pinhole: return p;
+    case LensModel::Pinhole:
+      return p;
     case LensModel::BrownConrady: {
       const double r2 = p.x * p.x + p.y * p.y;
       const double radial = 1.0 + r2 * (d.k1 + r2 * (d.k2 + r2 * d.k3));
@@ -46,8 +47,7 @@ std::optional<glm::dvec2> undistort(const Distortion& d, glm::dvec2 q) {
     double theta = std::min(rd, k_max_ray_angle_rad);
     for (int i = 0; i < 50; ++i) {
       const double t2 = theta * theta;
-      const double slope =
-          1.0 + t2 * (3.0 * d.k1 + t2 * (5.0 * d.k2 + t2 * (7.0 * d.k3 + t2 * 9.0 * d.k4)));
+      const double slope = 1.0 + t2 * (3.0 * d.k1 + t2 * (5.0 * d.k2 + t2 * (7.0 * d.k3 + t2 * 9.0 * d.k4)));
       if (slope <= 0.0) return std::nullopt;
       const double step = (kb_theta_d(d, theta) - rd) / slope;
       theta -= step;
@@ -99,13 +99,14 @@ LensWarp make_lens_warp(const Intrinsics& k, const Distortion& d, uint32_t width
       hi = glm::max(hi, *p);
     }
   if (lo.x > hi.x)
-    throw Error(ErrorCode::InvalidRequest, "FrameRequest.distortion: no output pixel sees through this lens model; "
-                                           "check the coefficients' signs and size");
+    throw Error(ErrorCode::InvalidRequest,
+                "FrameRequest.distortion: no output pixel sees through this lens model; "
+                "check the coefficients' signs and size");
   // Keep the output's focal lengths (same detail at the centre) unless the
   // wide view would exceed twice the output size; 1 px margin each side for
   // the bilinear footprint.
-  const double scale = std::min({1.0, 2.0 * width / ((hi.x - lo.x) * k.fx + 3.0),
-                                 2.0 * height / ((hi.y - lo.y) * k.fy + 3.0)});
+  const double scale =
+      std::min({1.0, 2.0 * width / ((hi.x - lo.x) * k.fx + 3.0), 2.0 * height / ((hi.y - lo.y) * k.fy + 3.0)});
   LensWarp w;
   w.source.fx = k.fx * scale;
   w.source.fy = k.fy * scale;

@@ -52,23 +52,38 @@ Args parse(int argc, char** argv) {
       return argv[++i];
     };
     try {
-      if (k == "--scene") a.scene = value();
-      else if (k == "--out") a.out = value();
-      else if (k == "--frames") a.frames = std::stoi(value());
-      else if (k == "--width") a.width = uint32_t(std::stoul(value()));
-      else if (k == "--height") a.height = uint32_t(std::stoul(value()));
-      else if (k == "--start") a.start = value();
-      else if (k == "--hours") a.hours = std::stod(value());
-      else if (k == "--plain") a.plain = true;
-      else if (k == "--no-exr") a.exr = false;
+      if (k == "--scene")
+        a.scene = value();
+      else if (k == "--out")
+        a.out = value();
+      else if (k == "--frames")
+        a.frames = std::stoi(value());
+      else if (k == "--width")
+        a.width = uint32_t(std::stoul(value()));
+      else if (k == "--height")
+        a.height = uint32_t(std::stoul(value()));
+      else if (k == "--start")
+        a.start = value();
+      else if (k == "--hours")
+        a.hours = std::stod(value());
+      else if (k == "--plain")
+        a.plain = true;
+      else if (k == "--no-exr")
+        a.exr = false;
       else if (k == "--transparency") {
         const std::string t = value();
-        if (t == "forward") a.transparency = skyglass::Transparency::Forward;
-        else if (t == "wboit") a.transparency = skyglass::Transparency::Wboit;
-        else if (t == "linked-list") a.transparency = skyglass::Transparency::LinkedList;
-        else if (t == "reference") a.transparency = skyglass::Transparency::Reference;
-        else usage("unknown --transparency " + t);
-      } else usage("unknown argument " + k);
+        if (t == "forward")
+          a.transparency = skyglass::Transparency::Forward;
+        else if (t == "wboit")
+          a.transparency = skyglass::Transparency::Wboit;
+        else if (t == "linked-list")
+          a.transparency = skyglass::Transparency::LinkedList;
+        else if (t == "reference")
+          a.transparency = skyglass::Transparency::Reference;
+        else
+          usage("unknown --transparency " + t);
+      } else
+        usage("unknown argument " + k);
     } catch (const std::logic_error&) {
       usage("bad value for " + k);
     }

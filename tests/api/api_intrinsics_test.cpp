@@ -14,6 +14,7 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -24,13 +25,14 @@
 #include <ostream>
 #include <sstream>
 #include <string>
-#include <unistd.h>
 #include <vector>
 
 namespace skyglass {
 // Readable test names in CTest instead of the parameter's bytes.
 void PrintTo(const Distortion& d, std::ostream* os) {
-  *os << (d.model == LensModel::Pinhole ? "pinhole" : d.model == LensModel::BrownConrady ? "brown-conrady" : "kannala-brandt")
+  *os << (d.model == LensModel::Pinhole        ? "pinhole"
+          : d.model == LensModel::BrownConrady ? "brown-conrady"
+                                               : "kannala-brandt")
       << " k1 " << d.k1 << " k2 " << d.k2 << " k3 " << d.k3 << " k4 " << d.k4 << " p1 " << d.p1 << " p2 " << d.p2;
 }
 }  // namespace skyglass
@@ -80,7 +82,8 @@ std::filesystem::path write_markers(const std::filesystem::path& dir, const std:
   "materials":[{"pbrMetallicRoughness":{"baseColorFactor":[1,1,1,1]},"doubleSided":true,
                 "extensions":{"KHR_materials_unlit":{}}}],
   "meshes":[{"primitives":[{"attributes":{"POSITION":0,"NORMAL":1},"indices":2,"material":0}]}],
-  "nodes":[)" << nodes.str() << R"(],"scenes":[{"nodes":[)" << list.str() << R"(]}],"scene":0})";
+  "nodes":[)"
+       << nodes.str() << R"(],"scenes":[{"nodes":[)" << list.str() << R"(]}],"scene":0})";
   return dir / "markers.gltf";
 }
 
@@ -88,9 +91,9 @@ class ApiIntrinsics : public ::testing::TestWithParam<Distortion> {};
 
 TEST_P(ApiIntrinsics, MarkersLandAtTheProjectedPixels) {
   const Distortion lens = GetParam();
-  const std::vector<Marker> markers = {{0.0, 0.0, -10.0},  {-4.0, 2.5, -12.0}, {3.5, -2.0, -9.0},
-                                       {-2.2, -2.6, -8.0}, {6.0, 3.0, -15.0},  {-1.0, 3.0, -20.0},
-                                       {5.0, -3.5, -10.0}};  // near the corner: the lenses move it most
+  const std::vector<Marker> markers = {
+      {0.0, 0.0, -10.0}, {-4.0, 2.5, -12.0}, {3.5, -2.0, -9.0}, {-2.2, -2.6, -8.0},
+      {6.0, 3.0, -15.0}, {-1.0, 3.0, -20.0}, {5.0, -3.5, -10.0}};  // near the corner: the lenses move it most
   const auto dir = std::filesystem::temp_directory_path() / ("skyglass-intrinsics-" + std::to_string(::getpid()));
   const std::filesystem::path path = write_markers(dir, markers);
 
@@ -106,6 +109,10 @@ TEST_P(ApiIntrinsics, MarkersLandAtTheProjectedPixels) {
   r.distortion = lens;
   r.sun_direction = Vec3{0.0, 1.0, 0.0};
   const Frame f = engine.render(r);
+  // Only a distorted camera adds the warp pass to the frame graph.
+  bool warped = false;
+  for (const PassTime& p : f.stats.passes) warped = warped || p.name == "lens_warp";
+  EXPECT_EQ(warped, lens.model != LensModel::Pinhole);
   std::filesystem::remove_all(dir);
 
   // Every pixel is either black background or a white marker.
@@ -144,7 +151,7 @@ TEST_P(ApiIntrinsics, MarkersLandAtTheProjectedPixels) {
 
 INSTANTIATE_TEST_SUITE_P(Lenses, ApiIntrinsics,
                          ::testing::Values(Distortion{},  // pinhole
-                                           // Barrel with tangential terms, as a wide automotive camera.
+                                                          // Barrel with tangential terms, as a wide automotive camera.
                                            Distortion{LensModel::BrownConrady, -0.25, 0.06, 0.0, 0.0, 0.002, -0.001},
                                            // Equidistant fisheye.
                                            Distortion{LensModel::KannalaBrandt, 0.03, -0.01, 0.002, 0.0}),

@@ -77,8 +77,8 @@ TEST(ApiLens, WarpMapPointsEachPixelAtItsRay) {
     }
   EXPECT_GT(inside, 1700u);
   // Every ray more than 80 degrees off the axis: nothing to render.
-  EXPECT_THROW(api::make_lens_warp(Intrinsics{1.0, 1.0, 2000.0, 2000.0}, Distortion{LensModel::KannalaBrandt}, 640, 480),
-               Error);
+  EXPECT_THROW(
+      api::make_lens_warp(Intrinsics{1.0, 1.0, 2000.0, 2000.0}, Distortion{LensModel::KannalaBrandt}, 640, 480), Error);
 }
 
 }  // namespace

@@ -113,8 +113,8 @@ TEST(ApiRequest, SolarTimeAtNoonPutsTheSunHighInTheSouth) {
   FrameRequest r;
   r.solar_time = SolarTime{"2024-06-21T11:15:00Z", 48.14, 11.58};  // ~ solar noon in Munich
   const renderer::FrameSettings s = api::settings_of(r, o, nullptr);
-  EXPECT_GT(s.sun_direction.y, 0.9f);   // elevation ~65 deg
-  EXPECT_GT(s.sun_direction.z, 0.2f);   // south = +Z
+  EXPECT_GT(s.sun_direction.y, 0.9f);     // elevation ~65 deg
+  EXPECT_GT(s.sun_direction.z, 0.2f);     // south = +Z
   r.solar_time->north_offset_deg = 90.0;  // world -Z points east: the sun turns about +Y
   const renderer::FrameSettings t = api::settings_of(r, o, nullptr);
   EXPECT_NEAR(t.sun_direction.y, s.sun_direction.y, 1e-6);

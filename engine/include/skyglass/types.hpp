@@ -146,9 +146,9 @@ struct Exposure {
 
 /// Which images a frame returns (each costs a copy out of device memory).
 struct Outputs {
-  bool linear_rgba32f = true;   ///< Frame::rgba32f
-  bool linear_rgba16f = false;  ///< Frame::rgba16f (IEEE half bits, round to nearest even)
-  bool distance = false;        ///< Frame::distance_m
+  bool linear_rgba32f = true;     ///< Frame::rgba32f
+  bool linear_rgba16f = false;    ///< Frame::rgba16f (IEEE half bits, round to nearest even)
+  bool distance = false;          ///< Frame::distance_m
   bool tonemapped_rgba8 = false;  ///< Frame::rgba8
 };
 
@@ -184,31 +184,31 @@ struct PassTime {
 };
 
 struct FrameStats {
-  uint64_t frame_index = 0;  ///< frames rendered by this Engine before this one
-  double frame_ms = 0.0;     ///< record + submit + GPU + wait of the frame
-  double total_ms = 0.0;     ///< the whole render() call, readback and conversion included
-  std::vector<PassTime> passes;           ///< passes that ran, in order
-  std::vector<std::string> culled;        ///< passes the graph compiler removed
-  std::vector<std::string> skipped;       ///< cached passes (atmosphere tables) that did not run
+  uint64_t frame_index = 0;          ///< frames rendered by this Engine before this one
+  double frame_ms = 0.0;             ///< record + submit + GPU + wait of the frame
+  double total_ms = 0.0;             ///< the whole render() call, readback and conversion included
+  std::vector<PassTime> passes;      ///< passes that ran, in order
+  std::vector<std::string> culled;   ///< passes the graph compiler removed
+  std::vector<std::string> skipped;  ///< cached passes (atmosphere tables) that did not run
   /// The atmosphere tables were computed in this frame (first frame, or the
   /// atmosphere or visibility changed); false when they were reused or off.
   bool precompute_ran = false;
-  uint64_t transient_bytes = 0;   ///< per-frame render targets
-  uint64_t persistent_bytes = 0;  ///< tables and history kept across frames
-  uint64_t device_bytes_used = 0; ///< all device memory the Engine's resources use
-  bool has_transparency = false;  ///< the scene had BLEND draws, so a technique ran
-  std::string transparency;       ///< its name ("linked-list", ...)
-  uint64_t transparent_fragments = 0;  ///< linked list / reference: visible transparent fragments
+  uint64_t transient_bytes = 0;             ///< per-frame render targets
+  uint64_t persistent_bytes = 0;            ///< tables and history kept across frames
+  uint64_t device_bytes_used = 0;           ///< all device memory the Engine's resources use
+  bool has_transparency = false;            ///< the scene had BLEND draws, so a technique ran
+  std::string transparency;                 ///< its name ("linked-list", ...)
+  uint64_t transparent_fragments = 0;       ///< linked list / reference: visible transparent fragments
   uint64_t transparent_fragments_lost = 0;  ///< fragments over the memory budget (0 normally)
-  uint32_t renders = 1;  ///< > 1: the fragment pool grew and the frame was rendered again
+  uint32_t renders = 1;                     ///< > 1: the fragment pool grew and the frame was rendered again
 };
 
 struct Frame {
   uint32_t width = 0, height = 0;
-  std::vector<float> rgba32f;      ///< linear HDR radiance, 4 floats a pixel
-  std::vector<uint16_t> rgba16f;   ///< the same as IEEE half floats
-  std::vector<float> distance_m;   ///< metres from the camera centre along the ray; +inf for sky
-  std::vector<uint8_t> rgba8;      ///< exposed, tonemapped, sRGB-encoded
+  std::vector<float> rgba32f;     ///< linear HDR radiance, 4 floats a pixel
+  std::vector<uint16_t> rgba16f;  ///< the same as IEEE half floats
+  std::vector<float> distance_m;  ///< metres from the camera centre along the ray; +inf for sky
+  std::vector<uint8_t> rgba8;     ///< exposed, tonemapped, sRGB-encoded
   /// "relative" (plain lighting) or "W m^-2 sr^-1 nm^-1" (atmosphere: spectral
   /// radiance at the wavelengths in `wavelengths_nm`, "680 550 440").
   std::string radiance_units;

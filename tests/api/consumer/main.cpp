@@ -17,8 +17,8 @@ int main(int argc, char** argv) {
     request.solar_time = skyglass::SolarTime{"2024-06-21T12:00:00+02:00", 48.14, 11.58};
     const skyglass::Frame frame = engine.render(request);
     const float* centre = &frame.rgba32f[(frame.height / 2 * frame.width + frame.width / 2) * 4];
-    std::printf("%s: centre %g %g %g in %.1f ms\n", engine.device_name().c_str(), centre[0], centre[1],
-                centre[2], frame.stats.total_ms);
+    std::printf("%s: centre %g %g %g in %.1f ms\n", engine.device_name().c_str(), centre[0], centre[1], centre[2],
+                frame.stats.total_ms);
   } catch (const skyglass::Error& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return 1;
