@@ -8,7 +8,9 @@
 //   skyglass_embed_rig --scene scenes/traffic.json --frames 30 --out rig
 //       [--width 640 --height 360] [--start 2024-06-21T06:00:00+02:00 --hours 12]
 //       [--plain] [--transparency forward|wboit|linked-list|reference] [--no-exr]
-#include "engine/io/exr.hpp"  // the sample's own EXR writer; the engine API has none
+//       [--lens pinhole|brown-conrady|fisheye] [--png]
+#include "engine/io/exr.hpp"  // the sample's own EXR and PNG writers; the engine API has none
+#include "engine/io/png.hpp"
 #include "skyglass/engine.hpp"
 
 #include <algorithm>
@@ -31,7 +33,8 @@ struct Args {
   uint32_t width = 640, height = 360;
   std::string start = "2024-06-21T06:00:00+02:00";
   double hours = 12.0;  // simulated time the whole run spans
-  bool plain = false, exr = true;
+  bool plain = false, exr = true, png = false;
+  skyglass::LensModel lens = skyglass::LensModel::Pinhole;
   skyglass::Transparency transparency = skyglass::Transparency::LinkedList;
 };
 
@@ -39,7 +42,7 @@ struct Args {
   std::cerr << "skyglass_embed_rig: " << why << "\n"
             << "usage: skyglass_embed_rig --scene traffic.json --out DIR [--frames N] [--width W --height H]\n"
                "       [--start ISO8601 --hours H] [--plain] [--transparency forward|wboit|linked-list|reference]\n"
-               "       [--no-exr]\n";
+               "       [--no-exr] [--lens pinhole|brown-conrady|fisheye] [--png]\n";
   std::exit(2);
 }
 
@@ -70,7 +73,19 @@ Args parse(int argc, char** argv) {
         a.plain = true;
       else if (k == "--no-exr")
         a.exr = false;
-      else if (k == "--transparency") {
+      else if (k == "--png")
+        a.png = true;
+      else if (k == "--lens") {
+        const std::string l = value();
+        if (l == "pinhole")
+          a.lens = skyglass::LensModel::Pinhole;
+        else if (l == "brown-conrady")
+          a.lens = skyglass::LensModel::BrownConrady;
+        else if (l == "fisheye")
+          a.lens = skyglass::LensModel::KannalaBrandt;
+        else
+          usage("unknown --lens " + l);
+      } else if (k == "--transparency") {
         const std::string t = value();
         if (t == "forward")
           a.transparency = skyglass::Transparency::Forward;
@@ -139,10 +154,21 @@ int main(int argc, char** argv) {
       skyglass::FrameRequest r;
       r.pose = skyglass::CameraPose::look_at({x, 1.25, z}, {x, 1.15, z + 50.0});
       r.vertical_fov_rad = 60.0 * 3.14159265358979 / 180.0;
+      if (args.lens != skyglass::LensModel::Pinhole) {
+        // A front camera's calibration: 100 degrees across for the barrel lens,
+        // about 150 for the fisheye, principal point slightly off centre.
+        const double f = args.lens == skyglass::LensModel::KannalaBrandt ? args.width / 2.6 : args.width / 2.4;
+        r.intrinsics = skyglass::Intrinsics{f, f, args.width * 0.5 + 1.5, args.height * 0.5 - 2.0};
+        r.distortion =
+            args.lens == skyglass::LensModel::KannalaBrandt
+                ? skyglass::Distortion{skyglass::LensModel::KannalaBrandt, 0.02, -0.005, 0.0, 0.0}
+                : skyglass::Distortion{skyglass::LensModel::BrownConrady, -0.3, 0.09, 0.0, 0.0, 0.001, -0.001};
+      }
       const double minutes = args.frames > 1 ? args.hours * 60.0 * i / (args.frames - 1) : 0.0;
       const std::string local = advance(args.start, minutes);
       r.solar_time = skyglass::SolarTime{local, 48.14, 11.58};
       r.outputs.distance = true;
+      r.outputs.tonemapped_rgba8 = args.png;
       engine.render_async(r, [&, i, z, local](skyglass::FrameResult&& result) {
         if (!result.ok()) {
           std::cerr << "skyglass_embed_rig: frame " << i << ": " << result.error->what() << "\n";
@@ -157,6 +183,11 @@ int main(int argc, char** argv) {
           std::snprintf(name, sizeof name, "frame_%04d.exr", i);
           skyglass::io::write_exr(std::filesystem::path(args.out) / name, f.width, f.height, f.rgba32f, f.distance_m,
                                   {{"skyglassRadianceUnits", f.radiance_units}, {"skyglassLocalTime", local}});
+        }
+        if (args.png) {
+          char name[32];
+          std::snprintf(name, sizeof name, "frame_%04d.png", i);
+          skyglass::io::write_png(std::filesystem::path(args.out) / name, f.width, f.height, f.rgba8);
         }
         const double exr_ms =
             std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();

@@ -10,7 +10,9 @@ function(run)
   endif()
 endfunction()
 run(${SCENEGEN} --out ${WORK_DIR}/scenes)
-run(${RIG} --scene ${WORK_DIR}/scenes/traffic.json --frames 2 --width 64 --height 36 --out ${WORK_DIR}/rig)
+# The fisheye: the rig path through the lens warp (the API tests cover pinhole).
+run(${RIG} --scene ${WORK_DIR}/scenes/traffic.json --frames 2 --width 64 --height 36 --lens fisheye
+    --out ${WORK_DIR}/rig)
 foreach(f frame_0000.exr frame_0001.exr timings.csv)
   if(NOT EXISTS ${WORK_DIR}/rig/${f})
     message(FATAL_ERROR "the rig did not write ${f}")
