@@ -1,0 +1,30 @@
+# Generates the traffic scene and runs the embed rig on it for 2 small frames;
+# checks the EXR sequence and the CSV (header + one row a frame).
+# cmake -DSCENEGEN=... -DRIG=... -DWORK_DIR=... -P embed_rig_smoke_test.cmake
+file(REMOVE_RECURSE ${WORK_DIR})
+function(run)
+  execute_process(COMMAND ${ARGV} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  message(STATUS "${out}${err}")
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "failed (${rc}): ${ARGV}")
+  endif()
+endfunction()
+run(${SCENEGEN} --out ${WORK_DIR}/scenes)
+# The fisheye: the rig path through the lens warp (the API tests cover pinhole).
+run(${RIG} --scene ${WORK_DIR}/scenes/traffic.json --frames 2 --width 64 --height 36 --lens fisheye
+    --out ${WORK_DIR}/rig)
+foreach(f frame_0000.exr frame_0001.exr timings.csv)
+  if(NOT EXISTS ${WORK_DIR}/rig/${f})
+    message(FATAL_ERROR "the rig did not write ${f}")
+  endif()
+endforeach()
+file(STRINGS ${WORK_DIR}/rig/timings.csv lines)
+list(LENGTH lines n)
+if(NOT n EQUAL 3)
+  message(FATAL_ERROR "timings.csv has ${n} lines, expected a header and 2 rows")
+endif()
+list(GET lines 1 first)
+if(NOT first MATCHES "^0,2024-06-21T06:00:00\\+02:00,-200,.*,1,")
+  message(FATAL_ERROR "frame 0 should run the atmosphere precompute: ${first}")
+endif()
+file(REMOVE_RECURSE ${WORK_DIR})
