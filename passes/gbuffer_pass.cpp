@@ -101,14 +101,7 @@ GbufferOutputs GbufferPass::add(rg::RenderGraph& graph, const GbufferInputs& in)
             writer.image(k_first_texture_binding + slot, item.texture_views[slot],
                          VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, item.texture_samplers[slot]);
           writer.push(pc.context(), cmd, VK_PIPELINE_BIND_POINT_GRAPHICS);
-          const gpu::DrawConstants constants = draw_constants(item, draw_index);
-          vkCmdPushConstants(cmd, layout_.handle(), layout_.push_constant_stages(), 0, sizeof(constants), &constants);
-          // glTF front faces are counter-clockwise; a mirrored transform reverses them.
-          vkCmdSetCullMode(cmd, item.double_sided ? VK_CULL_MODE_NONE : VK_CULL_MODE_BACK_BIT);
-          // The projection's y flip and Vulkan's y-down framebuffer cancel, so glTF's
-          // counter-clockwise front faces stay counter-clockwise (Vulkan spec 28.7.1).
-          vkCmdSetFrontFace(cmd, item.flips_winding ? VK_FRONT_FACE_CLOCKWISE : VK_FRONT_FACE_COUNTER_CLOCKWISE);
-          vkCmdDrawIndexed(cmd, item.index_count, 1, item.first_index, item.vertex_offset, 0);
+          record_scene_draw(cmd, layout_, item, draw_index);
         }
         vkCmdEndRendering(cmd);
       });

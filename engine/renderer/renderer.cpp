@@ -193,13 +193,7 @@ void Renderer::ensure_lens_map(const FrameSettings& s) {
 }
 
 void Renderer::ensure_transparency(const passes::TransparencySettings& t) {
-  const bool same = transparency_ && t.technique == transparency_settings_.technique &&
-                    t.list_depth == transparency_settings_.list_depth &&
-                    t.list_rounds == transparency_settings_.list_rounds &&
-                    t.initial_nodes_per_pixel == transparency_settings_.initial_nodes_per_pixel &&
-                    t.pool_budget_bytes == transparency_settings_.pool_budget_bytes &&
-                    t.rerender_on_overflow == transparency_settings_.rerender_on_overflow;
-  if (same) return;
+  if (transparency_ && t == transparency_settings_) return;
   transparency_.reset();  // free the old technique's memory first
   transparency_ = passes::make_transparency(ctx_, t);
   transparency_settings_ = t;

@@ -49,6 +49,8 @@ struct TransparencySettings {
   uint64_t pool_budget_bytes = uint64_t(1) << 30;
   /// Re-render a frame whose fragments overflowed the pool into a grown pool.
   bool rerender_on_overflow = true;
+
+  bool operator==(const TransparencySettings&) const = default;
 };
 
 /// What the technique did in the last frame (lists only: the fragment figures).

@@ -124,11 +124,7 @@ void TransparentGeometry::draw(rg::PassContext& pc, const TransparencyInputs& in
     if (extra) extra(writer);
     writer.push(pc.context(), cmd, VK_PIPELINE_BIND_POINT_GRAPHICS);
 
-    const gpu::DrawConstants constants = draw_constants(item, index);
-    vkCmdPushConstants(cmd, layout.handle(), layout.push_constant_stages(), 0, sizeof(constants), &constants);
-    vkCmdSetCullMode(cmd, item.double_sided ? VK_CULL_MODE_NONE : VK_CULL_MODE_BACK_BIT);
-    vkCmdSetFrontFace(cmd, item.flips_winding ? VK_FRONT_FACE_CLOCKWISE : VK_FRONT_FACE_COUNTER_CLOCKWISE);
-    vkCmdDrawIndexed(cmd, item.index_count, 1, item.first_index, item.vertex_offset, 0);
+    record_scene_draw(cmd, layout, item, index);
   }
   vkCmdEndRendering(cmd);
 }
