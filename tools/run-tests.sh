@@ -11,6 +11,10 @@ export MESA_SHADER_CACHE_DIR="${MESA_SHADER_CACHE_DIR:-$HOME/.cache/skyglass-mes
 mkdir -p "$XDG_RUNTIME_DIR" "$MESA_SHADER_CACHE_DIR"
 # -LE soak: the soak test is long; run it with `ctest --test-dir build -L soak`.
 ctest --test-dir build --output-on-failure -j2 --timeout 900 -LE soak
+# The extremes matrices (atmosphere tables, lighting): configurations checked and
+# bad values found, from the tests' own output (CTest keeps it in LastTest.log).
+echo "== extremes matrices =="
+grep -h "^extremes" build/Testing/Temporary/LastTest.log || { echo "no extremes report in the test log"; exit 1; }
 # The fuzz targets, 60 s each from the committed seeds (clang build in build-fuzz/).
 bash tools/run-fuzz.sh
 # The CPU suites, the Vulkan core suite and four box renders under ASan + UBSan (build-asan/).

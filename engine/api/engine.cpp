@@ -45,6 +45,8 @@ auto guarded(ErrorCode fallback, const std::string& context, F&& f) -> decltype(
     return f();
   } catch (const Error&) {
     throw;
+  } catch (const core::OutOfBudget& e) {
+    throw Error(ErrorCode::OutOfMemory, context + e.what());
   } catch (const core::ValidationFailure& e) {
     throw Error(ErrorCode::Validation, context + e.what());
   } catch (const core::VulkanError& e) {
@@ -88,6 +90,7 @@ core::ContextOptions context_options(const EngineOptions& o) {
   c.fatal_validation = o.validation && o.validation_fatal;
   c.device_name = o.device;
   c.pipeline_cache_path = o.pipeline_cache_path;
+  c.memory_budget_bytes = o.memory_budget_bytes;
   c.verbose = o.verbose;
   return c;
 }
@@ -113,6 +116,7 @@ EngineOptions EngineOptions::from_environment() {
   o.validation = env_true("SKYGLASS_VALIDATION");
   o.validation_fatal = o.validation;
   if (const char* c = std::getenv("SKYGLASS_PIPELINE_CACHE")) o.pipeline_cache_path = c;
+  o.memory_budget_bytes = guarded(ErrorCode::InvalidOptions, "", [] { return core::memory_budget_from_environment(); });
   return o;
 }
 

@@ -12,6 +12,8 @@ const char* error_code_name(ErrorCode code) noexcept {
       return "invalid-request";
     case ErrorCode::Device:
       return "device";
+    case ErrorCode::OutOfMemory:
+      return "out-of-memory";
     case ErrorCode::Validation:
       return "validation";
     case ErrorCode::Internal:

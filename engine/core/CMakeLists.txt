@@ -9,6 +9,7 @@ skyglass_library(skyglass_core STATIC
   formats.cpp
   image.cpp
   memory.cpp
+  object_counts.cpp
   pipeline.cpp
   pipeline_cache.cpp
   descriptors.cpp

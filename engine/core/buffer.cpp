@@ -6,6 +6,7 @@
 
 #include "engine/core/context.hpp"
 #include "engine/core/errors.hpp"
+#include "engine/core/object_counts.hpp"
 
 namespace skyglass::core {
 
@@ -20,6 +21,7 @@ Buffer::Buffer(Context& ctx, VkDeviceSize size, VkBufferUsageFlags usage, Memory
   info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;  // one queue family
   vk_check(vkCreateBuffer(ctx.device(), &info, nullptr, &buffer_),
            "vkCreateBuffer '" + name_ + "' (" + format_bytes(size) + ")");
+  count_created(ObjectKind::Buffer);
   try {
     VkMemoryRequirements requirements;
     vkGetBufferMemoryRequirements(ctx.device(), buffer_, &requirements);
@@ -60,7 +62,10 @@ Buffer& Buffer::operator=(Buffer&& other) noexcept {
 
 void Buffer::release() noexcept {
   if (!ctx_) return;
-  if (buffer_) vkDestroyBuffer(ctx_->device(), buffer_, nullptr);
+  if (buffer_) {
+    vkDestroyBuffer(ctx_->device(), buffer_, nullptr);
+    count_destroyed(ObjectKind::Buffer);
+  }
   buffer_ = VK_NULL_HANDLE;
   try {
     ctx_->memory().free(allocation_);

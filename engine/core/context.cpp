@@ -52,6 +52,17 @@ std::string version_string(uint32_t v) {
 
 }  // namespace
 
+uint64_t memory_budget_from_environment() {
+  const char* v = std::getenv("SKYGLASS_MEMORY_BUDGET_MIB");
+  if (!v || !v[0]) return 0;
+  char* end = nullptr;
+  const double mib = std::strtod(v, &end);
+  if (end == v || *end != '\0' || !(mib > 0.0) || mib > 1e9)
+    throw std::invalid_argument(std::string("SKYGLASS_MEMORY_BUDGET_MIB='") + v +
+                                "': give the device memory budget in MiB, a number > 0 (unset it for no budget)");
+  return static_cast<uint64_t>(mib * 1024.0 * 1024.0);
+}
+
 ContextOptions ContextOptions::from_environment() {
   ContextOptions o;
   o.validation = env_true("SKYGLASS_VALIDATION");
@@ -63,6 +74,7 @@ ContextOptions ContextOptions::from_environment() {
   } else if (const char* home = std::getenv("HOME"); home && home[0]) {
     o.pipeline_cache_path = std::string(home) + "/.cache/skyglass/pipeline_cache.bin";
   }
+  o.memory_budget_bytes = memory_budget_from_environment();
   return o;
 }
 
@@ -74,6 +86,7 @@ Context::Context(const ContextOptions& options)
     create_device();
     memory_ = std::make_unique<MemoryAllocator>(device_, physical_device_, properties_.limits,
                                                 features_.buffer_device_address);
+    memory_->set_budget(options.memory_budget_bytes);
     VkCommandPoolCreateInfo pool{};
     pool.sType = VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO;
     pool.flags = VK_COMMAND_POOL_CREATE_TRANSIENT_BIT;  // every buffer is one-shot

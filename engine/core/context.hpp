@@ -22,12 +22,17 @@ struct ContextOptions {
   std::string device_name;          ///< case-insensitive substring of the device name; empty = best
   std::string pipeline_cache_path;  ///< empty = no on-disk pipeline cache
   bool verbose = true;              ///< one line on stderr naming device, driver and Vulkan version
+  uint64_t memory_budget_bytes = 0;  ///< MemoryAllocator::set_budget(); 0 = the device heaps' sizes only
 
   /// SKYGLASS_VALIDATION=1 (also true/on/yes), SKYGLASS_DEVICE=<substring>,
   /// SKYGLASS_PIPELINE_CACHE=<path> (default $XDG_CACHE_HOME or ~/.cache, then
-  /// skyglass/pipeline_cache.bin).
+  /// skyglass/pipeline_cache.bin), SKYGLASS_MEMORY_BUDGET_MIB=<MiB>.
   static ContextOptions from_environment();
 };
+
+/// SKYGLASS_MEMORY_BUDGET_MIB in bytes (0 when unset); std::invalid_argument
+/// for a value that is not a positive number.
+uint64_t memory_budget_from_environment();
 
 struct DeviceInfo {
   std::string name, driver_name, driver_info;

@@ -2,6 +2,7 @@
 
 #include "engine/core/context.hpp"
 #include "engine/core/errors.hpp"
+#include "engine/core/object_counts.hpp"
 
 #include <algorithm>
 #include <mutex>
@@ -47,6 +48,7 @@ PipelineLayout::PipelineLayout(Context& ctx, std::string name, std::vector<Descr
   info.pushConstantRangeCount = push_constant_bytes > 0 ? 1 : 0;
   info.pPushConstantRanges = &range;
   vk_check(vkCreatePipelineLayout(device_, &info, nullptr, &layout_), "vkCreatePipelineLayout for '" + name_ + "'");
+  count_created(ObjectKind::PipelineLayout);
   ctx.set_debug_name(VK_OBJECT_TYPE_PIPELINE_LAYOUT, reinterpret_cast<uint64_t>(layout_), name_);
 }
 
@@ -72,6 +74,7 @@ void PipelineLayout::reset() {
   if (device_ == VK_NULL_HANDLE) return;
   vkDestroyPipelineLayout(device_, layout_, nullptr);
   vkDestroyDescriptorSetLayout(device_, set_layout_, nullptr);
+  if (layout_ != VK_NULL_HANDLE) count_destroyed(ObjectKind::PipelineLayout);
   device_ = VK_NULL_HANDLE;
 }
 

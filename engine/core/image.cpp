@@ -7,6 +7,7 @@
 
 #include "engine/core/context.hpp"
 #include "engine/core/errors.hpp"
+#include "engine/core/object_counts.hpp"
 
 namespace skyglass::core {
 
@@ -148,6 +149,7 @@ void Image::create_image(Context& ctx) {
   const VkImageCreateInfo vk = to_vk(info_);
   vk_check(vkCreateImage(ctx.device(), &vk, nullptr, &image_),
            "vkCreateImage '" + info_.name + "'");
+  count_created(ObjectKind::Image);
   ctx.set_debug_name(VK_OBJECT_TYPE_IMAGE, reinterpret_cast<uint64_t>(image_), info_.name);
 }
 
@@ -167,6 +169,7 @@ void Image::create_view(Context& ctx) {
   view.subresourceRange.layerCount = VK_REMAINING_ARRAY_LAYERS;
   vk_check(vkCreateImageView(ctx.device(), &view, nullptr, &view_),
            "vkCreateImageView '" + info_.name + "'");
+  count_created(ObjectKind::ImageView);
   ctx.set_debug_name(VK_OBJECT_TYPE_IMAGE_VIEW, reinterpret_cast<uint64_t>(view_),
                      info_.name + ".view");
 }
@@ -201,8 +204,14 @@ Image& Image::operator=(Image&& other) noexcept {
 
 void Image::release() noexcept {
   if (!ctx_) return;
-  if (view_) vkDestroyImageView(ctx_->device(), view_, nullptr);
-  if (image_) vkDestroyImage(ctx_->device(), image_, nullptr);
+  if (view_) {
+    vkDestroyImageView(ctx_->device(), view_, nullptr);
+    count_destroyed(ObjectKind::ImageView);
+  }
+  if (image_) {
+    vkDestroyImage(ctx_->device(), image_, nullptr);
+    count_destroyed(ObjectKind::Image);
+  }
   view_ = VK_NULL_HANDLE;
   image_ = VK_NULL_HANDLE;
   try {

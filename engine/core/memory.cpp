@@ -1,5 +1,7 @@
 #include "engine/core/memory.hpp"
 
+#include "engine/core/object_counts.hpp"
+
 #include <bit>
 #include <cstdio>
 #include <stdexcept>
@@ -58,6 +60,7 @@ MemoryAllocator::~MemoryAllocator() {
     std::fprintf(stderr, "[memory] leaked '%s' (%s, dedicated)\n", info.name.c_str(),
                  format_bytes(info.size).c_str());
     vkFreeMemory(device_, memory, nullptr);
+    count_destroyed(ObjectKind::DeviceMemory);
   }
 }
 
@@ -122,6 +125,7 @@ VkResult MemoryAllocator::allocate_memory(VkDeviceSize size, uint32_t type, VkDe
   }
   VkResult r = vkAllocateMemory(device_, &info, nullptr, memory);
   if (r != VK_SUCCESS) return r;
+  count_created(ObjectKind::DeviceMemory);
   *mapped = nullptr;
   // Persistent mapping: mapping is not free, and a block stays mapped for its lifetime.
   if (properties_.memoryTypes[type].propertyFlags & VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT) {
@@ -129,6 +133,7 @@ VkResult MemoryAllocator::allocate_memory(VkDeviceSize size, uint32_t type, VkDe
     if (r != VK_SUCCESS) {
       vkFreeMemory(device_, *memory, nullptr);
       *memory = VK_NULL_HANDLE;
+      count_destroyed(ObjectKind::DeviceMemory);
     }
   }
   return r;
@@ -137,6 +142,7 @@ VkResult MemoryAllocator::allocate_memory(VkDeviceSize size, uint32_t type, VkDe
 void MemoryAllocator::release(VkDeviceMemory memory, void* mapped) const {
   if (mapped) vkUnmapMemory(device_, memory);
   vkFreeMemory(device_, memory, nullptr);
+  count_destroyed(ObjectKind::DeviceMemory);
 }
 
 Allocation MemoryAllocator::allocate_dedicated(const VkMemoryRequirements& requirements,
@@ -158,6 +164,7 @@ Allocation MemoryAllocator::allocate_dedicated(const VkMemoryRequirements& requi
   a.mapped = usage == MemoryUsage::DeviceLocal ? nullptr : mapped;
   dedicated_.emplace(a.memory, Dedicated{a.size, std::string(what)});
   used_bytes_ += a.size;
+  heap_used_[properties_.memoryTypes[type].heapIndex] += a.size;
   return a;
 }
 
@@ -172,6 +179,16 @@ Allocation MemoryAllocator::allocate(const VkMemoryRequirements& requirements, M
                       "' exceeds the memory budget: " + format_bytes(used_bytes_) + " of " +
                       format_bytes(budget_) + " in use; lower the resolution or the LUT sizes");
   const uint32_t type = choose_type(requirements.memoryTypeBits, usage, what, requirements.size);
+  // The device's own limit: a heap holds what it reports and no more. Drivers
+  // that over-commit (lavapipe allocates host memory) would otherwise fail
+  // late, or take the whole machine's memory.
+  const uint32_t heap = properties_.memoryTypes[type].heapIndex;
+  const VkDeviceSize heap_size = properties_.memoryHeaps[heap].size;
+  if (heap_used_[heap] + requirements.size > heap_size)
+    throw OutOfBudget("allocating " + format_bytes(requirements.size) + " (" + std::to_string(requirements.size) +
+                      " bytes) for '" + std::string(what) + "' exceeds device memory: heap " + std::to_string(heap) +
+                      " holds " + format_bytes(heap_size) + " and " + format_bytes(heap_used_[heap]) +
+                      " are in use; lower the resolution, the LUT sizes or the transparency pool budget");
   if (requirements.size > k_dedicated_threshold)
     return allocate_dedicated(requirements, type, usage, what);
 
@@ -204,6 +221,7 @@ Allocation MemoryAllocator::allocate(const VkMemoryRequirements& requirements, M
   Block& block = *blocks_[index];
   block.names.emplace(*offset, std::string(what));
   used_bytes_ += requirements.size;
+  heap_used_[heap] += requirements.size;
 
   Allocation a;
   a.memory = block.memory;
@@ -225,8 +243,10 @@ void MemoryAllocator::free(const Allocation& allocation) {
     if (it == dedicated_.end())
       throw std::invalid_argument("MemoryAllocator::free: unknown dedicated allocation");
     used_bytes_ -= it->second.size;
+    heap_used_[properties_.memoryTypes[allocation.memory_type].heapIndex] -= it->second.size;
     dedicated_.erase(it);
     vkFreeMemory(device_, allocation.memory, nullptr);  // unmaps implicitly
+    count_destroyed(ObjectKind::DeviceMemory);
     return;
   }
   if (allocation.block >= blocks_.size() || !blocks_[allocation.block] ||
@@ -236,6 +256,7 @@ void MemoryAllocator::free(const Allocation& allocation) {
   block.ranges.free(allocation.offset);
   block.names.erase(allocation.offset);
   used_bytes_ -= allocation.size;
+  heap_used_[properties_.memoryTypes[allocation.memory_type].heapIndex] -= allocation.size;
   if (block.ranges.empty()) {
     // Give empty blocks back at once: resolution changes should shrink the footprint.
     release(block.memory, block.mapped);

@@ -4,6 +4,7 @@
 // host-visible types, and an optional byte budget that fails with the resource's name.
 #include <vulkan/vulkan_core.h>
 
+#include <array>
 #include <cstdint>
 #include <map>
 #include <memory>
@@ -114,6 +115,7 @@ class MemoryAllocator {
   std::unordered_map<VkDeviceMemory, Dedicated> dedicated_;
   uint64_t used_bytes_ = 0;
   uint64_t budget_ = 0;
+  std::array<uint64_t, VK_MAX_MEMORY_HEAPS> heap_used_{};  // requirement sizes per heap
 };
 
 /// "1.5 MiB", "64.0 MiB", "512 B": sizes in error messages.

@@ -2,6 +2,7 @@
 
 #include "engine/core/context.hpp"
 #include "engine/core/errors.hpp"
+#include "engine/core/object_counts.hpp"
 #include "shaders/shader_registry.hpp"
 
 #include <array>
@@ -140,6 +141,7 @@ Pipeline::Pipeline(Context& ctx, const PipelineLayout& layout, const GraphicsPip
   info.layout = layout.handle();
   vk_check(vkCreateGraphicsPipelines(device_, ctx.pipeline_cache(), 1, &info, nullptr, &pipeline_),
            "vkCreateGraphicsPipelines for '" + desc.name + "'");
+  count_created(ObjectKind::Pipeline);
   ctx.set_debug_name(VK_OBJECT_TYPE_PIPELINE, reinterpret_cast<uint64_t>(pipeline_), desc.name);
 }
 
@@ -152,6 +154,7 @@ Pipeline::Pipeline(Context& ctx, const PipelineLayout& layout, const ComputePipe
   info.layout = layout.handle();
   vk_check(vkCreateComputePipelines(device_, ctx.pipeline_cache(), 1, &info, nullptr, &pipeline_),
            "vkCreateComputePipelines for '" + desc.name + "'");
+  count_created(ObjectKind::Pipeline);
   ctx.set_debug_name(VK_OBJECT_TYPE_PIPELINE, reinterpret_cast<uint64_t>(pipeline_), desc.name);
 }
 
@@ -171,7 +174,11 @@ Pipeline& Pipeline::operator=(Pipeline&& other) noexcept {
 Pipeline::~Pipeline() { reset(); }
 
 void Pipeline::reset() {
-  if (device_ != VK_NULL_HANDLE) vkDestroyPipeline(device_, pipeline_, nullptr);
+  if (device_ != VK_NULL_HANDLE && pipeline_ != VK_NULL_HANDLE) {
+    vkDestroyPipeline(device_, pipeline_, nullptr);
+    count_destroyed(ObjectKind::Pipeline);
+  }
+  pipeline_ = VK_NULL_HANDLE;
   device_ = VK_NULL_HANDLE;
 }
 

@@ -5,8 +5,16 @@
 
 #include "engine/core/context.hpp"
 #include "engine/core/errors.hpp"
+#include "engine/core/object_counts.hpp"
 
 namespace skyglass::core {
+
+void Sampler::destroy() noexcept {
+  if (!sampler_) return;
+  vkDestroySampler(device_, sampler_, nullptr);
+  count_destroyed(ObjectKind::Sampler);
+  sampler_ = VK_NULL_HANDLE;
+}
 
 Sampler::Sampler(Context& ctx, VkFilter mag, VkFilter min, VkSamplerMipmapMode mipmap,
                  VkSamplerAddressMode u, VkSamplerAddressMode v, VkSamplerAddressMode w,
@@ -28,10 +36,11 @@ Sampler::Sampler(Context& ctx, VkFilter mag, VkFilter min, VkSamplerMipmapMode m
     info.maxAnisotropy = std::min(16.0f, ctx.limits().maxSamplerAnisotropy);
   }
   vk_check(vkCreateSampler(device_, &info, nullptr, &sampler_), "vkCreateSampler");
+  count_created(ObjectKind::Sampler);
 }
 
 Sampler::~Sampler() {
-  if (sampler_) vkDestroySampler(device_, sampler_, nullptr);
+  destroy();
 }
 
 Sampler::Sampler(Sampler&& other) noexcept
@@ -39,7 +48,7 @@ Sampler::Sampler(Sampler&& other) noexcept
 
 Sampler& Sampler::operator=(Sampler&& other) noexcept {
   if (this != &other) {
-    if (sampler_) vkDestroySampler(device_, sampler_, nullptr);
+    destroy();
     device_ = other.device_;
     sampler_ = std::exchange(other.sampler_, VK_NULL_HANDLE);
   }

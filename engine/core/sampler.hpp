@@ -22,6 +22,8 @@ class Sampler {
   VkSampler handle() const { return sampler_; }
 
  private:
+  void destroy() noexcept;
+
   VkDevice device_ = VK_NULL_HANDLE;
   VkSampler sampler_ = VK_NULL_HANDLE;
 };

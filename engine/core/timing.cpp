@@ -6,6 +6,7 @@
 
 #include "engine/core/context.hpp"
 #include "engine/core/errors.hpp"
+#include "engine/core/object_counts.hpp"
 
 namespace skyglass::core {
 
@@ -19,12 +20,16 @@ GpuTimer::GpuTimer(Context& ctx, uint32_t max_timestamps) : ctx_(&ctx), capacity
   info.queryType = VK_QUERY_TYPE_TIMESTAMP;
   info.queryCount = max_timestamps;
   vk_check(vkCreateQueryPool(ctx.device(), &info, nullptr, &pool_), "vkCreateQueryPool");
+  count_created(ObjectKind::QueryPool);
   // Queries start undefined; a host reset (hostQueryReset) makes a forgotten reset() harmless.
   vkResetQueryPool(ctx.device(), pool_, 0, max_timestamps);
 }
 
 GpuTimer::~GpuTimer() {
-  if (pool_) vkDestroyQueryPool(ctx_->device(), pool_, nullptr);
+  if (pool_) {
+    vkDestroyQueryPool(ctx_->device(), pool_, nullptr);
+    count_destroyed(ObjectKind::QueryPool);
+  }
 }
 
 GpuTimer::GpuTimer(GpuTimer&& other) noexcept
@@ -35,7 +40,10 @@ GpuTimer::GpuTimer(GpuTimer&& other) noexcept
 
 GpuTimer& GpuTimer::operator=(GpuTimer&& other) noexcept {
   if (this != &other) {
-    if (pool_) vkDestroyQueryPool(ctx_->device(), pool_, nullptr);
+    if (pool_) {
+    vkDestroyQueryPool(ctx_->device(), pool_, nullptr);
+    count_destroyed(ObjectKind::QueryPool);
+  }
     ctx_ = other.ctx_;
     pool_ = std::exchange(other.pool_, VK_NULL_HANDLE);
     capacity_ = other.capacity_;

@@ -101,7 +101,9 @@ TEST_F(AtmosphereExtremesTest, EveryTexelAndQueryIsFiniteAndNonNegative) {
     check(name, p, r, request.queries, total_bad);
     configurations += request.queries.size();
   }
-  std::printf("extremes: %zu query configurations in 4 atmospheres, %zu bad values\n", configurations, total_bad);
+  std::printf("extremes (atmosphere LUTs): %zu query configurations in 4 atmospheres, "
+              "%zu non-finite or negative values\n",
+              configurations, total_bad);
 }
 
 }  // namespace

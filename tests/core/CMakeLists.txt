@@ -13,6 +13,7 @@ add_executable(core_tests
   formats_test.cpp
   image_test.cpp
   memory_test.cpp
+  object_counts_test.cpp
   timing_test.cpp
   validation_test.cpp)
 skyglass_warnings(core_tests)

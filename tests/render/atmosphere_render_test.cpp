@@ -97,7 +97,7 @@ TEST_F(AtmosphereRenderTest, ExtremesMatrixIsFiniteAndNonNegative) {
               if (!std::isfinite(v) || v < 0.0f) ++bad_values;
           }
     }
-  std::printf("extremes: %zu configurations, %zu non-finite or negative values\n", configurations, bad_values);
+  std::printf("extremes (lighting): %zu configurations, %zu non-finite or negative values\n", configurations, bad_values);
   EXPECT_GE(configurations, 200u);
   EXPECT_EQ(bad_values, 0u);
 }

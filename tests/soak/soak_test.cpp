@@ -4,8 +4,10 @@
 // 250 frames. Resident memory (VmRSS) and the device allocator's counts are
 // sampled after the first full reload cycle (warm-up: pipelines, LUTs,
 // caches) and at the end; growth must stay under the bounds below, and
-// device allocations with the same scene loaded must match exactly. Prints
+// device allocations and live Vulkan objects (engine/core/object_counts)
+// with the same scene loaded must match exactly. Prints
 // the figures. Label `soak`: not part of the default CTest run.
+#include "engine/core/object_counts.hpp"
 #include "engine/renderer/renderer.hpp"
 #include "engine/scene/scene.hpp"
 #include "engine/scene/view.hpp"
@@ -60,6 +62,7 @@ void soak(core::Context& ctx, const char* label, double max_rss_growth_mib) {
   scene::Scene scene;
   double rss_warm = 0.0;
   core::MemoryAllocator::Stats gpu_warm{}, gpu_last_box{};
+  core::ObjectCounts objects_warm{}, objects_last_box{};
   for (uint32_t f = 0; f < frames; ++f) {
     if (f % k_reload_every == 0) {
       if (f > 0) std::printf("%s: frame %u: VmRSS %.1f MiB\n", label, f, resident_mib());
@@ -70,8 +73,12 @@ void soak(core::Context& ctx, const char* label, double max_rss_growth_mib) {
     // Device allocations one frame after each load of Box (even cycles from
     // the second on): the first such sample against the last.
     if (f % k_reload_every == 1 && (f / k_reload_every) % 2 == 0 && f > 2 * k_reload_every - 1) {
-      if (f / k_reload_every == 2) gpu_warm = ctx.memory().stats();
+      if (f / k_reload_every == 2) {
+        gpu_warm = ctx.memory().stats();
+        objects_warm = core::live_objects();
+      }
       gpu_last_box = ctx.memory().stats();
+      objects_last_box = core::live_objects();
     }
     const float t = static_cast<float>(f) / static_cast<float>(frames);
     const float orbit = 6.2831853f * 3.0f * t;
@@ -101,7 +108,12 @@ void soak(core::Context& ctx, const char* label, double max_rss_growth_mib) {
       label, static_cast<unsigned long long>(gpu_warm.used_bytes),
       static_cast<unsigned long long>(gpu_last_box.used_bytes), gpu_warm.allocation_count,
       gpu_last_box.allocation_count, gpu_warm.block_count, gpu_last_box.block_count);
+  std::printf("%s: live Vulkan objects with Box loaded, first vs last reload: %lld (%s) -> %lld (%s)\n", label,
+              static_cast<long long>(objects_warm.total()), objects_warm.describe().c_str(),
+              static_cast<long long>(objects_last_box.total()), objects_last_box.describe().c_str());
   EXPECT_LT(rss_end - rss_warm, max_rss_growth_mib);
+  // The same scene loaded again must hold exactly the same Vulkan objects.
+  EXPECT_EQ(objects_last_box, objects_warm) << objects_warm.describe() << " -> " << objects_last_box.describe();
   // Reloading the same scene must leave the device allocations exactly as they were.
   EXPECT_EQ(gpu_last_box.allocation_count, gpu_warm.allocation_count);
   EXPECT_EQ(gpu_last_box.used_bytes, gpu_warm.used_bytes);

@@ -14,7 +14,10 @@ enum class ErrorCode {
   InvalidOptions,  ///< EngineOptions out of range (the Engine was not created)
   InvalidScene,    ///< the scene file could not be read or is malformed; the previous scene stays loaded
   InvalidRequest,  ///< a FrameRequest out of range, or render() before any scene was loaded
-  Device,          ///< no matching Vulkan device, device loss, out of device memory
+  Device,          ///< no matching Vulkan device, device loss, a driver error
+  OutOfMemory,     ///< a frame needs more device memory than the device or EngineOptions::memory_budget_bytes
+                   ///< allows; the message names the resource and the size. The Engine stays usable
+                   ///< (render smaller, or raise the budget).
   Validation,      ///< EngineOptions::validation_fatal and the validation layer reported a message
   Internal,        ///< a bug in Skyglass: please report the message
 };

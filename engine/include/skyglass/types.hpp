@@ -65,11 +65,16 @@ struct SKYGLASS_API EngineOptions {
   bool validation_fatal = false;
   /// On-disk Vulkan pipeline cache; empty = none.
   std::string pipeline_cache_path;
+  /// Most device memory the Engine may hold, in bytes; 0 = what the device's heaps hold.
+  /// A frame that would need more throws Error OutOfMemory naming the resource and
+  /// its size, and the Engine stays usable.
+  uint64_t memory_budget_bytes = 0;
   /// One line on stderr naming the device when the Engine starts.
   bool verbose = false;
 
   /// Defaults, overridden by SKYGLASS_DEVICE=<substring>, SKYGLASS_VALIDATION=1
-  /// (which also makes validation fatal) and SKYGLASS_PIPELINE_CACHE=<path>.
+  /// (which also makes validation fatal), SKYGLASS_PIPELINE_CACHE=<path> and
+  /// SKYGLASS_MEMORY_BUDGET_MIB=<MiB>.
   static EngineOptions from_environment();
 };
 
