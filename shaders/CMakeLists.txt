@@ -33,4 +33,12 @@ skyglass_compile_shaders(skyglass_shaders
   transparency/transparent_reference_insert_plain.frag
   transparency/transparent_reference_insert_atmosphere.frag
   transparency/transparent_reference_resolve.comp
+  # Inferred lighting (issue 6): stippled G-buffer, lighting, DSF material pass.
+  transparency/inferred_depth.frag
+  transparency/inferred_gbuffer_plain.frag
+  transparency/inferred_gbuffer_atmosphere.frag
+  transparency/inferred_lighting_plain.frag
+  transparency/inferred_lighting_atmosphere.frag
+  transparency/inferred_material_plain.frag
+  transparency/inferred_material_atmosphere.frag
 )

@@ -5,6 +5,7 @@ skyglass_library(skyglass_transparency_passes STATIC
   forward_transparency.cpp
   wboit_transparency.cpp
   list_transparency.cpp
+  inferred_transparency.cpp
   make_transparency.cpp
 )
 target_link_libraries(skyglass_transparency_passes PUBLIC skyglass_passes skyglass_atmosphere_passes)

@@ -1,6 +1,7 @@
 #include "passes/transparency/make_transparency.hpp"
 
 #include "passes/transparency/forward_transparency.hpp"
+#include "passes/transparency/inferred_transparency.hpp"
 #include "passes/transparency/list_transparency.hpp"
 #include "passes/transparency/wboit_transparency.hpp"
 
@@ -10,11 +11,12 @@
 namespace skyglass::passes {
 namespace {
 
-constexpr std::array<std::pair<TransparencyTechnique, std::string_view>, 4> k_names{{
+constexpr std::array<std::pair<TransparencyTechnique, std::string_view>, 5> k_names{{
     {TransparencyTechnique::Forward, "forward"},
     {TransparencyTechnique::Wboit, "wboit"},
     {TransparencyTechnique::LinkedList, "linked-list"},
     {TransparencyTechnique::Reference, "reference"},
+    {TransparencyTechnique::Inferred, "inferred"},
 }};
 
 }  // namespace
@@ -37,6 +39,7 @@ std::unique_ptr<TransparencyNode> make_transparency(core::Context& ctx, const Tr
     case TransparencyTechnique::Wboit: return std::make_unique<WboitTransparency>(ctx);
     case TransparencyTechnique::LinkedList: return std::make_unique<ListTransparency>(ctx, false, settings);
     case TransparencyTechnique::Reference: return std::make_unique<ListTransparency>(ctx, true, settings);
+    case TransparencyTechnique::Inferred: return std::make_unique<InferredTransparency>(ctx, settings);
   }
   return nullptr;
 }

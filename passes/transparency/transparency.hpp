@@ -28,9 +28,10 @@ enum class TransparencyTechnique {
   Wboit,       ///< weighted blended OIT (McGuire & Bavoil 2013), fp32 accumulation
   LinkedList,  ///< per-pixel linked lists, K nearest sorted, lossless pool growth
   Reference,   ///< exact oracle: unbounded fp32 lists, full sort
+  Inferred,    ///< inferred lighting (Kircher & Lawrance 2009): stippled G-buffer, DSF material pass
 };
 
-/// "forward", "wboit", "linked-list", "reference".
+/// "forward", "wboit", "linked-list", "reference", "inferred".
 std::string_view technique_name(TransparencyTechnique t);
 /// The technique named `name`; nullopt for an unknown name.
 std::optional<TransparencyTechnique> parse_technique(std::string_view name);
@@ -49,15 +50,21 @@ struct TransparencySettings {
   uint64_t pool_budget_bytes = uint64_t(1) << 30;
   /// Re-render a frame whose fragments overflowed the pool into a grown pool.
   bool rerender_on_overflow = true;
+  /// Inferred: output pixels per lighting texel and axis (1, 2 or 4): its
+  /// G-buffer and lighting run at 1, 1/2 or 1/4 of the output resolution per axis.
+  uint32_t inferred_lighting_scale = 1;
 
   bool operator==(const TransparencySettings&) const = default;
 };
 
-/// What the technique did in the last frame (lists only: the fragment figures).
+/// What the technique did in the last frame (lists and inferred: the fragment figures).
 struct TransparencyStats {
   std::string technique;
-  uint64_t fragments = 0;        ///< visible transparent fragments (lists: counted by the insert pass)
-  uint64_t lost = 0;             ///< fragments that did not fit the pool in the final render
+  uint64_t fragments = 0;        ///< visible transparent fragments (lists: insert pass; inferred: material pass)
+  /// Fragments missing from the final image: lists, those that did not fit the pool;
+  /// inferred, those whose surface lost its stipple slot to a nearer one (4th layer, shared slot).
+  uint64_t lost = 0;
+  uint64_t borrowed = 0;         ///< inferred: fragments lit from the wider DSF search window
   uint64_t merged = 0;           ///< fragments beyond the K nearest, merged into the tail layer
   uint64_t capacity_nodes = 0;   ///< node pool capacity
   uint64_t pool_bytes = 0;       ///< node pool memory

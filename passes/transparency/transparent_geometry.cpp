@@ -39,7 +39,7 @@ core::Pipeline make_pipeline(core::Context& ctx, const core::PipelineLayout& lay
   set_scene_vertex_input(desc);
   desc.fragment_shader = d.shader_base + "_" + variant + ".frag";
   desc.depth_test = true;
-  desc.depth_write = false;
+  desc.depth_write = d.depth_write;
   // Strictly in front of the opaque surface, as the G-buffer's own LESS test.
   desc.depth_compare = VK_COMPARE_OP_LESS;
   desc.depth_format = GbufferPass::k_depth_format;
@@ -51,7 +51,8 @@ core::Pipeline make_pipeline(core::Context& ctx, const core::PipelineLayout& lay
 }  // namespace
 
 TransparentGeometry::TransparentGeometry(core::Context& ctx, const TransparentGeometryDesc& desc)
-    : plain_layout_(ctx, desc.name + ".plain", bindings(false, desc.extra_bindings), sizeof(gpu::DrawConstants),
+    : depth_write_(desc.depth_write),
+      plain_layout_(ctx, desc.name + ".plain", bindings(false, desc.extra_bindings), sizeof(gpu::DrawConstants),
                     VK_SHADER_STAGE_VERTEX_BIT | k_fragment),
       atmosphere_layout_(ctx, desc.name + ".atmosphere", bindings(true, desc.extra_bindings),
                          sizeof(gpu::DrawConstants), VK_SHADER_STAGE_VERTEX_BIT | k_fragment),
@@ -72,19 +73,22 @@ TransparencyInputs TransparentGeometry::declare(rg::PassBuilder& b, const Transp
     d.luts.single_mie = b.read(in.luts.single_mie, rg::Access::Sampled, rg::Stage::Fragment);
     d.luts.irradiance = b.read(in.luts.irradiance, rg::Access::Sampled, rg::Stage::Fragment);
   }
-  d.depth = b.read(in.depth, rg::Access::DepthAttachmentRead);
+  d.depth = depth_write_ ? b.write(in.depth, rg::Access::DepthAttachmentWrite)
+                         : b.read(in.depth, rg::Access::DepthAttachmentRead);
   return d;
 }
 
 void TransparentGeometry::draw(rg::PassContext& pc, const TransparencyInputs& in,
                                std::span<const VkRenderingAttachmentInfo> colors, std::span<const uint32_t> order,
-                               const std::function<void(core::DescriptorWriter&)>& extra) const {
+                               const std::function<void(core::DescriptorWriter&)>& extra,
+                               std::span<const uint32_t> draw_words) const {
   VkCommandBuffer cmd = pc.cmd();
   VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
   depth.imageView = pc.image(in.depth).view();
   depth.imageLayout = pc.layout(in.depth);
   depth.loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;
-  depth.storeOp = VK_ATTACHMENT_STORE_OP_NONE;  // read only: nothing to store
+  // Read only: nothing to store (a technique's own depth keeps what it wrote).
+  depth.storeOp = depth_write_ ? VK_ATTACHMENT_STORE_OP_STORE : VK_ATTACHMENT_STORE_OP_NONE;
   VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
   rendering.renderArea = {{0, 0}, {in.width, in.height}};
   rendering.layerCount = 1;
@@ -124,7 +128,7 @@ void TransparentGeometry::draw(rg::PassContext& pc, const TransparencyInputs& in
     if (extra) extra(writer);
     writer.push(pc.context(), cmd, VK_PIPELINE_BIND_POINT_GRAPHICS);
 
-    record_scene_draw(cmd, layout, item, index);
+    record_scene_draw(cmd, layout, item, index, draw_words.empty() ? 0u : draw_words[index]);
   }
   vkCmdEndRendering(cmd);
 }

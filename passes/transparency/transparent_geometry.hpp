@@ -25,6 +25,9 @@ struct TransparentGeometryDesc {
   std::vector<VkPipelineColorBlendAttachmentState> blend;
   /// The technique's own bindings, from binding 13 on (fragment stage).
   std::vector<core::DescriptorBinding> extra_bindings;
+  /// Test and write the depth attachment (a technique's own depth); false: test
+  /// only, against the opaque depth.
+  bool depth_write = false;
 };
 
 class TransparentGeometry {
@@ -33,18 +36,21 @@ class TransparentGeometry {
 
   TransparentGeometry(core::Context& ctx, const TransparentGeometryDesc& desc);
 
-  /// Declares every read of the draws (scene buffers, lighting, LUTs) and the
-  /// opaque depth as a read-only depth attachment. Returns the inputs with the
-  /// handles the pass may use.
+  /// Declares every read of the draws (scene buffers, lighting, LUTs) and
+  /// `in.depth` as a read-only depth attachment (written with depth_write).
+  /// Returns the inputs with the handles the pass may use.
   TransparencyInputs declare(rg::PassBuilder& b, const TransparencyInputs& in) const;
 
   /// Begins rendering into `colors` with the opaque depth (test only, no write),
   /// binds the pipeline of the inputs' lighting mode and draws the BLEND draws in
-  /// `order` (indices into the draw list). `extra` writes the technique's bindings.
+  /// `order` (indices into the draw list). `extra` writes the technique's bindings;
+  /// `draw_words`, when given, holds one DrawConstants.material.z per draw index.
   void draw(rg::PassContext& pc, const TransparencyInputs& in, std::span<const VkRenderingAttachmentInfo> colors,
-            std::span<const uint32_t> order, const std::function<void(core::DescriptorWriter&)>& extra) const;
+            std::span<const uint32_t> order, const std::function<void(core::DescriptorWriter&)>& extra,
+            std::span<const uint32_t> draw_words = {}) const;
 
  private:
+  bool depth_write_ = false;
   core::PipelineLayout plain_layout_, atmosphere_layout_;
   core::Pipeline plain_, atmosphere_;
 };

@@ -22,7 +22,7 @@ struct DrawConstants {
   vec4 normal_row0;   // rows of the inverse-transpose of world's upper 3x3
   vec4 normal_row1;
   vec4 normal_row2;
-  uvec4 material;     // x: material index, y: draw index (transparency tie-breaks)
+  uvec4 material;     // x: material index, y: draw index (transparency tie-breaks), z: the pass's per-draw word
 };
 
 // Texture slots of a material: bit i of MaterialData.flags.x / .z and the

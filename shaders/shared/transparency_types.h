@@ -30,4 +30,18 @@ struct ListUniforms {
 #define LIST_NODE_FP32_BYTES 32
 #define LIST_END 0xffffffffu
 
+// Inferred lighting (Kircher & Lawrance 2009). Stipple slots of a 2x2 quad of
+// the lighting-resolution G-buffer: slot s owns the texel at offset
+// INFERRED_SLOT_OFFSET(s) of every quad; offset (0, 0) is the opaque's in the
+// paper (here the opaque keeps its own full-resolution lighting).
+#define INFERRED_SLOTS 3
+#define INFERRED_SLOT_OFFSET(s) ivec2(((s) + 1) & 1, ((s) + 1) >> 1)
+// DSF id of a G-buffer texel: (draw index + 1) << INFERRED_GROUP_BITS | normal group; 0 = empty.
+#define INFERRED_GROUP_BITS 3
+// Counters (storage buffer, zeroed each frame; read by the host after it).
+#define INFERRED_COUNTER_FRAGMENTS 0  // visible transparent fragments of the material pass
+#define INFERRED_COUNTER_LOST 1       // of those, dropped: no texel of their surface in their slot
+#define INFERRED_COUNTER_BORROWED 2   // of those, lit from the wider search window (an edge or overlap)
+#define INFERRED_COUNTER_COUNT 4
+
 #endif

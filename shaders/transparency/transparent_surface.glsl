@@ -44,6 +44,7 @@ layout(set = 0, binding = 7) uniform Lighting { PlainLightingUniforms lighting; 
 #endif
 
 #include "common/material.glsl"
+#include "transparency/surface_radiance.glsl"
 
 layout(location = 0) in vec3 in_normal;
 layout(location = 1) in vec2 in_uv;
@@ -53,6 +54,29 @@ layout(location = 4) in vec3 in_bitangent;
 layout(location = 5) in vec4 in_color;
 layout(location = 6) in vec3 in_world;
 
+// Coverage of a transparent fragment: what every technique needs before (or
+// instead of) lighting it.
+struct TransparentCoverage {
+  MaterialData m;
+  MaterialInputs i;
+  vec4 base;         // linear base colour x COLOR_0
+  float alpha;
+  float distance_m;  // from the camera centre: the sort key of every technique
+  bool visible;      // false: alpha 0 or cut by a kept MASK cutoff; store nothing
+};
+
+TransparentCoverage transparent_coverage() {
+  TransparentCoverage c;
+  c.m = materials[draw.material.x];
+  c.i = MaterialInputs(in_normal, in_uv, in_uv1, in_tangent, in_bitangent, in_color, gl_FrontFacing);
+  c.base = material_base_color(c.m, c.i);
+  c.alpha = clamp(c.base.a, 0.0, 1.0);
+  c.distance_m = length(camera.position.xyz - in_world);
+  // A transmission material that was MASK keeps its cutoff (params2.w > 0).
+  c.visible = c.alpha > 0.0 && !(c.m.params2.w > 0.0 && c.base.a < c.m.params2.w);
+  return c;
+}
+
 // A shaded transparent fragment.
 struct TransparentFragment {
   vec4 premultiplied;  // rgb: alpha * (T * L + S); a: alpha
@@ -61,37 +85,18 @@ struct TransparentFragment {
 };
 
 TransparentFragment shade_transparent_fragment() {
+  TransparentCoverage c = transparent_coverage();
   TransparentFragment f;
-  MaterialData m = materials[draw.material.x];
-  MaterialInputs i = MaterialInputs(in_normal, in_uv, in_uv1, in_tangent, in_bitangent, in_color, gl_FrontFacing);
-  vec4 base = material_base_color(m, i);
-  float alpha = clamp(base.a, 0.0, 1.0);
-  vec3 to_camera = camera.position.xyz - in_world;
-  f.distance_m = length(to_camera);
-  // A transmission material that was MASK keeps its cutoff (params2.w > 0).
-  f.visible = alpha > 0.0 && !(m.params2.w > 0.0 && base.a < m.params2.w);
+  f.distance_m = c.distance_m;
+  f.visible = c.visible;
   if (!f.visible) {
     f.premultiplied = vec4(0.0);
     return f;
   }
-  SurfacePoint s = evaluate_material(m, i, base);
-  vec3 v = to_camera / max(f.distance_m, 1e-6);
-#ifdef TRANSPARENCY_ATMOSPHERE
-  vec3 sun = lighting.sun_direction.xyz;
-  vec3 point_km = atmosphere_point_km(lighting.camera_km.xyz, camera.position.xyz, in_world);
-  vec3 radiance = s.unlit ? s.emissive
-                          : atmosphere_surface_radiance(point_km, s.n, v, sun, s.base.rgb, s.metallic, s.roughness,
-                                                        s.occlusion) + s.emissive;
-  vec3 transmittance;
-  vec3 inscatter = atmosphere_sky_radiance_to_point(transmittance_lut, scattering_lut, single_mie_lut,
-                                                    lighting.camera_km.xyz, point_km, sun, transmittance);
-  radiance = radiance * transmittance + inscatter;
-#else
-  vec3 radiance = s.unlit ? s.emissive
-                          : plain_surface_radiance(lighting, s.base.rgb, s.n, v, s.metallic, s.roughness, s.occlusion) +
-                                s.emissive;
-#endif
-  f.premultiplied = vec4(radiance * alpha, alpha);
+  SurfacePoint s = evaluate_material(c.m, c.i, c.base);
+  vec3 radiance = fogged_surface_radiance(in_world, s.n, s.base.rgb, s.metallic, s.roughness, s.occlusion, s.emissive,
+                                          s.unlit);
+  f.premultiplied = vec4(radiance * c.alpha, c.alpha);
   return f;
 }
 

@@ -5,7 +5,7 @@ target_link_libraries(transparency_unit_tests PRIVATE skyglass_transparency_pass
 gtest_discover_tests(transparency_unit_tests TEST_PREFIX "transparency.")
 
 # On lavapipe with validation and synchronization validation on.
-add_executable(transparency_render_tests plane_stack.cpp transparency_render_test.cpp
+add_executable(transparency_render_tests plane_stack.cpp transparency_render_test.cpp inferred_transparency_test.cpp
   ${PROJECT_SOURCE_DIR}/tests/render/model_render.cpp alpha_blend_mode_test.cpp)
 skyglass_warnings(transparency_render_tests)
 target_include_directories(transparency_render_tests PRIVATE ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests/render)

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 
 namespace skyglass::test {
@@ -40,14 +41,23 @@ TEST_F(AlphaBlendMode, EveryTechniqueBlendsTheBlendBoxAndShowsNoRed) {
   const ModelShot reference = shoot(ctx(), s, options(passes::TransparencyTechnique::Reference));
   for (passes::TransparencyTechnique t : {passes::TransparencyTechnique::Forward, passes::TransparencyTechnique::Wboit,
                                           passes::TransparencyTechnique::LinkedList,
-                                          passes::TransparencyTechnique::Reference}) {
+                                          passes::TransparencyTechnique::Reference,
+                                          passes::TransparencyTechnique::Inferred}) {
     const ModelShot shot = shoot(ctx(), s, options(t));
     const ColourCounts c = count_colours(shot);
     EXPECT_EQ(c.red, 0u) << passes::technique_name(t);
     EXPECT_GT(c.green, c.geometry / 1000) << passes::technique_name(t);
     ASSERT_TRUE(shot.frame.has_transparency);
-    // One transparent layer per pixel: every technique is exact up to storage precision.
-    EXPECT_LT(mean_ldr_difference(shot, reference), 0.05) << passes::technique_name(t);
+    const double difference = mean_ldr_difference(shot, reference);
+    std::printf("%s: mean LDR difference to the reference %.4f\n", passes::technique_name(t).data(), difference);
+    // One transparent layer per pixel: every technique is exact up to storage
+    // precision (inferred too: its material pass applies the full-resolution
+    // base colour, and its lighting varies little over the boxes).
+    EXPECT_LT(difference, 0.05) << passes::technique_name(t);
+    if (t == passes::TransparencyTechnique::Inferred) {
+      EXPECT_EQ(shot.frame.transparency.lost, 0u);  // one layer: every surface keeps its slot
+      EXPECT_GT(shot.frame.transparency.fragments, 0u);
+    }
   }
 
   // Drawing the BLEND materials as OPAQUE shows the red X: the check above can fail.

@@ -11,56 +11,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
-#include <numeric>
-#include <random>
 
 namespace skyglass::test {
 namespace {
 
 using passes::TransparencyTechnique;
-
-constexpr uint32_t k_width = 48, k_height = 32;
-
-renderer::FrameSettings plain_settings(TransparencyTechnique t) {
-  renderer::FrameSettings s;
-  s.width = k_width;
-  s.height = k_height;
-  s.lighting = renderer::LightingMode::Plain;  // radiance = composite, no exposure
-  s.transparency.technique = t;
-  return s;
-}
-
-std::vector<uint32_t> shuffled(uint32_t n, uint32_t seed) {
-  std::vector<uint32_t> order(n);
-  std::iota(order.begin(), order.end(), 0u);
-  std::mt19937 rng(seed);
-  std::shuffle(order.begin(), order.end(), rng);
-  return order;
-}
-
-// Largest error over all pixels relative to the expected pixel's largest channel.
-double max_relative_error(const renderer::Frame& f, const glm::dvec3& expected) {
-  const double scale = std::max({expected.r, expected.g, expected.b, 1e-6});
-  double worst = 0.0;
-  for (size_t p = 0; p < size_t(f.width) * f.height; ++p)
-    for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(double(f.radiance[4 * p + c]) - expected[c]) / scale);
-  return worst;
-}
-
-struct StackResult {
-  double error = 0.0;
-  renderer::Frame frame;
-};
-
-StackResult render_stack(renderer::Renderer& r, const std::vector<Layer>& layers, const std::vector<uint32_t>& order,
-                         const renderer::FrameSettings& s) {
-  r.load_scene(plane_stack(layers, order));
-  StackResult out;
-  out.frame = r.render(stack_view(s.width, s.height), s);
-  out.error = max_relative_error(out.frame, composite_over_black(layers));
-  return out;
-}
 
 class TransparencyRender : public VulkanTest {};
 
@@ -250,22 +207,32 @@ TEST_F(TransparencyRender, ATransparentFragmentIsLitLikeAnOpaquePixel) {
     settings.lighting = lighting;
     settings.exposure_mode = passes::ExposureSettings::Mode::Multiplier;
     settings.sun_direction = glm::normalize(glm::vec3(0.3f, 0.6f, 0.7f));
-    renderer::Renderer r(ctx());
+    renderer::Renderer r(ctx());  // one per lighting mode: the atmosphere's tables are computed once
     s.materials[0].alpha_mode = scene::AlphaMode::Opaque;
     r.load_scene(s);
     const renderer::Frame opaque = r.render(stack_view(k_width, k_height), settings);
     s.materials[0].alpha_mode = scene::AlphaMode::Blend;
     r.load_scene(s);
-    const renderer::Frame blend = r.render(stack_view(k_width, k_height), settings);
-    ASSERT_TRUE(blend.has_transparency);
-    double worst = 0.0;
-    for (size_t p = 0; p < size_t(k_width) * k_height; ++p)
-      for (int c = 0; c < 3; ++c) {
-        const double o = opaque.radiance[4 * p + c], b = blend.radiance[4 * p + c];
-        worst = std::max(worst, std::abs(o - b) / std::max(std::abs(o), 1e-6));
-      }
-    // The G-buffer quantizes the normal to fp16; the transparent path keeps fp32.
-    EXPECT_LE(worst, 2e-3) << (lighting == renderer::LightingMode::Plain ? "plain" : "atmosphere");
+    for (TransparencyTechnique technique : {TransparencyTechnique::Reference, TransparencyTechnique::Inferred}) {
+      settings.transparency.technique = technique;
+      const renderer::Frame blend = r.render(stack_view(k_width, k_height), settings);
+      ASSERT_TRUE(blend.has_transparency);
+      double worst = 0.0;
+      for (size_t p = 0; p < size_t(k_width) * k_height; ++p)
+        for (int c = 0; c < 3; ++c) {
+          const double o = opaque.radiance[4 * p + c], b = blend.radiance[4 * p + c];
+          worst = std::max(worst, std::abs(o - b) / std::max(std::abs(o), 1e-6));
+        }
+      // The G-buffer quantizes the normal to fp16; the transparent path keeps fp32.
+      // Inferred lights a neighbouring G-buffer texel of its slot, up to 1 pixel
+      // away (measured 2.4e-3; bound in docs/transparency.md).
+      const double bound = technique == TransparencyTechnique::Inferred ? 5e-3 : 2e-3;
+      std::printf("%s, %s lighting: worst relative difference to the opaque pixel %.3g\n",
+                  passes::technique_name(technique).data(),
+                  lighting == renderer::LightingMode::Plain ? "plain" : "atmosphere", worst);
+      EXPECT_LE(worst, bound) << passes::technique_name(technique) << " "
+                              << (lighting == renderer::LightingMode::Plain ? "plain" : "atmosphere");
+    }
   }
 }
 

@@ -62,7 +62,8 @@ std::string usage() {
          "                  [--atmosphere on|off] [--sun-elevation DEG --sun-azimuth DEG |\n"
          "                   --time ISO8601 --lat DEG --lon DEG] [--visibility-km X] [--altitude-offset M]\n"
          "                  [--eye X,Y,Z --look-at X,Y,Z [--fov DEG]] [--orders N] [--lut-fp32]\n"
-         "                  [--transparency forward|wboit|linked-list|reference] [--list-depth K]\n"
+         "                  [--transparency forward|wboit|linked-list|reference|inferred] [--list-depth K]\n"
+         "                  [--inferred-lighting-scale 1|2|4]\n"
          "  skyglass graph  --scene PATH.gltf|.glb --dot FILE.dot [--width W --height H]\n"
          "  skyglass sky    --in QUERIES.csv --out RESULT.csv [LUT knobs] [--visibility-km X]\n"
          "  skyglass luts   --out DIR [LUT knobs] [--visibility-km X]   (EXR tables + per-step times)\n"
@@ -143,13 +144,18 @@ Options parse_options(const std::vector<std::string>& args) {
     else if (flag == "--transparency") {
       o.transparency = value();
       if (!passes::parse_technique(o.transparency))
-        throw UsageError("--transparency expects forward, wboit, linked-list or reference, got '" + o.transparency +
+        throw UsageError("--transparency expects forward, wboit, linked-list, reference or inferred, got '" + o.transparency +
                          "'");
     }
     else if (flag == "--list-depth") {
       o.list_depth = parse_uint(flag, value(), 8, 32);
       if (o.list_depth != 8 && o.list_depth != 16 && o.list_depth != 32)
         throw UsageError("--list-depth expects 8, 16 or 32, got " + std::to_string(o.list_depth));
+    }
+    else if (flag == "--inferred-lighting-scale") {
+      o.inferred_lighting_scale = parse_uint(flag, value(), 1, 4);
+      if (o.inferred_lighting_scale == 3)
+        throw UsageError("--inferred-lighting-scale expects 1, 2 or 4 (output pixels per lighting texel), got 3");
     }
     else throw UsageError("unknown option '" + flag + "' for '" + o.command + "'");
   }

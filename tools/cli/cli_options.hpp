@@ -53,9 +53,10 @@ struct Options {
   std::optional<double> adaptive_epsilon;                  ///< --adaptive EPS: adaptive orders
   std::optional<uint32_t> max_orders;                      ///< --max-orders N (with --adaptive)
   std::string lut_preset = "default";                      ///< --lut-preset default|fast (the base the knobs modify)
-  /// --transparency forward|wboit|linked-list|reference: how BLEND materials are drawn.
+  /// --transparency forward|wboit|linked-list|reference|inferred: how BLEND materials are drawn.
   std::string transparency = "linked-list";
   uint32_t list_depth = 16;        ///< --list-depth K: linked-list fragments kept sorted per pixel
+  uint32_t inferred_lighting_scale = 1;  ///< --inferred-lighting-scale 1|2|4: output pixels per lighting texel
 };
 
 /// Parses argv (without the program name). Throws UsageError with a message

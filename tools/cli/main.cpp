@@ -162,6 +162,7 @@ renderer::FrameSettings frame_settings(const cli::Options& o) {
   s.luts = cli::apply_lut_knobs(o, s.luts);
   s.transparency.technique = *passes::parse_technique(o.transparency);
   s.transparency.list_depth = o.list_depth;
+  s.transparency.inferred_lighting_scale = o.inferred_lighting_scale;
   return s;
 }
 
@@ -218,6 +219,10 @@ int run(const cli::Options& o) {
       std::cerr << ": " << t.fragments << " fragments, " << t.lost << " lost, " << t.merged << " merged beyond K, pool "
                 << t.capacity_nodes << " nodes (" << double(t.pool_bytes) / (1024.0 * 1024.0) << " MiB, "
                 << int(t.occupancy * 100.0 + 0.5) << " % used), " << t.renders << " render(s)";
+    else if (t.technique == "inferred")
+      std::cerr << ": " << t.fragments << " fragments, " << t.lost << " lost (stipple slot taken by a nearer layer), "
+                << t.borrowed << " lit from the wider DSF window, "
+                << double(t.memory_bytes) / (1024.0 * 1024.0) << " MiB";
     std::cerr << "\n";
   }
   std::map<std::string, std::string> attributes = {
