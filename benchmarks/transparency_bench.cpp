@@ -5,7 +5,7 @@
 //   skyglass-bench-transparency [--width W --height H] [--layers N] [--alpha A]
 //                               [--frames F] [--atmosphere on|off] [--lit] [--csv FILE]
 //
-// Per technique: wall-clock frame time (median, min, max of F frames after two
+// Per technique (inferred at lighting scales 1, 1/2 and 1/4): wall-clock frame time (median, min, max of F frames after two
 // warm-up frames; a frame is render() to host memory), the median wall-clock
 // time of each pass (a second run with one submit per pass), the technique's
 // memory, and the error of the linear HDR image against the reference
@@ -79,6 +79,8 @@ struct Result {
 Result run(renderer::Renderer& r, const scene::ViewSetup& view, renderer::FrameSettings s, uint32_t frames) {
   Result out;
   out.technique = std::string(passes::technique_name(s.transparency.technique));
+  if (s.transparency.technique == passes::TransparencyTechnique::Inferred)
+    out.technique += " 1/" + std::to_string(s.transparency.inferred_lighting_scale);
   using clock = std::chrono::steady_clock;
   renderer::Frame f;
   for (int i = 0; i < 2; ++i) f = r.render(view, s);  // JIT, allocation, pool sizing
@@ -130,6 +132,12 @@ int main(int argc, char** argv) {
          {passes::TransparencyTechnique::Reference, passes::TransparencyTechnique::Forward,
           passes::TransparencyTechnique::Wboit, passes::TransparencyTechnique::LinkedList}) {
       s.transparency.technique = t;
+      results.push_back(run(r, view, s, o.frames));
+    }
+    // Inferred lighting at each lighting resolution (1, 1/2, 1/4 per axis).
+    for (uint32_t scale : {1u, 2u, 4u}) {
+      s.transparency.technique = passes::TransparencyTechnique::Inferred;
+      s.transparency.inferred_lighting_scale = scale;
       results.push_back(run(r, view, s, o.frames));
     }
     // Errors against the reference (the first run), relative to its RMS value.
@@ -186,7 +194,9 @@ int main(int argc, char** argv) {
             << ',' << res.fragments << ',' << res.lost << ',' << res.merged << '\n';
     }
     std::printf("\nall passes of the linked-list frame (median ms):");
-    for (const auto& [name, ms] : results.back().pass_ms) std::printf(" %s %.1f;", name.c_str(), ms);
+    for (const Result& res : results)
+      if (res.technique == "linked-list")
+        for (const auto& [name, ms] : res.pass_ms) std::printf(" %s %.1f;", name.c_str(), ms);
     std::printf("\n");
     return 0;
   } catch (const std::exception& e) {

@@ -196,6 +196,9 @@ renderer::FrameSettings settings_of(const FrameRequest& r, const EngineOptions& 
     case Transparency::Reference:
       s.transparency.technique = passes::TransparencyTechnique::Reference;
       break;
+    case Transparency::Inferred:
+      s.transparency.technique = passes::TransparencyTechnique::Inferred;
+      break;
   }
   return s;
 }

@@ -108,7 +108,7 @@ InferredTransparency::InferredTransparency(core::Context& ctx, const Transparenc
                                       "inferred_lighting_atmosphere.frag", {k_lighting_format, k_lighting_format},
                                       false)),
       nearest_(nearest_clamp_sampler(ctx)),
-      counters_(ctx, INFERRED_COUNTER_COUNT * sizeof(uint32_t),
+      counters_(ctx, INFERRED_COUNTER_COUNT * INFERRED_COUNTER_LANES * sizeof(uint32_t),
                 VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT, core::MemoryUsage::Readback,
                 "inferred.counters") {
   stats_.technique = "inferred";
@@ -295,11 +295,16 @@ void InferredTransparency::import_into(rg::ResourcePool& pool) const {
 }
 
 bool InferredTransparency::after_frame() {
-  uint32_t counters[INFERRED_COUNTER_COUNT];
-  std::memcpy(counters, counters_.mapped(), sizeof(counters));
-  stats_.fragments = counters[INFERRED_COUNTER_FRAGMENTS];
-  stats_.lost = counters[INFERRED_COUNTER_LOST];
-  stats_.borrowed = counters[INFERRED_COUNTER_BORROWED];
+  uint32_t lanes[INFERRED_COUNTER_COUNT * INFERRED_COUNTER_LANES];
+  std::memcpy(lanes, counters_.mapped(), sizeof(lanes));
+  const auto total = [&](uint32_t counter) {
+    uint64_t sum = 0;
+    for (uint32_t lane = 0; lane < INFERRED_COUNTER_LANES; ++lane) sum += lanes[counter * INFERRED_COUNTER_LANES + lane];
+    return sum;
+  };
+  stats_.fragments = total(INFERRED_COUNTER_FRAGMENTS);
+  stats_.lost = total(INFERRED_COUNTER_LOST);
+  stats_.borrowed = total(INFERRED_COUNTER_BORROWED);
   stats_.memory_bytes = image_bytes_ + counters_.size();
   return false;  // nothing to grow: the slots are the technique's documented limit
 }

@@ -7,7 +7,7 @@
 //   skyglass-scenegen --out scenes
 //   skyglass_embed_rig --scene scenes/traffic.json --frames 30 --out rig
 //       [--width 640 --height 360] [--start 2024-06-21T06:00:00+02:00 --hours 12]
-//       [--plain] [--transparency forward|wboit|linked-list|reference] [--no-exr]
+//       [--plain] [--transparency forward|wboit|linked-list|reference|inferred] [--no-exr]
 //       [--lens pinhole|brown-conrady|fisheye] [--png]
 #include "engine/io/exr.hpp"  // the sample's own EXR and PNG writers; the engine API has none
 #include "engine/io/png.hpp"
@@ -41,7 +41,7 @@ struct Args {
 [[noreturn]] void usage(const std::string& why) {
   std::cerr << "skyglass_embed_rig: " << why << "\n"
             << "usage: skyglass_embed_rig --scene traffic.json --out DIR [--frames N] [--width W --height H]\n"
-               "       [--start ISO8601 --hours H] [--plain] [--transparency forward|wboit|linked-list|reference]\n"
+               "       [--start ISO8601 --hours H] [--plain] [--transparency forward|wboit|linked-list|reference|inferred]\n"
                "       [--no-exr] [--lens pinhole|brown-conrady|fisheye] [--png]\n";
   std::exit(2);
 }
@@ -95,6 +95,8 @@ Args parse(int argc, char** argv) {
           a.transparency = skyglass::Transparency::LinkedList;
         else if (t == "reference")
           a.transparency = skyglass::Transparency::Reference;
+        else if (t == "inferred")
+          a.transparency = skyglass::Transparency::Inferred;
         else
           usage("unknown --transparency " + t);
       } else

@@ -38,7 +38,10 @@ struct ListUniforms {
 #define INFERRED_SLOT_OFFSET(s) ivec2(((s) + 1) & 1, ((s) + 1) >> 1)
 // DSF id of a G-buffer texel: (draw index + 1) << INFERRED_GROUP_BITS | normal group; 0 = empty.
 #define INFERRED_GROUP_BITS 3
-// Counters (storage buffer, zeroed each frame; read by the host after it).
+// Counters (storage buffer, zeroed each frame; the host sums them after it):
+// INFERRED_COUNTER_LANES copies of each, fragments add to the copy of their
+// pixel's lane, so the atomics of neighbouring fragments do not contend for one word.
+#define INFERRED_COUNTER_LANES 64
 #define INFERRED_COUNTER_FRAGMENTS 0  // visible transparent fragments of the material pass
 #define INFERRED_COUNTER_LOST 1       // of those, dropped: no texel of their surface in their slot
 #define INFERRED_COUNTER_BORROWED 2   // of those, lit from the wider search window (an edge or overlap)

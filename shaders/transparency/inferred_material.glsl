@@ -18,7 +18,12 @@ layout(early_fragment_tests) in;  // the counters must see only visible fragment
 layout(set = 0, binding = 13) uniform sampler2D light_intercept;  // fogged radiance at albedo 0
 layout(set = 0, binding = 14) uniform sampler2D light_slope;      // its change per unit albedo
 layout(set = 0, binding = 15) uniform usampler2D dsf_buffer;      // floatBitsToUint(distance), id
-layout(set = 0, binding = 16) buffer Counters { uint counters[INFERRED_COUNTER_COUNT]; };
+layout(set = 0, binding = 16) buffer Counters { uint counters[INFERRED_COUNTER_COUNT * INFERRED_COUNTER_LANES]; };
+
+void count(uint counter) {
+  uvec2 p = uvec2(gl_FragCoord.xy);
+  atomicAdd(counters[counter * INFERRED_COUNTER_LANES + ((p.x + 7u * p.y) % INFERRED_COUNTER_LANES)], 1u);
+}
 
 layout(location = 0) out vec4 out_radiance;
 
@@ -33,7 +38,7 @@ bool inside(ivec2 t, ivec2 size) { return all(greaterThanEqual(t, ivec2(0))) && 
 void main() {
   TransparentCoverage c = transparent_coverage();
   if (!c.visible) discard;
-  atomicAdd(counters[INFERRED_COUNTER_FRAGMENTS], 1u);
+  count(INFERRED_COUNTER_FRAGMENTS);
   SurfacePoint s = evaluate_material(c.m, c.i, c.base);
   uint object = inferred_object(draw.material.y);
   uint id = inferred_id(draw.material.y, s.n);
@@ -75,10 +80,10 @@ void main() {
         weight += w;
       }
     if (weight == 0.0) {
-      atomicAdd(counters[INFERRED_COUNTER_LOST], 1u);
+      count(INFERRED_COUNTER_LOST);
       discard;
     }
-    atomicAdd(counters[INFERRED_COUNTER_BORROWED], 1u);
+    count(INFERRED_COUNTER_BORROWED);
   }
   vec3 radiance = (intercept + s.base.rgb * slope) / weight;
   out_radiance = vec4(radiance * c.alpha, c.alpha);

@@ -29,6 +29,7 @@ enum class Transparency {
   Wboit,       ///< weighted blended order-independent transparency (approximate, fast)
   LinkedList,  ///< per-pixel linked lists, exact for up to 64 layers per pixel
   Reference,   ///< exact oracle (unbounded lists, full sort): for tests, slow
+  Inferred,    ///< inferred lighting (Kircher & Lawrance 2009): up to 3 layers per pixel, the rest dropped and counted
 };
 
 /// Atmosphere (Bruneton precomputed scattering) or a plain sun + ambient light.
