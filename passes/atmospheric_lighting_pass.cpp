@@ -11,10 +11,11 @@
 namespace skyglass::passes {
 namespace {
 
-std::vector<core::DescriptorBinding> bindings() {
+// 0..2 uniforms, 3..7 G-buffer, 8..11 LUTs; the fast path adds 12 sky view, 13..14 froxels.
+std::vector<core::DescriptorBinding> bindings(bool fast) {
   std::vector<core::DescriptorBinding> b;
   for (uint32_t i = 0; i < 3; ++i) b.push_back({i, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_FRAGMENT_BIT});
-  for (uint32_t i = 3; i < 12; ++i)
+  for (uint32_t i = 3; i < (fast ? 15u : 12u); ++i)
     b.push_back({i, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT});
   return b;
 }
@@ -22,23 +23,29 @@ std::vector<core::DescriptorBinding> bindings() {
 }  // namespace
 
 AtmosphericLightingPass::AtmosphericLightingPass(core::Context& ctx)
-    : layout_(ctx, "atmospheric_lighting", bindings()),
+    : layout_(ctx, "atmospheric_lighting", bindings(false)),
+      fast_layout_(ctx, "atmospheric_lighting.fast", bindings(true)),
       nearest_(nearest_clamp_sampler(ctx)) {
   core::GraphicsPipelineDesc desc;
   desc.name = "atmospheric_lighting";
   desc.vertex_shader = "fullscreen.vert";
-  desc.fragment_shader = "atmospheric_lighting.frag";
+  desc.fragment_shader = "atmospheric_lighting_full.frag";
   desc.color_formats = {DeferredLightingPass::k_radiance_format, DeferredLightingPass::k_distance_format};
   pipeline_ = core::Pipeline(ctx, layout_, desc);
+  desc.name = "atmospheric_lighting.fast";
+  desc.fragment_shader = "atmospheric_lighting_fast.frag";
+  fast_pipeline_ = core::Pipeline(ctx, fast_layout_, desc);
 }
 
 LightingOutputs AtmosphericLightingPass::add(rg::RenderGraph& graph, const GbufferOutputs& gbuffer,
                                              rg::BufferHandle camera, rg::BufferHandle lighting,
                                              const atmosphere::LutHandles& luts, VkSampler lut_sampler,
-                                             uint32_t width, uint32_t height) const {
+                                             uint32_t width, uint32_t height,
+                                             const atmosphere::FastSkyHandles& fast) const {
   struct Data {
     GbufferOutputs gbuffer;
     atmosphere::LutHandles luts;
+    atmosphere::FastSkyHandles fast;
     rg::BufferHandle camera, lighting;
     VkSampler lut_sampler = VK_NULL_HANDLE;
     LightingOutputs out;
@@ -58,6 +65,11 @@ LightingOutputs AtmosphericLightingPass::add(rg::RenderGraph& graph, const Gbuff
         d.luts.scattering = b.read(luts.scattering, rg::Access::Sampled, rg::Stage::Fragment);
         d.luts.single_mie = b.read(luts.single_mie, rg::Access::Sampled, rg::Stage::Fragment);
         d.luts.irradiance = b.read(luts.irradiance, rg::Access::Sampled, rg::Stage::Fragment);
+        if (fast.valid()) {
+          d.fast.sky_view = b.read(fast.sky_view, rg::Access::Sampled, rg::Stage::Fragment);
+          d.fast.aerial_inscatter = b.read(fast.aerial_inscatter, rg::Access::Sampled, rg::Stage::Fragment);
+          d.fast.aerial_transmittance = b.read(fast.aerial_transmittance, rg::Access::Sampled, rg::Stage::Fragment);
+        }
         d.gbuffer.albedo = b.read(gbuffer.albedo, rg::Access::Sampled, rg::Stage::Fragment);
         d.gbuffer.normal = b.read(gbuffer.normal, rg::Access::Sampled, rg::Stage::Fragment);
         d.gbuffer.material = b.read(gbuffer.material, rg::Access::Sampled, rg::Stage::Fragment);
@@ -74,10 +86,12 @@ LightingOutputs AtmosphericLightingPass::add(rg::RenderGraph& graph, const Gbuff
         std::array colors{color_attachment(pc.image(d.out.radiance).view(), false),
                           color_attachment(pc.image(d.out.distance).view(), false)};
         begin_fullscreen(cmd, colors, d.width, d.height);
-        pipeline_.bind(cmd);
+        const bool use_fast = d.fast.valid();
+        (use_fast ? fast_pipeline_ : pipeline_).bind(cmd);
         const VkSampler s = nearest_.handle();
         const auto image = [&](rg::ImageHandle h) { return pc.image(h).view(); };
-        core::DescriptorWriter(layout_)
+        core::DescriptorWriter writer(use_fast ? fast_layout_ : layout_);
+        writer
             .buffer(0, pc.buffer(d.camera).handle())
             .buffer(1, pc.buffer(d.lighting).handle())
             .buffer(2, pc.buffer(d.luts.uniforms).handle())
@@ -89,8 +103,12 @@ LightingOutputs AtmosphericLightingPass::add(rg::RenderGraph& graph, const Gbuff
             .image(8, image(d.luts.transmittance), pc.layout(d.luts.transmittance), d.lut_sampler)
             .image(9, image(d.luts.scattering), pc.layout(d.luts.scattering), d.lut_sampler)
             .image(10, image(d.luts.single_mie), pc.layout(d.luts.single_mie), d.lut_sampler)
-            .image(11, image(d.luts.irradiance), pc.layout(d.luts.irradiance), d.lut_sampler)
-            .push(pc.context(), cmd, VK_PIPELINE_BIND_POINT_GRAPHICS);
+            .image(11, image(d.luts.irradiance), pc.layout(d.luts.irradiance), d.lut_sampler);
+        if (use_fast)
+          writer.image(12, image(d.fast.sky_view), pc.layout(d.fast.sky_view), d.lut_sampler)
+              .image(13, image(d.fast.aerial_inscatter), pc.layout(d.fast.aerial_inscatter), d.lut_sampler)
+              .image(14, image(d.fast.aerial_transmittance), pc.layout(d.fast.aerial_transmittance), d.lut_sampler);
+        writer.push(pc.context(), cmd, VK_PIPELINE_BIND_POINT_GRAPHICS);
         vkCmdDraw(cmd, 3, 1, 0, 0);
         vkCmdEndRendering(cmd);
       });

@@ -7,7 +7,8 @@ skyglass_compile_shaders(skyglass_shaders
   tonemap.frag
   exposure.comp
   lens_warp.comp
-  atmospheric_lighting.frag
+  atmospheric_lighting_full.frag
+  atmospheric_lighting_fast.frag
   # Atmosphere (issue 3): precomputation nodes and the query used by `skyglass sky` and the tests.
   atmosphere/atmosphere_transmittance.comp
   atmosphere/atmosphere_direct_irradiance.comp
@@ -19,18 +20,25 @@ skyglass_compile_shaders(skyglass_shaders
   atmosphere/atmosphere_multiple_scattering_fp32.comp
   atmosphere/atmosphere_query.comp
   atmosphere/atmosphere_order_contribution.comp
+  # Fast sky path (issue 10): per-frame sky-view LUT and aerial-perspective froxels.
+  atmosphere/atmosphere_sky_view.comp
+  atmosphere/atmosphere_aerial_perspective.comp
   # Transparency (issue 5): one geometry shader per technique and lighting mode, and the resolves.
   transparency/transparent_forward_plain.frag
   transparency/transparent_forward_atmosphere.frag
+  transparency/transparent_forward_atmosphere_fast.frag
   transparency/transparent_wboit_accumulate_plain.frag
   transparency/transparent_wboit_accumulate_atmosphere.frag
+  transparency/transparent_wboit_accumulate_atmosphere_fast.frag
   transparency/transparent_wboit_composite.frag
   transparency/transparent_list_insert_plain.frag
   transparency/transparent_list_insert_atmosphere.frag
+  transparency/transparent_list_insert_atmosphere_fast.frag
   transparency/transparent_list_resolve_k8.comp
   transparency/transparent_list_resolve_k16.comp
   transparency/transparent_list_resolve_k32.comp
   transparency/transparent_reference_insert_plain.frag
   transparency/transparent_reference_insert_atmosphere.frag
+  transparency/transparent_reference_insert_atmosphere_fast.frag
   transparency/transparent_reference_resolve.comp
 )

@@ -6,6 +6,7 @@
 #include "shaders/shared/lighting_types.hpp"
 #include "passes/transparency/make_transparency.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include <cstring>
@@ -34,6 +35,8 @@ Renderer::Renderer(core::Context& ctx)
       tonemap_(ctx),
       lens_warp_(ctx),
       luts_(ctx),
+      sky_view_(ctx),
+      aerial_perspective_(ctx),
       executor_(ctx),
       camera_ubo_(ctx, sizeof(gpu::CameraUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, core::MemoryUsage::Upload,
                   "camera"),
@@ -66,6 +69,52 @@ glm::vec3 Renderer::channel_scale(const FrameSettings& s) const {
 void Renderer::load_scene(const scene::Scene& scene) {
   scene_.reset();  // free the old scene's memory before uploading the new one
   scene_ = std::make_unique<GpuScene>(ctx_, scene);
+  scene_bounds_ = scene.bounds;
+}
+
+bool Renderer::prepare_fast_sky(const scene::ViewSetup& view, const FrameSettings& s,
+                                gpu::AtmosphericLightingUniforms& u) {
+  u.params.z = 0.0f;
+  if (s.lighting != LightingMode::Atmosphere || s.sky_path != SkyPath::Fast) return false;
+  // Above the top of the atmosphere the camera-centred tables would have to be
+  // re-centred on each ray's entry point: the full path handles that per pixel.
+  const double r_km = double(glm::length(glm::vec3(u.camera_km)));
+  if (r_km >= s.atmosphere.top_radius_m / 1000.0) return false;
+  // The froxels reach the farthest corner of the scene (or the far plane): a
+  // street scene ends within a few km, so 32 slices stay dense where it is.
+  double far_m = 1.0;
+  if (!scene_bounds_.empty())
+    for (int i = 0; i < 8; ++i) {
+      const glm::vec3 corner((i & 1) ? scene_bounds_.max.x : scene_bounds_.min.x,
+                             (i & 2) ? scene_bounds_.max.y : scene_bounds_.min.y,
+                             (i & 4) ? scene_bounds_.max.z : scene_bounds_.min.z);
+      far_m = std::max(far_m, double(glm::length(corner - view.position)));
+    }
+  if (view.zfar > 0.0f && std::isfinite(view.zfar)) far_m = std::min(far_m, double(view.zfar));
+  far_m = std::max(far_m * 1.01, 1.0);  // margin: the farthest point must not fall past the last slice
+  u.params.z = float(far_m);
+
+  const FastSkySettings& f = s.fast_sky;
+  const atmosphere::CacheKeys& k = luts_.keys();
+  atmosphere::Hasher common;
+  common.add(k.transmittance).add(k.direct_irradiance).add(k.single_scattering).add(k.multiple_base);
+  common.add(uint64_t(luts_.adaptive_orders()));  // an adaptive precompute's order count changes the tables
+  for (int c = 0; c < 4; ++c) common.add(double(u.sun_direction[c]));
+  // The sky view depends on the camera's position only, not where it looks. The
+  // position is keyed to 1 cm: turning a camera moves its reconstructed position
+  // by float rounding, which must not rebuild the table.
+  atmosphere::Hasher sky(common);
+  for (int c = 0; c < 3; ++c) sky.add(uint64_t(std::llround(double(u.camera_km[c]) * 1e5)));
+  sky_view_key_ = sky.add(uint64_t(f.sky_view_width)).add(uint64_t(f.sky_view_height)).value();
+  atmosphere::Hasher froxel(common);
+  for (int c = 0; c < 4; ++c) froxel.add(double(u.camera_km[c]));
+  const glm::mat4 inverse_vp = glm::inverse(view.projection * view.view);
+  for (int c = 0; c < 4; ++c)
+    for (int r = 0; r < 4; ++r) froxel.add(double(inverse_vp[c][r]));
+  for (int c = 0; c < 3; ++c) froxel.add(double(view.position[c]));
+  froxel.add(far_m).add(uint64_t(f.froxels.x)).add(uint64_t(f.froxels.y)).add(uint64_t(f.froxels.z));
+  aerial_perspective_key_ = froxel.value();
+  return true;
 }
 
 void Renderer::ensure_readback(uint32_t width, uint32_t height) {
@@ -109,8 +158,19 @@ void Renderer::declare_frame(rg::RenderGraph& graph, const FrameSettings& frame,
     const rg::BufferHandle atmo_lighting = graph.import_buffer(
         "atmospheric_lighting", buffer_desc(atmospheric_lighting_ubo_), k_host_written);
     const passes::atmosphere::LutHandles luts = luts_.add(graph);
+    passes::atmosphere::FastSkyHandles fast;
+    if (fast_sky_) {
+      const VkSampler linear = luts_.sampler().handle();
+      fast.sky_view = sky_view_.add(graph, luts, atmo_lighting, linear, s.fast_sky.sky_view_width,
+                                    s.fast_sky.sky_view_height, sky_view_key_);
+      const auto volume = aerial_perspective_.add(graph, luts, camera, atmo_lighting, linear, s.fast_sky.froxels,
+                                                  aerial_perspective_key_);
+      fast.aerial_inscatter = volume.inscatter;
+      fast.aerial_transmittance = volume.transmittance;
+    }
     lit = atmospheric_lighting_.add(graph, gbuffer, camera, atmo_lighting, luts, luts_.sampler().handle(), s.width,
-                                    s.height);
+                                    s.height, fast);
+    transparent.fast_sky = fast;
     transparent.lighting = atmo_lighting;
     transparent.atmosphere = true;
     transparent.luts = luts;
@@ -234,10 +294,13 @@ Frame Renderer::render(const scene::ViewSetup& view, const FrameSettings& s) {
     atmo.camera_km = glm::vec4(view.position.x / 1000.0f, float(bottom_km + altitude_m / 1000.0),
                                view.position.z / 1000.0f, float(altitude_m));
     atmo.params = glm::vec4(s.sun_disc ? 1.0f : 0.0f, 1.0f, 0.0f, 0.0f);
+    fast_sky_ = prepare_fast_sky(view, s, atmo);
     std::memcpy(atmospheric_lighting_ubo_.mapped(), &atmo, sizeof(atmo));
   }
 
+  if (s.lighting != LightingMode::Atmosphere) fast_sky_ = false;
   Frame frame;
+  frame.fast_sky = fast_sky_;
   frame.has_transparency = !scene_->blend_draws().items.empty();
   if (frame.has_transparency) {
     ensure_transparency(s.transparency);
@@ -273,6 +336,8 @@ std::string Renderer::graph_dot(const FrameSettings& settings) {
   ensure_readback(settings.width, settings.height);
   ensure_lens_map(settings);
   if (settings.lighting == LightingMode::Atmosphere) configure_atmosphere(settings);
+  // The dump shows the fast path's nodes for a camera at the world origin.
+  fast_sky_ = settings.lighting == LightingMode::Atmosphere && settings.sky_path == SkyPath::Fast;
   rg::RenderGraph graph;
   declare_frame(graph, settings, glm::vec3(0.0f));
   return compile(graph).to_dot(graph);

@@ -8,7 +8,9 @@
 #include "engine/renderer/gpu_scene.hpp"
 #include "engine/scene/scene.hpp"
 #include "engine/atmosphere/cache_keys.hpp"
+#include "passes/atmosphere/aerial_perspective_node.hpp"
 #include "passes/atmosphere/atmosphere_luts.hpp"
+#include "passes/atmosphere/sky_view_node.hpp"
 #include "passes/atmospheric_lighting_pass.hpp"
 #include "passes/deferred_lighting_pass.hpp"
 #include "passes/exposure_pass.hpp"
@@ -19,6 +21,7 @@
 #include "passes/transparency/transparency.hpp"
 #include "rendergraph/compiled_graph.hpp"
 #include "rendergraph/executor/executor.hpp"
+#include "shaders/shared/lighting_types.hpp"
 
 #include <glm/glm.hpp>
 
@@ -32,6 +35,20 @@ namespace skyglass::renderer {
 enum class LightingMode {
   Plain,       ///< one sun + constant ambient, black background: the cost baseline
   Atmosphere,  ///< Bruneton precomputed scattering: sky, sun, aerial perspective
+};
+
+/// How the atmosphere mode evaluates sky and aerial perspective (docs/fast-sky-path.md).
+enum class SkyPath {
+  Full,  ///< the 4D Bruneton tables per pixel (reference quality)
+  Fast,  ///< per-frame sky-view LUT + aerial-perspective froxels (Hillaire 2020); full above the atmosphere
+};
+
+/// Sizes of the fast sky path's per-frame tables.
+struct FastSkySettings {
+  uint32_t sky_view_width = 192;   ///< azimuth texels (sun side to anti-sun side)
+  uint32_t sky_view_height = 108;  ///< zenith texels, even: half sky rays, half ground rays
+  glm::uvec3 froxels{32, 32, 32};  ///< screen x, screen y, distance slices
+  friend bool operator==(const FastSkySettings&, const FastSkySettings&) = default;
 };
 
 struct FrameSettings {
@@ -52,6 +69,8 @@ struct FrameSettings {
   atmosphere::LutSettings luts;
   double altitude_offset_m = 0.0;  ///< world y = 0 is this altitude above the ground
   bool sun_disc = true;
+  SkyPath sky_path = SkyPath::Full;
+  FastSkySettings fast_sky;
   bool time_each_pass = false;  ///< exact per-pass wall-clock times (one submit per pass)
   /// How BLEND materials are drawn; a scene without any adds no transparency pass.
   passes::TransparencySettings transparency;
@@ -78,6 +97,9 @@ struct Frame {
   std::string wavelengths_nm;
   rg::FrameStats stats;  ///< of the final render (a frame re-rendered after a pool overflow reports the last)
   bool has_transparency = false;  ///< the scene had BLEND draws, so a transparency technique ran
+  /// The fast sky path lit this frame (false on the full path, which also serves
+  /// SkyPath::Fast while the camera is above the top of the atmosphere).
+  bool fast_sky = false;
   passes::TransparencyStats transparency;
 };
 
@@ -103,6 +125,10 @@ class Renderer {
   void ensure_transparency(const passes::TransparencySettings& settings);
   void import_resources(const FrameSettings& settings);
   void ensure_lens_map(const FrameSettings& settings);
+  /// Fills the lighting uniforms' fast-path fields and the two tables' cache keys
+  /// for this view; returns whether the fast sky path runs.
+  bool prepare_fast_sky(const scene::ViewSetup& view, const FrameSettings& settings,
+                        gpu::AtmosphericLightingUniforms& uniforms);
 
   core::Context& ctx_;
   passes::GbufferPass gbuffer_;
@@ -112,6 +138,11 @@ class Renderer {
   passes::TonemapPass tonemap_;
   passes::LensWarpPass lens_warp_;
   passes::atmosphere::AtmosphereLuts luts_;
+  passes::atmosphere::SkyViewNode sky_view_;
+  passes::atmosphere::AerialPerspectiveNode aerial_perspective_;
+  scene::Aabb scene_bounds_;
+  bool fast_sky_ = false;  // this frame's sky path (set by render() before declare_frame)
+  uint64_t sky_view_key_ = 0, aerial_perspective_key_ = 0;
   bool luts_configured_ = false;
   atmosphere::CacheKeys luts_keys_;
   passes::ReadbackPass readback_;

@@ -11,6 +11,8 @@ skyglass_library(skyglass_atmosphere_passes STATIC
   order_contribution_node.cpp
   atmosphere_luts.cpp
   sky_query_node.cpp
+  sky_view_node.cpp
+  aerial_perspective_node.cpp
   lut_readback.cpp)
 target_link_libraries(skyglass_atmosphere_passes PUBLIC skyglass_atmosphere skyglass_rendergraph_executor skyglass_core
   skyglass_shaders glm::glm)

@@ -7,6 +7,7 @@
 // they order and composite. A frame whose scene has no BLEND draw adds no
 // technique at all.
 #include "passes/atmosphere/atmosphere_luts.hpp"
+#include "passes/atmosphere/fast_sky_handles.hpp"
 #include "passes/draw_list.hpp"
 #include "rendergraph/graph.hpp"
 
@@ -75,6 +76,9 @@ struct TransparencyInputs {
   rg::BufferHandle lighting;   ///< PlainLightingUniforms, or AtmosphericLightingUniforms with `atmosphere`
   bool atmosphere = false;
   atmosphere::LutHandles luts;  ///< atmosphere only
+  /// Atmosphere on the fast sky path: aerial perspective from these froxels
+  /// (only aerial_inscatter / aerial_transmittance are read); invalid = full path.
+  atmosphere::FastSkyHandles fast_sky;
   VkSampler lut_sampler = VK_NULL_HANDLE;
   rg::ImageHandle radiance;  ///< lit opaque HDR, RGBA32F: composited in place
   rg::ImageHandle depth;     ///< opaque depth (D32): transparent fragments behind it are not drawn

@@ -56,7 +56,8 @@ TransparentGeometry::TransparentGeometry(core::Context& ctx, const TransparentGe
       atmosphere_layout_(ctx, desc.name + ".atmosphere", bindings(true, desc.extra_bindings),
                          sizeof(gpu::DrawConstants), VK_SHADER_STAGE_VERTEX_BIT | k_fragment),
       plain_(make_pipeline(ctx, plain_layout_, desc, "plain")),
-      atmosphere_(make_pipeline(ctx, atmosphere_layout_, desc, "atmosphere")) {}
+      atmosphere_(make_pipeline(ctx, atmosphere_layout_, desc, "atmosphere")),
+      atmosphere_fast_(make_pipeline(ctx, atmosphere_layout_, desc, "atmosphere_fast")) {}
 
 TransparencyInputs TransparentGeometry::declare(rg::PassBuilder& b, const TransparencyInputs& in) const {
   TransparencyInputs d = in;
@@ -68,8 +69,14 @@ TransparencyInputs TransparentGeometry::declare(rg::PassBuilder& b, const Transp
   if (in.atmosphere) {
     d.luts.uniforms = b.read(in.luts.uniforms, rg::Access::UniformBuffer, rg::Stage::Fragment);
     d.luts.transmittance = b.read(in.luts.transmittance, rg::Access::Sampled, rg::Stage::Fragment);
-    d.luts.scattering = b.read(in.luts.scattering, rg::Access::Sampled, rg::Stage::Fragment);
-    d.luts.single_mie = b.read(in.luts.single_mie, rg::Access::Sampled, rg::Stage::Fragment);
+    if (in.fast_sky.valid()) {
+      d.fast_sky.aerial_inscatter = b.read(in.fast_sky.aerial_inscatter, rg::Access::Sampled, rg::Stage::Fragment);
+      d.fast_sky.aerial_transmittance =
+          b.read(in.fast_sky.aerial_transmittance, rg::Access::Sampled, rg::Stage::Fragment);
+    } else {
+      d.luts.scattering = b.read(in.luts.scattering, rg::Access::Sampled, rg::Stage::Fragment);
+      d.luts.single_mie = b.read(in.luts.single_mie, rg::Access::Sampled, rg::Stage::Fragment);
+    }
     d.luts.irradiance = b.read(in.luts.irradiance, rg::Access::Sampled, rg::Stage::Fragment);
   }
   d.depth = b.read(in.depth, rg::Access::DepthAttachmentRead);
@@ -94,7 +101,8 @@ void TransparentGeometry::draw(rg::PassContext& pc, const TransparencyInputs& in
   vkCmdBeginRendering(cmd, &rendering);
   set_viewport(cmd, in.width, in.height);
 
-  const core::Pipeline& pipeline = in.atmosphere ? atmosphere_ : plain_;
+  const bool fast = in.atmosphere && in.fast_sky.valid();
+  const core::Pipeline& pipeline = !in.atmosphere ? plain_ : fast ? atmosphere_fast_ : atmosphere_;
   const core::PipelineLayout& layout = in.atmosphere ? atmosphere_layout_ : plain_layout_;
   pipeline.bind(cmd);
   const VkBuffer vertex_buffer = pc.buffer(in.vertices).handle();
@@ -117,8 +125,8 @@ void TransparentGeometry::draw(rg::PassContext& pc, const TransparencyInputs& in
       };
       writer.buffer(8, pc.buffer(in.luts.uniforms).handle());
       lut(9, in.luts.transmittance);
-      lut(10, in.luts.scattering);
-      lut(11, in.luts.single_mie);
+      lut(10, fast ? in.fast_sky.aerial_inscatter : in.luts.scattering);
+      lut(11, fast ? in.fast_sky.aerial_transmittance : in.luts.single_mie);
       lut(12, in.luts.irradiance);
     }
     if (extra) extra(writer);

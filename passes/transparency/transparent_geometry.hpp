@@ -1,7 +1,7 @@
 #pragma once
 // The part every transparency technique shares: pipelines that draw the BLEND
 // draws with shaders/transparency/transparent_surface.glsl (one per lighting
-// mode), the resources those draws read, and the draw loop. Techniques differ
+// mode and sky path), the resources those draws read, and the draw loop. Techniques differ
 // in their fragment shader's output, attachments and blending.
 #include "engine/core/pipeline.hpp"
 #include "passes/transparency/transparency.hpp"
@@ -19,8 +19,9 @@ class PassContext;
 namespace skyglass::passes {
 
 struct TransparentGeometryDesc {
-  std::string name;         ///< pipeline names: name + ".plain" / ".atmosphere"
-  std::string shader_base;  ///< fragment shaders shader_base + "_plain.frag" / "_atmosphere.frag"
+  std::string name;         ///< pipeline names: name + ".plain" / ".atmosphere" / ".atmosphere_fast"
+  /// fragment shaders shader_base + "_plain.frag" / "_atmosphere.frag" / "_atmosphere_fast.frag"
+  std::string shader_base;
   std::vector<VkFormat> color_formats;
   std::vector<VkPipelineColorBlendAttachmentState> blend;
   /// The technique's own bindings, from binding 13 on (fragment stage).
@@ -46,7 +47,8 @@ class TransparentGeometry {
 
  private:
   core::PipelineLayout plain_layout_, atmosphere_layout_;
-  core::Pipeline plain_, atmosphere_;
+  // The fast sky path shares the atmosphere layout: froxels take bindings 10 and 11.
+  core::Pipeline plain_, atmosphere_, atmosphere_fast_;
 };
 
 /// 0, 1, ..., n - 1: the scene's draw order.

@@ -28,6 +28,8 @@
 //     gets the sky's (the table's horizontal value times (1 + n.up) / 2).
 //   vec3 atmosphere_transmittance_between(sampler2D transmittance, vec3 a, vec3 b);
 //     Transmittance of the segment a -> b (both inside the atmosphere).
+//   vec3 atmosphere_point_km(vec3 camera_km, vec3 camera_world, vec3 world);
+//     Planet-centred km of a world point (camera-relative, lifted onto the ground).
 //   vec3 atmosphere_solar_radiance();  radiance of the sun disc (for the caller's sun disc).
 #ifndef SKYGLASS_ATMOSPHERE_FUNCTIONS_GLSL
 #define SKYGLASS_ATMOSPHERE_FUNCTIONS_GLSL
@@ -130,6 +132,15 @@ vec3 atmosphere_sun_and_sky_irradiance(sampler2D transmittance, sampler2D irradi
                                 : irradiance_lookup(irradiance, r, mu_s) * (1.0 + dot(normal, up)) * 0.5;
   return atmosphere.solar_irradiance.rgb * atmosphere_sun_transmittance(transmittance, point, sun_direction) *
          max(dot(normal, sun_direction), 0.0);
+}
+
+// Planet-centred km of a world point, from camera-relative offsets (float keeps
+// its precision that way: the planet centre is 6360 km away). Geometry below
+// the ground is lifted onto it, where the tables end.
+vec3 atmosphere_point_km(vec3 camera_km, vec3 camera_world, vec3 world) {
+  vec3 point_km = camera_km + (world - camera_world) * 0.001;
+  if (length(point_km) < ATMO_BOTTOM) point_km = normalize(point_km) * ATMO_BOTTOM;
+  return point_km;
 }
 
 vec3 atmosphere_transmittance_between(sampler2D transmittance, vec3 a, vec3 b) {

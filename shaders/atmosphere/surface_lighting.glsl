@@ -21,13 +21,4 @@ vec3 atmosphere_surface_radiance(vec3 p_km, vec3 n, vec3 v, vec3 sun, vec3 albed
   return direct + reflected;
 }
 
-// Planet-centred km of a world point, from camera-relative offsets (float keeps
-// its precision that way: the planet centre is 6360 km away). Geometry below
-// the ground is lifted onto it, where the tables end.
-vec3 atmosphere_point_km(vec3 camera_km, vec3 camera_world, vec3 world) {
-  vec3 point_km = camera_km + (world - camera_world) * 0.001;
-  if (length(point_km) < ATMO_BOTTOM) point_km = normalize(point_km) * ATMO_BOTTOM;
-  return point_km;
-}
-
 #endif

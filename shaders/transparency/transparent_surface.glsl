@@ -6,10 +6,13 @@
 // in-scattering of the gaps between layers telescopes (shared/notes: the
 // composite equals sum_i P_i alpha_i (T_i c_i + S_i) + P_n+1 (fogged opaque)).
 //
-// Define TRANSPARENCY_ATMOSPHERE for the atmosphere variant. Bindings (set 0):
+// Define TRANSPARENCY_ATMOSPHERE for the atmosphere variant, and also
+// ATMOSPHERE_FAST_SKY for its fast sky path (aerial perspective from the froxel
+// volume, atmosphere/aerial_perspective.glsl). Bindings (set 0):
 //   0 CameraUniforms (vertex + fragment)   1 MaterialData[]   2..6 material textures
 //   7 PlainLightingUniforms or AtmosphericLightingUniforms
-//   8 AtmosphereUniforms, 9 transmittance, 10 scattering, 11 single Mie, 12 irradiance (atmosphere only)
+//   8 AtmosphereUniforms, 9 transmittance, 10 scattering, 11 single Mie, 12 irradiance (atmosphere only;
+//     the fast sky path binds the froxels' in-scatter at 10 and transmittance at 11 instead)
 //   13 and up: the technique's own.
 #ifndef SKYGLASS_TRANSPARENT_SURFACE_GLSL
 #define SKYGLASS_TRANSPARENT_SURFACE_GLSL
@@ -33,11 +36,17 @@ layout(push_constant) uniform Push { DrawConstants draw; };
 layout(set = 0, binding = 7) uniform Lighting { AtmosphericLightingUniforms lighting; };
 layout(std140, set = 0, binding = 8) uniform AtmosphereBlock { AtmosphereUniforms atmosphere; };
 layout(set = 0, binding = 9) uniform sampler2D transmittance_lut;
+#ifdef ATMOSPHERE_FAST_SKY
+layout(set = 0, binding = 10) uniform sampler3D aerial_inscatter_lut;
+layout(set = 0, binding = 11) uniform sampler3D aerial_transmittance_lut;
+#else
 layout(set = 0, binding = 10) uniform sampler3D scattering_lut;
 layout(set = 0, binding = 11) uniform sampler3D single_mie_lut;
+#endif
 layout(set = 0, binding = 12) uniform sampler2D irradiance_lut;
 #include "atmosphere/functions.glsl"
 #include "atmosphere/surface_lighting.glsl"
+#include "atmosphere/aerial_perspective.glsl"
 #else
 #include "common/plain_lighting.glsl"
 layout(set = 0, binding = 7) uniform Lighting { PlainLightingUniforms lighting; };
@@ -83,8 +92,8 @@ TransparentFragment shade_transparent_fragment() {
                           : atmosphere_surface_radiance(point_km, s.n, v, sun, s.base.rgb, s.metallic, s.roughness,
                                                         s.occlusion) + s.emissive;
   vec3 transmittance;
-  vec3 inscatter = atmosphere_sky_radiance_to_point(transmittance_lut, scattering_lut, single_mie_lut,
-                                                    lighting.camera_km.xyz, point_km, sun, transmittance);
+  vec3 inscatter = surface_aerial_perspective(lighting.camera_km.xyz, point_km, sun, gl_FragCoord.xy * camera.viewport.zw,
+                                              f.distance_m, transmittance);
   radiance = radiance * transmittance + inscatter;
 #else
   vec3 radiance = s.unlit ? s.emissive

@@ -1,13 +1,12 @@
 // Atmospheric lighting on lavapipe: finite, non-negative output over the
 // extremes matrix, physically sane skies and aerial perspective, and a graph
 // that runs no precompute when only the sun moves.
+#include "atmosphere_render_support.hpp"
 #include "engine/renderer/renderer.hpp"
-#include "engine/scene/view.hpp"
 #include "engine/sun/solar_position.hpp"
 #include "outdoor_scene.hpp"
 #include "tests/support/vulkan_test.hpp"
 
-#include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -16,76 +15,31 @@
 namespace skyglass {
 namespace {
 
-// Small tables: these tests check robustness and trends, not table accuracy
-// (tests/atmosphere checks that), and must stay fast on lavapipe.
-atmosphere::LutSettings small_luts(bool fp32) {
-  atmosphere::LutSettings s;
-  s.transmittance_width = 64;
-  s.transmittance_height = 16;
-  s.irradiance_width = 16;
-  s.irradiance_height = 8;
-  s.scattering = {8, 32, 8, 4};
-  s.density_directions = 8;
-  s.orders = 2;
-  s.fp32_scattering = fp32;
-  return s;
-}
-
-renderer::FrameSettings atmosphere_settings(uint32_t w, uint32_t h, bool fp32 = false) {
-  renderer::FrameSettings s;
-  s.width = w;
-  s.height = h;
-  s.lighting = renderer::LightingMode::Atmosphere;
-  s.luts = small_luts(fp32);
-  s.exposure_mode = passes::ExposureSettings::Mode::Ev100;
-  s.exposure = 12.0f;
-  return s;
-}
-
-scene::ViewSetup look(glm::vec3 eye, float pitch_deg, float yaw_deg = 0.0f, float fov_deg = 60.0f,
-                      float aspect = 16.0f / 9.0f) {
-  const float p = glm::radians(pitch_deg), y = glm::radians(yaw_deg);
-  // yaw 0 looks north (-Z); positive yaw turns east (+X), as sun azimuths do.
-  const glm::vec3 forward(std::sin(y) * std::cos(p), std::sin(p), -std::cos(y) * std::cos(p));
-  const glm::vec3 up = std::abs(forward.y) > 0.999f ? glm::vec3(0, 0, -1) : glm::vec3(0, 1, 0);
-  scene::Camera cam;
-  cam.world = glm::inverse(glm::lookAt(eye, eye + forward, up));
-  cam.yfov = glm::radians(fov_deg);
-  cam.znear = 0.05f;
-  cam.zfar = 0.0f;
-  return scene::camera_view(cam, aspect);
-}
-
-glm::dvec3 mean_radiance(const renderer::Frame& f) {
-  glm::dvec3 sum(0.0);
-  for (size_t i = 0; i < f.radiance.size(); i += 4) sum += glm::dvec3(f.radiance[i], f.radiance[i + 1], f.radiance[i + 2]);
-  return sum / double(f.radiance.size() / 4);
-}
-
-glm::dvec3 pixel(const renderer::Frame& f, uint32_t x, uint32_t y) {
-  const size_t i = (size_t(y) * f.width + x) * 4;
-  return glm::dvec3(f.radiance[i], f.radiance[i + 1], f.radiance[i + 2]);
-}
-
-double luminance(glm::dvec3 spectral) {
-  // Relative weights of 680/550/440 nm under the photopic curve; only ratios are compared.
-  return 0.0176 * spectral.r + 0.9950 * spectral.g + 0.0386 * spectral.b;
-}
+using test::atmosphere_settings;
+using test::look;
+using test::luminance;
+using test::mean_radiance;
+using test::pixel;
 
 class AtmosphereRenderTest : public test::VulkanTest {};
 
-TEST_F(AtmosphereRenderTest, ExtremesMatrixIsFiniteAndNonNegative) {
+// The lighting issue's extremes matrix on one sky path: cameras from 1 cm to
+// orbit, looking up, along the horizon and down, the sun from noon to
+// astronomical twilight, three hazes, for each of `table_formats` (fp32 scattering or not).
+void expect_extremes_finite_and_non_negative(core::Context& ctx, renderer::SkyPath path,
+                                             std::initializer_list<bool> table_formats) {
   const scene::Scene s = test::outdoor_scene(20000.0f, {{50.0f, 20.0f, 10.0f, glm::vec3(0.5f)}});
-  renderer::Renderer r(ctx());
+  renderer::Renderer r(ctx);
   r.load_scene(s);
   const float altitudes[] = {0.01f, 1.5f, 1000.0f, 10000.0f, 100000.0f, 1000000.0f};
   const float pitches[] = {60.0f, 0.01f, -0.01f, -45.0f};
   const float suns[] = {90.0f, 10.0f, 2.0f, 0.0f, -0.5f, -4.0f, -6.0f, -12.0f, -18.0f};
   const double visibilities[] = {200.0, 20.0, 1.0};
-  size_t configurations = 0, bad_values = 0;
-  for (bool fp32 : {false, true})
+  size_t configurations = 0, fast_frames = 0, bad_values = 0;
+  for (bool fp32 : table_formats)
     for (double visibility : visibilities) {
       renderer::FrameSettings settings = atmosphere_settings(16, 9, fp32);
+      settings.sky_path = path;
       settings.atmosphere = atmosphere::with_visibility_km(atmosphere::earth(), visibility);
       for (float altitude : altitudes)
         for (float pitch : pitches)
@@ -93,13 +47,27 @@ TEST_F(AtmosphereRenderTest, ExtremesMatrixIsFiniteAndNonNegative) {
             settings.sun_direction = sun::sun_direction(sun, 10.0);
             const renderer::Frame f = r.render(look(glm::vec3(0, altitude, 0), pitch), settings);
             ++configurations;
+            fast_frames += f.fast_sky ? 1 : 0;
             for (float v : f.radiance)
               if (!std::isfinite(v) || v < 0.0f) ++bad_values;
           }
     }
-  std::printf("extremes: %zu configurations, %zu non-finite or negative values\n", configurations, bad_values);
+  std::printf("extremes (%s sky path): %zu configurations (%zu on the fast path), %zu non-finite or negative values\n",
+              path == renderer::SkyPath::Fast ? "fast" : "full", configurations, fast_frames, bad_values);
   EXPECT_GE(configurations, 200u);
   EXPECT_EQ(bad_values, 0u);
+  // The fast path serves every camera inside the atmosphere (4 of the 6 altitudes), the full one none.
+  EXPECT_EQ(fast_frames, path == renderer::SkyPath::Fast ? configurations * 4 / 6 : 0u);
+}
+
+TEST_F(AtmosphereRenderTest, ExtremesMatrixIsFiniteAndNonNegative) {
+  expect_extremes_finite_and_non_negative(ctx(), renderer::SkyPath::Full, {false, true});
+}
+
+// The fast path's own tables are fp32 whatever the precomputed ones are; it runs
+// on fp16 scattering tables (the format with less headroom) to keep the suite short.
+TEST_F(AtmosphereRenderTest, FastSkyExtremesMatrixIsFiniteAndNonNegative) {
+  expect_extremes_finite_and_non_negative(ctx(), renderer::SkyPath::Fast, {false});
 }
 
 TEST_F(AtmosphereRenderTest, SkyColourFollowsTheSun) {

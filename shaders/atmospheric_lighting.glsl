@@ -1,4 +1,3 @@
-#version 460
 // Deferred atmospheric lighting, the seed paper's equation 1 per pixel:
 //   L = (L_direct + L_reflected) * T(camera, point) + L_inscattered(camera, point)
 // L_direct: the sun through the atmosphere's transmittance (sun disc fraction
@@ -7,7 +6,10 @@
 // sun disc; rays that hit the planet beyond the scene see its ground (albedo of
 // the atmosphere parameters). Output is spectral radiance (W m^-2 sr^-1 nm^-1 at
 // 680/550/440 nm) and the distance to the camera in metres.
-#extension GL_GOOGLE_include_directive : require
+// The body of atmospheric_lighting_full.frag and atmospheric_lighting_fast.frag:
+// with ATMOSPHERE_FAST_SKY defined (the fast sky path, docs/fast-sky-path.md)
+// background pixels read the per-frame sky-view LUT and surfaces the froxel
+// volume instead of evaluating the 4D tables per pixel.
 #include "shared/gpu_types.h"
 #include "shared/lighting_types.h"
 #include "shared/atmosphere_types.h"
@@ -25,9 +27,17 @@ layout(set = 0, binding = 8) uniform sampler2D transmittance_lut;
 layout(set = 0, binding = 9) uniform sampler3D scattering_lut;
 layout(set = 0, binding = 10) uniform sampler3D single_mie_lut;
 layout(set = 0, binding = 11) uniform sampler2D irradiance_lut;
+#ifdef ATMOSPHERE_FAST_SKY
+layout(set = 0, binding = 12) uniform sampler2D sky_view_lut;
+layout(set = 0, binding = 13) uniform sampler3D aerial_inscatter_lut;
+layout(set = 0, binding = 14) uniform sampler3D aerial_transmittance_lut;
+#endif
 
 #include "atmosphere/functions.glsl"
 #include "atmosphere/surface_lighting.glsl"
+#include "atmosphere/background.glsl"
+#include "atmosphere/aerial_perspective.glsl"
+#include "atmosphere/sky_view.glsl"
 
 layout(location = 0) in vec2 in_uv;
 layout(location = 0) out vec4 out_radiance;  // RGBA32F spectral radiance
@@ -60,26 +70,21 @@ void main() {
     vec4 far_h = camera.inverse_view_projection * vec4(ndc, 0.5, 1.0);
     vec3 view_ray = normalize(far_h.xyz / far_h.w - camera.position.xyz);
     // A ray that reaches the planet beyond the scene sees its ground; only the
-    // others need the sky lookup (each scattering lookup is two 3D samples).
-    float r = length(camera_km);
-    float r_mu = dot(camera_km, view_ray);
-    float disc = r_mu * r_mu - (r * r - ATMO_BOTTOM * ATMO_BOTTOM);
-    float t_ground = disc >= 0.0 ? -r_mu - sqrt(disc) : -1.0;
-    vec3 radiance;
-    if (t_ground > 0.0) {
-      vec3 ground_km = camera_km + view_ray * t_ground;
-      vec3 n = normalize(ground_km);
-      vec3 to_ground_t;
-      vec3 inscatter = atmosphere_sky_radiance_to_point(transmittance_lut, scattering_lut, single_mie_lut, camera_km,
-                                                        ground_km, sun, to_ground_t);
-      vec3 ground = shade_surface(ground_km, n, -view_ray, atmosphere.ground_albedo.rgb, 0.0, 1.0, 1.0);
-      radiance = ground * to_ground_t + inscatter;
-    } else {
-      vec3 transmittance;
-      radiance = atmosphere_sky_radiance(transmittance_lut, scattering_lut, single_mie_lut, camera_km, view_ray, sun,
-                                         transmittance);
-      radiance += sun_disc(view_ray, transmittance);
+    // others get the sun disc.
+    bool ground = atmosphere_ray_reaches_ground(camera_km, view_ray);
+#ifdef ATMOSPHERE_FAST_SKY
+    SkyViewFrame frame = sky_view_frame(camera_km, sun);
+    vec3 radiance = texture(sky_view_lut, sky_view_uv(frame, view_ray, ground, vec2(textureSize(sky_view_lut, 0)))).rgb;
+    // The disc needs the transmittance to the top only where it is (one 2D lookup).
+    if (!ground && dot(view_ray, sun) >= lighting.sun_direction.w) {
+      float r = clamp_radius(length(camera_km));
+      radiance += sun_disc(view_ray, transmittance_to_top(transmittance_lut, r, clamp_cosine(dot(camera_km, view_ray) / r)));
     }
+#else
+    vec3 transmittance;
+    vec3 radiance = atmosphere_background_radiance(camera_km, view_ray, sun, ground, transmittance);
+    if (!ground) radiance += sun_disc(view_ray, transmittance);
+#endif
     out_radiance = vec4(radiance, 1.0);
     out_distance = 1.0 / 0.0;
     return;
@@ -100,8 +105,8 @@ void main() {
   vec3 surface = shade_surface(point_km, n, v, albedo, material.x, material.y, material.z);
   surface = surface * (1.0 - material.w) + emitted;
   vec3 transmittance;
-  vec3 inscatter = atmosphere_sky_radiance_to_point(transmittance_lut, scattering_lut, single_mie_lut, camera_km,
-                                                    point_km, sun, transmittance);
+  vec3 inscatter = surface_aerial_perspective(camera_km, point_km, sun, (vec2(pixel) + 0.5) * camera.viewport.zw,
+                                              distance_m, transmittance);
   out_radiance = vec4(surface * transmittance + inscatter, 1.0);
   out_distance = distance_m;
 }
