@@ -128,6 +128,18 @@ renderer::FrameSettings settings_of(const FrameRequest& r, const EngineOptions& 
   s.luts = o.atmosphere.fast_luts ? atmosphere::LutSettings::fast() : atmosphere::LutSettings{};
   s.altitude_offset_m = o.atmosphere.ground_altitude_m;
   s.sun_disc = o.atmosphere.sun_disc;
+  s.sky_path = o.atmosphere.sky_path == SkyPath::Fast ? renderer::SkyPath::Fast : renderer::SkyPath::Full;
+  s.fast_sky.sky_view_width = o.atmosphere.sky_view_width;
+  s.fast_sky.sky_view_height = o.atmosphere.sky_view_height;
+  s.fast_sky.froxels = {o.atmosphere.froxels[0], o.atmosphere.froxels[1], o.atmosphere.froxels[2]};
+  if (s.sky_path == renderer::SkyPath::Fast) {
+    const auto& f = s.fast_sky;
+    if (f.sky_view_width < 2 || f.sky_view_height < 4 || f.sky_view_height % 2 != 0 || f.sky_view_width > 4096 ||
+        f.sky_view_height > 4096)
+      invalid("AtmosphereOptions::sky_view_width/height must be 2..4096 wide and an even 4..4096 high");
+    for (uint32_t n : o.atmosphere.froxels)
+      if (n < 2 || n > 256) invalid("AtmosphereOptions::froxels must be 2..256 on each axis");
+  }
   s.time_each_pass = r.time_each_pass;
 
   // The sun: the request's direction or time, else the scene file's, else a

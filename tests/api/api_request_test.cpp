@@ -59,24 +59,29 @@ TEST(ApiRequest, LookAtPointsMinusZAtTheTarget) {
   EXPECT_GT((q * glm::dvec3(0, 1, 0)).y, 0.0);  // no roll: camera up stays up
 }
 
+// The code of the skyglass::Error that f throws (Internal when none).
+template <class F>
+ErrorCode code_of(F&& f) {
+  try {
+    f();
+  } catch (const Error& e) {
+    EXPECT_FALSE(e.message().empty());
+    return e.code();
+  }
+  return ErrorCode::Internal;
+}
+
+template <class F>
+std::string message_of(F&& f) {
+  try {
+    f();
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
 TEST(ApiRequest, BadValuesAreInvalidRequestsNamingTheField) {
-  const auto code_of = [](auto&& f) {
-    try {
-      f();
-    } catch (const Error& e) {
-      EXPECT_FALSE(e.message().empty());
-      return e.code();
-    }
-    return ErrorCode::Internal;
-  };
-  const auto message_of = [](auto&& f) -> std::string {
-    try {
-      f();
-    } catch (const Error& e) {
-      return e.what();
-    }
-    return "";
-  };
   EngineOptions o;
   FrameRequest r;
   r.vertical_fov_rad = 3.2;
@@ -119,6 +124,24 @@ TEST(ApiRequest, SolarTimeAtNoonPutsTheSunHighInTheSouth) {
   const renderer::FrameSettings t = api::settings_of(r, o, nullptr);
   EXPECT_NEAR(t.sun_direction.y, s.sun_direction.y, 1e-6);
   EXPECT_NE(t.sun_direction.x, s.sun_direction.x);
+}
+
+TEST(ApiRequest, SkyPathAndTableSizesReachTheRenderer) {
+  FrameRequest r;
+  EngineOptions o;
+  EXPECT_EQ(api::settings_of(r, o, nullptr).sky_path, renderer::SkyPath::Full);  // the default
+  o.atmosphere.sky_path = SkyPath::Fast;
+  o.atmosphere.sky_view_width = 96;
+  o.atmosphere.sky_view_height = 54;
+  o.atmosphere.froxels = {16, 16, 24};
+  const renderer::FrameSettings s = api::settings_of(r, o, nullptr);
+  EXPECT_EQ(s.sky_path, renderer::SkyPath::Fast);
+  EXPECT_EQ(s.fast_sky.sky_view_width, 96u);
+  EXPECT_EQ(s.fast_sky.sky_view_height, 54u);
+  EXPECT_EQ(s.fast_sky.froxels, glm::uvec3(16, 16, 24));
+  o.atmosphere.sky_view_height = 55;
+  EXPECT_EQ(code_of([&] { api::settings_of(r, o, nullptr); }), ErrorCode::InvalidRequest);
+  EXPECT_NE(message_of([&] { api::settings_of(r, o, nullptr); }).find("sky_view"), std::string::npos);
 }
 
 TEST(ApiHalf, MatchesTheCompilersConversion) {

@@ -87,5 +87,20 @@ TEST(CliOptions, LutKnobRejectionsNameTheFlag) {
             std::string::npos);
 }
 
+TEST(CliOptions, SkyPathAndItsTableSizes) {
+  EXPECT_EQ(parse_options({"render", "--scene", "a.glb", "--out", "x.exr"}).sky_path, "full");  // the default
+  const Options o = parse_options({"render", "--scene", "a.glb", "--out", "x.exr", "--sky-path", "fast",
+                                   "--sky-view-size", "96,54", "--froxels", "16,16,24"});
+  EXPECT_EQ(o.sky_path, "fast");
+  EXPECT_EQ(o.sky_view_size, (std::array<uint32_t, 2>{96, 54}));
+  EXPECT_EQ(o.froxels, (std::array<uint32_t, 3>{16, 16, 24}));
+  EXPECT_NE(rejection({"render", "--scene", "a.glb", "--out", "x.exr", "--sky-path", "quick"}).find("quick"),
+            std::string::npos);
+  EXPECT_NE(rejection({"render", "--scene", "a.glb", "--out", "x.exr", "--sky-view-size", "96,55"}).find("even"),
+            std::string::npos);
+  EXPECT_NE(rejection({"render", "--scene", "a.glb", "--out", "x.exr", "--froxels", "16,16"}).find("X,Y,Z"),
+            std::string::npos);
+}
+
 }  // namespace
 }  // namespace skyglass::cli

@@ -2,6 +2,7 @@
 
 #include "passes/transparency/transparency.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 
@@ -41,16 +42,25 @@ std::array<float, 3> parse_vec3(const std::string& flag, const std::string& valu
   return v;
 }
 
-std::array<uint32_t, 4> parse_size4(const std::string& flag, const std::string& value) {
-  std::array<uint32_t, 4> v{};
+// Comma-separated integers in [min, max], as many as `form` ("W,H") names.
+std::vector<uint32_t> parse_uint_list(const std::string& flag, const std::string& value, const std::string& form,
+                                      uint32_t min, uint32_t max) {
+  const size_t count = size_t(std::count(form.begin(), form.end(), ',')) + 1;
+  std::vector<uint32_t> v;
   size_t start = 0;
-  for (int i = 0; i < 4; ++i) {
+  for (size_t i = 0; i < count; ++i) {
     const size_t comma = value.find(',', start);
-    if ((i < 3) != (comma != std::string::npos)) throw UsageError(flag + " expects R,MU,MU_S,NU, got '" + value + "'");
-    v[size_t(i)] = parse_uint(flag, value.substr(start, comma - start), 2, 16384);
+    if ((i + 1 < count) != (comma != std::string::npos))
+      throw UsageError(flag + " expects " + form + ", got '" + value + "'");
+    v.push_back(parse_uint(flag, value.substr(start, comma - start), min, max));
     start = comma + 1;
   }
   return v;
+}
+
+std::array<uint32_t, 4> parse_size4(const std::string& flag, const std::string& value) {
+  const std::vector<uint32_t> v = parse_uint_list(flag, value, "R,MU,MU_S,NU", 2, 16384);
+  return {v[0], v[1], v[2], v[3]};
 }
 
 }  // namespace
@@ -63,6 +73,7 @@ std::string usage() {
          "                   --time ISO8601 --lat DEG --lon DEG] [--visibility-km X] [--altitude-offset M]\n"
          "                  [--eye X,Y,Z --look-at X,Y,Z [--fov DEG]] [--orders N] [--lut-fp32]\n"
          "                  [--transparency forward|wboit|linked-list|reference] [--list-depth K]\n"
+         "                  [--sky-path full|fast [--sky-view-size W,H] [--froxels X,Y,Z]]\n"
          "  skyglass graph  --scene PATH.gltf|.glb --dot FILE.dot [--width W --height H]\n"
          "  skyglass sky    --in QUERIES.csv --out RESULT.csv [LUT knobs] [--visibility-km X]\n"
          "  skyglass luts   --out DIR [LUT knobs] [--visibility-km X]   (EXR tables + per-step times)\n"
@@ -145,6 +156,22 @@ Options parse_options(const std::vector<std::string>& args) {
       if (!passes::parse_technique(o.transparency))
         throw UsageError("--transparency expects forward, wboit, linked-list or reference, got '" + o.transparency +
                          "'");
+    }
+    else if (flag == "--sky-path") {
+      o.sky_path = value();
+      if (o.sky_path != "full" && o.sky_path != "fast")
+        throw UsageError("--sky-path expects full or fast, got '" + o.sky_path + "'");
+    }
+    else if (flag == "--sky-view-size") {
+      const std::vector<uint32_t> v = parse_uint_list(flag, value(), "W,H", 2, 4096);
+      if (v[1] % 2 != 0 || v[1] < 4)
+        throw UsageError("--sky-view-size W,H needs an even H >= 4 (one half per ray family), got " +
+                         std::to_string(v[1]));
+      o.sky_view_size = std::array<uint32_t, 2>{v[0], v[1]};
+    }
+    else if (flag == "--froxels") {
+      const std::vector<uint32_t> v = parse_uint_list(flag, value(), "X,Y,Z", 2, 256);
+      o.froxels = std::array<uint32_t, 3>{v[0], v[1], v[2]};
     }
     else if (flag == "--list-depth") {
       o.list_depth = parse_uint(flag, value(), 8, 32);

@@ -56,6 +56,11 @@ struct Options {
   /// --transparency forward|wboit|linked-list|reference: how BLEND materials are drawn.
   std::string transparency = "linked-list";
   uint32_t list_depth = 16;        ///< --list-depth K: linked-list fragments kept sorted per pixel
+  /// --sky-path full|fast: per-pixel Bruneton tables, or the per-frame sky-view
+  /// LUT + aerial-perspective froxels (docs/fast-sky-path.md).
+  std::string sky_path = "full";
+  std::optional<std::array<uint32_t, 2>> sky_view_size;  ///< --sky-view-size W,H (fast path; H even)
+  std::optional<std::array<uint32_t, 3>> froxels;        ///< --froxels X,Y,Z (fast path)
 };
 
 /// Parses argv (without the program name). Throws UsageError with a message

@@ -162,6 +162,12 @@ renderer::FrameSettings frame_settings(const cli::Options& o) {
   s.luts = cli::apply_lut_knobs(o, s.luts);
   s.transparency.technique = *passes::parse_technique(o.transparency);
   s.transparency.list_depth = o.list_depth;
+  s.sky_path = o.sky_path == "fast" ? renderer::SkyPath::Fast : renderer::SkyPath::Full;
+  if (o.sky_view_size) {
+    s.fast_sky.sky_view_width = (*o.sky_view_size)[0];
+    s.fast_sky.sky_view_height = (*o.sky_view_size)[1];
+  }
+  if (o.froxels) s.fast_sky.froxels = {(*o.froxels)[0], (*o.froxels)[1], (*o.froxels)[2]};
   return s;
 }
 

@@ -31,6 +31,13 @@ enum class Transparency {
   Reference,   ///< exact oracle (unbounded lists, full sort): for tests, slow
 };
 
+/// How the atmosphere evaluates the sky and aerial perspective.
+enum class SkyPath {
+  Full,  ///< the precomputed 4D tables per pixel (reference quality)
+  Fast,  ///< per-frame sky-view LUT + aerial-perspective froxels (docs/fast-sky-path.md);
+         ///< the full path while the camera is above the top of the atmosphere
+};
+
 /// Atmosphere (Bruneton precomputed scattering) or a plain sun + ambient light.
 struct AtmosphereOptions {
   /// false: one sun + constant ambient, black background (fastest, no precompute).
@@ -45,6 +52,10 @@ struct AtmosphereOptions {
   /// Default meteorological visibility in km when a frame gives none (and the
   /// scene file neither); 0 = the clear Earth atmosphere (no extra haze).
   double visibility_km = 0.0;
+  SkyPath sky_path = SkyPath::Full;
+  /// Fast path table sizes: sky view (azimuth x zenith, height even) and froxels (x, y, slices).
+  uint32_t sky_view_width = 192, sky_view_height = 108;
+  std::array<uint32_t, 3> froxels{32, 32, 32};
 };
 
 struct SKYGLASS_API EngineOptions {
