@@ -15,3 +15,10 @@ add_executable(skyglass-bench-transparency transparency_bench.cpp)
 skyglass_warnings(skyglass-bench-transparency)
 target_link_libraries(skyglass-bench-transparency PRIVATE skyglass_renderer)
 set_target_properties(skyglass-bench-transparency PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+# Sky paths: full (per-pixel tables) against fast (sky-view LUT + froxels), cost and error.
+add_executable(skyglass-bench-sky-path sky_path_bench.cpp)
+skyglass_warnings(skyglass-bench-sky-path)
+target_link_libraries(skyglass-bench-sky-path PRIVATE skyglass_renderer skyglass_sun)
+target_compile_definitions(skyglass-bench-sky-path PRIVATE SKYGLASS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+set_target_properties(skyglass-bench-sky-path PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

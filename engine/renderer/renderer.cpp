@@ -295,12 +295,14 @@ Frame Renderer::render(const scene::ViewSetup& view, const FrameSettings& s) {
                                view.position.z / 1000.0f, float(altitude_m));
     atmo.params = glm::vec4(s.sun_disc ? 1.0f : 0.0f, 1.0f, 0.0f, 0.0f);
     fast_sky_ = prepare_fast_sky(view, s, atmo);
+    fast_sky_far_m_ = atmo.params.z;
     std::memcpy(atmospheric_lighting_ubo_.mapped(), &atmo, sizeof(atmo));
   }
 
   if (s.lighting != LightingMode::Atmosphere) fast_sky_ = false;
   Frame frame;
   frame.fast_sky = fast_sky_;
+  frame.fast_sky_far_m = fast_sky_ ? fast_sky_far_m_ : 0.0f;
   frame.has_transparency = !scene_->blend_draws().items.empty();
   if (frame.has_transparency) {
     ensure_transparency(s.transparency);

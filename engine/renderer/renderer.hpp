@@ -100,6 +100,7 @@ struct Frame {
   /// The fast sky path lit this frame (false on the full path, which also serves
   /// SkyPath::Fast while the camera is above the top of the atmosphere).
   bool fast_sky = false;
+  float fast_sky_far_m = 0.0f;  ///< fast path: the froxels' depth range (scene extent or far plane)
   passes::TransparencyStats transparency;
 };
 
@@ -142,6 +143,7 @@ class Renderer {
   passes::atmosphere::AerialPerspectiveNode aerial_perspective_;
   scene::Aabb scene_bounds_;
   bool fast_sky_ = false;  // this frame's sky path (set by render() before declare_frame)
+  float fast_sky_far_m_ = 0.0f;
   uint64_t sky_view_key_ = 0, aerial_perspective_key_ = 0;
   bool luts_configured_ = false;
   atmosphere::CacheKeys luts_keys_;

@@ -196,6 +196,27 @@ TEST_F(FastSkyTest, AboveTheAtmosphereTheFullPathServesTheFrame) {
   EXPECT_TRUE(render(inside, s).fast_sky);
 }
 
+// Every transparency technique shades its fragments with the froxels' aerial
+// perspective on the fast path (transparent_surface.glsl's fast variant).
+TEST_F(FastSkyTest, EveryTransparencyTechniqueTakesTheFastPath) {
+  const FixedView& v = k_views[0];
+  for (passes::TransparencyTechnique t :
+       {passes::TransparencyTechnique::Forward, passes::TransparencyTechnique::Wboit,
+        passes::TransparencyTechnique::LinkedList, passes::TransparencyTechnique::Reference}) {
+    renderer::FrameSettings s = settings_for(v);
+    s.width = 64;
+    s.height = 36;
+    s.transparency.technique = t;
+    const renderer::Frame full = render(v, s);
+    s.sky_path = renderer::SkyPath::Fast;
+    const renderer::Frame fast = render(v, s);
+    ASSERT_TRUE(fast.has_transparency);
+    const PathError e = compare(full, fast);
+    EXPECT_LT(e.nrmse, k_max_nrmse) << passes::technique_name(t);
+    EXPECT_GT(e.nrmse, 0.0) << passes::technique_name(t) << ": the fast path must differ a little";
+  }
+}
+
 TEST_F(FastSkyTest, BadTableSizesAreRejectedWithAMessage) {
   renderer::FrameSettings s = settings_for(k_views[0]);
   s.sky_path = renderer::SkyPath::Fast;
