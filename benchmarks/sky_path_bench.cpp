@@ -50,12 +50,18 @@ Options parse(int argc, char** argv) {
       if (i + 1 >= argc) throw std::invalid_argument(flag + " needs a value");
       return argv[++i];
     };
-    if (flag == "--scene") o.scene = value();
-    else if (flag == "--view") o.view = value();
-    else if (flag == "--frames") o.frames = std::max(1u, uint32_t(std::stoul(value())));
-    else if (flag == "--sun-elevation") o.sun_elevation = std::stod(value());
-    else if (flag == "--sun-azimuth") o.sun_azimuth = std::stod(value());
-    else if (flag == "--csv") o.csv = value();
+    if (flag == "--scene")
+      o.scene = value();
+    else if (flag == "--view")
+      o.view = value();
+    else if (flag == "--frames")
+      o.frames = std::max(1u, uint32_t(std::stoul(value())));
+    else if (flag == "--sun-elevation")
+      o.sun_elevation = std::stod(value());
+    else if (flag == "--sun-azimuth")
+      o.sun_azimuth = std::stod(value());
+    else if (flag == "--csv")
+      o.csv = value();
     else if (flag == "--sizes") {
       o.sizes.clear();
       std::string list = value();
@@ -68,7 +74,8 @@ Options parse(int argc, char** argv) {
         o.sizes.emplace_back(uint32_t(std::stoul(item.substr(0, x))), uint32_t(std::stoul(item.substr(x + 1))));
         start = comma + 1;
       }
-    } else throw std::invalid_argument("unknown option " + flag);
+    } else
+      throw std::invalid_argument("unknown option " + flag);
   }
   for (const auto& [w, h] : o.sizes)
     if (w == 0 || h == 0) throw std::invalid_argument("sizes must be > 0");
@@ -80,7 +87,9 @@ double median(std::vector<double> v) {
   return v.empty() ? 0.0 : v[v.size() / 2];
 }
 
-double luminance(const float* p) { return 0.0176 * p[0] + 0.9950 * p[1] + 0.0386 * p[2]; }
+double luminance(const float* p) {
+  return 0.0176 * p[0] + 0.9950 * p[1] + 0.0386 * p[2];
+}
 
 struct Error {
   double background_rel = 0, nrmse = 0;
@@ -109,8 +118,9 @@ Error compare(const renderer::Frame& full, const renderer::Frame& fast) {
 }
 
 // Median per pass over `frames` timed frames (one submit per pass); `vary` changes the settings each frame.
-std::map<std::string, double> time_passes(renderer::Renderer& r, const scene::ViewSetup& view, renderer::FrameSettings s,
-                                          uint32_t frames, bool vary_sun, renderer::Frame* last) {
+std::map<std::string, double> time_passes(renderer::Renderer& r, const scene::ViewSetup& view,
+                                          renderer::FrameSettings s, uint32_t frames, bool vary_sun,
+                                          renderer::Frame* last) {
   s.time_each_pass = true;
   const glm::vec3 sun = s.sun_direction;
   for (int i = 0; i < 2; ++i) *last = r.render(view, s);  // JIT, allocation, LUT precompute
@@ -156,8 +166,9 @@ int main(int argc, char** argv) {
     std::printf("# skyglass-bench-sky-path\n\ndevice: %s | driver: %s | scene %s | sun %.1f deg, azimuth %.1f deg\n\n",
                 dev.name.c_str(), (dev.driver_name + " " + dev.driver_info).c_str(), o.scene.c_str(), o.sun_elevation,
                 o.sun_azimuth);
-    std::printf("| size | full lighting ms | fast lighting ms | ratio | full transparent ms | fast transparent ms | "
-                "sky-view node ms | froxel node ms | bg rel. err x0.5 / x1 / x2 | NRMSE x0.5 / x1 / x2 |\n");
+    std::printf(
+        "| size | full lighting ms | fast lighting ms | ratio | full transparent ms | fast transparent ms | "
+        "sky-view node ms | froxel node ms | bg rel. err x0.5 / x1 / x2 | NRMSE x0.5 / x1 / x2 |\n");
     std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
     std::ofstream csv;
     if (!o.csv.empty()) {
@@ -169,9 +180,11 @@ int main(int argc, char** argv) {
     for (const auto& [w, h] : o.sizes) {
       const float aspect = float(w) / float(h);
       const scene::ViewSetup view =
-          !file.views.empty() ? scene::camera_view((o.view.empty() ? file.views.front() : file.view(o.view)).camera, aspect)
-          : !file.scene.cameras.empty() ? scene::camera_view(file.scene.cameras[0], aspect)
-                                        : scene::camera_view(scene::frame_bounds(file.scene.bounds, 0.8f, aspect), aspect);
+          !file.views.empty()
+              ? scene::camera_view((o.view.empty() ? file.views.front() : file.view(o.view)).camera, aspect)
+          : !file.scene.cameras.empty()
+              ? scene::camera_view(file.scene.cameras[0], aspect)
+              : scene::camera_view(scene::frame_bounds(file.scene.bounds, 0.8f, aspect), aspect);
       renderer::FrameSettings s;
       s.width = w;
       s.height = h;
@@ -196,10 +209,11 @@ int main(int argc, char** argv) {
       const double fl = pass_or_zero(full_ms, "lighting"), fa = pass_or_zero(fast_ms, "lighting");
       const double sky = pass_or_zero(moving_ms, "fast_sky.sky_view");
       const double froxel = pass_or_zero(moving_ms, "fast_sky.aerial_perspective");
-      std::printf("| %ux%u | %.1f | %.1f | %.2f | %.1f | %.1f | %.1f | %.1f | %.2e / %.2e / %.2e | %.2e / %.2e / %.2e |\n",
-                  w, h, fl, fa, fa > 0 ? fl / fa : 0.0, shading_pass(full_ms), shading_pass(fast_ms), sky, froxel,
-                  errors[0].background_rel, errors[1].background_rel, errors[2].background_rel, errors[0].nrmse,
-                  errors[1].nrmse, errors[2].nrmse);
+      std::printf(
+          "| %ux%u | %.1f | %.1f | %.2f | %.1f | %.1f | %.1f | %.1f | %.2e / %.2e / %.2e | %.2e / %.2e / %.2e |\n", w,
+          h, fl, fa, fa > 0 ? fl / fa : 0.0, shading_pass(full_ms), shading_pass(fast_ms), sky, froxel,
+          errors[0].background_rel, errors[1].background_rel, errors[2].background_rel, errors[0].nrmse,
+          errors[1].nrmse, errors[2].nrmse);
       char note[96];
       std::snprintf(note, sizeof note, "%s%ux%u %.1f m", notes.empty() ? "" : ", ", w, h, double(fast.fast_sky_far_m));
       notes += note;
@@ -210,9 +224,11 @@ int main(int argc, char** argv) {
             << errors[2].background_rel << ',' << errors[0].nrmse << ',' << errors[1].nrmse << ',' << errors[2].nrmse
             << '\n';
     }
-    std::printf("\nfull lighting pass: per-pixel Bruneton tables; fast: sky-view LUT + froxels, its two table nodes "
-                "skipped (camera and sun still); node columns: their times when the sun moves every frame.\n"
-                "froxel depth range: %s\n", notes.c_str());
+    std::printf(
+        "\nfull lighting pass: per-pixel Bruneton tables; fast: sky-view LUT + froxels, its two table nodes "
+        "skipped (camera and sun still); node columns: their times when the sun moves every frame.\n"
+        "froxel depth range: %s\n",
+        notes.c_str());
     return 0;
   } catch (const std::exception& e) {
     std::cerr << "skyglass-bench-sky-path: " << e.what() << "\n";

@@ -39,9 +39,8 @@ AtmosphericLightingPass::AtmosphericLightingPass(core::Context& ctx)
 
 LightingOutputs AtmosphericLightingPass::add(rg::RenderGraph& graph, const GbufferOutputs& gbuffer,
                                              rg::BufferHandle camera, rg::BufferHandle lighting,
-                                             const atmosphere::LutHandles& luts, VkSampler lut_sampler,
-                                             uint32_t width, uint32_t height,
-                                             const atmosphere::FastSkyHandles& fast) const {
+                                             const atmosphere::LutHandles& luts, VkSampler lut_sampler, uint32_t width,
+                                             uint32_t height, const atmosphere::FastSkyHandles& fast) const {
   struct Data {
     GbufferOutputs gbuffer;
     atmosphere::LutHandles luts;
@@ -91,8 +90,7 @@ LightingOutputs AtmosphericLightingPass::add(rg::RenderGraph& graph, const Gbuff
         const VkSampler s = nearest_.handle();
         const auto image = [&](rg::ImageHandle h) { return pc.image(h).view(); };
         core::DescriptorWriter writer(use_fast ? fast_layout_ : layout_);
-        writer
-            .buffer(0, pc.buffer(d.camera).handle())
+        writer.buffer(0, pc.buffer(d.camera).handle())
             .buffer(1, pc.buffer(d.lighting).handle())
             .buffer(2, pc.buffer(d.luts.uniforms).handle())
             .image(3, image(d.gbuffer.albedo), pc.layout(d.gbuffer.albedo), s)

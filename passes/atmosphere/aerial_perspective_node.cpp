@@ -21,8 +21,7 @@ AerialPerspectiveNode::AerialPerspectiveNode(core::Context& ctx)
 
 AerialPerspectiveNode::Volume AerialPerspectiveNode::add(rg::RenderGraph& graph, const LutHandles& luts,
                                                          rg::BufferHandle camera, rg::BufferHandle lighting,
-                                                         VkSampler linear, glm::uvec3 size,
-                                                         uint64_t cache_key) const {
+                                                         VkSampler linear, glm::uvec3 size, uint64_t cache_key) const {
   if (size.x < 2 || size.y < 2 || size.z < 2)
     throw std::invalid_argument("aerial-perspective froxel size " + std::to_string(size.x) + "x" +
                                 std::to_string(size.y) + "x" + std::to_string(size.z) + ": needs at least 2 per axis");

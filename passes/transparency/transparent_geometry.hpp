@@ -19,7 +19,7 @@ class PassContext;
 namespace skyglass::passes {
 
 struct TransparentGeometryDesc {
-  std::string name;         ///< pipeline names: name + ".plain" / ".atmosphere" / ".atmosphere_fast"
+  std::string name;  ///< pipeline names: name + ".plain" / ".atmosphere" / ".atmosphere_fast"
   /// fragment shaders shader_base + "_plain.frag" / "_atmosphere.frag" / "_atmosphere_fast.frag"
   std::string shader_base;
   std::vector<VkFormat> color_formats;

@@ -6,7 +6,8 @@
 struct AtmosphericLightingUniforms {
   vec4 sun_direction;  // xyz: unit vector towards the sun (world, +Y up); w: cos(sun angular radius)
   vec4 camera_km;      // xyz: camera position, planet-centred km (world axes); w: camera altitude in m
-  vec4 params;         // x: 1 = draw the sun disc, y: 1 = limb darkening, z: unused, w: unused
+  vec4 params;         // x: 1 = draw the sun disc, y: 1 = limb darkening, z: fast sky path froxel range in m
+                       // (0 on the full path; shaders/atmosphere/aerial_perspective.glsl), w: unused
 };
 
 #endif

@@ -44,7 +44,8 @@ scene::ViewSetup look(glm::vec3 eye, float pitch_deg, float yaw_deg, float fov_d
 
 glm::dvec3 mean_radiance(const renderer::Frame& f) {
   glm::dvec3 sum(0.0);
-  for (size_t i = 0; i < f.radiance.size(); i += 4) sum += glm::dvec3(f.radiance[i], f.radiance[i + 1], f.radiance[i + 2]);
+  for (size_t i = 0; i < f.radiance.size(); i += 4)
+    sum += glm::dvec3(f.radiance[i], f.radiance[i + 1], f.radiance[i + 2]);
   return sum / double(f.radiance.size() / 4);
 }
 
@@ -53,6 +54,8 @@ glm::dvec3 pixel(const renderer::Frame& f, uint32_t x, uint32_t y) {
   return glm::dvec3(f.radiance[i], f.radiance[i + 1], f.radiance[i + 2]);
 }
 
-double luminance(glm::dvec3 spectral) { return 0.0176 * spectral.r + 0.9950 * spectral.g + 0.0386 * spectral.b; }
+double luminance(glm::dvec3 spectral) {
+  return 0.0176 * spectral.r + 0.9950 * spectral.g + 0.0386 * spectral.b;
+}
 
 }  // namespace skyglass::test

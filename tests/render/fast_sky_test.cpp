@@ -111,7 +111,7 @@ renderer::FastSkySettings scaled_sizes(double factor) {
 
 // Bounds at the default sizes (192 x 108 sky view, 32^3 froxels), 160 x 90 frames.
 constexpr double k_max_background_rel = 0.002;  // measured 0.00035-0.00085 on lavapipe
-constexpr double k_max_nrmse = 0.01;  // measured 0.0011-0.0028
+constexpr double k_max_nrmse = 0.01;            // measured 0.0011-0.0028
 
 TEST_F(FastSkyTest, MatchesTheFullPathAndConvergesAsTheTablesGrow) {
   const double factors[] = {0.25, 1.0, 2.0};
