@@ -24,13 +24,20 @@ vec3 reflected_surface_radiance(vec3 world, vec3 n, vec3 albedo, float metallic,
 #endif
 }
 
+#ifdef TRANSPARENCY_ATMOSPHERE
+#include "atmosphere/aerial_perspective.glsl"
+#endif
+
 // Aerial perspective between the camera and `world`: returns the in-scattered
 // radiance S, sets the transmittance T (plain lighting: no atmosphere, S 0, T 1).
+// With ATMOSPHERE_FAST_SKY it reads the froxel volume at this fragment's screen
+// position, so only a fragment shader drawn at the output resolution may use it.
 vec3 aerial_perspective(vec3 world, out vec3 transmittance) {
 #ifdef TRANSPARENCY_ATMOSPHERE
   vec3 point_km = atmosphere_point_km(lighting.camera_km.xyz, camera.position.xyz, world);
-  return atmosphere_sky_radiance_to_point(transmittance_lut, scattering_lut, single_mie_lut, lighting.camera_km.xyz,
-                                          point_km, lighting.sun_direction.xyz, transmittance);
+  return surface_aerial_perspective(lighting.camera_km.xyz, point_km, lighting.sun_direction.xyz,
+                                    gl_FragCoord.xy * camera.viewport.zw, length(camera.position.xyz - world),
+                                    transmittance);
 #else
   transmittance = vec3(1.0);
   return vec3(0.0);
