@@ -148,6 +148,13 @@ void Context::create_instance() {
     layers.push_back(k_validation_layer);
   }
   if (debug_utils) extensions.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
+  for (const std::string& name : options_.instance_extensions) {
+    if (!has_instance_extension(nullptr, name.c_str()))
+      throw std::runtime_error("the Vulkan loader lacks the instance extension " + name +
+                               " (needed to show a window): install the driver's window-system support "
+                               "or run without a window");
+    extensions.push_back(name.c_str());
+  }
 
   VkApplicationInfo app{};
 
@@ -284,7 +291,8 @@ void Context::create_device() {
 
   // Push descriptors: passes push their bindings at record time (engine/core/descriptors.hpp),
   // so no descriptor set can outlive a transient image view.
-  const char* const required_extensions[] = {VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME};
+  std::vector<const char*> required_extensions = {VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME};
+  for (const std::string& name : options_.device_extensions) required_extensions.push_back(name.c_str());
   uint32_t extension_count = 0;
   vkEnumerateDeviceExtensionProperties(physical_device_, nullptr, &extension_count, nullptr);
   std::vector<VkExtensionProperties> available(extension_count);
@@ -314,8 +322,8 @@ void Context::create_device() {
   info.pNext = &on;  // features through the pNext chain, so pEnabledFeatures stays null
   info.queueCreateInfoCount = 1;
   info.pQueueCreateInfos = &queue;
-  info.enabledExtensionCount = static_cast<uint32_t>(std::size(required_extensions));
-  info.ppEnabledExtensionNames = required_extensions;
+  info.enabledExtensionCount = static_cast<uint32_t>(required_extensions.size());
+  info.ppEnabledExtensionNames = required_extensions.data();
   vk_check(vkCreateDevice(physical_device_, &info, nullptr, &device_),
            "vkCreateDevice on '" + info_.name + "'");
   vkGetDeviceQueue(device_, queue_family_, 0, &queue_);

@@ -22,6 +22,11 @@ struct ContextOptions {
   std::string device_name;          ///< case-insensitive substring of the device name; empty = best
   std::string pipeline_cache_path;  ///< empty = no on-disk pipeline cache
   bool verbose = true;              ///< one line on stderr naming device, driver and Vulkan version
+  /// Further instance extensions, e.g. a window system's surface extensions
+  /// (glfwGetRequiredInstanceExtensions); a missing one fails with its name.
+  std::vector<std::string> instance_extensions;
+  /// Further device extensions, e.g. VK_KHR_swapchain; a missing one fails with its name.
+  std::vector<std::string> device_extensions;
 
   /// SKYGLASS_VALIDATION=1 (also true/on/yes), SKYGLASS_DEVICE=<substring>,
   /// SKYGLASS_PIPELINE_CACHE=<path> (default $XDG_CACHE_HOME or ~/.cache, then
