@@ -8,7 +8,7 @@ include(GNUInstallDirs)
 # Request checking and conversions: CPU code that tests/api links directly
 # (the shared library compiles the same files itself: --exclude-libs would hide
 # the public CameraPose::look_at if it came from an archive).
-skyglass_library(skyglass_api_internal STATIC frame_request.cpp half.cpp lens.cpp)
+skyglass_library(skyglass_api_internal STATIC frame_request.cpp half.cpp lens.cpp error.cpp)
 target_include_directories(skyglass_api_internal PUBLIC ${PROJECT_SOURCE_DIR}/engine/include)
 target_compile_definitions(skyglass_api_internal PUBLIC SKYGLASS_BUILDING_ENGINE)
 target_link_libraries(skyglass_api_internal PUBLIC skyglass_renderer skyglass_sun skyglass_scene)

@@ -1,6 +1,6 @@
 # The public API: request checking on the CPU, and the Engine end to end on the
 # device (validation on and fatal through SKYGLASS_VALIDATION=1).
-add_executable(api_request_tests api_request_test.cpp api_lens_test.cpp ${PROJECT_SOURCE_DIR}/engine/api/error.cpp)
+add_executable(api_request_tests api_request_test.cpp api_lens_test.cpp)
 skyglass_warnings(api_request_tests)
 target_link_libraries(api_request_tests PRIVATE skyglass_api_internal GTest::gtest_main)
 gtest_discover_tests(api_request_tests TEST_PREFIX "api." DISCOVERY_TIMEOUT 60)
