@@ -1,0 +1,28 @@
+# Smoke tests of the transparency samples (samples/viewer): each technique
+# headless, and in a window on a virtual X server (xvfb-run), for 3 frames at
+# 320x180 with validation on. Add a technique's sample here once the build has
+# the technique (inferred: append it to the list).
+set(SKYGLASS_TESTED_SAMPLES forward wboit linked-list)
+
+add_executable(png_check png_check.cpp)
+skyglass_warnings(png_check)
+target_link_libraries(png_check PRIVATE skyglass_io)
+
+find_program(XVFB_RUN xvfb-run)
+foreach(technique ${SKYGLASS_TESTED_SAMPLES})
+  set(sample skyglass-sample-${technique})
+  add_test(NAME samples.${technique}.headless COMMAND ${CMAKE_COMMAND}
+    -DSAMPLE=$<TARGET_FILE:${sample}> -DFRAMES=3 -DPNG_CHECK=$<TARGET_FILE:png_check>
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/${technique}-headless
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/sample_smoke_test.cmake)
+  set_tests_properties(samples.${technique}.headless PROPERTIES ENVIRONMENT "SKYGLASS_VALIDATION=1" TIMEOUT 300)
+  if(XVFB_RUN)
+    add_test(NAME samples.${technique}.window COMMAND ${CMAKE_COMMAND}
+      -DSAMPLE=$<TARGET_FILE:${sample}> -DFRAMES=3 -DPNG_CHECK=$<TARGET_FILE:png_check> -DXVFB_RUN=${XVFB_RUN}
+      -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/${technique}-window
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/sample_smoke_test.cmake)
+    set_tests_properties(samples.${technique}.window PROPERTIES ENVIRONMENT "SKYGLASS_VALIDATION=1" TIMEOUT 300)
+  else()
+    message(WARNING "xvfb-run not found: the windowed sample tests are not registered (tools/install-deps.sh)")
+  endif()
+endforeach()
