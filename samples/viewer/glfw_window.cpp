@@ -69,6 +69,10 @@ void GlfwWindow::set_title(const std::string& title) {
   glfwSetWindowTitle(window_, title.c_str());
 }
 
+void GlfwWindow::resize(uint32_t width, uint32_t height) {
+  glfwSetWindowSize(window_, int(width), int(height));
+}
+
 bool GlfwWindow::should_close() const {
   return glfwWindowShouldClose(window_) != 0;
 }

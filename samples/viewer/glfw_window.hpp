@@ -29,6 +29,8 @@ class GlfwWindow {
   /// The framebuffer size in pixels (0 x 0 while minimized).
   VkExtent2D framebuffer_size() const;
   void set_title(const std::string& title);
+  /// Asks for a new client size (the window system may adjust it).
+  void resize(uint32_t width, uint32_t height);
   bool should_close() const;
   /// Runs the input callbacks of events that arrived since the last call.
   void poll_events();

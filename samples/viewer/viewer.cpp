@@ -135,10 +135,11 @@ int run_windowed(Session& s, core::ContextOptions context_options,
       char sun[64];
       std::snprintf(sun, sizeof sun, "sun %.0f/%.0f deg", s.sun.elevation_deg(), s.sun.azimuth_deg());
       std::cout << "frame " << frame << " " << f.width << "x" << f.height << " " << sun << ": " << line << " | present "
-                << present_ms << " ms\n";
+                << present_ms << " ms" << std::endl;  // flushed: the console may be a pipe
       window.set_title(s.title(line));
       last_readout = now;
     }
+    if (frame == 0 && o.resize_width > 0) window.resize(o.resize_width, o.resize_height);
     ++frame;
   }
   return 0;

@@ -57,6 +57,12 @@ ViewerOptions parse_viewer_options(const std::vector<std::string>& args, std::st
       const std::string& p = value();
       if (p != "fast" && p != "default") throw UsageError("--lut-preset takes fast or default, not '" + p + "'");
       o.fast_luts = p == "fast";
+    } else if (a == "--resize") {
+      const std::string& size = value();
+      const size_t x = size.find('x');
+      if (x == std::string::npos) throw UsageError("--resize takes WxH, e.g. 640x360, not '" + size + "'");
+      o.resize_width = parse_count(a, size.substr(0, x), 16, 8192);
+      o.resize_height = parse_count(a, size.substr(x + 1), 16, 8192);
     } else if (a == "--no-pass-times") {
       o.pass_times = false;
     } else {
@@ -65,6 +71,7 @@ ViewerOptions parse_viewer_options(const std::vector<std::string>& args, std::st
   }
   if (o.headless() && o.frames == 0) throw UsageError("--out without a window needs --frames N");
   if (o.exr && o.out.empty()) throw UsageError("--exr needs --out DIR");
+  if (o.resize_width > 0 && o.headless()) throw UsageError("--resize needs a window (without --out, or with --window)");
   return o;
 }
 
@@ -72,9 +79,11 @@ std::string viewer_usage(const std::string& program) {
   return "usage: " + program +
          " [--scene PATH] [--view NAME] [--width W] [--height H] [--frames N]\n"
          "       [--out DIR [--window] [--exr]] [--atmosphere on|off] [--lut-preset fast|default] [--no-pass-times]\n"
+         "       [--resize WxH]\n"
          "  Without --out: a window until it closes (or N frames). With --frames N --out DIR: no window,\n"
          "  N frames written as DIR/frame_NNNN.png (+ .exr) and DIR/timings.csv. --window --out DIR: a window,\n"
-         "  and the PNGs are read back from the presented swapchain images.\n"
+         "  and the PNGs are read back from the presented swapchain images. --resize WxH: the window resizes\n"
+         "  itself after the first frame (a test of swapchain recreation).\n"
          "keys: W/A/S/D move, Q/E down/up, Shift faster, left mouse drag look, scroll speed,\n"
          "      arrows move the sun (left/right azimuth, up/down elevation), V / Shift+V next/previous view,\n"
          "      1-9 view by number, P per-pass times on/off, Esc quit\n";

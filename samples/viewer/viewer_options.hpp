@@ -27,7 +27,10 @@ struct ViewerOptions {
   bool atmosphere = true;  ///< --atmosphere on|off
   bool fast_luts = true;   ///< --lut-preset fast|default
   bool pass_times = true;  ///< --no-pass-times: one submit per frame (per-pass times read 0)
-  bool help = false;       ///< --help
+  /// --resize WxH: after the first frame the window resizes itself to W x H
+  /// (exercises the swapchain recreation; the windowed smoke test uses it).
+  uint32_t resize_width = 0, resize_height = 0;
+  bool help = false;  ///< --help
 
   /// No window at all: --out without --window. Needs --frames.
   bool headless() const { return !out.empty() && !window; }

@@ -1,4 +1,4 @@
-// png_check FILE.png WIDTH HEIGHT: exit 0 when the PNG has that size and is not
+// png_check FILE.png WIDTH HEIGHT: exit 0 when the PNG has that size (0 0: any) and is not
 // trivial: at least 64 distinct colours and both dark and bright pixels (a
 // blank, cleared or single-colour frame fails). Used by the sample smoke tests.
 #include "engine/io/png.hpp"
@@ -18,7 +18,8 @@ int main(int argc, char** argv) {
   try {
     uint32_t w = 0, h = 0;
     const std::vector<uint8_t> rgba = skyglass::io::read_png(argv[1], w, h);
-    if (w != std::stoul(argv[2]) || h != std::stoul(argv[3])) {
+    const unsigned long want_w = std::stoul(argv[2]), want_h = std::stoul(argv[3]);
+    if ((want_w != 0 || want_h != 0) && (w != want_w || h != want_h)) {
       std::cerr << "size " << w << "x" << h << ", expected " << argv[2] << "x" << argv[3] << "\n";
       return 1;
     }

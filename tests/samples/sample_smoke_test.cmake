@@ -3,12 +3,14 @@
 # colour: the scene and its glass were drawn) and a timings CSV with every frame.
 # cmake -DSAMPLE=... -DWORK_DIR=... -DFRAMES=N [-DXVFB_RUN=/usr/bin/xvfb-run] -DPNG_CHECK=... -P sample_smoke_test.cmake
 # With XVFB_RUN the sample opens a window on a virtual X server (--window) and
-# its PNGs are the swapchain images it presented; without, it runs headless.
+# its PNGs are the swapchain images it presented, and it resizes its window to
+# 256x144 after the first frame (the swapchain is recreated: the last frame
+# must have the new size); without, it runs headless.
 file(REMOVE_RECURSE ${WORK_DIR})
 set(args --frames ${FRAMES} --width 320 --height 180 --atmosphere off --out ${WORK_DIR})
 if(XVFB_RUN)
   # -a: a free display number, so parallel tests do not collide.
-  set(cmd ${XVFB_RUN} -a -s "-screen 0 640x480x24" ${SAMPLE} --window ${args})
+  set(cmd ${XVFB_RUN} -a -s "-screen 0 640x480x24" ${SAMPLE} --window --resize 256x144 ${args})
 else()
   set(cmd ${SAMPLE} ${args})
 endif()
@@ -29,7 +31,15 @@ foreach(i RANGE ${last})
   if(NOT EXISTS ${png})
     message(FATAL_ERROR "the sample did not write ${png}")
   endif()
-  execute_process(COMMAND ${PNG_CHECK} ${png} 320 180 RESULT_VARIABLE check_rc OUTPUT_VARIABLE check_out
+  # Frame 0 is drawn at the start size; a windowed run's last frame at the
+  # resized one; frames between may show either, as the resize lands.
+  set(size 320 180)
+  if(XVFB_RUN AND i EQUAL last)
+    set(size 256 144)
+  elseif(XVFB_RUN AND NOT i EQUAL 0)
+    set(size 0 0)
+  endif()
+  execute_process(COMMAND ${PNG_CHECK} ${png} ${size} RESULT_VARIABLE check_rc OUTPUT_VARIABLE check_out
                   ERROR_VARIABLE check_err)
   if(NOT check_rc EQUAL 0)
     message(FATAL_ERROR "${png}: ${check_out}${check_err}")
