@@ -4,6 +4,8 @@
 # index is refreshed only when something is missing.
 # clang-14 + libclang-rt-14-dev: the libFuzzer targets (tools/run-fuzz.sh);
 # libFuzzer's runtime is only a Recommends of clang-14, so it is named here.
+# xauth: xvfb-run (the windowed sample tests) needs it, and it is only a
+# Recommends of xvfb.
 set -euo pipefail
 
 packages=(
@@ -12,7 +14,7 @@ packages=(
   glslang-tools glslang-dev spirv-tools
   libglm-dev libtinygltf-dev libopenexr-dev libglfw3-dev libstb-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  graphviz xvfb
+  graphviz xvfb xauth
   clang-14 libclang-rt-14-dev
 )
 
