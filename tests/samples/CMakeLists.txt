@@ -8,6 +8,17 @@ add_executable(png_check png_check.cpp)
 skyglass_warnings(png_check)
 target_link_libraries(png_check PRIVATE skyglass_io)
 
+add_executable(viewer_tests viewer_test.cpp)
+skyglass_warnings(viewer_tests)
+target_link_libraries(viewer_tests PRIVATE skyglass_viewer GTest::gtest_main)
+gtest_discover_tests(viewer_tests TEST_PREFIX "samples.viewer." DISCOVERY_TIMEOUT 60)
+
+# Whether or not this build has the technique, the inferred sample ends cleanly.
+add_test(NAME samples.inferred.clean_exit COMMAND ${CMAKE_COMMAND}
+  -DSAMPLE=$<TARGET_FILE:skyglass-sample-inferred> -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/inferred-exit
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/inferred_exit_test.cmake)
+set_tests_properties(samples.inferred.clean_exit PROPERTIES ENVIRONMENT "SKYGLASS_VALIDATION=1" TIMEOUT 300)
+
 find_program(XVFB_RUN xvfb-run)
 foreach(technique ${SKYGLASS_TESTED_SAMPLES})
   set(sample skyglass-sample-${technique})
