@@ -5,14 +5,14 @@
 # With XVFB_RUN the sample opens a window on a virtual X server (--window) and
 # its PNGs are the swapchain images it presented, and it resizes its window to
 # 256x144 after the first frame (the swapchain is recreated: the last frame
-# must have the new size); without, it runs headless.
+# must have the new size); without, it runs headless and writes EXRs too.
 file(REMOVE_RECURSE ${WORK_DIR})
 set(args --frames ${FRAMES} --width 320 --height 180 --atmosphere off --out ${WORK_DIR})
 if(XVFB_RUN)
   # -a: a free display number, so parallel tests do not collide.
   set(cmd ${XVFB_RUN} -a -s "-screen 0 640x480x24" ${SAMPLE} --window --resize 256x144 ${args})
 else()
-  set(cmd ${SAMPLE} ${args})
+  set(cmd ${SAMPLE} ${args} --exr)
 endif()
 execute_process(COMMAND ${cmd} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 message(STATUS "${out}${err}")
@@ -30,6 +30,10 @@ foreach(i RANGE ${last})
   set(png ${WORK_DIR}/frame_${zeros}${i}.png)
   if(NOT EXISTS ${png})
     message(FATAL_ERROR "the sample did not write ${png}")
+  endif()
+  set(exr ${WORK_DIR}/frame_${zeros}${i}.exr)
+  if(NOT XVFB_RUN AND NOT EXISTS ${exr})
+    message(FATAL_ERROR "the headless sample did not write ${exr} (--exr)")
   endif()
   # Frame 0 is drawn at the start size; a windowed run's last frame at the
   # resized one; frames between may show either, as the resize lands.
