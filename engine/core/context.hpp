@@ -23,6 +23,11 @@ struct ContextOptions {
   std::string pipeline_cache_path;  ///< empty = no on-disk pipeline cache
   bool verbose = true;              ///< one line on stderr naming device, driver and Vulkan version
   uint64_t memory_budget_bytes = 0;  ///< MemoryAllocator::set_budget(); 0 = the device heaps' sizes only
+  /// Further instance extensions, e.g. a window system's surface extensions
+  /// (glfwGetRequiredInstanceExtensions); a missing one fails with its name.
+  std::vector<std::string> instance_extensions;
+  /// Further device extensions, e.g. VK_KHR_swapchain; a missing one fails with its name.
+  std::vector<std::string> device_extensions;
 
   /// SKYGLASS_VALIDATION=1 (also true/on/yes), SKYGLASS_DEVICE=<substring>,
   /// SKYGLASS_PIPELINE_CACHE=<path> (default $XDG_CACHE_HOME or ~/.cache, then
