@@ -3,16 +3,10 @@
 // total for a matrix of order counts (1, 2, 4, 8, adaptive), table resolutions
 // (half, default, double) and scattering formats (fp16, fp32), each case on a
 // fresh executor (no cached node), after a warm-up that JITs every pipeline.
-#include <stdexcept>
 #include <string>
 #include <vector>
 
 namespace skyglass::bench {
-
-class UsageError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
 
 std::string precompute_usage();
 /// Returns the exit code: 0, or 3 when validation reported messages.

@@ -1,0 +1,86 @@
+#pragma once
+// The benchmark scenes: the generated scene files (village, traffic, teapots,
+// written by skyglass-scenegen into the build's scenes/ folder) with their named
+// views, and the frame settings a scene file asks for (sun, exposure,
+// atmosphere overrides, visibility), applied as the public API applies them.
+#include "engine/renderer/renderer.hpp"
+#include "engine/scene/scene_file.hpp"
+#include "engine/scene/view.hpp"
+
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace skyglass::bench {
+
+/// The scene folder used when --scene-dir is not given (the build's scenes/).
+std::filesystem::path default_scene_dir();
+
+/// Loads DIR/NAME.json; a missing file is an error that says how to generate it.
+scene::SceneFile load_bench_scene(const std::filesystem::path& dir, const std::string& name);
+
+/// The views of `file` named in `wanted` (all views when empty or "all"), in the
+/// file's order; names of other scenes are skipped, so one --views list can
+/// cover several scenes.
+std::vector<std::string> pick_views(const scene::SceneFile& file, const std::vector<std::string>& wanted);
+
+/// The camera of view `name` for a width x height image.
+scene::ViewSetup view_of(const scene::SceneFile& file, const std::string& name, uint32_t width, uint32_t height);
+
+/// Frame settings for the scene file at width x height with or without the atmosphere.
+renderer::FrameSettings scene_settings(const scene::SceneFile& file, uint32_t width, uint32_t height,
+                                       bool atmosphere);
+
+}  // namespace skyglass::bench
+
+namespace skyglass::bench {
+
+/// The transparency techniques the benchmarks sweep by default, by their
+/// parse_technique names. A new technique is one more name here.
+const std::vector<std::string>& default_techniques();
+/// UsageError unless parse_technique knows every name.
+void check_techniques(const std::vector<std::string>& names);
+/// The per-frame sky paths. Only "full" exists today; a new path is one more
+/// name here and its case in apply_sky_path().
+const std::vector<std::string>& sky_paths();
+/// `s` with technique `technique` and sky path `sky_path`.
+renderer::FrameSettings with_variant(renderer::FrameSettings s, const std::string& technique,
+                                     const std::string& sky_path);
+
+}  // namespace skyglass::bench
+
+namespace skyglass::bench {
+
+/// The flags every scene benchmark reads: resolution, scenes, views, techniques,
+/// sky paths, the scene folder and the CSV path.
+struct SceneSweep {
+  uint32_t width = 1920, height = 1080;
+  std::vector<std::string> scenes{"village", "traffic", "teapots"};
+  std::vector<std::string> views;  ///< empty: every view
+  std::vector<std::string> techniques = default_techniques();
+  std::vector<std::string> sky_paths = bench::sky_paths();
+  std::filesystem::path scene_dir = default_scene_dir();
+  std::string csv;
+
+  /// Consumes one of the flags above (reading its value with `value`); false otherwise.
+  bool parse_flag(const std::string& flag, const std::function<const std::string&()>& value);
+  /// UsageError for an unknown technique or sky path.
+  void check() const;
+  static std::string usage();
+};
+
+}  // namespace skyglass::bench
+
+namespace skyglass::bench {
+
+struct SweepScene {
+  std::string name;
+  scene::SceneFile file;
+  std::vector<std::string> views;  ///< the views to run, empty when --views names none of this scene's
+};
+
+/// The sweep's scenes with their views; UsageError when no view at all was picked.
+std::vector<SweepScene> load_sweep_scenes(const SceneSweep& sweep);
+
+}  // namespace skyglass::bench

@@ -1,0 +1,134 @@
+#include "benchmarks/quality_bench.hpp"
+
+#include "benchmarks/bench_common.hpp"
+#include "benchmarks/bench_scenes.hpp"
+#include "benchmarks/image_metrics.hpp"
+#include "engine/core/context.hpp"
+#include "engine/io/png.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+
+namespace skyglass::bench {
+namespace {
+
+struct Options {
+  SceneSweep sweep;
+  std::string lighting = "atmosphere";
+  std::filesystem::path out_dir = "bench-quality";
+  double diff_gain = 4.0;
+  uint32_t warmup = 1;
+};
+
+Options parse(const std::vector<std::string>& args) {
+  Options o;
+  o.sweep.width = 640, o.sweep.height = 360;
+  // The reference is the baseline of every row, not a row of its own.
+  o.sweep.techniques.erase(std::remove(o.sweep.techniques.begin(), o.sweep.techniques.end(), "reference"),
+                           o.sweep.techniques.end());
+  for (size_t i = 0; i < args.size(); ++i) {
+    const std::string& flag = args[i];
+    const auto value = [&]() -> const std::string& {
+      if (i + 1 >= args.size()) throw UsageError(flag + " needs a value");
+      return args[++i];
+    };
+    if (o.sweep.parse_flag(flag, value)) continue;
+    if (flag == "--lighting") o.lighting = value();
+    else if (flag == "--out-dir") o.out_dir = value();
+    else if (flag == "--diff-gain") o.diff_gain = to_positive(flag, value());
+    else if (flag == "--warmup") o.warmup = to_uint(flag, value());
+    else throw UsageError("unknown option '" + flag + "'");
+  }
+  o.sweep.check();
+  check_values("--lighting", {o.lighting}, {"plain", "atmosphere"}, false);
+  if (o.sweep.width < 11 || o.sweep.height < 11) throw UsageError("--width/--height: at least 11 (the SSIM window)");
+  return o;
+}
+
+renderer::Frame render(renderer::Renderer& r, const scene::ViewSetup& view, const renderer::FrameSettings& s,
+                       uint32_t warmup) {
+  for (uint32_t i = 0; i < warmup; ++i) (void)r.render(view, s);
+  return r.render(view, s);
+}
+
+std::string file_stem(const std::string& scene, const std::string& view, const std::string& what) {
+  return scene + "-" + view + "-" + what;
+}
+
+}  // namespace
+
+std::string quality_usage() {
+  return "usage: skyglass-bench quality [options]   (default 640x360, every technique but the reference)\n" +
+         SceneSweep::usage() +
+         "  --lighting L          atmosphere (default) or plain\n"
+         "  --out-dir DIR         PNGs: SCENE-VIEW-reference.png, SCENE-VIEW-TECH.png, SCENE-VIEW-TECH-diff.png\n"
+         "                        (default bench-quality)\n"
+         "  --diff-gain G         difference images show |technique - reference| x G in 8-bit (default 4)\n"
+         "  --warmup N            frames rendered before the measured one (default 1)\n"
+         "PSNR is infinite when the tonemapped images are identical.\n";
+}
+
+int run_quality(const std::vector<std::string>& args) {
+  for (const std::string& a : args)
+    if (a == "--help" || a == "-h") {
+      std::cout << quality_usage();
+      return 0;
+    }
+  const Options o = parse(args);
+  const SceneSweep& sw = o.sweep;
+  const std::vector<SweepScene> scenes = load_sweep_scenes(sw);
+  std::filesystem::create_directories(o.out_dir);
+
+  core::ContextOptions context_options = core::ContextOptions::from_environment();
+  context_options.verbose = false;
+  core::Context ctx(context_options);
+  print_header("quality", ctx,
+               {"resolution: " + std::to_string(sw.width) + "x" + std::to_string(sw.height),
+                "lighting: " + o.lighting,
+                "method: error against the reference technique of the same view; RMSE / max in linear HDR "
+                "(rel: divided by the reference's RMS); PSNR and SSIM (Wang et al. 2004, 11x11 Gaussian, "
+                "mean over RGB) of the renderer's tonemapped 8-bit output",
+                "images: " + o.out_dir.string() + " (difference x" + cell("%g", o.diff_gain) + ")"});
+  const auto start = std::chrono::steady_clock::now();
+
+  ResultTable table({"scene", "view", "technique", "sky_path", "lighting", "width", "height", "rmse", "rmse_rel",
+                     "max_abs", "max_abs_rel", "psnr_db", "ssim", "diff_png"},
+                    sw.csv);
+  renderer::Renderer r(ctx);
+  for (const SweepScene& sc : scenes) {
+    if (sc.views.empty()) continue;
+    r.load_scene(sc.file.scene);
+    for (const std::string& view_name : sc.views) {
+      const scene::ViewSetup view = view_of(sc.file, view_name, sw.width, sw.height);
+      for (const std::string& sky_path : sw.sky_paths) {
+        const renderer::FrameSettings base = scene_settings(sc.file, sw.width, sw.height, o.lighting == "atmosphere");
+        const renderer::Frame ref = render(r, view, with_variant(base, "reference", sky_path), o.warmup);
+        io::write_png(o.out_dir / (file_stem(sc.name, view_name, "reference") + ".png"), ref.width, ref.height,
+                      ref.ldr);
+        const double ref_rms = std::max(rms_rgb(ref.radiance), 1e-30);
+        for (const std::string& technique : sw.techniques) {
+          const renderer::Frame f = render(r, view, with_variant(base, technique, sky_path), o.warmup);
+          const std::string stem = file_stem(sc.name, view_name, technique);
+          io::write_png(o.out_dir / (stem + ".png"), f.width, f.height, f.ldr);
+          io::write_png(o.out_dir / (stem + "-diff.png"), f.width, f.height,
+                        difference_rgb8(f.ldr, ref.ldr, o.diff_gain));
+          const double rmse = rmse_rgb(f.radiance, ref.radiance), mx = max_abs_rgb(f.radiance, ref.radiance);
+          const double psnr = psnr_rgb8(f.ldr, ref.ldr);
+          table.add({sc.name, view_name, technique, sky_path, o.lighting, std::to_string(sw.width),
+                     std::to_string(sw.height), cell("%.4g", rmse), cell("%.4g", rmse / ref_rms), cell("%.4g", mx),
+                     cell("%.4g", mx / ref_rms), std::isinf(psnr) ? "inf" : cell("%.2f", psnr),
+                     cell("%.5f", ssim_rgb8(f.width, f.height, f.ldr, ref.ldr)), stem + "-diff.png"});
+        }
+      }
+    }
+  }
+  table.finish();
+  std::printf("elapsed: %.1f s\n",
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  return validation_exit_code(ctx);
+}
+
+}  // namespace skyglass::bench
