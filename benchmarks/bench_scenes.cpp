@@ -120,3 +120,15 @@ std::string SceneSweep::usage() {
 }
 
 }  // namespace skyglass::bench
+
+namespace skyglass::bench {
+
+scene::Scene without_blend_draws(scene::Scene s) {
+  std::erase_if(s.draws, [&](const scene::Draw& d) {
+    const uint32_t m = d.primitive < s.primitives.size() ? s.primitives[d.primitive].material : ~0u;
+    return m < s.materials.size() && s.materials[m].alpha_mode == scene::AlphaMode::Blend;
+  });
+  return s;
+}
+
+}  // namespace skyglass::bench

@@ -84,3 +84,11 @@ struct SweepScene {
 std::vector<SweepScene> load_sweep_scenes(const SceneSweep& sweep);
 
 }  // namespace skyglass::bench
+
+namespace skyglass::bench {
+
+/// `s` without its BLEND draws: what the atmosphere costs and changes on the
+/// opaque scene, with no transparency technique in the frame.
+scene::Scene without_blend_draws(scene::Scene s);
+
+}  // namespace skyglass::bench

@@ -17,6 +17,7 @@ struct Options {
   SceneSweep sweep;
   uint32_t frames = 10, warmup = 2, pass_frames = 3;
   std::vector<std::string> lighting{"plain", "atmosphere"};
+  bool opaque_only = false;
 };
 
 Options parse(const std::vector<std::string>& args) {
@@ -32,6 +33,7 @@ Options parse(const std::vector<std::string>& args) {
     else if (flag == "--warmup") o.warmup = to_uint(flag, value());
     else if (flag == "--pass-frames") o.pass_frames = to_uint(flag, value());
     else if (flag == "--lighting") o.lighting = split(value());
+    else if (flag == "--opaque-only") o.opaque_only = true;
     else throw UsageError("unknown option '" + flag + "'");
   }
   o.sweep.check();
@@ -90,6 +92,7 @@ std::string frames_usage() {
          "  --warmup N            untimed frames first (default 2)\n"
          "  --pass-frames N       frames with one submit per pass, for the pass medians (default 3)\n"
          "  --lighting LIST       plain,atmosphere (default both; the overhead column needs both)\n"
+         "  --opaque-only         drop the scenes' BLEND draws (no transparency pass; technique column 'none')\n"
          "Frame time is the wall clock of render() until the frame (HDR, depth, LDR) is in host memory.\n";
 }
 
@@ -108,6 +111,7 @@ int run_frames(const std::vector<std::string>& args) {
   core::Context ctx(context_options);
   print_header("frames", ctx,
                {"resolution: " + std::to_string(sw.width) + "x" + std::to_string(sw.height),
+                std::string("scenes: ") + (o.opaque_only ? "opaque draws only (BLEND draws dropped)" : "as generated"),
                 "method: " + std::to_string(o.warmup) + " warm-up + " + std::to_string(o.frames) +
                     " timed frames per case (wall clock of render() to host memory); pass medians of " +
                     std::to_string(o.pass_frames) + " frames with one submit per pass"});
@@ -119,10 +123,13 @@ int run_frames(const std::vector<std::string>& args) {
   renderer::Renderer r(ctx);
   for (const SweepScene& sc : scenes) {
     if (sc.views.empty()) continue;
-    r.load_scene(sc.file.scene);
+    r.load_scene(o.opaque_only ? without_blend_draws(sc.file.scene) : sc.file.scene);
     for (const std::string& view_name : sc.views) {
       const scene::ViewSetup view = view_of(sc.file, view_name, sw.width, sw.height);
-      for (const std::string& technique : sw.techniques)
+      // Without BLEND draws every technique renders the same frame: run one.
+      const std::vector<std::string> techniques =
+          o.opaque_only ? std::vector<std::string>{sw.techniques.front()} : sw.techniques;
+      for (const std::string& technique : techniques)
         for (const std::string& sky_path : sw.sky_paths) {
           std::map<std::string, Timing> by_lighting;
           for (const std::string& lighting : o.lighting) {
@@ -135,7 +142,7 @@ int run_frames(const std::vector<std::string>& args) {
               both ? cell("%.3f", by_lighting["atmosphere"].avg_ms / by_lighting["plain"].avg_ms) : "-";
           for (const std::string& lighting : o.lighting) {
             const Timing& t = by_lighting[lighting];
-            table.add({sc.name, view_name, technique, sky_path, lighting, std::to_string(sw.width),
+            table.add({sc.name, view_name, o.opaque_only ? "none" : technique, sky_path, lighting, std::to_string(sw.width),
                        std::to_string(sw.height), std::to_string(o.frames), cell("%.2f", t.avg_ms),
                        cell("%.2f", t.min_ms), cell("%.2f", t.max_ms), cell("%.3f", 1000.0 / t.avg_ms),
                        cell("%.3f", 1000.0 / t.max_ms), cell("%.3f", 1000.0 / t.min_ms), ratio, pass_cell(t)});

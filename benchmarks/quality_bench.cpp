@@ -17,7 +17,9 @@ namespace {
 
 struct Options {
   SceneSweep sweep;
-  std::string lighting = "atmosphere";
+  // Plain: the techniques differ in how they composite, not in how they shade,
+  // and on lavapipe atmosphere-lit BLEND draws cost seconds per frame.
+  std::string lighting = "plain";
   std::filesystem::path out_dir = "bench-quality";
   double diff_gain = 4.0;
   uint32_t warmup = 1;
@@ -63,7 +65,7 @@ std::string file_stem(const std::string& scene, const std::string& view, const s
 std::string quality_usage() {
   return "usage: skyglass-bench quality [options]   (default 640x360, every technique but the reference)\n" +
          SceneSweep::usage() +
-         "  --lighting L          atmosphere (default) or plain\n"
+         "  --lighting L          plain (default) or atmosphere\n"
          "  --out-dir DIR         PNGs: SCENE-VIEW-reference.png, SCENE-VIEW-TECH.png, SCENE-VIEW-TECH-diff.png\n"
          "                        (default bench-quality)\n"
          "  --diff-gain G         difference images show |technique - reference| x G in 8-bit (default 4)\n"

@@ -135,6 +135,7 @@ int run_trade(const std::vector<std::string>& args) {
   print_header("trade", ctx,
                {"resolution: " + std::to_string(sw.width) + "x" + std::to_string(sw.height),
                 "scene: " + sc.name + ", views " + sc.views[0] + " and " + sc.views[1],
+                "scene draws: opaque only (BLEND draws dropped)",
                 "reference: the finest setting (" + finest_size + ", fp32, orders " + finest_orders + ")",
                 "method: precompute = sum of the LUT steps, each submitted on its own on a fresh executor; lighting = "
                 "median wall clock of the 'lighting' pass over " + std::to_string(o.pass_frames) +
@@ -147,7 +148,9 @@ int run_trade(const std::vector<std::string>& args) {
   const std::vector<glm::vec4> grid = sky_grid();
   passes::atmosphere::SkyQueryNode query(ctx);
   renderer::Renderer r(ctx);
-  r.load_scene(sc.file.scene);
+  // Opaque draws only: the table measures the atmosphere's knobs, and on
+  // lavapipe atmosphere-lit BLEND draws cost seconds and ~100 MB per frame.
+  r.load_scene(without_blend_draws(sc.file.scene));
   const renderer::FrameSettings base = scene_settings(sc.file, sw.width, sw.height, true);
 
   ResultTable table({"size", "scattering", "format", "orders", "orders_used", "sky_path", "precompute_ms",

@@ -1,9 +1,12 @@
-// `skyglass-bench precompute` smoke run at tiny sizes: the header names device,
-// driver and commit; the Markdown table has one row per case with finite,
-// positive totals; the CSV has one row per case and step. No timing is asserted.
+// skyglass-bench smoke runs at tiny sizes: the header names device, driver,
+// commit (and resolution); the Markdown table has one row per case whose
+// numbers are finite and positive; the CSV has the same rows. No timing is
+// asserted, only that the figures exist and are sane.
+#include "engine/io/png.hpp"
 #include "tests/cli/process_support.hpp"
 
 #include <cmath>
+#include <map>
 #include <regex>
 #include <vector>
 
@@ -77,12 +80,184 @@ TEST(BenchProcessTest, PrecomputeSmokeRunPrintsTableAndCsv) {
   fs::remove_all(dir);
 }
 
+// The Markdown rows starting with `first_cell` and the CSV rows of `csv`, as
+// cells (Markdown: without the empty cells outside the outer pipes).
+std::vector<std::vector<std::string>> markdown_rows(const std::string& output, const std::string& first_cell) {
+  std::vector<std::vector<std::string>> rows;
+  std::stringstream out(output);
+  for (std::string line; std::getline(out, line);) {
+    if (line.rfind("| " + first_cell + " |", 0) != 0) continue;
+    std::vector<std::string> c = cells(line, '|');
+    c.erase(c.begin());  // before the first '|'
+    rows.push_back(c);
+  }
+  return rows;
+}
+
+std::vector<std::vector<std::string>> csv_rows(const fs::path& csv, std::vector<std::string>& header) {
+  std::ifstream f(csv);
+  std::string line;
+  std::vector<std::vector<std::string>> rows;
+  if (!std::getline(f, line)) return rows;
+  header = cells(line, ',');
+  while (std::getline(f, line)) rows.push_back(cells(line, ','));
+  return rows;
+}
+
+double number(const std::string& cell) {
+  size_t used = 0;
+  const double v = std::stod(cell, &used);
+  EXPECT_EQ(used, cell.size()) << "'" << cell << "' is not a number";
+  return v;
+}
+
+void expect_header(const std::string& output, const std::string& resolution) {
+  for (const std::string& key : std::vector<std::string>{"- device: ", "- driver: ", "- commit: ", "- resolution: " + resolution})
+    EXPECT_NE(output.find(key), std::string::npos) << key << " missing in\n" << output;
+}
+
+// Markdown and CSV hold the same table.
+void expect_same_table(const std::vector<std::vector<std::string>>& md, const std::vector<std::vector<std::string>>& csv,
+                       size_t columns) {
+  ASSERT_EQ(md.size(), csv.size());
+  for (size_t i = 0; i < md.size(); ++i) {
+    ASSERT_EQ(md[i].size(), columns);
+    EXPECT_EQ(md[i], csv[i]);
+  }
+}
+
+TEST(BenchProcessTest, FramesSmokeRunPrintsTableAndCsv) {
+  const fs::path dir = fresh_test_dir("skyglass-bench-");
+  const fs::path csv = dir / "frames.csv";
+  const ProcessResult r = run_process(SKYGLASS_BENCH_EXECUTABLE,
+                                      "frames --width 64 --height 36 --warmup 1 --frames 2 --pass-frames 1 "
+                                      "--scenes teapots --views front --techniques wboit,linked-list --csv " +
+                                          csv.string(),
+                                      dir / "log.txt");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  expect_header(r.output, "64x36");
+  std::vector<std::string> header;
+  const auto md = markdown_rows(r.output, "teapots"), rows = csv_rows(csv, header);
+  ASSERT_EQ(header.size(), 16u);
+  EXPECT_EQ(header[8], "avg_ms");
+  EXPECT_EQ(header[14], "atmosphere_over_plain");
+  ASSERT_EQ(md.size(), 2u * 2u) << r.output;  // 2 techniques x plain, atmosphere
+  expect_same_table(md, rows, 16);
+  for (const auto& c : md) {
+    EXPECT_EQ(c[1], "front");
+    EXPECT_EQ(c[3], "full");
+    EXPECT_EQ(c[5] + "x" + c[6], "64x36");
+    EXPECT_EQ(c[7], "2");
+    for (size_t i = 8; i <= 14; ++i) {
+      const double v = number(c[i]);
+      EXPECT_TRUE(std::isfinite(v) && v > 0.0) << header[i] << " in " << c[i];
+    }
+    EXPECT_LE(number(c[9]), number(c[8]));   // min <= avg
+    EXPECT_LE(number(c[8]), number(c[10]));  // avg <= max
+    // Pass medians: "name ms; name ms; ...", the G-buffer, lighting and transparency among them.
+    std::map<std::string, double> passes;
+    for (const std::string& p : cells(c[15], ';')) {
+      const size_t space = p.rfind(' ');
+      ASSERT_NE(space, std::string::npos) << c[15];
+      const double ms = number(p.substr(space + 1));
+      EXPECT_TRUE(std::isfinite(ms) && ms >= 0.0) << p;
+      passes[p.substr(0, space)] = ms;
+    }
+    EXPECT_TRUE(passes.count("gbuffer") && passes.count("lighting")) << c[15];
+    EXPECT_TRUE(passes.count(c[2] == "wboit" ? "transparency.wboit.accumulate" : "list.insert")) << c[15];
+  }
+  fs::remove_all(dir);
+}
+
+TEST(BenchProcessTest, QualitySmokeRunMeasuresErrorsAndWritesDifferenceImages) {
+  const fs::path dir = fresh_test_dir("skyglass-bench-");
+  const fs::path csv = dir / "quality.csv";
+  const ProcessResult r = run_process(SKYGLASS_BENCH_EXECUTABLE,
+                                      "quality --width 64 --height 36 --scenes teapots --views front "
+                                      "--techniques forward,wboit --out-dir " + (dir / "images").string() +
+                                          " --csv " + csv.string(),
+                                      dir / "log.txt");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  expect_header(r.output, "64x36");
+  std::vector<std::string> header;
+  const auto md = markdown_rows(r.output, "teapots"), rows = csv_rows(csv, header);
+  ASSERT_EQ(header.size(), 14u);
+  ASSERT_EQ(md.size(), 2u) << r.output;
+  expect_same_table(md, rows, 14);
+  for (const auto& c : md) {
+    // rmse, rmse_rel, max_abs, max_abs_rel, psnr_db, ssim: WBOIT and sorted-by-object
+    // forward blending both differ from the exact reference somewhere.
+    for (size_t i = 7; i <= 12; ++i) {
+      const double v = number(c[i]);
+      EXPECT_TRUE(std::isfinite(v) && v > 0.0) << header[i] << " = " << c[i];
+    }
+    EXPECT_LE(number(c[7]), number(c[9])) << "RMSE <= max";
+    EXPECT_LE(number(c[12]), 1.0) << "SSIM";
+    uint32_t w = 0, h = 0;
+    const std::vector<uint8_t> diff = io::read_png(dir / "images" / c[13], w, h);
+    EXPECT_EQ(w, 64u);
+    EXPECT_EQ(h, 36u);
+    EXPECT_TRUE(fs::exists(dir / "images" / ("teapots-front-" + c[2] + ".png")));
+  }
+  EXPECT_TRUE(fs::exists(dir / "images" / "teapots-front-reference.png"));
+  fs::remove_all(dir);
+}
+
+TEST(BenchProcessTest, TradeSmokeRunMeasuresAgainstTheFinestSetting) {
+  const fs::path dir = fresh_test_dir("skyglass-bench-");
+  const fs::path csv = dir / "trade.csv";
+  const ProcessResult r = run_process(SKYGLASS_BENCH_EXECUTABLE,
+                                      "trade --width 64 --height 36 --scene traffic --views road_ahead,windshield "
+                                      "--base 4,8,4,2 --sizes half,default --formats fp16 --orders 1 --pass-frames 1 "
+                                      "--csv " + csv.string(),
+                                      dir / "log.txt");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  expect_header(r.output, "64x36");
+  std::vector<std::string> header;
+  const auto rows = csv_rows(csv, header);
+  ASSERT_EQ(header.size(), 13u);
+  EXPECT_EQ(header[11], "rmse_rel_road_ahead");
+  // The finest (default fp32, 1 order) first, then half fp16 and default fp16.
+  ASSERT_EQ(rows.size(), 3u) << r.output;
+  EXPECT_EQ(rows[0][0], "default (reference)");
+  EXPECT_EQ(rows[0][1], "4x8x4x2");
+  EXPECT_EQ(rows[1][1], "2x4x2x2");
+  std::vector<std::vector<std::string>> md = markdown_rows(r.output, "half");
+  for (const auto& m : markdown_rows(r.output, "default")) md.push_back(m);
+  for (const auto& m : markdown_rows(r.output, "default (reference)")) md.insert(md.begin(), m);
+  expect_same_table(md, {rows[0], rows[1], rows[2]}, 13);
+  for (size_t row = 0; row < rows.size(); ++row) {
+    const auto& c = rows[row];
+    for (size_t i = 6; i <= 8; ++i) {  // precompute ms, lighting ms, MiB
+      const double v = number(c[i]);
+      EXPECT_TRUE(std::isfinite(v) && v > 0.0) << header[i] << " = " << c[i];
+    }
+    for (size_t i = 9; i <= 12; ++i) {  // errors: 0 for the reference itself, positive for coarser tables
+      const double v = number(c[i]);
+      EXPECT_TRUE(std::isfinite(v)) << header[i];
+      if (row == 0) {
+        EXPECT_EQ(v, 0.0) << header[i];
+      } else {
+        EXPECT_GT(v, 0.0) << header[i] << " of " << c[0] << " " << c[2];
+      }
+    }
+  }
+  EXPECT_LT(number(rows[1][8]), number(rows[2][8])) << "half tables take less memory";
+  fs::remove_all(dir);
+}
+
 TEST(BenchProcessTest, UnknownValuesExitWithUsage) {
   const fs::path dir = fresh_test_dir("skyglass-bench-");
   const ProcessResult r = run_process(SKYGLASS_BENCH_EXECUTABLE, "precompute --sizes huge", dir / "log.txt");
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("huge"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("usage"), std::string::npos) << r.output;
+  for (const char* args : {"frames --techniques nonsense", "quality --views no_such_view", "trade --views a",
+                           "frames --scene-dir /nonexistent", "frames --width 0", "nonsense"}) {
+    const ProcessResult bad = run_process(SKYGLASS_BENCH_EXECUTABLE, args, dir / "log.txt");
+    EXPECT_EQ(bad.exit_code, 2) << args << "\n" << bad.output;
+    EXPECT_NE(bad.output.find("usage"), std::string::npos) << args << "\n" << bad.output;
+  }
   fs::remove_all(dir);
 }
 
