@@ -4,6 +4,8 @@
 # index is refreshed only when something is missing.
 # clang-14 + libclang-rt-14-dev: the libFuzzer targets (tools/run-fuzz.sh);
 # libFuzzer's runtime is only a Recommends of clang-14, so it is named here.
+# python3-matplotlib: tools/plot_bench.py draws the benchmark plots of docs/RESULTS.md
+# (Debian's /usr/bin/python3, where the package installs).
 set -euo pipefail
 
 packages=(
@@ -12,7 +14,7 @@ packages=(
   glslang-tools glslang-dev spirv-tools
   libglm-dev libtinygltf-dev libopenexr-dev libglfw3-dev libstb-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  graphviz xvfb
+  graphviz xvfb python3-matplotlib
   clang-14 libclang-rt-14-dev
 )
 
