@@ -72,20 +72,33 @@ double ssim_channel(int width, int height, const std::vector<double>& x, const s
 double rmse_rgb(const std::vector<float>& a, const std::vector<float>& b) {
   check_same(a, b);
   double sq = 0.0;
+  size_t n = 0;
   for (size_t i = 0; i < a.size(); ++i)
-    if (i % 4 != 3) {
+    if (i % 4 != 3 && std::isfinite(a[i]) && std::isfinite(b[i])) {
       const double d = double(a[i]) - double(b[i]);
       sq += d * d;
+      ++n;
     }
-  return std::sqrt(sq / double(a.size() / 4 * 3));
+  return n ? std::sqrt(sq / double(n)) : 0.0;
 }
 
 double max_abs_rgb(const std::vector<float>& a, const std::vector<float>& b) {
   check_same(a, b);
   double mx = 0.0;
   for (size_t i = 0; i < a.size(); ++i)
-    if (i % 4 != 3) mx = std::max(mx, std::abs(double(a[i]) - double(b[i])));
+    if (i % 4 != 3 && std::isfinite(a[i]) && std::isfinite(b[i])) mx = std::max(mx, std::abs(double(a[i]) - double(b[i])));
   return mx;
+}
+
+uint64_t count_nonfinite_rgb(const std::vector<float>& a, const std::vector<float>& b) {
+  check_same(a, b);
+  uint64_t count = 0;
+  for (size_t p = 0; p < a.size(); p += 4) {
+    bool bad = false;
+    for (size_t c = 0; c < 3; ++c) bad = bad || !std::isfinite(a[p + c]) || !std::isfinite(b[p + c]);
+    count += bad ? 1 : 0;
+  }
+  return count;
 }
 
 double rms_rgb(const std::vector<float>& a) {

@@ -11,12 +11,16 @@
 
 namespace skyglass::bench {
 
-/// Root mean square of a - b over the RGB channels of RGBA floats.
+/// Root mean square of a - b over the RGB channels of RGBA floats. Values where
+/// either image is not finite (inf, NaN) are left out: count them with
+/// count_nonfinite_rgb so that they are reported rather than poisoning the mean.
 double rmse_rgb(const std::vector<float>& a, const std::vector<float>& b);
-/// Largest |a - b| over the RGB channels of RGBA floats.
+/// Largest |a - b| over the finite RGB values of RGBA floats.
 double max_abs_rgb(const std::vector<float>& a, const std::vector<float>& b);
-/// Root mean square of the RGB channels of RGBA floats.
+/// Root mean square of the finite RGB values of RGBA floats.
 double rms_rgb(const std::vector<float>& a);
+/// Pixels with an RGB value that is not finite in `a` or in `b`.
+uint64_t count_nonfinite_rgb(const std::vector<float>& a, const std::vector<float>& b);
 /// 10 log10(255^2 / MSE) over the RGB channels of RGBA8 images; +inf when identical.
 double psnr_rgb8(const std::vector<uint8_t>& a, const std::vector<uint8_t>& b);
 /// Mean SSIM of two width x height RGBA8 images (1 when identical). Images

@@ -70,7 +70,8 @@ std::string quality_usage() {
          "                        (default bench-quality)\n"
          "  --diff-gain G         difference images show |technique - reference| x G in 8-bit (default 4)\n"
          "  --warmup N            frames rendered before the measured one (default 1)\n"
-         "PSNR is infinite when the tonemapped images are identical.\n";
+         "PSNR is infinite when the tonemapped images are identical. HDR errors leave out the pixels where\n"
+         "either image is not finite (inf / NaN); nonfinite_px counts them.\n";
 }
 
 int run_quality(const std::vector<std::string>& args) {
@@ -91,13 +92,13 @@ int run_quality(const std::vector<std::string>& args) {
                {"resolution: " + std::to_string(sw.width) + "x" + std::to_string(sw.height),
                 "lighting: " + o.lighting,
                 "method: error against the reference technique of the same view; RMSE / max in linear HDR "
-                "(rel: divided by the reference's RMS); PSNR and SSIM (Wang et al. 2004, 11x11 Gaussian, "
+                "(rel: divided by the reference's RMS; non-finite pixels left out and counted); PSNR and SSIM (Wang et al. 2004, 11x11 Gaussian, "
                 "mean over RGB) of the renderer's tonemapped 8-bit output",
                 "images: " + o.out_dir.string() + " (difference x" + cell("%g", o.diff_gain) + ")"});
   const auto start = std::chrono::steady_clock::now();
 
   ResultTable table({"scene", "view", "technique", "sky_path", "lighting", "width", "height", "rmse", "rmse_rel",
-                     "max_abs", "max_abs_rel", "psnr_db", "ssim", "diff_png"},
+                     "max_abs", "max_abs_rel", "psnr_db", "ssim", "nonfinite_px", "diff_png"},
                     sw.csv);
   renderer::Renderer r(ctx);
   for (const SweepScene& sc : scenes) {
@@ -122,7 +123,8 @@ int run_quality(const std::vector<std::string>& args) {
           table.add({sc.name, view_name, technique, sky_path, o.lighting, std::to_string(sw.width),
                      std::to_string(sw.height), cell("%.4g", rmse), cell("%.4g", rmse / ref_rms), cell("%.4g", mx),
                      cell("%.4g", mx / ref_rms), std::isinf(psnr) ? "inf" : cell("%.2f", psnr),
-                     cell("%.5f", ssim_rgb8(f.width, f.height, f.ldr, ref.ldr)), stem + "-diff.png"});
+                     cell("%.5f", ssim_rgb8(f.width, f.height, f.ldr, ref.ldr)),
+                     std::to_string(count_nonfinite_rgb(f.radiance, ref.radiance)), stem + "-diff.png"});
         }
       }
     }

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <random>
 
 namespace skyglass::bench {
@@ -78,6 +79,17 @@ TEST(ImageMetricsTest, UniformOffsetGivesTextbookFigures) {
   EXPECT_NEAR(rmse_rgb(x, y), std::sqrt(((n - 1) * 0.25 + 9.0) / n), 1e-9);
   EXPECT_NEAR(max_abs_rgb(x, y), 3.0, 1e-9);
   EXPECT_NEAR(rms_rgb(x), 1.0, 1e-9);
+}
+
+TEST(ImageMetricsTest, NonFiniteValuesAreCountedNotAveraged) {
+  std::vector<float> x(4 * 4, 1.0f), y(4 * 4, 2.0f);
+  x[1] = std::numeric_limits<float>::infinity();  // pixel 0
+  y[6] = std::numeric_limits<float>::quiet_NaN();  // pixel 1
+  y[7] = std::numeric_limits<float>::quiet_NaN();  // alpha: ignored
+  EXPECT_EQ(count_nonfinite_rgb(x, y), 2u);
+  EXPECT_NEAR(rmse_rgb(x, y), 1.0, 1e-12);  // the 10 finite RGB pairs all differ by 1
+  EXPECT_NEAR(max_abs_rgb(x, y), 1.0, 1e-12);
+  EXPECT_TRUE(std::isfinite(rms_rgb(x)));
 }
 
 TEST(ImageMetricsTest, DegradationsLowerSsimInOrderOfStrength) {

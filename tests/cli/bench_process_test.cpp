@@ -181,9 +181,9 @@ TEST(BenchProcessTest, QualitySmokeRunMeasuresErrorsAndWritesDifferenceImages) {
   expect_header(r.output, "64x36");
   std::vector<std::string> header;
   const auto md = markdown_rows(r.output, "teapots"), rows = csv_rows(csv, header);
-  ASSERT_EQ(header.size(), 14u);
+  ASSERT_EQ(header.size(), 15u);
   ASSERT_EQ(md.size(), 2u) << r.output;
-  expect_same_table(md, rows, 14);
+  expect_same_table(md, rows, 15);
   for (const auto& c : md) {
     // rmse, rmse_rel, max_abs, max_abs_rel, psnr_db, ssim: WBOIT and sorted-by-object
     // forward blending both differ from the exact reference somewhere.
@@ -194,7 +194,8 @@ TEST(BenchProcessTest, QualitySmokeRunMeasuresErrorsAndWritesDifferenceImages) {
     EXPECT_LE(number(c[7]), number(c[9])) << "RMSE <= max";
     EXPECT_LE(number(c[12]), 1.0) << "SSIM";
     uint32_t w = 0, h = 0;
-    const std::vector<uint8_t> diff = io::read_png(dir / "images" / c[13], w, h);
+    EXPECT_GE(number(c[13]), 0.0) << "non-finite pixels";
+    const std::vector<uint8_t> diff = io::read_png(dir / "images" / c[14], w, h);
     EXPECT_EQ(w, 64u);
     EXPECT_EQ(h, 36u);
     EXPECT_TRUE(fs::exists(dir / "images" / ("teapots-front-" + c[2] + ".png")));
