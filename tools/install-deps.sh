@@ -6,6 +6,8 @@
 # libFuzzer's runtime is only a Recommends of clang-14, so it is named here.
 # xauth: xvfb-run (the windowed sample tests) needs it, and it is only a
 # Recommends of xvfb.
+# python3-matplotlib: tools/plot_bench.py draws the benchmark plots of docs/RESULTS.md
+# (Debian's /usr/bin/python3, where the package installs).
 set -euo pipefail
 
 packages=(
@@ -14,7 +16,7 @@ packages=(
   glslang-tools glslang-dev spirv-tools
   libglm-dev libtinygltf-dev libopenexr-dev libglfw3-dev libstb-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  graphviz xvfb xauth
+  graphviz xvfb xauth python3-matplotlib
   clang-14 libclang-rt-14-dev
 )
 
