@@ -58,7 +58,7 @@ renderer::FrameSettings scene_settings(const scene::SceneFile& file, uint32_t wi
 namespace skyglass::bench {
 
 const std::vector<std::string>& default_techniques() {
-  static const std::vector<std::string> names = {"forward", "wboit", "linked-list", "reference"};
+  static const std::vector<std::string> names = {"forward", "wboit", "linked-list", "inferred", "reference"};
   return names;
 }
 
@@ -69,7 +69,7 @@ void check_techniques(const std::vector<std::string>& names) {
 }
 
 const std::vector<std::string>& sky_paths() {
-  static const std::vector<std::string> names = {"full"};
+  static const std::vector<std::string> names = {"full", "fast"};
   return names;
 }
 
@@ -78,7 +78,9 @@ renderer::FrameSettings with_variant(renderer::FrameSettings s, const std::strin
   const std::optional<passes::TransparencyTechnique> t = passes::parse_technique(technique);
   if (!t) throw UsageError("unknown technique '" + technique + "'");
   s.transparency.technique = *t;
-  if (sky_path != "full") throw UsageError("unknown sky path '" + sky_path + "' (known: full)");
+  if (sky_path != "full" && sky_path != "fast")
+    throw UsageError("unknown sky path '" + sky_path + "' (known: full, fast)");
+  s.sky_path = sky_path == "fast" ? renderer::SkyPath::Fast : renderer::SkyPath::Full;
   return s;
 }
 

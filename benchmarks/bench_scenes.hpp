@@ -59,7 +59,7 @@ struct SceneSweep {
   std::vector<std::string> scenes{"village", "traffic", "teapots"};
   std::vector<std::string> views;  ///< empty: every view
   std::vector<std::string> techniques = default_techniques();
-  std::vector<std::string> sky_paths = bench::sky_paths();
+  std::vector<std::string> sky_paths = {"full"};  // --sky-paths full,fast adds the fast path
   std::filesystem::path scene_dir = default_scene_dir();
   std::string csv;
 

@@ -30,6 +30,7 @@ Options parse(const std::vector<std::string>& args) {
   o.sweep.scenes = {"village"};
   o.sweep.views = {"overview", "street_north"};
   o.sweep.techniques = {"linked-list"};
+  o.sweep.sky_paths = bench::sky_paths();  // the trade table compares the full and the fast sky path
   o.matrix.orders = {"1", "2", "4"};
   o.matrix.sizes = {"half", "default"};
   for (size_t i = 0; i < args.size(); ++i) {
