@@ -118,9 +118,12 @@ int run_trade(const std::vector<std::string>& args) {
     if (ord != "adaptive" && ord != "preset" && to_uint("--orders", ord) > most) most = to_uint("--orders", ord);
   finest_orders = most > 0 ? std::to_string(most) : m.orders.front();
   std::vector<Case> cases;
+  // One reference for the whole table: the finest tables on the first sky path
+  // (full). The fast path's rows, its finest tables included, are errors against it.
   for (const std::string& sky_path : sw.sky_paths) {
     cases.push_back({finest_size, "fp32", finest_orders, sky_path,
-                     lut_settings_for(m, m.presets.front(), finest_size, "fp32", finest_orders), true});
+                     lut_settings_for(m, m.presets.front(), finest_size, "fp32", finest_orders),
+                     sky_path == sw.sky_paths.front()});
     for (const std::string& size : m.sizes)
       for (const std::string& format : m.formats)
         for (const std::string& orders : m.orders) {

@@ -210,7 +210,7 @@ TEST(BenchProcessTest, TradeSmokeRunMeasuresAgainstTheFinestSetting) {
   const ProcessResult r = run_process(SKYGLASS_BENCH_EXECUTABLE,
                                       "trade --width 64 --height 36 --scene traffic --views road_ahead,windshield "
                                       "--base 4,8,4,2 --sizes half,default --formats fp16 --orders 1 --pass-frames 1 "
-                                      "--csv " + csv.string(),
+                                      "--sky-paths full,fast --csv " + csv.string(),
                                       dir / "log.txt");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   expect_header(r.output, "64x36");
@@ -218,17 +218,20 @@ TEST(BenchProcessTest, TradeSmokeRunMeasuresAgainstTheFinestSetting) {
   const auto rows = csv_rows(csv, header);
   ASSERT_EQ(header.size(), 13u);
   EXPECT_EQ(header[11], "rmse_rel_road_ahead");
-  // The finest (default fp32, 1 order) first, then half fp16 and default fp16.
-  ASSERT_EQ(rows.size(), 3u) << r.output;
+  // The finest (default fp32, 1 order) first, then half fp16 and default fp16;
+  // then the same three tables on the fast sky path, against the same reference.
+  ASSERT_EQ(rows.size(), 6u) << r.output;
   EXPECT_EQ(rows[0][0], "default (reference)");
   EXPECT_EQ(rows[0][1], "4x8x4x2");
   EXPECT_EQ(rows[1][1], "2x4x2x2");
   std::vector<std::vector<std::string>> md = markdown_rows(r.output, "half");
   for (const auto& m : markdown_rows(r.output, "default")) md.push_back(m);
   for (const auto& m : markdown_rows(r.output, "default (reference)")) md.insert(md.begin(), m);
-  expect_same_table(md, {rows[0], rows[1], rows[2]}, 13);
-  for (size_t row = 0; row < rows.size(); ++row) {
+  // Markdown rows in the order collected: the reference, the "half" rows, the "default" rows.
+  expect_same_table(md, {rows[0], rows[1], rows[4], rows[2], rows[3], rows[5]}, 13);
+  for (size_t row = 0; row < 3; ++row) {
     const auto& c = rows[row];
+    EXPECT_EQ(c[5], "full");
     for (size_t i = 6; i <= 8; ++i) {  // precompute ms, lighting ms, MiB
       const double v = number(c[i]);
       EXPECT_TRUE(std::isfinite(v) && v > 0.0) << header[i] << " = " << c[i];
@@ -244,6 +247,16 @@ TEST(BenchProcessTest, TradeSmokeRunMeasuresAgainstTheFinestSetting) {
     }
   }
   EXPECT_LT(number(rows[1][8]), number(rows[2][8])) << "half tables take less memory";
+  for (size_t row = 3; row < 6; ++row) {
+    const auto& c = rows[row];
+    EXPECT_EQ(c[5], "fast");
+    EXPECT_EQ(c[1], rows[row - 3][1]) << "the fast rows repeat the full rows' tables";
+    for (size_t i = 6; i <= 8; ++i) EXPECT_GT(number(c[i]), 0.0) << header[i];
+    // The sky grid queries the shared tables: the fast path's finest tables are the reference's.
+    EXPECT_EQ(number(c[9]), number(rows[row - 3][9])) << header[9];
+    // Its images are the per-frame LUTs' approximation: never exactly the reference.
+    for (size_t i = 11; i <= 12; ++i) EXPECT_GT(number(c[i]), 0.0) << header[i] << " of fast " << c[0];
+  }
   fs::remove_all(dir);
 }
 
