@@ -4,6 +4,7 @@
 #include "engine/core/context.hpp"
 #include "shaders/shared/gpu_types.hpp"
 #include "shaders/shared/lighting_types.hpp"
+#include "passes/atmosphere/frame_blocks.hpp"
 #include "passes/transparency/make_transparency.hpp"
 
 #include <algorithm>
@@ -42,7 +43,8 @@ Renderer::Renderer(core::Context& ctx)
                   "camera"),
       lighting_ubo_(ctx, sizeof(gpu::PlainLightingUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
                     core::MemoryUsage::Upload, "lighting"),
-      atmospheric_lighting_ubo_(ctx, sizeof(gpu::AtmosphericLightingUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
+      atmospheric_lighting_ubo_(ctx, sizeof(gpu::AtmosphericLightingUniforms),
+                                VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT | passes::k_atmosphere_frame_block_usage,
                                 core::MemoryUsage::Upload, "atmospheric_lighting") {}
 
 void Renderer::configure_atmosphere(const FrameSettings& s) {

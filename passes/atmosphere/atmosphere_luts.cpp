@@ -2,6 +2,7 @@
 
 #include "engine/atmosphere/gpu_uniforms.hpp"
 #include "engine/core/context.hpp"
+#include "passes/atmosphere/frame_blocks.hpp"
 
 #include <cstring>
 #include <stdexcept>
@@ -19,8 +20,8 @@ AtmosphereLuts::AtmosphereLuts(core::Context& ctx)
       linear_(ctx, VK_FILTER_LINEAR, VK_FILTER_LINEAR, VK_SAMPLER_MIPMAP_MODE_NEAREST,
               VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE, VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE,
               VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE, 0.0f),
-      uniforms_(ctx, sizeof(gpu::AtmosphereUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, core::MemoryUsage::Upload,
-                k_uniforms_name),
+      uniforms_(ctx, sizeof(gpu::AtmosphereUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT | k_atmosphere_frame_block_usage,
+                core::MemoryUsage::Upload, k_uniforms_name),
       transmittance_(ctx),
       direct_irradiance_(ctx),
       single_scattering_(ctx),

@@ -1,6 +1,7 @@
 #include "passes/transparency/inferred_transparency.hpp"
 
 #include "engine/core/image.hpp"
+#include "passes/atmosphere/frame_blocks.hpp"
 #include "passes/deferred_lighting_pass.hpp"
 #include "passes/gbuffer_pass.hpp"
 #include "passes/render_target.hpp"
@@ -49,11 +50,12 @@ std::vector<core::DescriptorBinding> material_bindings() {
 }
 
 std::vector<core::DescriptorBinding> lighting_bindings(bool atmosphere) {
-  std::vector<core::DescriptorBinding> b{{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, k_fragment},
-                                         {1, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, k_fragment}};
+  std::vector<core::DescriptorBinding> b{
+      {0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, k_fragment},
+      {1, atmosphere ? k_atmosphere_frame_block_descriptor : VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, k_fragment}};
   for (uint32_t i = 2; i <= 7; ++i) b.push_back({i, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, k_fragment});
   if (atmosphere) {
-    b.push_back({8, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, k_fragment});
+    b.push_back({8, k_atmosphere_frame_block_descriptor, k_fragment});
     for (uint32_t i = 9; i <= 12; ++i) b.push_back({i, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, k_fragment});
   }
   return b;
@@ -215,9 +217,11 @@ rg::ImageHandle InferredTransparency::add(rg::RenderGraph& graph, const Transpar
         d.in.width = lw;
         d.in.height = lh;
         d.in.camera = b.read(in.camera, rg::Access::UniformBuffer, rg::Stage::Fragment);
-        d.in.lighting = b.read(in.lighting, rg::Access::UniformBuffer, rg::Stage::Fragment);
+        d.in.lighting = b.read(in.lighting,
+                               in.atmosphere ? k_atmosphere_frame_block_access : rg::Access::UniformBuffer,
+                               rg::Stage::Fragment);
         if (in.atmosphere) {
-          d.in.luts.uniforms = b.read(in.luts.uniforms, rg::Access::UniformBuffer, rg::Stage::Fragment);
+          d.in.luts.uniforms = b.read(in.luts.uniforms, k_atmosphere_frame_block_access, rg::Stage::Fragment);
           d.in.luts.transmittance = b.read(in.luts.transmittance, rg::Access::Sampled, rg::Stage::Fragment);
           d.in.luts.scattering = b.read(in.luts.scattering, rg::Access::Sampled, rg::Stage::Fragment);
           d.in.luts.single_mie = b.read(in.luts.single_mie, rg::Access::Sampled, rg::Stage::Fragment);

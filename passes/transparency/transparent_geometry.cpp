@@ -3,6 +3,7 @@
 #include "engine/core/buffer.hpp"
 #include "engine/core/context.hpp"
 #include "engine/core/image.hpp"
+#include "passes/atmosphere/frame_blocks.hpp"
 #include "passes/gbuffer_pass.hpp"
 #include "passes/draw_constants.hpp"
 #include "passes/render_target.hpp"
@@ -23,9 +24,9 @@ std::vector<core::DescriptorBinding> bindings(bool atmosphere, const std::vector
       {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, k_fragment}};
   for (uint32_t slot = 0; slot < DrawItem::k_texture_slots; ++slot)
     b.push_back({GbufferPass::k_first_texture_binding + slot, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, k_fragment});
-  b.push_back({7, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, k_fragment});
+  b.push_back({7, atmosphere ? k_atmosphere_frame_block_descriptor : VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, k_fragment});
   if (atmosphere) {
-    b.push_back({8, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, k_fragment});
+    b.push_back({8, k_atmosphere_frame_block_descriptor, k_fragment});
     for (uint32_t i = 9; i <= 12; ++i) b.push_back({i, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, k_fragment});
   }
   b.insert(b.end(), extra.begin(), extra.end());
@@ -66,9 +67,10 @@ TransparencyInputs TransparentGeometry::declare(rg::PassBuilder& b, const Transp
   d.vertices = b.read(in.vertices, rg::Access::VertexBuffer);
   d.indices = b.read(in.indices, rg::Access::IndexBuffer);
   d.materials = b.read(in.materials, rg::Access::StorageBufferRead, rg::Stage::Fragment);
-  d.lighting = b.read(in.lighting, rg::Access::UniformBuffer, rg::Stage::Fragment);
+  d.lighting = b.read(in.lighting, in.atmosphere ? k_atmosphere_frame_block_access : rg::Access::UniformBuffer,
+                      rg::Stage::Fragment);
   if (in.atmosphere) {
-    d.luts.uniforms = b.read(in.luts.uniforms, rg::Access::UniformBuffer, rg::Stage::Fragment);
+    d.luts.uniforms = b.read(in.luts.uniforms, k_atmosphere_frame_block_access, rg::Stage::Fragment);
     d.luts.transmittance = b.read(in.luts.transmittance, rg::Access::Sampled, rg::Stage::Fragment);
     if (in.fast_sky.valid()) {
       d.fast_sky.aerial_inscatter = b.read(in.fast_sky.aerial_inscatter, rg::Access::Sampled, rg::Stage::Fragment);

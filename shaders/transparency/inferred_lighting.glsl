@@ -22,9 +22,9 @@ layout(set = 0, binding = 6) uniform usampler2D gbuffer_dsf;
 layout(set = 0, binding = 7) uniform sampler2D gbuffer_depth;
 
 #ifdef TRANSPARENCY_ATMOSPHERE
-#include "shared/atmosphere_types.h"
-layout(set = 0, binding = 1) uniform Lighting { AtmosphericLightingUniforms lighting; };
-layout(std140, set = 0, binding = 8) uniform AtmosphereBlock { AtmosphereUniforms atmosphere; };
+#define ATMOSPHERE_LIGHTING_BINDING 1
+#define ATMOSPHERE_UNIFORMS_BINDING 8
+#include "atmosphere/frame_blocks.glsl"
 layout(set = 0, binding = 9) uniform sampler2D transmittance_lut;
 layout(set = 0, binding = 10) uniform sampler3D scattering_lut;
 layout(set = 0, binding = 11) uniform sampler3D single_mie_lut;

@@ -10,8 +10,8 @@
 // ATMOSPHERE_FAST_SKY for its fast sky path (aerial perspective from the froxel
 // volume, atmosphere/aerial_perspective.glsl). Bindings (set 0):
 //   0 CameraUniforms (vertex + fragment)   1 MaterialData[]   2..6 material textures
-//   7 PlainLightingUniforms or AtmosphericLightingUniforms
-//   8 AtmosphereUniforms, 9 transmittance, 10 scattering, 11 single Mie, 12 irradiance (atmosphere only;
+//   7 PlainLightingUniforms (uniform) or AtmosphericLightingUniforms (storage, atmosphere/frame_blocks.glsl)
+//   8 AtmosphereUniforms (storage), 9 transmittance, 10 scattering, 11 single Mie, 12 irradiance (atmosphere only;
 //     the fast sky path binds the froxels' in-scatter at 10 and transmittance at 11 instead)
 //   13 and up: the technique's own.
 #ifndef SKYGLASS_TRANSPARENT_SURFACE_GLSL
@@ -32,9 +32,9 @@ layout(set = 0, binding = 6) uniform sampler2D emissive_texture;
 layout(push_constant) uniform Push { DrawConstants draw; };
 
 #ifdef TRANSPARENCY_ATMOSPHERE
-#include "shared/atmosphere_types.h"
-layout(set = 0, binding = 7) uniform Lighting { AtmosphericLightingUniforms lighting; };
-layout(std140, set = 0, binding = 8) uniform AtmosphereBlock { AtmosphereUniforms atmosphere; };
+#define ATMOSPHERE_LIGHTING_BINDING 7
+#define ATMOSPHERE_UNIFORMS_BINDING 8
+#include "atmosphere/frame_blocks.glsl"
 layout(set = 0, binding = 9) uniform sampler2D transmittance_lut;
 #ifdef ATMOSPHERE_FAST_SKY
 layout(set = 0, binding = 10) uniform sampler3D aerial_inscatter_lut;
