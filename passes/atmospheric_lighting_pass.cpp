@@ -3,6 +3,7 @@
 #include "engine/core/buffer.hpp"
 #include "engine/core/context.hpp"
 #include "engine/core/image.hpp"
+#include "passes/atmosphere/frame_blocks.hpp"
 #include "passes/render_target.hpp"
 #include "rendergraph/executor/pass_context.hpp"
 
@@ -11,10 +12,11 @@
 namespace skyglass::passes {
 namespace {
 
-// 0..2 uniforms, 3..7 G-buffer, 8..11 LUTs; the fast path adds 12 sky view, 13..14 froxels.
+// 0 camera, 1..2 the atmosphere frame blocks, 3..7 G-buffer, 8..11 LUTs; the fast
+// path adds 12 sky view, 13..14 froxels.
 std::vector<core::DescriptorBinding> bindings(bool fast) {
-  std::vector<core::DescriptorBinding> b;
-  for (uint32_t i = 0; i < 3; ++i) b.push_back({i, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_FRAGMENT_BIT});
+  std::vector<core::DescriptorBinding> b{{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_FRAGMENT_BIT}};
+  for (uint32_t i = 1; i < 3; ++i) b.push_back({i, k_atmosphere_frame_block_descriptor, VK_SHADER_STAGE_FRAGMENT_BIT});
   for (uint32_t i = 3; i < (fast ? 15u : 12u); ++i)
     b.push_back({i, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT});
   return b;
@@ -57,9 +59,9 @@ LightingOutputs AtmosphericLightingPass::add(rg::RenderGraph& graph, const Gbuff
         d.height = height;
         d.lut_sampler = lut_sampler;
         d.camera = b.read(camera, rg::Access::UniformBuffer, rg::Stage::Fragment);
-        d.lighting = b.read(lighting, rg::Access::UniformBuffer, rg::Stage::Fragment);
+        d.lighting = b.read(lighting, k_atmosphere_frame_block_access, rg::Stage::Fragment);
         d.luts = luts;
-        d.luts.uniforms = b.read(luts.uniforms, rg::Access::UniformBuffer, rg::Stage::Fragment);
+        d.luts.uniforms = b.read(luts.uniforms, k_atmosphere_frame_block_access, rg::Stage::Fragment);
         d.luts.transmittance = b.read(luts.transmittance, rg::Access::Sampled, rg::Stage::Fragment);
         d.luts.scattering = b.read(luts.scattering, rg::Access::Sampled, rg::Stage::Fragment);
         d.luts.single_mie = b.read(luts.single_mie, rg::Access::Sampled, rg::Stage::Fragment);

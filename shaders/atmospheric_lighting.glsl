@@ -12,12 +12,12 @@
 // volume instead of evaluating the 4D tables per pixel.
 #include "shared/gpu_types.h"
 #include "shared/lighting_types.h"
-#include "shared/atmosphere_types.h"
 #include "common/brdf.glsl"
 
 layout(set = 0, binding = 0) uniform Camera { CameraUniforms camera; };
-layout(set = 0, binding = 1) uniform Lighting { AtmosphericLightingUniforms lighting; };
-layout(std140, set = 0, binding = 2) uniform AtmosphereBlock { AtmosphereUniforms atmosphere; };
+#define ATMOSPHERE_LIGHTING_BINDING 1
+#define ATMOSPHERE_UNIFORMS_BINDING 2
+#include "atmosphere/frame_blocks.glsl"
 layout(set = 0, binding = 3) uniform sampler2D gbuffer_albedo;
 layout(set = 0, binding = 4) uniform sampler2D gbuffer_normal;
 layout(set = 0, binding = 5) uniform sampler2D gbuffer_material;

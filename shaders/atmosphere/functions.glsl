@@ -3,6 +3,7 @@
 //   #extension GL_GOOGLE_include_directive : require
 //   #include "shared/atmosphere_types.h"
 //   layout(std140, set = S, binding = B) uniform AtmosphereBlock { AtmosphereUniforms atmosphere; };
+//   (a fragment shader: a readonly buffer instead, atmosphere/frame_blocks.glsl says why)
 // and bind the four tables the precomputation made (AtmosphereLuts):
 //   sampler2D transmittance (RGBA32F optical depth), sampler3D scattering and sampler3D single_mie
 //   (RGBA16F or RGBA32F), sampler2D irradiance (RGBA32F); all linear filtering,
