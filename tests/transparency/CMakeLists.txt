@@ -1,7 +1,7 @@
 # Transparency techniques (issue 5).
-add_executable(transparency_unit_tests pool_sizer_test.cpp)
+add_executable(transparency_unit_tests pool_sizer_test.cpp frame_blocks_spirv_test.cpp)
 skyglass_warnings(transparency_unit_tests)
-target_link_libraries(transparency_unit_tests PRIVATE skyglass_transparency_passes GTest::gtest_main)
+target_link_libraries(transparency_unit_tests PRIVATE skyglass_transparency_passes skyglass_shaders GTest::gtest_main)
 gtest_discover_tests(transparency_unit_tests TEST_PREFIX "transparency.")
 
 # On lavapipe with validation and synchronization validation on.
