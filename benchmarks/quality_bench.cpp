@@ -17,8 +17,8 @@ namespace {
 
 struct Options {
   SceneSweep sweep;
-  // Plain: the techniques differ in how they composite, not in how they shade,
-  // and on lavapipe atmosphere-lit BLEND draws cost seconds per frame.
+  // Plain by default: the techniques differ in how they composite, not in how
+  // they shade (every technique shares transparent_surface.glsl).
   std::string lighting = "plain";
   std::filesystem::path out_dir = "bench-quality";
   double diff_gain = 4.0;

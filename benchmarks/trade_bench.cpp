@@ -152,8 +152,8 @@ int run_trade(const std::vector<std::string>& args) {
   const std::vector<glm::vec4> grid = sky_grid();
   passes::atmosphere::SkyQueryNode query(ctx);
   renderer::Renderer r(ctx);
-  // Opaque draws only: the table measures the atmosphere's knobs, and on
-  // lavapipe atmosphere-lit BLEND draws cost seconds and ~100 MB per frame.
+  // Opaque draws only: the table measures the atmosphere's knobs, not the
+  // transparency technique.
   r.load_scene(without_blend_draws(sc.file.scene));
   const renderer::FrameSettings base = scene_settings(sc.file, sw.width, sw.height, true);
 
