@@ -12,9 +12,9 @@
 #include <gtest/gtest.h>
 #include <glm/gtc/matrix_transform.hpp>
 
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
-#include <regex>
 #include <string>
 
 namespace skyglass {
@@ -40,8 +40,21 @@ class MemoryExhaustionTest : public test::VulkanTest {
   }
 };
 
-// "allocating 4.0 MiB (4194304 bytes) for 'gbuffer.albedo' exceeds ..."
-const std::regex k_names_resource_and_size(R"(allocating [0-9.]+ [KMG]?i?B \(([0-9]+) bytes\) for '[^']+' exceeds)");
+// From "allocating 16.0 MiB (16777216 bytes) for 'readback.radiance' exceeds ...":
+// the byte count, when the message also names a resource; 0 otherwise. (No
+// std::regex: GCC 12's regex trips -Wmaybe-uninitialized in the ASan build.)
+uint64_t bytes_asked_for_named_resource(const std::string& message) {
+  const size_t open = message.find("allocating ");
+  const size_t bytes = message.find(" bytes) for '", open);
+  if (open == std::string::npos || bytes == std::string::npos) return 0;
+  const size_t name_end = message.find("' exceeds", bytes + 13);
+  if (name_end == std::string::npos || name_end == bytes + 13) return 0;  // no name between the quotes
+  const size_t digits = message.rfind('(', bytes);
+  if (digits == std::string::npos || digits < open) return 0;
+  const std::string number = message.substr(digits + 1, bytes - digits - 1);
+  if (number.empty() || number.find_first_not_of("0123456789") != std::string::npos) return 0;
+  return std::stoull(number);
+}
 
 bool same_pixels(const std::vector<float>& a, const std::vector<float>& b) {
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(float)) == 0;
@@ -63,9 +76,7 @@ TEST_F(MemoryExhaustionTest, OverBudgetFrameFailsWithItsResourceAndTheRendererSt
   } catch (const core::OutOfBudget& e) {
     const std::string message = e.what();
     std::printf("refused: %s\n", message.c_str());
-    std::smatch m;
-    ASSERT_TRUE(std::regex_search(message, m, k_names_resource_and_size)) << message;
-    EXPECT_GT(std::stoull(m[1].str()), 0u) << message;
+    EXPECT_GE(bytes_asked_for_named_resource(message), 16ull * 1024 * 1024) << message;
     EXPECT_NE(message.find("budget"), std::string::npos) << message;
   }
   // Whatever the failed frame allocated was given back.
