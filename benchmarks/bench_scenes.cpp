@@ -116,7 +116,7 @@ std::string SceneSweep::usage() {
          "  --scenes LIST         village,traffic,teapots (default all three)\n"
          "  --views LIST          view names (default all; names of other scenes are skipped)\n"
          "  --techniques LIST     transparency techniques (default " + techniques_list + ")\n"
-         "  --sky-paths LIST      per-frame sky paths (default " + paths + ")\n"
+         "  --sky-paths LIST      per-frame sky paths of the atmosphere rows (default full; known " + paths + ")\n"
          "  --scene-dir DIR       the generated scene files (default " + default_scene_dir().string() + ")\n"
          "  --csv FILE            also write the table as CSV\n";
 }

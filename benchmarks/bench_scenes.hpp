@@ -41,8 +41,8 @@ namespace skyglass::bench {
 const std::vector<std::string>& default_techniques();
 /// UsageError unless parse_technique knows every name.
 void check_techniques(const std::vector<std::string>& names);
-/// The per-frame sky paths. Only "full" exists today; a new path is one more
-/// name here and its case in apply_sky_path().
+/// The per-frame sky paths the benchmarks know (full, fast); a new path is one
+/// more name here and its case in with_variant().
 const std::vector<std::string>& sky_paths();
 /// `s` with technique `technique` and sky path `sky_path`.
 renderer::FrameSettings with_variant(renderer::FrameSettings s, const std::string& technique,

@@ -129,25 +129,33 @@ int run_frames(const std::vector<std::string>& args) {
       // Without BLEND draws every technique renders the same frame: run one.
       const std::vector<std::string> techniques =
           o.opaque_only ? std::vector<std::string>{sw.techniques.front()} : sw.techniques;
-      for (const std::string& technique : techniques)
-        for (const std::string& sky_path : sw.sky_paths) {
-          std::map<std::string, Timing> by_lighting;
-          for (const std::string& lighting : o.lighting) {
-            const renderer::FrameSettings s = with_variant(
-                scene_settings(sc.file, sw.width, sw.height, lighting == "atmosphere"), technique, sky_path);
-            by_lighting[lighting] = time_view(r, view, s, o);
-          }
-          const bool both = by_lighting.count("plain") && by_lighting.count("atmosphere");
-          const std::string ratio =
-              both ? cell("%.3f", by_lighting["atmosphere"].avg_ms / by_lighting["plain"].avg_ms) : "-";
-          for (const std::string& lighting : o.lighting) {
-            const Timing& t = by_lighting[lighting];
-            table.add({sc.name, view_name, o.opaque_only ? "none" : technique, sky_path, lighting, std::to_string(sw.width),
-                       std::to_string(sw.height), std::to_string(o.frames), cell("%.2f", t.avg_ms),
-                       cell("%.2f", t.min_ms), cell("%.2f", t.max_ms), cell("%.3f", 1000.0 / t.avg_ms),
-                       cell("%.3f", 1000.0 / t.max_ms), cell("%.3f", 1000.0 / t.min_ms), ratio, pass_cell(t)});
-          }
+      for (const std::string& technique : techniques) {
+        // Plain lighting has no sky path: time it once per technique and set
+        // each sky path's atmosphere row against it.
+        const bool plain = std::count(o.lighting.begin(), o.lighting.end(), "plain") > 0;
+        const bool atmosphere = std::count(o.lighting.begin(), o.lighting.end(), "atmosphere") > 0;
+        const auto settings = [&](bool atmo, const std::string& sky_path) {
+          return with_variant(scene_settings(sc.file, sw.width, sw.height, atmo), technique, sky_path);
+        };
+        const auto add_row = [&](const Timing& t, const std::string& sky_path, const std::string& lighting,
+                                 const std::string& ratio) {
+          table.add({sc.name, view_name, o.opaque_only ? "none" : technique, sky_path, lighting,
+                     std::to_string(sw.width), std::to_string(sw.height), std::to_string(o.frames),
+                     cell("%.2f", t.avg_ms), cell("%.2f", t.min_ms), cell("%.2f", t.max_ms),
+                     cell("%.3f", 1000.0 / t.avg_ms), cell("%.3f", 1000.0 / t.max_ms), cell("%.3f", 1000.0 / t.min_ms),
+                     ratio, pass_cell(t)});
+        };
+        Timing plain_timing;
+        if (plain) {
+          plain_timing = time_view(r, view, settings(false, sw.sky_paths.front()), o);
+          add_row(plain_timing, "-", "plain", "-");
         }
+        if (atmosphere)
+          for (const std::string& sky_path : sw.sky_paths) {
+            const Timing t = time_view(r, view, settings(true, sky_path), o);
+            add_row(t, sky_path, "atmosphere", plain ? cell("%.3f", t.avg_ms / plain_timing.avg_ms) : "-");
+          }
+      }
     }
   }
   table.finish();

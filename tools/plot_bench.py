@@ -38,14 +38,14 @@ def plot_frames(rows, out, lighting):
             ax.set_title(f"no {mode} rows")
             continue
         views = list(dict.fromkeys(f"{r['scene']}:{r['view']}" for r in sel))
-        techniques = list(dict.fromkeys(f"{r['technique']}" + ("" if r["sky_path"] == "full" else f" ({r['sky_path']})")
+        techniques = list(dict.fromkeys(f"{r['technique']}" + ("" if r["sky_path"] in ("full", "-") else f" ({r['sky_path']})")
                                         for r in sel))
         width = 0.8 / len(techniques)
         for t_index, technique in enumerate(techniques):
             xs, avg, lo, hi = [], [], [], []
             for v_index, view in enumerate(views):
                 for r in sel:
-                    name = r["technique"] + ("" if r["sky_path"] == "full" else f" ({r['sky_path']})")
+                    name = r["technique"] + ("" if r["sky_path"] in ("full", "-") else f" ({r['sky_path']})")
                     if f"{r['scene']}:{r['view']}" == view and name == technique:
                         a, mn, mx = float(r["avg_fps"]), float(r["min_fps"]), float(r["max_fps"])
                         xs.append(v_index + (t_index - (len(techniques) - 1) / 2) * width)

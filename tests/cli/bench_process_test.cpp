@@ -131,7 +131,7 @@ TEST(BenchProcessTest, FramesSmokeRunPrintsTableAndCsv) {
   const fs::path csv = dir / "frames.csv";
   const ProcessResult r = run_process(SKYGLASS_BENCH_EXECUTABLE,
                                       "frames --width 64 --height 36 --warmup 1 --frames 2 --pass-frames 1 "
-                                      "--scenes teapots --views front --techniques wboit,linked-list --csv " +
+                                      "--scenes teapots --views front --techniques wboit,linked-list --sky-paths full,fast --csv " +
                                           csv.string(),
                                       dir / "log.txt");
   ASSERT_EQ(r.exit_code, 0) << r.output;
@@ -141,14 +141,19 @@ TEST(BenchProcessTest, FramesSmokeRunPrintsTableAndCsv) {
   ASSERT_EQ(header.size(), 16u);
   EXPECT_EQ(header[8], "avg_ms");
   EXPECT_EQ(header[14], "atmosphere_over_plain");
-  ASSERT_EQ(md.size(), 2u * 2u) << r.output;  // 2 techniques x plain, atmosphere
+  // 2 techniques x (plain once, atmosphere on each of the 2 sky paths).
+  ASSERT_EQ(md.size(), 2u * 3u) << r.output;
   expect_same_table(md, rows, 16);
+  std::map<std::string, int> rows_per_variant;
   for (const auto& c : md) {
     EXPECT_EQ(c[1], "front");
-    EXPECT_EQ(c[3], "full");
+    const bool plain = c[4] == "plain";
+    ++rows_per_variant[c[2] + "/" + c[4] + "/" + c[3]];
+    EXPECT_EQ(c[3] == "-", plain) << "plain rows have no sky path, atmosphere rows name theirs";
     EXPECT_EQ(c[5] + "x" + c[6], "64x36");
     EXPECT_EQ(c[7], "2");
-    for (size_t i = 8; i <= 14; ++i) {
+    EXPECT_EQ(c[14] == "-", plain) << "the overhead ratio is on the atmosphere rows";
+    for (size_t i = 8; i <= (plain ? 13u : 14u); ++i) {
       const double v = number(c[i]);
       EXPECT_TRUE(std::isfinite(v) && v > 0.0) << header[i] << " in " << c[i];
     }
@@ -166,6 +171,9 @@ TEST(BenchProcessTest, FramesSmokeRunPrintsTableAndCsv) {
     EXPECT_TRUE(passes.count("gbuffer") && passes.count("lighting")) << c[15];
     EXPECT_TRUE(passes.count(c[2] == "wboit" ? "transparency.wboit.accumulate" : "list.insert")) << c[15];
   }
+  for (const char* t : {"wboit", "linked-list"})
+    for (const char* v : {"/plain/-", "/atmosphere/full", "/atmosphere/fast"})
+      EXPECT_EQ(rows_per_variant[std::string(t) + v], 1) << t << v;
   fs::remove_all(dir);
 }
 

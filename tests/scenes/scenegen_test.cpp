@@ -57,7 +57,7 @@ ViewCounts counts(const SceneFile& f, const NamedView& v) {
 
 TEST_F(Scenegen, VillageViewsSpanTheIssueRanges) {
   const SceneFile f = load_scene_file(root_ / "a" / "village.json");
-  ASSERT_EQ(f.views.size(), 13u);
+  ASSERT_EQ(f.views.size(), 14u);
   uint64_t lo_obj = UINT64_MAX, hi_obj = 0, lo_tri = UINT64_MAX, hi_tri = 0;
   for (const NamedView& v : f.views) {
     const ViewCounts c = counts(f, v);
@@ -74,6 +74,8 @@ TEST_F(Scenegen, VillageViewsSpanTheIssueRanges) {
   uint64_t trees = 0;
   for (const SceneObject& o : f.objects) trees += o.name.rfind("forest#", 0) == 0;
   EXPECT_EQ(trees, 400u);
+  // The leaves view looks through the grove of blended trees: BLEND foliage in view.
+  EXPECT_GT(counts(f, f.view("leaves")).blend_draws, 0u);
 }
 
 TEST_F(Scenegen, TrafficViewsAverageTheIssueCounts) {

@@ -73,7 +73,28 @@ TextureDesc chainlink_texture() {
   return t;
 }
 
-void write_tree(const std::filesystem::path& dir) {
+// Leaves for blended foliage: the same crown, but each blob's alpha falls off
+// smoothly from 0.9 at its centre to 0 at its rim, so most covered texels are
+// partially transparent (the paper's "leaves" case: what a technique does with
+// many overlapping soft layers). Colour stays the leaf colour under alpha 0 so
+// filtering does not darken the rims.
+TextureDesc soft_leaf_texture() {
+  TextureDesc t = texture("leaves_soft.png", 128);
+  for (uint32_t y = 0; y < t.height; ++y)
+    for (uint32_t x = 0; x < t.width; ++x) {
+      const float u = (float(x) + 0.5f) / float(t.width) * 2 - 1, v = (float(y) + 0.5f) / float(t.height) * 2 - 1;
+      const float crown = std::clamp((0.9f - (u * u + v * v * 0.8f)) * 4.0f, 0.0f, 1.0f);
+      const float n = hash01(x / 6, y / 6, 7) * 0.6f + hash01(x / 3, y / 3, 11) * 0.4f;
+      const float alpha = 0.9f * crown * std::clamp((n - 0.3f) / 0.35f, 0.0f, 1.0f);
+      const float shade = 0.6f + 0.4f * hash01(x, y, 3);
+      set(t, x, y, glm::vec4(0.2f * shade, 0.45f * shade, 0.12f * shade, alpha));
+    }
+  return t;
+}
+
+// A tree: a trunk and seven leaf cards (six vertical around the axis, one
+// horizontal), 3.6 m wide, with `leaves` on the cards.
+void write_tree(const std::filesystem::path& dir, const char* name, MaterialDesc leaves, TextureDesc leaf) {
   GltfWriter w;
   MeshData trunk;
   trunk.box({-0.15f, 0.0f, -0.15f}, {0.15f, 2.2f, 0.15f});
@@ -87,10 +108,9 @@ void write_tree(const std::filesystem::path& dir) {
     cards.quad(glm::vec3(-d.x, y0, -d.z), glm::vec3(d.x, y0, d.z), glm::vec3(d.x, y1, d.z), glm::vec3(-d.x, y1, -d.z));
   }
   cards.quad({-r, 3.4f, r}, {r, 3.4f, r}, {r, 3.4f, -r}, {-r, 3.4f, -r});
-  MaterialDesc leaves{"leaves", {1, 1, 1, 1}, 0, 0.7f, "MASK", 0.5f, true};
-  leaves.texture = w.add_texture(leaf_texture());
+  leaves.texture = w.add_texture(std::move(leaf));
   w.add_primitive(cards, w.add_material(leaves));
-  w.write(dir, "tree");
+  w.write(dir, name);
 }
 
 // A 4 m fence segment along +X, 1.2 m (picket) or 2 m (chain-link) high.
@@ -118,7 +138,8 @@ void write_pane(const std::filesystem::path& dir, const char* name, float width,
 }  // namespace
 
 void write_procedural_assets(const std::filesystem::path& dir) {
-  write_tree(dir);
+  write_tree(dir, "tree", {"leaves", {1, 1, 1, 1}, 0, 0.7f, "MASK", 0.5f, true}, leaf_texture());
+  write_tree(dir, "tree_blend", {"leaves_soft", {1, 1, 1, 1}, 0, 0.7f, "BLEND", 0.5f, true}, soft_leaf_texture());
   write_fence(dir, "fence_picket", picket_texture(), 1.2f, 2.0f);
   write_fence(dir, "fence_chainlink", chainlink_texture(), 2.0f, 8.0f);
   write_pane(dir, "window", 1.0f, 1.0f, {0.55f, 0.7f, 0.8f, 0.35f});

@@ -3,6 +3,7 @@
 #include "engine/scene/scene.hpp"
 
 #include <cmath>
+#include <iterator>
 #include <map>
 #include <string>
 
@@ -84,6 +85,7 @@ json base_scene(const LayoutInputs& in) {
                  {"crossing", rel(in, a / "KenneyCityBuilder/road-intersection.glb")},
                                   {"milk_truck", rel(in, a / "CesiumMilkTruck/glTF-Binary/CesiumMilkTruck.glb")},
                  {"tree", rel(in, g / "tree.gltf")},
+                 {"tree_blend", rel(in, g / "tree_blend.gltf")},
                  {"fence_picket", rel(in, g / "fence_picket.gltf")},
                  {"fence_chainlink", rel(in, g / "fence_chainlink.gltf")},
                  {"window", rel(in, g / "window.gltf")},
@@ -156,6 +158,12 @@ json village_scene(const LayoutInputs& in) {
   }
   // A chain-link fence along the forest edge (x = 36 m), 40 segments.
   for (int f = 0; f < 40; ++f) inst.push_back(place("fence_chainlink", {36.0f, 0, -80.0f + 4.0f * float(f)}, 90));
+  // A small grove of trees with blended (soft-edged) leaves, away from the
+  // streets: the "leaves" view looks up through it into the sky, the paper's
+  // leaves case (the forest's leaves are alpha-tested, identical in every technique).
+  const glm::vec3 grove[] = {{-30, 0, -36}, {-26.5f, 0, -39}, {-33.5f, 0, -40.5f}, {-29, 0, -44}, {-24, 0, -34.5f},
+                             {-35, 0, -35}};
+  for (size_t t = 0; t < std::size(grove); ++t) inst.push_back(place("tree_blend", grove[t], 37.0f * float(t)));
   s["instances"] = inst;
   s["instance_sets"] = json::array({{{"name", "forest"},
                                      {"model", "tree"},
@@ -177,6 +185,7 @@ json village_scene(const LayoutInputs& in) {
       view("fence_closeup", {33.0f, 1.2f, 0}, {37, 1.0f, 0}, 55, 40),
       view("forest_edge", {30, 1.7f, -20}, {60, 3, 10}, 60, 80),
       view("forest_inside", {70, 1.7f, 0}, {90, 2, 10}, 60, 60),
+      view("leaves", {-29, 1.6f, -28}, {-29.5f, 5.5f, -40}, 60, 120),
       view("backyard", {sx + 2.5f * k_tile, 1.7f, -4.4f * k_tile}, {sx + 2.5f * k_tile, 1.5f, -2.2f * k_tile}, 60, 25),
   });
   s["sun"] = {{"date", "2024-06-21"}, {"time", "10:30"}, {"utc_offset_h", 2}, {"latitude_deg", 48.14}, {"longitude_deg", 11.58}};
