@@ -126,6 +126,21 @@ std::string cell(const char* format, double v) {
   return buf;
 }
 
+bool print_usage_if_asked(const std::vector<std::string>& args, const std::string& usage) {
+  for (const std::string& a : args)
+    if (a == "--help" || a == "-h") {
+      std::cout << usage;
+      return true;
+    }
+  return false;
+}
+
+core::ContextOptions quiet_context_options() {
+  core::ContextOptions o = core::ContextOptions::from_environment();
+  o.verbose = false;
+  return o;
+}
+
 int validation_exit_code(core::Context& ctx) {
   if (ctx.options().validation && (ctx.validation().error_count() > 0 || ctx.validation().warning_count() > 0)) {
     std::cerr << "skyglass-bench: the validation layer reported " << ctx.validation().error_count() << " error(s) and "

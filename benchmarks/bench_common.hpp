@@ -11,6 +11,7 @@
 
 namespace skyglass::core {
 class Context;
+struct ContextOptions;
 }
 
 namespace skyglass::bench {
@@ -59,6 +60,13 @@ class ResultTable {
 
 /// printf-style formatting of one number for a cell ("%.2f" and the like).
 std::string cell(const char* format, double v);
+
+/// Prints `usage` and returns true when `args` holds --help or -h.
+bool print_usage_if_asked(const std::vector<std::string>& args, const std::string& usage);
+
+/// The environment's context options (SKYGLASS_VALIDATION, SKYGLASS_DEVICE)
+/// without the device banner: the output header names the device instead.
+core::ContextOptions quiet_context_options();
 
 /// Exit code of a subcommand: 0, or 3 (with a message) when validation reported messages.
 int validation_exit_code(core::Context& ctx);

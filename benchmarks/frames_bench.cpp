@@ -97,18 +97,12 @@ std::string frames_usage() {
 }
 
 int run_frames(const std::vector<std::string>& args) {
-  for (const std::string& a : args)
-    if (a == "--help" || a == "-h") {
-      std::cout << frames_usage();
-      return 0;
-    }
+  if (print_usage_if_asked(args, frames_usage())) return 0;
   const Options o = parse(args);
   const SceneSweep& sw = o.sweep;
   const std::vector<SweepScene> scenes = load_sweep_scenes(sw);  // bad files fail before Vulkan starts
 
-  core::ContextOptions context_options = core::ContextOptions::from_environment();
-  context_options.verbose = false;
-  core::Context ctx(context_options);
+  core::Context ctx(quiet_context_options());
   print_header("frames", ctx,
                {"resolution: " + std::to_string(sw.width) + "x" + std::to_string(sw.height),
                 std::string("scenes: ") + (o.opaque_only ? "opaque draws only (BLEND draws dropped)" : "as generated"),

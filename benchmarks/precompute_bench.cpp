@@ -51,11 +51,7 @@ std::string precompute_usage() {
 }
 
 int run_precompute(const std::vector<std::string>& args) {
-  for (const std::string& a : args)
-    if (a == "--help" || a == "-h") {
-      std::cout << precompute_usage();
-      return 0;
-    }
+  if (print_usage_if_asked(args, precompute_usage())) return 0;
   const Options o = parse(args);
   const LutMatrix& m = o.matrix;
   // Validate every case before the first (long) one runs.
@@ -70,9 +66,7 @@ int run_precompute(const std::vector<std::string>& args) {
           cases.push_back(r);
         }
 
-  core::ContextOptions context_options = core::ContextOptions::from_environment();
-  context_options.verbose = false;
-  core::Context ctx(context_options);
+  core::Context ctx(quiet_context_options());
   print_header("precompute", ctx,
                {"method: wall clock of each step submitted on its own, fresh executor per case, after a warm-up "
                 "that JITs every pipeline; order >= 2 steps are summed over the orders; adaptive epsilon " +

@@ -75,19 +75,13 @@ std::string quality_usage() {
 }
 
 int run_quality(const std::vector<std::string>& args) {
-  for (const std::string& a : args)
-    if (a == "--help" || a == "-h") {
-      std::cout << quality_usage();
-      return 0;
-    }
+  if (print_usage_if_asked(args, quality_usage())) return 0;
   const Options o = parse(args);
   const SceneSweep& sw = o.sweep;
   const std::vector<SweepScene> scenes = load_sweep_scenes(sw);
   std::filesystem::create_directories(o.out_dir);
 
-  core::ContextOptions context_options = core::ContextOptions::from_environment();
-  context_options.verbose = false;
-  core::Context ctx(context_options);
+  core::Context ctx(quiet_context_options());
   print_header("quality", ctx,
                {"resolution: " + std::to_string(sw.width) + "x" + std::to_string(sw.height),
                 "lighting: " + o.lighting,

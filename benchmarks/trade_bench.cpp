@@ -97,11 +97,7 @@ std::string trade_usage() {
 }
 
 int run_trade(const std::vector<std::string>& args) {
-  for (const std::string& a : args)
-    if (a == "--help" || a == "-h") {
-      std::cout << trade_usage();
-      return 0;
-    }
+  if (print_usage_if_asked(args, trade_usage())) return 0;
   const Options o = parse(args);
   const SceneSweep& sw = o.sweep;
   const LutMatrix& m = o.matrix;
@@ -133,9 +129,7 @@ int run_trade(const std::vector<std::string>& args) {
         }
   }
 
-  core::ContextOptions context_options = core::ContextOptions::from_environment();
-  context_options.verbose = false;
-  core::Context ctx(context_options);
+  core::Context ctx(quiet_context_options());
   print_header("trade", ctx,
                {"resolution: " + std::to_string(sw.width) + "x" + std::to_string(sw.height),
                 "scene: " + sc.name + ", views " + sc.views[0] + " and " + sc.views[1],
