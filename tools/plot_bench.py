@@ -29,24 +29,30 @@ def read(path):
         return list(csv.DictReader(f))
 
 
+def panel_of(r):
+    """One panel per lighting and sky path: 'plain', 'atmosphere', 'atmosphere (fast)'."""
+    if r["lighting"] == "plain" or r["sky_path"] in ("full", "-"):
+        return r["lighting"]
+    return f"{r['lighting']} ({r['sky_path']})"
+
+
 def plot_frames(rows, out, lighting):
-    modes = ["plain", "atmosphere"] if lighting == "both" else [lighting]
+    wanted = ["plain", "atmosphere"] if lighting == "both" else [lighting]
+    modes = list(dict.fromkeys(panel_of(r) for r in rows if r["lighting"] in wanted)) or wanted
     fig, axes = plt.subplots(len(modes), 1, figsize=(14, 4.8 * len(modes)), squeeze=False)
     for ax, mode in zip(axes[:, 0], modes):
-        sel = [r for r in rows if r["lighting"] == mode]
+        sel = [r for r in rows if panel_of(r) == mode]
         if not sel:
             ax.set_title(f"no {mode} rows")
             continue
         views = list(dict.fromkeys(f"{r['scene']}:{r['view']}" for r in sel))
-        techniques = list(dict.fromkeys(f"{r['technique']}" + ("" if r["sky_path"] in ("full", "-") else f" ({r['sky_path']})")
-                                        for r in sel))
+        techniques = list(dict.fromkeys(r["technique"] for r in sel))
         width = 0.8 / len(techniques)
         for t_index, technique in enumerate(techniques):
             xs, avg, lo, hi = [], [], [], []
             for v_index, view in enumerate(views):
                 for r in sel:
-                    name = r["technique"] + ("" if r["sky_path"] in ("full", "-") else f" ({r['sky_path']})")
-                    if f"{r['scene']}:{r['view']}" == view and name == technique:
+                    if f"{r['scene']}:{r['view']}" == view and r["technique"] == technique:
                         a, mn, mx = float(r["avg_fps"]), float(r["min_fps"]), float(r["max_fps"])
                         xs.append(v_index + (t_index - (len(techniques) - 1) / 2) * width)
                         avg.append(a)
@@ -61,7 +67,7 @@ def plot_frames(rows, out, lighting):
         ax.set_xticklabels(views, rotation=45, ha="right", fontsize=8)
         ax.set_ylabel("frames per second (avg, min-max)")
         r0 = sel[0]
-        ax.set_title(f"{mode} lighting, {r0['width']}x{r0['height']}, {r0['frames']} timed frames per bar")
+        ax.set_title(f"{mode}, {r0['width']}x{r0['height']}, {r0['frames']} timed frames per bar")
         ax.legend(fontsize=8, ncol=len(techniques))
         ax.grid(axis="y", which="both", alpha=0.3)
     fig.tight_layout()
