@@ -2,6 +2,8 @@
 // The geometry a geometry pass draws: one entry per draw (transform, index
 // range, material and its textures). Built by the renderer from a loaded
 // scene (one list for OPAQUE + MASK, one for BLEND); passes only read it.
+#include "engine/scene/aabb.hpp"
+
 #include <glm/glm.hpp>
 #include <vulkan/vulkan_core.h>
 
@@ -21,6 +23,8 @@ struct DrawItem {
   bool double_sided = false;   ///< no back-face culling
   /// Centre of the draw's world-space bounds: the forward technique's sort key.
   glm::vec3 world_center{0.0f};
+  /// World-space bounds of the draw: frustum culling tests them.
+  scene::Aabb world_bounds;
   /// One texture per material slot (MATERIAL_SLOT_* in shaders/shared/gpu_types.h:
   /// base colour, metallic-roughness, normal, occlusion, emissive). Always
   /// valid: a slot without a texture holds a 1x1 fallback (white, or a flat

@@ -93,14 +93,23 @@ GbufferOutputs GbufferPass::add(rg::RenderGraph& graph, const GbufferInputs& in)
         const VkBuffer camera = pc.buffer(d.in.camera).handle();
         const VkBuffer materials = pc.buffer(d.in.materials).handle();
 
+        // Pushed descriptors stay bound until the next push: push only when a
+        // draw's textures differ from the previous draw's (consecutive draws of
+        // one model, e.g. the ground tiles or a forest, share them). Per-draw
+        // cost is what bounds this pass on lavapipe.
+        const DrawItem* pushed = nullptr;
         for (uint32_t draw_index = 0; draw_index < d.in.draws->items.size(); ++draw_index) {
           const DrawItem& item = d.in.draws->items[draw_index];
-          core::DescriptorWriter writer(layout_);
-          writer.buffer(0, camera).buffer(1, materials);
-          for (uint32_t slot = 0; slot < DrawItem::k_texture_slots; ++slot)
-            writer.image(k_first_texture_binding + slot, item.texture_views[slot],
-                         VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, item.texture_samplers[slot]);
-          writer.push(pc.context(), cmd, VK_PIPELINE_BIND_POINT_GRAPHICS);
+          if (!pushed || pushed->texture_views != item.texture_views ||
+              pushed->texture_samplers != item.texture_samplers) {
+            core::DescriptorWriter writer(layout_);
+            writer.buffer(0, camera).buffer(1, materials);
+            for (uint32_t slot = 0; slot < DrawItem::k_texture_slots; ++slot)
+              writer.image(k_first_texture_binding + slot, item.texture_views[slot],
+                           VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, item.texture_samplers[slot]);
+            writer.push(pc.context(), cmd, VK_PIPELINE_BIND_POINT_GRAPHICS);
+            pushed = &item;
+          }
           record_scene_draw(cmd, layout_, item, draw_index);
         }
         vkCmdEndRendering(cmd);

@@ -1,5 +1,6 @@
 # The renderer: assembles each frame's graph from passes/ for a loaded scene.
 skyglass_library(skyglass_renderer STATIC
+  draw_culling.cpp
   gpu_scene.cpp
   renderer.cpp
 )

@@ -106,6 +106,7 @@ GpuScene::GpuScene(core::Context& ctx, const scene::Scene& scene) : ctx_(ctx) {
     item.flips_winding = draw.flips_winding;
     item.double_sided = m.double_sided;
     item.world_center = glm::vec3(draw.world * glm::vec4(p.bounds.center(), 1.0f));
+    item.world_bounds = p.bounds.transformed(draw.world);
     const scene::TextureRef* slots[passes::DrawItem::k_texture_slots] = {
         &m.base_color_texture, &m.metallic_roughness_texture, &m.normal_texture, &m.occlusion_texture,
         &m.emissive_texture};

@@ -1,5 +1,7 @@
 #include "engine/renderer/renderer.hpp"
 
+#include "engine/renderer/draw_culling.hpp"
+
 #include "engine/atmosphere/gpu_uniforms.hpp"
 #include "engine/core/context.hpp"
 #include "shaders/shared/gpu_types.hpp"
@@ -69,6 +71,7 @@ glm::vec3 Renderer::channel_scale(const FrameSettings& s) const {
 }
 
 void Renderer::load_scene(const scene::Scene& scene) {
+  gbuffer_draws_.items.clear();  // holds the old scene's image views
   scene_.reset();  // free the old scene's memory before uploading the new one
   scene_ = std::make_unique<GpuScene>(ctx_, scene);
   scene_bounds_ = scene.bounds;
@@ -152,7 +155,7 @@ void Renderer::declare_frame(rg::RenderGraph& graph, const FrameSettings& frame,
   const rg::BufferHandle indices = graph.import_buffer("scene.indices", buffer_desc(scene_->indices()), k_uploaded);
   const rg::BufferHandle materials = graph.import_buffer("scene.materials", buffer_desc(scene_->materials()), k_uploaded);
 
-  passes::GbufferInputs in{camera, vertices, indices, materials, &scene_->opaque_draws(), s.width, s.height};
+  passes::GbufferInputs in{camera, vertices, indices, materials, &gbuffer_draws_, s.width, s.height};
   const passes::GbufferOutputs gbuffer = gbuffer_.add(graph, in);
   passes::LightingOutputs lit;
   passes::TransparencyInputs transparent;
@@ -302,7 +305,11 @@ Frame Renderer::render(const scene::ViewSetup& view, const FrameSettings& s) {
   }
 
   if (s.lighting != LightingMode::Atmosphere) fast_sky_ = false;
+  if (s.frustum_culling) cull_to_frustum(scene_->opaque_draws(), view, gbuffer_draws_);
+  else gbuffer_draws_ = scene_->opaque_draws();
   Frame frame;
+  frame.opaque_draws = uint32_t(scene_->opaque_draws().items.size());
+  frame.opaque_draws_drawn = uint32_t(gbuffer_draws_.items.size());
   frame.fast_sky = fast_sky_;
   frame.fast_sky_far_m = fast_sky_ ? fast_sky_far_m_ : 0.0f;
   frame.has_transparency = !scene_->blend_draws().items.empty();
@@ -342,6 +349,7 @@ std::string Renderer::graph_dot(const FrameSettings& settings) {
   if (settings.lighting == LightingMode::Atmosphere) configure_atmosphere(settings);
   // The dump shows the fast path's nodes for a camera at the world origin.
   fast_sky_ = settings.lighting == LightingMode::Atmosphere && settings.sky_path == SkyPath::Fast;
+  gbuffer_draws_ = scene_->opaque_draws();  // no view: every draw
   rg::RenderGraph graph;
   declare_frame(graph, settings, glm::vec3(0.0f));
   return compile(graph).to_dot(graph);

@@ -72,6 +72,10 @@ struct FrameSettings {
   SkyPath sky_path = SkyPath::Full;
   FastSkySettings fast_sky;
   bool time_each_pass = false;  ///< exact per-pass wall-clock times (one submit per pass)
+  /// Leave out of the G-buffer the opaque draws whose world bounds lie outside
+  /// the view frustum (the image is the same: they cover no pixel). Off only to
+  /// check that claim.
+  bool frustum_culling = true;
   /// How BLEND materials are drawn; a scene without any adds no transparency pass.
   passes::TransparencySettings transparency;
   /// A distorted camera: the frame is rendered as a pinhole view of
@@ -102,6 +106,8 @@ struct Frame {
   bool fast_sky = false;
   float fast_sky_far_m = 0.0f;  ///< fast path: the froxels' depth range (scene extent or far plane)
   passes::TransparencyStats transparency;
+  uint32_t opaque_draws = 0;        ///< OPAQUE + MASK draws of the scene
+  uint32_t opaque_draws_drawn = 0;  ///< of those, the ones the G-buffer drew (inside the frustum)
 };
 
 class Renderer {
@@ -150,6 +156,7 @@ class Renderer {
   passes::ReadbackPass readback_;
   rg::Executor executor_;
   std::unique_ptr<GpuScene> scene_;
+  passes::DrawList gbuffer_draws_;  // this frame's opaque draws (frustum-culled), set before declare_frame
   std::unique_ptr<passes::TransparencyNode> transparency_;
   passes::TransparencySettings transparency_settings_;
   core::Buffer camera_ubo_;

@@ -140,6 +140,7 @@ renderer::FrameSettings frame_settings(const cli::Options& o) {
   s.width = o.width;
   s.height = o.height;
   s.lighting = o.atmosphere ? renderer::LightingMode::Atmosphere : renderer::LightingMode::Plain;
+  s.frustum_culling = o.frustum_culling;
   if (o.auto_exposure || (o.atmosphere && !o.exposure_ev100)) {
     s.exposure_mode = passes::ExposureSettings::Mode::Auto;
   } else if (o.exposure_ev100) {
@@ -217,6 +218,8 @@ int run(const cli::Options& o) {
       report.add(frame.stats);
     }
     std::cout << report.format(o.width, o.height);
+    std::cout << "  opaque draws: " << frame.opaque_draws_drawn << " of " << frame.opaque_draws
+              << " inside the view frustum\n";
   }
   if (frame.has_transparency) {
     const passes::TransparencyStats& t = frame.transparency;
