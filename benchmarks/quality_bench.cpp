@@ -56,8 +56,11 @@ renderer::Frame render(renderer::Renderer& r, const scene::ViewSetup& view, cons
   return r.render(view, s);
 }
 
-std::string file_stem(const std::string& scene, const std::string& view, const std::string& what) {
-  return scene + "-" + view + "-" + what;
+// The full sky path keeps the plain names; another path's images get its name
+// too, so a run over both paths does not overwrite the full path's images.
+std::string file_stem(const std::string& scene, const std::string& view, const std::string& sky_path,
+                      const std::string& what) {
+  return scene + "-" + view + (sky_path == "full" ? "" : "-" + sky_path) + "-" + what;
 }
 
 }  // namespace
@@ -67,7 +70,7 @@ std::string quality_usage() {
          SceneSweep::usage() +
          "  --lighting L          plain (default) or atmosphere\n"
          "  --out-dir DIR         PNGs: SCENE-VIEW-reference.png, SCENE-VIEW-TECH.png, SCENE-VIEW-TECH-diff.png\n"
-         "                        (default bench-quality)\n"
+         "                        (SCENE-VIEW-fast-... on the fast sky path; default bench-quality)\n"
          "  --diff-gain G         difference images show |technique - reference| x G in 8-bit (default 4)\n"
          "  --warmup N            frames rendered before the measured one (default 1)\n"
          "PSNR is infinite when the tonemapped images are identical. HDR errors leave out the pixels where\n"
@@ -103,12 +106,12 @@ int run_quality(const std::vector<std::string>& args) {
       for (const std::string& sky_path : sw.sky_paths) {
         const renderer::FrameSettings base = scene_settings(sc.file, sw.width, sw.height, o.lighting == "atmosphere");
         const renderer::Frame ref = render(r, view, with_variant(base, "reference", sky_path), o.warmup);
-        io::write_png(o.out_dir / (file_stem(sc.name, view_name, "reference") + ".png"), ref.width, ref.height,
+        io::write_png(o.out_dir / (file_stem(sc.name, view_name, sky_path, "reference") + ".png"), ref.width, ref.height,
                       ref.ldr);
         const double ref_rms = std::max(rms_rgb(ref.radiance), 1e-30);
         for (const std::string& technique : sw.techniques) {
           const renderer::Frame f = render(r, view, with_variant(base, technique, sky_path), o.warmup);
-          const std::string stem = file_stem(sc.name, view_name, technique);
+          const std::string stem = file_stem(sc.name, view_name, sky_path, technique);
           io::write_png(o.out_dir / (stem + ".png"), f.width, f.height, f.ldr);
           io::write_png(o.out_dir / (stem + "-diff.png"), f.width, f.height,
                         difference_rgb8(f.ldr, ref.ldr, o.diff_gain));
