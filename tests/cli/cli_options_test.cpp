@@ -29,6 +29,16 @@ TEST(CliOptions, ParsesAFullRenderCommand) {
   EXPECT_EQ(*o.camera, 2u);
   EXPECT_TRUE(o.timings);
   EXPECT_EQ(o.frames, 10u);
+  EXPECT_FALSE(o.camera_step.has_value());
+}
+
+TEST(CliOptions, CameraStepMovesTheCameraBetweenTimedFramesOnly) {
+  const Options o = parse_options({"render", "--scene", "a.glb", "--out", "o.exr", "--timings", "--camera-step",
+                                   "0.5,0,-1"});
+  ASSERT_TRUE(o.camera_step.has_value());
+  EXPECT_EQ(*o.camera_step, (std::array<float, 3>{0.5f, 0.0f, -1.0f}));
+  EXPECT_NE(rejection({"render", "--scene", "a.glb", "--out", "o.exr", "--camera-step", "1,0,0"}).find("--timings"),
+            std::string::npos);
 }
 
 TEST(CliOptions, RejectsBadArgumentsWithTheirName) {

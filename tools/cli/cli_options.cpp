@@ -68,7 +68,7 @@ std::array<uint32_t, 4> parse_size4(const std::string& flag, const std::string& 
 std::string usage() {
   return "usage:\n"
          "  skyglass render --scene PATH.gltf|.glb|.json [--view NAME] --width W --height H --out FILE.exr [--png FILE.png]\n"
-         "                  [--camera N] [--exposure EV100|auto] [--timings [--frames N]]\n"
+         "                  [--camera N] [--exposure EV100|auto] [--timings [--frames N] [--camera-step DX,DY,DZ]]\n"
          "                  [--atmosphere on|off] [--sun-elevation DEG --sun-azimuth DEG |\n"
          "                   --time ISO8601 --lat DEG --lon DEG] [--visibility-km X] [--altitude-offset M]\n"
          "                  [--eye X,Y,Z --look-at X,Y,Z [--fov DEG]] [--orders N] [--lut-fp32]\n"
@@ -152,6 +152,7 @@ Options parse_options(const std::vector<std::string>& args) {
     else if (flag == "--view") o.view = value();
     else if (flag == "--frames") o.frames = parse_uint(flag, value(), 1, 100000);
     else if (flag == "--timings") o.timings = true;
+    else if (flag == "--camera-step") o.camera_step = parse_vec3(flag, value());
     else if (flag == "--transparency") {
       o.transparency = value();
       if (!passes::parse_technique(o.transparency))
@@ -205,6 +206,7 @@ Options parse_options(const std::vector<std::string>& args) {
     return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
   };
   if (o.eye.has_value() != o.look_at.has_value()) throw UsageError("--eye and --look-at go together");
+  if (o.camera_step && !o.timings) throw UsageError("--camera-step moves the camera between timed frames: it needs --timings");
   if (!o.time_iso.empty() && (!o.latitude_deg || !o.longitude_deg))
     throw UsageError("--time needs --lat and --lon");
   if (!o.time_iso.empty() && o.sun_elevation_deg) throw UsageError("give either --time or --sun-elevation, not both");

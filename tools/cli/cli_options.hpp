@@ -28,6 +28,9 @@ struct Options {
   std::optional<uint32_t> camera;  ///< --camera N (glTF camera index)
   bool timings = false;          ///< --timings: per-pass wall-clock times
   uint32_t frames = 1;           ///< --frames N: timed frames after one warm-up (with --timings)
+  /// --camera-step DX,DY,DZ (with --timings): the camera moves this far (world metres)
+  /// before each timed frame, so per-frame work keyed on the camera reruns every frame.
+  std::optional<std::array<float, 3>> camera_step;
   /// --exposure EV100|auto: unset = auto with the atmosphere, a multiplier of 1 without.
   std::optional<float> exposure_ev100;
   bool auto_exposure = false;    ///< --exposure auto

@@ -212,8 +212,15 @@ int run(const cli::Options& o) {
     first.add(frame.stats);
     std::cout << "first frame (shader JIT, allocation, LUT precompute):\n" << first.format(o.width, o.height);
     cli::TimingReport report;
+    scene::ViewSetup moving = view;
     for (uint32_t i = 0; i < o.frames; ++i) {
-      frame = r.render(view, settings);
+      if (o.camera_step) {
+        // A rigid move: the view matrix follows the position.
+        const glm::vec3 step((*o.camera_step)[0], (*o.camera_step)[1], (*o.camera_step)[2]);
+        moving.position += step;
+        moving.view = moving.view * glm::translate(glm::mat4(1.0f), -step);
+      }
+      frame = r.render(moving, settings);
       report.add(frame.stats);
     }
     std::cout << report.format(o.width, o.height);
