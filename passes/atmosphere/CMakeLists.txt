@@ -11,6 +11,7 @@ skyglass_library(skyglass_atmosphere_passes STATIC
   order_contribution_node.cpp
   atmosphere_luts.cpp
   sky_query_node.cpp
+  fast_sky_table_inputs.cpp
   sky_view_node.cpp
   aerial_perspective_node.cpp
   lut_readback.cpp)

@@ -7,16 +7,17 @@
 // camera (position, orientation, projection, scene extent) or the sun changes.
 #extension GL_GOOGLE_include_directive : require
 layout(local_size_x = 4, local_size_y = 4, local_size_z = 4) in;
-#include "shared/atmosphere_types.h"
 #include "shared/gpu_types.h"
-#include "shared/lighting_types.h"
 
-layout(std140, set = 0, binding = 0) uniform AtmosphereBlock { AtmosphereUniforms atmosphere; };
-layout(set = 0, binding = 1) uniform Camera { CameraUniforms camera; };
-layout(set = 0, binding = 2) uniform Lighting { AtmosphericLightingUniforms lighting; };
-layout(set = 0, binding = 3) uniform sampler2D transmittance_lut;
-layout(set = 0, binding = 4) uniform sampler3D scattering_lut;
-layout(set = 0, binding = 5) uniform sampler3D single_mie_lut;
+// Storage buffers, not uniform buffers: see atmosphere/frame_blocks.glsl
+// (passes/atmosphere/fast_sky_table_inputs.hpp binds them).
+#define ATMOSPHERE_UNIFORMS_BINDING 0
+#define ATMOSPHERE_LIGHTING_BINDING 1
+#include "atmosphere/frame_blocks.glsl"
+layout(set = 0, binding = 2) uniform sampler2D transmittance_lut;
+layout(set = 0, binding = 3) uniform sampler3D scattering_lut;
+layout(set = 0, binding = 4) uniform sampler3D single_mie_lut;
+layout(set = 0, binding = 5) uniform Camera { CameraUniforms camera; };
 layout(set = 0, binding = 6, rgba32f) uniform writeonly image3D out_inscatter;
 layout(set = 0, binding = 7, rgba32f) uniform writeonly image3D out_transmittance;
 

@@ -6,12 +6,13 @@
 // the camera position or the sun moves; view direction does not matter.
 #extension GL_GOOGLE_include_directive : require
 layout(local_size_x = 8, local_size_y = 8) in;
-#include "shared/atmosphere_types.h"
-#include "shared/lighting_types.h"
 #include "common/brdf.glsl"
 
-layout(std140, set = 0, binding = 0) uniform AtmosphereBlock { AtmosphereUniforms atmosphere; };
-layout(set = 0, binding = 1) uniform Lighting { AtmosphericLightingUniforms lighting; };
+// Storage buffers, not uniform buffers: see atmosphere/frame_blocks.glsl
+// (passes/atmosphere/fast_sky_table_inputs.hpp binds them).
+#define ATMOSPHERE_UNIFORMS_BINDING 0
+#define ATMOSPHERE_LIGHTING_BINDING 1
+#include "atmosphere/frame_blocks.glsl"
 layout(set = 0, binding = 2) uniform sampler2D transmittance_lut;
 layout(set = 0, binding = 3) uniform sampler3D scattering_lut;
 layout(set = 0, binding = 4) uniform sampler3D single_mie_lut;

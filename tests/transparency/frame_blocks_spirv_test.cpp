@@ -1,7 +1,8 @@
-// The atmosphere fragment shaders read the per-frame lighting and
-// AtmosphereUniforms blocks as storage buffers, never as uniform buffers:
-// lavapipe 22.3 recompiles a fragment shader on every draw when one of its
-// branches depends only on uniform-buffer values (atmosphere/frame_blocks.glsl).
+// The atmosphere fragment shaders and the fast sky path's per-frame compute
+// nodes read the per-frame lighting and AtmosphereUniforms blocks as storage
+// buffers, never as uniform buffers: lavapipe 22.3 recompiles a shader on every
+// draw or dispatch when one of its branches depends only on uniform-buffer
+// values (atmosphere/frame_blocks.glsl).
 // Read from the embedded SPIR-V, so it holds without a device and without timing.
 #include "shaders/shader_registry.hpp"
 
@@ -57,16 +58,30 @@ std::map<std::string, BlockKind> blocks_by_type_name(std::span<const uint32_t> w
 
 class AtmosphereFrameBlocks : public ::testing::TestWithParam<const char*> {};
 
+void expect_frame_blocks_in_storage_buffers(const char* shader) {
+  const std::map<std::string, BlockKind> blocks = blocks_by_type_name(skyglass::shaders::spirv(shader));
+  for (const char* name : {"Lighting", "AtmosphereBlock"}) {
+    ASSERT_TRUE(blocks.count(name)) << shader << " declares no " << name << " block";
+    EXPECT_EQ(blocks.at(name), BlockKind::StorageBuffer)
+        << shader << ": " << name << " must be a readonly buffer (atmosphere/frame_blocks.glsl)";
+  }
+}
+
 TEST_P(AtmosphereFrameBlocks, AreStorageBuffers) {
   const std::map<std::string, BlockKind> blocks = blocks_by_type_name(skyglass::shaders::spirv(GetParam()));
   // The shader's camera block is a uniform buffer: the reader sees uniform buffers.
   ASSERT_TRUE(blocks.count("Camera")) << GetParam();
   EXPECT_EQ(blocks.at("Camera"), BlockKind::UniformBuffer) << GetParam();
-  for (const char* name : {"Lighting", "AtmosphereBlock"}) {
-    ASSERT_TRUE(blocks.count(name)) << GetParam() << " declares no " << name << " block";
-    EXPECT_EQ(blocks.at(name), BlockKind::StorageBuffer)
-        << GetParam() << ": " << name << " must be a readonly buffer (atmosphere/frame_blocks.glsl)";
-  }
+  expect_frame_blocks_in_storage_buffers(GetParam());
+}
+
+// The fast sky path's table nodes rerun whenever the camera or the sun moves.
+TEST(AtmosphereFrameBlocksCompute, FastSkyTableNodesReadStorageBuffers) {
+  expect_frame_blocks_in_storage_buffers("atmosphere_sky_view.comp");
+  expect_frame_blocks_in_storage_buffers("atmosphere_aerial_perspective.comp");
+  const std::map<std::string, BlockKind> froxels = blocks_by_type_name(skyglass::shaders::spirv("atmosphere_aerial_perspective.comp"));
+  ASSERT_TRUE(froxels.count("Camera"));
+  EXPECT_EQ(froxels.at("Camera"), BlockKind::UniformBuffer);  // the reader sees uniform buffers too
 }
 
 INSTANTIATE_TEST_SUITE_P(Shaders, AtmosphereFrameBlocks,
