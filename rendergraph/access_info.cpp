@@ -51,6 +51,7 @@ bool is_buffer_access(Access a) {
     case Access::IndexBuffer:
     case Access::IndirectBuffer:
     case Access::HostRead:
+    case Access::ConditionalRenderingRead:
       return true;
     default:
       return false;
@@ -160,6 +161,9 @@ AccessInfo access_info(Access access, Stage stages, PassType type, VkFormat form
     case Access::HostRead:
       return {VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT, VK_IMAGE_LAYOUT_UNDEFINED, 0,
               0};
+    case Access::ConditionalRenderingRead:
+      return {VK_PIPELINE_STAGE_2_CONDITIONAL_RENDERING_BIT_EXT, VK_ACCESS_2_CONDITIONAL_RENDERING_READ_BIT_EXT,
+              VK_IMAGE_LAYOUT_UNDEFINED, 0, VK_BUFFER_USAGE_CONDITIONAL_RENDERING_BIT_EXT};
   }
   return {};
 }

@@ -2,7 +2,8 @@
 // picture (what was culled, what was skipped, how long each transient lives) than
 // as a list. The output is deterministic and, because nodes are named and sorted by
 // pass and resource names, independent of the order the passes were declared in.
-//   passes:    boxes, "N: name" in execution order; culled dashed, skipped cached dotted
+//   passes:    boxes, "N: name" in execution order; culled dashed, skipped cached dotted;
+//              a conditional pass (conditional_on) is double-framed and names its predicate
 //   resources: ellipses, "name\nlifetime [first..last]\nversions v0..vN"; unused dashed
 //   edges:     pass -> resource for writes, resource -> pass for reads
 #include "rendergraph/compile_internal.hpp"
@@ -29,6 +30,14 @@ std::string escape(std::string_view s) {
 std::string pass_id(const PassNode& p) { return "\"pass:" + escape(p.name) + "\""; }
 std::string resource_id(const ResourceNode& r) { return "\"res:" + escape(r.name) + "\""; }
 
+/// A conditional pass is double-framed, and its label names the predicate.
+std::string condition_style(const PassNode& p) { return p.conditional() ? ", peripheries=2" : ""; }
+std::string condition_label(const PassNode& p, const std::vector<ResourceNode>& nodes) {
+  if (!p.conditional()) return "";
+  return "\\nif " + escape(nodes[p.condition].name) +
+         (p.condition_offset ? "[" + std::to_string(p.condition_offset) + "]" : std::string()) + " != 0";
+}
+
 }  // namespace
 
 std::string CompiledGraph::to_dot(const RenderGraph& graph) const {
@@ -40,8 +49,8 @@ std::string CompiledGraph::to_dot(const RenderGraph& graph) const {
   for (size_t i = 0; i < order.size(); ++i) {
     const PassNode& p = passes[order[i].pass];
     pass_list.push_back(order[i].pass);
-    out += "  " + pass_id(p) + " [shape=box, label=\"" + std::to_string(i) + ": " +
-           escape(p.name) + "\"];\n";
+    out += "  " + pass_id(p) + " [shape=box" + condition_style(p) + ", label=\"" + std::to_string(i) +
+           ": " + escape(p.name) + condition_label(p, nodes) + "\"];\n";
   }
   for (uint32_t s : skipped_cached) {
     pass_list.push_back(s);

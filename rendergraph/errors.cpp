@@ -26,6 +26,7 @@ const char* to_string(Access a) {
     case Access::IndexBuffer: return "index buffer";
     case Access::IndirectBuffer: return "indirect buffer";
     case Access::HostRead: return "host read";
+    case Access::ConditionalRenderingRead: return "conditional rendering read";
   }
   return "(unknown access)";
 }

@@ -192,6 +192,15 @@ ImageHandle PassBuilder::read(ImageHandle h, Access access, Stage stages,
 
 BufferHandle PassBuilder::read(BufferHandle h, Access access, Stage stages,
                                std::source_location where) {
+  if (access == Access::ConditionalRenderingRead) {
+    const PassNode& p = graph_.passes_[pass_];
+    graph_.add_error(CompileErrorKind::IncompatibleUsage, p.name, "", to_string(access),
+                     "pass " + quoted(p.name) +
+                         ": declares read() of a buffer as a conditional rendering predicate — declare it "
+                         "with conditional_on(), which also makes the pass conditional",
+                     where);
+    return h;
+  }
   graph_.record_access(pass_, ResourceKind::Buffer, h.index, h.version, access, stages, false, where);
   return h;
 }
@@ -220,6 +229,44 @@ void PassBuilder::set_cache_key(uint64_t key) {
 void PassBuilder::run_after(std::string pass_name, std::source_location where) {
   graph_.passes_[pass_].run_after.push_back(std::move(pass_name));
   graph_.passes_[pass_].run_after_where.push_back(where);
+}
+
+void PassBuilder::conditional_on(BufferHandle predicate, uint64_t offset, std::source_location where) {
+  PassNode& p = graph_.passes_[pass_];
+  const std::string acc = to_string(Access::ConditionalRenderingRead);
+  const auto fail = [&](const std::string& resource, const std::string& why) {
+    graph_.add_error(CompileErrorKind::IncompatibleUsage, p.name, resource, acc, "pass " + quoted(p.name) + ": " + why,
+                     where);
+  };
+  if (p.type == PassType::Transfer) {
+    fail("", "is a transfer pass, which conditional rendering cannot skip (it discards draws and dispatches "
+             "only) — declare the pass Compute or Graphics, or drop conditional_on()");
+    return;
+  }
+  if (p.conditional()) {
+    fail("", "declares conditional_on() twice (first predicate " + quoted(graph_.resources_[p.condition].name) +
+                 ") — a pass has one predicate; combine them into one buffer");
+    return;
+  }
+  const bool known = predicate.index < graph_.resources_.size() &&
+                     graph_.resources_[predicate.index].kind == ResourceKind::Buffer;
+  if (known) {
+    const ResourceNode& r = graph_.resources_[predicate.index];
+    if (offset % 4 != 0 || offset + 4 > r.buffer.size) {
+      fail(r.name, "conditional_on(" + quoted(r.name) + ", offset " + std::to_string(offset) +
+                       ") needs a multiple of 4 with 4 bytes inside the buffer (" + std::to_string(r.buffer.size) +
+                       " bytes)");
+      return;
+    }
+  }
+  const size_t before = p.accesses.size();
+  graph_.record_access(pass_, ResourceKind::Buffer, predicate.index, predicate.version,
+                       Access::ConditionalRenderingRead, Stage::None, false, where);
+  if (graph_.passes_[pass_].accesses.size() == before) return;  // invalid or stale: already reported
+  PassNode& node = graph_.passes_[pass_];
+  node.condition = predicate.index;
+  node.condition_version = predicate.version;
+  node.condition_offset = offset;
 }
 
 namespace {

@@ -46,6 +46,13 @@ struct PassNode {
   bool side_effect = false;            ///< never culled (e.g. writes to host memory)
   bool cached = false;                 ///< runs only when cache_key changes
   uint64_t cache_key = 0;
+  /// conditional_on(): the buffer whose 32-bit value at condition_offset decides
+  /// on the GPU whether the pass's draws and dispatches run (k_no_condition: always).
+  uint32_t condition = k_no_condition;
+  uint32_t condition_version = 0;  ///< version of the predicate the pass reads
+  uint64_t condition_offset = 0;
+  static constexpr uint32_t k_no_condition = std::numeric_limits<uint32_t>::max();
+  bool conditional() const { return condition != k_no_condition; }
   std::source_location where;
   std::function<void(PassContext&)> execute;  ///< type-erased execute with its Data bound
 };
@@ -108,6 +115,20 @@ class PassBuilder {
   /// Explicit ordering edge for work the resources do not express.
   void run_after(std::string pass_name,
                  std::source_location where = std::source_location::current());
+  /// Makes the pass conditional (VK_EXT_conditional_rendering): the executor
+  /// records it between vkCmdBegin/EndConditionalRenderingEXT on `predicate`, so
+  /// its draws, dispatches and attachment clears are discarded on the GPU when the
+  /// 32-bit value at `offset` is 0. Barriers, copies, fills and render-pass load/store
+  /// operations still run: put only work that may be skipped in such a pass. The
+  /// predicate is read like any input (ConditionalRenderingRead), so the compiler
+  /// orders the pass after the predicate's writer, keeps that writer and derives
+  /// the barrier into the conditional-rendering stage. One predicate per pass;
+  /// `offset` a multiple of 4 inside the buffer; not in a transfer pass. A cached
+  /// conditional pass keeps its new key only if the executor can tell it ran
+  /// (rg::Executor::execute says how). The device must have the extension: check
+  /// before declaring one (a graph without conditions is always correct).
+  void conditional_on(BufferHandle predicate, uint64_t offset = 0,
+                      std::source_location where = std::source_location::current());
 
  private:
   friend class RenderGraph;

@@ -56,6 +56,9 @@ enum class Access : uint8_t {
   IndexBuffer,             ///< read
   IndirectBuffer,          ///< read
   HostRead,                ///< mapped read after the frame (readback); read
+  /// The 32-bit predicate of VK_EXT_conditional_rendering; read. Declared only
+  /// through PassBuilder::conditional_on(), which also makes the pass conditional.
+  ConditionalRenderingRead,
 };
 
 /// True for accesses that must be declared with write() (they produce a new version).

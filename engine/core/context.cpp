@@ -241,6 +241,8 @@ void Context::create_device() {
   timestamp_valid_bits_ = families[queue_family_].timestampValidBits;
 
   // What the device has...
+  VkPhysicalDeviceConditionalRenderingFeaturesEXT has_conditional{};
+  has_conditional.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_CONDITIONAL_RENDERING_FEATURES_EXT;
   VkPhysicalDeviceVulkan13Features has13{};
   has13.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES;
   VkPhysicalDeviceVulkan12Features has12{};
@@ -249,6 +251,18 @@ void Context::create_device() {
   has.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2;
   has.pNext = &has12;
   has12.pNext = &has13;
+  uint32_t extension_count = 0;
+  vkEnumerateDeviceExtensionProperties(physical_device_, nullptr, &extension_count, nullptr);
+  std::vector<VkExtensionProperties> available(extension_count);
+  vkEnumerateDeviceExtensionProperties(physical_device_, nullptr, &extension_count,
+                                       available.data());
+  const auto has_extension = [&](const char* name) {
+    for (const VkExtensionProperties& e : available)
+      if (std::strcmp(e.extensionName, name) == 0) return true;
+    return false;
+  };
+  const bool conditional_extension = has_extension(VK_EXT_CONDITIONAL_RENDERING_EXTENSION_NAME);
+  if (conditional_extension) has13.pNext = &has_conditional;  // only query what the device names
   vkGetPhysicalDeviceFeatures2(physical_device_, &has);
 
   std::string missing;
@@ -277,6 +291,8 @@ void Context::create_device() {
   f.storage_image_read_without_format = optional(has.features.shaderStorageImageReadWithoutFormat);
   f.storage_image_write_without_format =
       optional(has.features.shaderStorageImageWriteWithoutFormat);
+  // Lets the frame graph skip sky work on the GPU when no pixel shows the sky.
+  f.conditional_rendering = conditional_extension && optional(has_conditional.conditionalRendering);
 
   // ...and what we turn on: exactly the features above, nothing else.
   VkPhysicalDeviceVulkan13Features on13{};
@@ -301,26 +317,26 @@ void Context::create_device() {
   on.features.samplerAnisotropy = f.sampler_anisotropy;
   on.features.shaderStorageImageReadWithoutFormat = f.storage_image_read_without_format;
   on.features.shaderStorageImageWriteWithoutFormat = f.storage_image_write_without_format;
+  VkPhysicalDeviceConditionalRenderingFeaturesEXT on_conditional{};
+  on_conditional.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_CONDITIONAL_RENDERING_FEATURES_EXT;
+  on_conditional.conditionalRendering = VK_TRUE;
+  if (f.conditional_rendering) on13.pNext = &on_conditional;
 
   // Push descriptors: passes push their bindings at record time (engine/core/descriptors.hpp),
   // so no descriptor set can outlive a transient image view.
   std::vector<const char*> required_extensions = {VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME};
   for (const std::string& name : options_.device_extensions) required_extensions.push_back(name.c_str());
-  uint32_t extension_count = 0;
-  vkEnumerateDeviceExtensionProperties(physical_device_, nullptr, &extension_count, nullptr);
-  std::vector<VkExtensionProperties> available(extension_count);
-  vkEnumerateDeviceExtensionProperties(physical_device_, nullptr, &extension_count,
-                                       available.data());
   for (const char* name : required_extensions) {
-    bool found = false;
-    for (const VkExtensionProperties& e : available)
-      found |= std::strcmp(e.extensionName, name) == 0;
-    if (!found)
+    if (!has_extension(name))
       throw std::runtime_error("device '" + info_.name + "' lacks the extension " + name +
                                "; choose another device with SKYGLASS_DEVICE or update the driver");
     device_extensions_.emplace_back(name);
   }
   f.push_descriptor = true;
+  if (f.conditional_rendering) {
+    required_extensions.push_back(VK_EXT_CONDITIONAL_RENDERING_EXTENSION_NAME);
+    device_extensions_.emplace_back(VK_EXT_CONDITIONAL_RENDERING_EXTENSION_NAME);
+  }
 
   const float priority = 1.0f;
   VkDeviceQueueCreateInfo queue{};
@@ -340,6 +356,30 @@ void Context::create_device() {
   vk_check(vkCreateDevice(physical_device_, &info, nullptr, &device_),
            "vkCreateDevice on '" + info_.name + "'");
   vkGetDeviceQueue(device_, queue_family_, 0, &queue_);
+  if (f.conditional_rendering) {
+    begin_conditional_rendering_ = reinterpret_cast<PFN_vkCmdBeginConditionalRenderingEXT>(
+        vkGetDeviceProcAddr(device_, "vkCmdBeginConditionalRenderingEXT"));
+    end_conditional_rendering_ = reinterpret_cast<PFN_vkCmdEndConditionalRenderingEXT>(
+        vkGetDeviceProcAddr(device_, "vkCmdEndConditionalRenderingEXT"));
+    f.conditional_rendering = begin_conditional_rendering_ != nullptr && end_conditional_rendering_ != nullptr;
+  }
+}
+
+void Context::cmd_begin_conditional_rendering(VkCommandBuffer cmd, VkBuffer predicate, VkDeviceSize offset) const {
+  if (!features_.conditional_rendering)
+    throw std::logic_error("conditional rendering is not enabled on '" + info_.name +
+                           "' (VK_EXT_conditional_rendering): check Context::features().conditional_rendering");
+  VkConditionalRenderingBeginInfoEXT info{};
+  info.sType = VK_STRUCTURE_TYPE_CONDITIONAL_RENDERING_BEGIN_INFO_EXT;
+  info.buffer = predicate;
+  info.offset = offset;
+  begin_conditional_rendering_(cmd, &info);
+}
+
+void Context::cmd_end_conditional_rendering(VkCommandBuffer cmd) const {
+  if (!features_.conditional_rendering)
+    throw std::logic_error("conditional rendering is not enabled on '" + info_.name + "'");
+  end_conditional_rendering_(cmd);
 }
 
 void Context::create_pipeline_cache() {

@@ -58,6 +58,9 @@ struct EnabledFeatures {
   bool shader_float16 = false, buffer_device_address = false, shader_int64 = false;
   bool sampler_anisotropy = false;
   bool storage_image_read_without_format = false, storage_image_write_without_format = false;
+  /// VK_EXT_conditional_rendering (device extension + conditionalRendering feature):
+  /// render-graph passes declared with conditional_on() need it.
+  bool conditional_rendering = false;
 };
 
 class Context {
@@ -92,6 +95,12 @@ class Context {
   bool has_feature_storage_image_write_without_format() const {
     return features_.storage_image_write_without_format;
   }
+
+  /// vkCmdBegin/EndConditionalRenderingEXT on `predicate` (32-bit value at `offset`,
+  /// zero discards the draws and dispatches in between). Throws std::logic_error
+  /// when features().conditional_rendering is false.
+  void cmd_begin_conditional_rendering(VkCommandBuffer cmd, VkBuffer predicate, VkDeviceSize offset) const;
+  void cmd_end_conditional_rendering(VkCommandBuffer cmd) const;
 
   MemoryAllocator& memory() { return *memory_; }
   /// Always valid; counts stay 0 when validation is off.
@@ -132,6 +141,8 @@ class Context {
   DeviceInfo info_;
   EnabledFeatures features_;
   std::vector<std::string> device_extensions_;
+  PFN_vkCmdBeginConditionalRenderingEXT begin_conditional_rendering_ = nullptr;
+  PFN_vkCmdEndConditionalRenderingEXT end_conditional_rendering_ = nullptr;
   VkDevice device_ = VK_NULL_HANDLE;
   VkQueue queue_ = VK_NULL_HANDLE;
   uint32_t queue_family_ = 0;

@@ -4,7 +4,33 @@
 #include "engine/core/timing.hpp"
 #include "rendergraph/executor/pass_context.hpp"
 
+#include <map>
+#include <cstring>
+#include <stdexcept>
+
 namespace skyglass::rg {
+
+const char* to_string(ConditionOutcome o) {
+  switch (o) {
+    case ConditionOutcome::Ran: return "ran";
+    case ConditionOutcome::Discarded: return "discarded";
+    case ConditionOutcome::Unknown: return "unknown";
+  }
+  return "(unknown outcome)";
+}
+
+ConditionalPassStats Executor::read_condition(const RenderGraph& graph, const CompiledGraph& compiled,
+                                              uint32_t pass) const {
+  const PassNode& p = graph.passes()[pass];
+  ConditionalPassStats s{p.name, ConditionOutcome::Unknown, 0};
+  const core::Buffer& predicate = pool_.buffer(p.condition);
+  const bool host_visible = (compiled.resources[p.condition].final_state.access & VK_ACCESS_2_HOST_READ_BIT) != 0;
+  const bool rewritten = graph.resources()[p.condition].version != p.condition_version;
+  if (predicate.mapped() == nullptr || !host_visible || rewritten) return s;
+  std::memcpy(&s.predicate, static_cast<const std::byte*>(predicate.mapped()) + p.condition_offset, sizeof s.predicate);
+  s.outcome = s.predicate != 0 ? ConditionOutcome::Ran : ConditionOutcome::Discarded;
+  return s;
+}
 
 void Executor::record_barriers(VkCommandBuffer cmd, const std::vector<Barrier>& barriers) const {
   if (barriers.empty()) return;
@@ -67,7 +93,11 @@ FrameStats Executor::execute(const RenderGraph& graph, const CompiledGraph& comp
     if (cmd == VK_NULL_HANDLE) cmd = ctx_.begin_commands();
     record_barriers(cmd, cp.barriers);
     PassContext pass_ctx(ctx_, cmd, graph, pass, pool_);
+    // Barriers stay outside: only the pass's own draws and dispatches are predicated.
+    if (pass.conditional())
+      ctx_.cmd_begin_conditional_rendering(cmd, pool_.buffer(pass.condition).handle(), pass.condition_offset);
     pass.execute(pass_ctx);
+    if (pass.conditional()) ctx_.cmd_end_conditional_rendering(cmd);
     PassTiming timing{pass.name, 0.0};
     const bool last = i + 1 == compiled.order.size();
     if (last) record_barriers(cmd, compiled.final_barriers);
@@ -84,7 +114,13 @@ FrameStats Executor::execute(const RenderGraph& graph, const CompiledGraph& comp
     record_barriers(cmd, compiled.final_barriers);
     ctx_.submit_and_wait(cmd);
   }
-  pool_.commit_frame(graph, compiled);
+  std::map<uint32_t, ConditionOutcome> outcomes;
+  for (const CompiledPass& cp : compiled.order) {
+    if (!graph.passes()[cp.pass].conditional()) continue;
+    stats.conditional.push_back(read_condition(graph, compiled, cp.pass));
+    outcomes[cp.pass] = stats.conditional.back().outcome;
+  }
+  pool_.commit_frame(graph, compiled, outcomes);
   stats.frame_wall_ms = frame_clock.elapsed_ms();
   stats.transient_bytes = pool_.transient_bytes();
   stats.persistent_bytes = pool_.persistent_bytes();

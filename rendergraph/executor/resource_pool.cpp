@@ -1,6 +1,7 @@
 #include "rendergraph/executor/resource_pool.hpp"
 
 #include "engine/core/context.hpp"
+#include "rendergraph/executor/executor.hpp"
 
 #include <algorithm>
 #include <sstream>
@@ -23,14 +24,20 @@ core::ImageCreateInfo image_info(const ResourceNode& node, VkImageUsageFlags usa
   return info;
 }
 
-bool executed_touches(const RenderGraph& graph, const CompiledGraph& compiled, uint32_t resource, bool* wrote) {
+// `wrote` counts only writes that surely happened: a conditional pass whose
+// draws and dispatches were discarded (or may have been) wrote nothing for sure.
+bool executed_touches(const RenderGraph& graph, const CompiledGraph& compiled, uint32_t resource, bool* wrote,
+                      const std::map<uint32_t, ConditionOutcome>& conditional) {
   bool touched = false;
-  for (const CompiledPass& cp : compiled.order)
+  for (const CompiledPass& cp : compiled.order) {
+    const auto outcome = conditional.find(cp.pass);
+    const bool ran = outcome == conditional.end() || outcome->second == ConditionOutcome::Ran;
     for (const AccessRecord& a : graph.passes()[cp.pass].accesses)
       if (a.resource == resource && a.kind == graph.resources()[resource].kind) {
         touched = true;
-        if (a.write) *wrote = true;
+        if (a.write && ran) *wrote = true;
       }
+  }
   return touched;
 }
 
@@ -184,19 +191,26 @@ CompileContext ResourcePool::compile_context(const RenderGraph& graph) const {
   return c;
 }
 
-void ResourcePool::commit_frame(const RenderGraph& graph, const CompiledGraph& compiled) {
+void ResourcePool::commit_frame(const RenderGraph& graph, const CompiledGraph& compiled,
+                                const std::map<uint32_t, ConditionOutcome>& conditional) {
   for (const CompiledResource& r : compiled.resources) {
     const ResourceNode& n = graph.resources()[r.resource];
     if (n.lifetime != Lifetime::Persistent || !r.used) continue;
     bool wrote = false;
-    if (!executed_touches(graph, compiled, r.resource, &wrote)) continue;
+    if (!executed_touches(graph, compiled, r.resource, &wrote, conditional)) continue;
     Persistent& p = persistent_[n.name];
     p.state = r.final_state;
     if (wrote) p.contents_valid = true;
   }
   for (const CompiledPass& cp : compiled.order) {
     const PassNode& pass = graph.passes()[cp.pass];
-    if (pass.cached) cache_keys_[pass.name] = pass.cache_key;
+    if (!pass.cached) continue;
+    const auto outcome = conditional.find(cp.pass);
+    if (outcome == conditional.end() || outcome->second == ConditionOutcome::Ran)
+      cache_keys_[pass.name] = pass.cache_key;
+    else if (outcome->second == ConditionOutcome::Unknown)
+      cache_keys_.erase(pass.name);  // its outputs may hold either key's contents
+    // Discarded: the outputs still hold what the previous key made.
   }
 }
 

@@ -18,6 +18,8 @@
 
 namespace skyglass::rg {
 
+enum class ConditionOutcome : uint8_t;  // executor.hpp
+
 class ResourcePool {
  public:
   explicit ResourcePool(core::Context& ctx) : ctx_(ctx) {}
@@ -37,7 +39,10 @@ class ResourcePool {
   CompileContext compile_context(const RenderGraph& graph) const;
   /// Records what a frame did: final states of persistent resources, cache keys
   /// of cached passes that ran, and validity of written persistent contents.
-  void commit_frame(const RenderGraph& graph, const CompiledGraph& compiled);
+  /// `conditional` holds what the GPU did with each executed conditional pass
+  /// (by pass index; Executor::execute says what each outcome means here).
+  void commit_frame(const RenderGraph& graph, const CompiledGraph& compiled,
+                    const std::map<uint32_t, ConditionOutcome>& conditional = {});
   /// Forgets persistent contents (forces every cached pass to run again).
   void invalidate_persistent();
 

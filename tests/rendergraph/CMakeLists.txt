@@ -5,6 +5,7 @@ add_executable(rendergraph_tests
   allocate_test.cpp
   barriers_test.cpp
   cache_test.cpp
+  conditional_test.cpp
   cull_test.cpp
   declare_test.cpp
   errors_test.cpp
