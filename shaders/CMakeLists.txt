@@ -23,6 +23,8 @@ skyglass_compile_shaders(skyglass_shaders
   # Fast sky path (issue 10): per-frame sky-view LUT and aerial-perspective froxels.
   atmosphere/atmosphere_sky_view.comp
   atmosphere/atmosphere_aerial_perspective.comp
+  # Sky skipping: does any pixel show the background (docs/sky-skipping.md).
+  atmosphere/atmosphere_sky_visibility.comp
   # Transparency (issue 5): one geometry shader per technique and lighting mode, and the resolves.
   transparency/transparent_forward_plain.frag
   transparency/transparent_forward_atmosphere.frag

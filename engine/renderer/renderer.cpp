@@ -38,6 +38,7 @@ Renderer::Renderer(core::Context& ctx)
       luts_(ctx),
       sky_view_(ctx),
       aerial_perspective_(ctx),
+      sky_visibility_(ctx),
       executor_(ctx),
       camera_ubo_(ctx, sizeof(gpu::CameraUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, core::MemoryUsage::Upload,
                   "camera"),
@@ -163,8 +164,12 @@ void Renderer::declare_frame(rg::RenderGraph& graph, const FrameSettings& frame,
     passes::atmosphere::FastSkyHandles fast;
     if (fast_sky_) {
       const VkSampler linear = luts_.sampler().handle();
+      // Only background pixels read the sky view: with the classification in the
+      // graph, its dispatch is discarded on the GPU when this frame has none.
+      const rg::BufferHandle sky_condition =
+          classify_sky_ ? sky_visibility_.add(graph, gbuffer.depth, s.width, s.height) : rg::BufferHandle{};
       fast.sky_view = sky_view_.add(graph, luts, atmo_lighting, linear, s.fast_sky.sky_view_width,
-                                    s.fast_sky.sky_view_height, sky_view_key_);
+                                    s.fast_sky.sky_view_height, sky_view_key_, sky_condition);
       const auto volume = aerial_perspective_.add(graph, luts, camera, atmo_lighting, linear, s.fast_sky.froxels,
                                                   aerial_perspective_key_);
       fast.aerial_inscatter = volume.inscatter;
@@ -236,6 +241,17 @@ void Renderer::import_resources(const FrameSettings& s) {
   pool.import_buffer("readback.ldr", readback_ldr_);
   if (transparency_ && !scene_->blend_draws().items.empty()) transparency_->import_into(pool);
   if (s.lens_warp) pool.import_buffer("lens_map", lens_map_);
+  sky_visibility_.import_into(pool);
+}
+
+bool Renderer::should_classify_sky(const FrameSettings& s) const {
+  // Including the sky view is always correct; omitting it needs the GPU's proof.
+  // The proof costs a pass over the depth, paid only where it can pay off: the
+  // table would run this frame (its key changed), and the last frame showed no
+  // background (a frame that did most likely does again: include it outright).
+  if (!fast_sky_ || !s.skip_hidden_sky || !ctx_.features().conditional_rendering) return false;
+  if (previous_frame_saw_sky_) return false;
+  return executor_.pool().cache_key(passes::atmosphere::SkyViewNode::k_pass_name) != sky_view_key_;
 }
 
 void Renderer::ensure_lens_map(const FrameSettings& s) {
@@ -302,7 +318,9 @@ Frame Renderer::render(const scene::ViewSetup& view, const FrameSettings& s) {
   }
 
   if (s.lighting != LightingMode::Atmosphere) fast_sky_ = false;
+  classify_sky_ = should_classify_sky(s);
   Frame frame;
+  frame.sky_classified = classify_sky_;
   frame.fast_sky = fast_sky_;
   frame.fast_sky_far_m = fast_sky_ ? fast_sky_far_m_ : 0.0f;
   frame.has_transparency = !scene_->blend_draws().items.empty();
@@ -317,6 +335,7 @@ Frame Renderer::render(const scene::ViewSetup& view, const FrameSettings& s) {
     declare_frame(graph, s, view.position);
     const rg::CompiledGraph compiled = compile(graph);
     import_resources(s);
+    if (classify_sky_) sky_visibility_.begin_frame();
     frame.stats = executor_.execute(graph, compiled, rg::ExecuteOptions{s.time_each_pass});
     if (!frame.has_transparency || !transparency_->after_frame() || attempt >= 3) break;
   }
@@ -332,6 +351,10 @@ Frame Renderer::render(const scene::ViewSetup& view, const FrameSettings& s) {
   std::memcpy(frame.radiance.data(), readback_radiance_.mapped(), pixels * 16);
   std::memcpy(frame.distance.data(), readback_distance_.mapped(), pixels * 4);
   std::memcpy(frame.ldr.data(), readback_ldr_.mapped(), pixels * 4);
+  if (fast_sky_)
+    previous_frame_saw_sky_ = classify_sky_ ? sky_visibility_.sky_visible()
+                                            : std::any_of(frame.distance.begin(), frame.distance.end(),
+                                                          [](float d) { return std::isinf(d); });
   return frame;
 }
 
@@ -342,6 +365,8 @@ std::string Renderer::graph_dot(const FrameSettings& settings) {
   if (settings.lighting == LightingMode::Atmosphere) configure_atmosphere(settings);
   // The dump shows the fast path's nodes for a camera at the world origin.
   fast_sky_ = settings.lighting == LightingMode::Atmosphere && settings.sky_path == SkyPath::Fast;
+  // ...and, where the device can skip it, the sky view conditional on the classification.
+  classify_sky_ = fast_sky_ && settings.skip_hidden_sky && ctx_.features().conditional_rendering;
   rg::RenderGraph graph;
   declare_frame(graph, settings, glm::vec3(0.0f));
   return compile(graph).to_dot(graph);

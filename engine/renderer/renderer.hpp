@@ -11,6 +11,7 @@
 #include "passes/atmosphere/aerial_perspective_node.hpp"
 #include "passes/atmosphere/atmosphere_luts.hpp"
 #include "passes/atmosphere/sky_view_node.hpp"
+#include "passes/atmosphere/sky_visibility_node.hpp"
 #include "passes/atmospheric_lighting_pass.hpp"
 #include "passes/deferred_lighting_pass.hpp"
 #include "passes/exposure_pass.hpp"
@@ -71,6 +72,10 @@ struct FrameSettings {
   bool sun_disc = true;
   SkyPath sky_path = SkyPath::Full;
   FastSkySettings fast_sky;
+  /// Fast sky path: when the previous frame showed no background, prove on the GPU
+  /// from this frame's depth whether any pixel does, and discard the sky-view
+  /// table's work when none does (docs/sky-skipping.md). false forces the table on.
+  bool skip_hidden_sky = true;
   bool time_each_pass = false;  ///< exact per-pass wall-clock times (one submit per pass)
   /// How BLEND materials are drawn; a scene without any adds no transparency pass.
   passes::TransparencySettings transparency;
@@ -101,6 +106,9 @@ struct Frame {
   /// SkyPath::Fast while the camera is above the top of the atmosphere).
   bool fast_sky = false;
   float fast_sky_far_m = 0.0f;  ///< fast path: the froxels' depth range (scene extent or far plane)
+  /// The graph classified sky visibility on the GPU (the "sky_visibility" node ran and
+  /// the sky-view table was conditional on it; stats.conditional says what it decided).
+  bool sky_classified = false;
   passes::TransparencyStats transparency;
 };
 
@@ -116,6 +124,8 @@ class Renderer {
   const passes::TransparencyNode* transparency() const { return transparency_.get(); }
   /// The compiled frame graph for these settings, as Graphviz.
   std::string graph_dot(const FrameSettings& settings);
+  /// The executor's persistent resources and cache keys (for tests and tools).
+  const rg::ResourcePool& resources() const { return executor_.pool(); }
 
  private:
   void declare_frame(rg::RenderGraph& graph, const FrameSettings& settings, const glm::vec3& camera_position);
@@ -126,6 +136,8 @@ class Renderer {
   void ensure_transparency(const passes::TransparencySettings& settings);
   void import_resources(const FrameSettings& settings);
   void ensure_lens_map(const FrameSettings& settings);
+  /// Whether this frame's graph proves sky visibility on the GPU (docs/sky-skipping.md).
+  bool should_classify_sky(const FrameSettings& settings) const;
   /// Fills the lighting uniforms' fast-path fields and the two tables' cache keys
   /// for this view; returns whether the fast sky path runs.
   bool prepare_fast_sky(const scene::ViewSetup& view, const FrameSettings& settings,
@@ -141,6 +153,9 @@ class Renderer {
   passes::atmosphere::AtmosphereLuts luts_;
   passes::atmosphere::SkyViewNode sky_view_;
   passes::atmosphere::AerialPerspectiveNode aerial_perspective_;
+  passes::atmosphere::SkyVisibilityNode sky_visibility_;
+  bool classify_sky_ = false;            // this frame's graph holds sky_visibility (set by render())
+  bool previous_frame_saw_sky_ = false;  // a +inf distance in the last frame (false before the first)
   scene::Aabb scene_bounds_;
   bool fast_sky_ = false;  // this frame's sky path (set by render() before declare_frame)
   float fast_sky_far_m_ = 0.0f;

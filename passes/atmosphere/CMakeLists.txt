@@ -13,6 +13,7 @@ skyglass_library(skyglass_atmosphere_passes STATIC
   sky_query_node.cpp
   fast_sky_table_inputs.cpp
   sky_view_node.cpp
+  sky_visibility_node.cpp
   aerial_perspective_node.cpp
   lut_readback.cpp)
 target_link_libraries(skyglass_atmosphere_passes PUBLIC skyglass_atmosphere skyglass_rendergraph_executor skyglass_core

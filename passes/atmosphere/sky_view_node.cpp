@@ -14,7 +14,8 @@ SkyViewNode::SkyViewNode(core::Context& ctx)
       pipeline_(ctx, layout_, core::ComputePipelineDesc{"fast_sky.sky_view", "atmosphere_sky_view.comp"}) {}
 
 rg::ImageHandle SkyViewNode::add(rg::RenderGraph& graph, const LutHandles& luts, rg::BufferHandle lighting,
-                                 VkSampler linear, uint32_t width, uint32_t height, uint64_t cache_key) const {
+                                 VkSampler linear, uint32_t width, uint32_t height, uint64_t cache_key,
+                                 rg::BufferHandle condition) const {
   if (width < 2 || height < 4 || height % 2 != 0)
     throw std::invalid_argument("sky-view LUT size " + std::to_string(width) + "x" + std::to_string(height) +
                                 ": needs width >= 2 and an even height >= 4 (one half per ray family)");
@@ -25,8 +26,9 @@ rg::ImageHandle SkyViewNode::add(rg::RenderGraph& graph, const LutHandles& luts,
   };
   const rg::ImageHandle table = graph.persistent_image("fast_sky.sky_view", table2d(width, height));
   const Data& data = graph.add_pass<Data>(
-      "fast_sky.sky_view", rg::PassType::Compute,
+      k_pass_name, rg::PassType::Compute,
       [&](rg::PassBuilder& b, Data& d) {
+        if (condition.valid()) b.conditional_on(condition);
         d.in = read_fast_sky_table_inputs(b, luts, lighting, linear, true);
         d.out = b.write(table, rg::Access::StorageImageWrite, rg::Stage::Compute);
         d.width = width;

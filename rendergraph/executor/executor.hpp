@@ -56,6 +56,7 @@ class Executor {
   explicit Executor(core::Context& ctx) : ctx_(ctx), pool_(ctx) {}
 
   ResourcePool& pool() { return pool_; }
+  const ResourcePool& pool() const { return pool_; }
   /// Compile context for the next frame (persistent states, cache keys).
   CompileContext compile_context(const RenderGraph& graph) const { return pool_.compile_context(graph); }
 

@@ -219,6 +219,19 @@ void ResourcePool::invalidate_persistent() {
   cache_keys_.clear();
 }
 
+const core::Image* ResourcePool::persistent_image(std::string_view name, ResourceState* state) const {
+  const auto it = persistent_.find(name);
+  if (it == persistent_.end() || !it->second.image) return nullptr;
+  if (state != nullptr) *state = it->second.state;
+  return it->second.image.get();
+}
+
+std::optional<uint64_t> ResourcePool::cache_key(std::string_view pass) const {
+  const auto it = cache_keys_.find(pass);
+  if (it == cache_keys_.end()) return std::nullopt;
+  return it->second;
+}
+
 const core::Image& ResourcePool::image(uint32_t resource) const {
   if (resource >= images_.size() || images_[resource] == nullptr)
     throw std::logic_error("render graph image #" + std::to_string(resource) + " has no physical image");

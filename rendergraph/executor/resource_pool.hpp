@@ -12,6 +12,8 @@
 #include "rendergraph/graph.hpp"
 
 #include <map>
+#include <optional>
+#include <string_view>
 #include <memory>
 #include <string>
 #include <vector>
@@ -45,6 +47,12 @@ class ResourcePool {
                     const std::map<uint32_t, ConditionOutcome>& conditional = {});
   /// Forgets persistent contents (forces every cached pass to run again).
   void invalidate_persistent();
+
+  /// The persistent image called `name` and the state the last frame left it in
+  /// (null when there is none): for tests and debugging tools.
+  const core::Image* persistent_image(std::string_view name, ResourceState* state = nullptr) const;
+  /// The key the cached pass `pass` last committed (nullopt: none; it will run).
+  std::optional<uint64_t> cache_key(std::string_view pass) const;
 
   const core::Image& image(uint32_t resource) const;
   const core::Buffer& buffer(uint32_t resource) const;

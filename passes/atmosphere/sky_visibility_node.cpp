@@ -1,0 +1,78 @@
+#include "passes/atmosphere/sky_visibility_node.hpp"
+
+#include "engine/core/context.hpp"
+#include "engine/core/image.hpp"
+#include "passes/atmosphere/atmosphere_node.hpp"
+#include "rendergraph/executor/pass_context.hpp"
+
+#include <cstring>
+
+namespace skyglass::passes::atmosphere {
+namespace {
+
+// The host clears the predicate before the frame and reads it after.
+constexpr rg::ResourceState k_host_written{VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_WRITE_BIT,
+                                           VK_IMAGE_LAYOUT_UNDEFINED};
+constexpr rg::ResourceState k_host_read{VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT,
+                                        VK_IMAGE_LAYOUT_UNDEFINED};
+constexpr uint32_t k_group = 16;  // local size of atmosphere_sky_visibility.comp
+
+}  // namespace
+
+SkyVisibilityNode::SkyVisibilityNode(core::Context& ctx)
+    : layout_(ctx, k_pass_name,
+              {{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_COMPUTE_BIT},
+               {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT}},
+              0, VK_SHADER_STAGE_COMPUTE_BIT),
+      pipeline_(ctx, layout_, core::ComputePipelineDesc{k_pass_name, "atmosphere_sky_visibility.comp"}),
+      nearest_(ctx, VK_FILTER_NEAREST, VK_FILTER_NEAREST, VK_SAMPLER_MIPMAP_MODE_NEAREST,
+               VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE, VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE,
+               VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE, 0.0f),
+      // Host-visible: cleared and read by the host, with no copy pass around it.
+      predicate_(ctx, sizeof(uint32_t),
+                 VK_BUFFER_USAGE_STORAGE_BUFFER_BIT |
+                     (ctx.features().conditional_rendering ? VkBufferUsageFlags(VK_BUFFER_USAGE_CONDITIONAL_RENDERING_BIT_EXT) : 0u),
+                 core::MemoryUsage::Readback, k_predicate_name) {}
+
+void SkyVisibilityNode::begin_frame() {
+  const uint32_t zero = 0;
+  std::memcpy(predicate_.mapped(), &zero, sizeof zero);
+}
+
+void SkyVisibilityNode::import_into(rg::ResourcePool& pool) const { pool.import_buffer(k_predicate_name, predicate_); }
+
+bool SkyVisibilityNode::sky_visible() const {
+  uint32_t value = 0;
+  std::memcpy(&value, predicate_.mapped(), sizeof value);
+  return value != 0;
+}
+
+rg::BufferHandle SkyVisibilityNode::add(rg::RenderGraph& graph, rg::ImageHandle depth, uint32_t width,
+                                        uint32_t height) const {
+  struct Data {
+    rg::ImageHandle depth;
+    rg::BufferHandle predicate;
+    uint32_t width = 0, height = 0;
+  };
+  const rg::BufferHandle predicate =
+      graph.import_buffer(k_predicate_name, rg::BufferDesc{predicate_.size()}, k_host_written, k_host_read);
+  const Data& data = graph.add_pass<Data>(
+      k_pass_name, rg::PassType::Compute,
+      [&](rg::PassBuilder& b, Data& d) {
+        d.depth = b.read(depth, rg::Access::Sampled, rg::Stage::Compute);
+        d.predicate = b.write(predicate, rg::Access::StorageBufferWrite, rg::Stage::Compute);
+        d.width = width;
+        d.height = height;
+      },
+      [this](const Data& d, rg::PassContext& pc) {
+        pipeline_.bind(pc.cmd());
+        core::DescriptorWriter(layout_)
+            .image(0, pc.image(d.depth).view(), pc.layout(d.depth), nearest_.handle())
+            .buffer(1, pc.buffer(d.predicate).handle())
+            .push(pc.context(), pc.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE);
+        vkCmdDispatch(pc.cmd(), groups(d.width, k_group), groups(d.height, k_group), 1);
+      });
+  return data.predicate;
+}
+
+}  // namespace skyglass::passes::atmosphere
