@@ -41,6 +41,13 @@ TEST(CliOptions, CameraStepMovesTheCameraBetweenTimedFramesOnly) {
             std::string::npos);
 }
 
+TEST(CliOptions, SkySkippingIsOnOrOff) {
+  EXPECT_TRUE(parse_options({"render", "--scene", "a.glb", "--out", "o.exr"}).sky_skipping);
+  EXPECT_FALSE(parse_options({"render", "--scene", "a.glb", "--out", "o.exr", "--sky-skipping", "off"}).sky_skipping);
+  EXPECT_NE(rejection({"render", "--scene", "a.glb", "--out", "o.exr", "--sky-skipping", "maybe"}).find("--sky-skipping"),
+            std::string::npos);
+}
+
 TEST(CliOptions, RejectsBadArgumentsWithTheirName) {
   EXPECT_NE(rejection({}).find("missing command"), std::string::npos);
   EXPECT_NE(rejection({"paint"}).find("'paint'"), std::string::npos);

@@ -74,7 +74,7 @@ std::string usage() {
          "                  [--eye X,Y,Z --look-at X,Y,Z [--fov DEG]] [--orders N] [--lut-fp32]\n"
          "                  [--transparency forward|wboit|linked-list|reference|inferred] [--list-depth K]\n"
          "                  [--inferred-lighting-scale 1|2|4]\n"
-         "                  [--sky-path full|fast [--sky-view-size W,H] [--froxels X,Y,Z]]\n"
+         "                  [--sky-path full|fast [--sky-view-size W,H] [--froxels X,Y,Z] [--sky-skipping on|off]]\n"
          "  skyglass graph  --scene PATH.gltf|.glb --dot FILE.dot [--width W --height H]\n"
          "  skyglass sky    --in QUERIES.csv --out RESULT.csv [LUT knobs] [--visibility-km X]\n"
          "  skyglass luts   --out DIR [LUT knobs] [--visibility-km X]   (EXR tables + per-step times)\n"
@@ -170,6 +170,11 @@ Options parse_options(const std::vector<std::string>& args) {
         throw UsageError("--sky-view-size W,H needs an even H >= 4 (one half per ray family), got " +
                          std::to_string(v[1]));
       o.sky_view_size = std::array<uint32_t, 2>{v[0], v[1]};
+    }
+    else if (flag == "--sky-skipping") {
+      const std::string v = value();
+      if (v != "on" && v != "off") throw UsageError("--sky-skipping expects on or off, got '" + v + "'");
+      o.sky_skipping = v == "on";
     }
     else if (flag == "--froxels") {
       const std::vector<uint32_t> v = parse_uint_list(flag, value(), "X,Y,Z", 2, 256);

@@ -65,6 +65,9 @@ struct Options {
   std::string sky_path = "full";
   std::optional<std::array<uint32_t, 2>> sky_view_size;  ///< --sky-view-size W,H (fast path; H even)
   std::optional<std::array<uint32_t, 3>> froxels;        ///< --froxels X,Y,Z (fast path)
+  /// --sky-skipping on|off (fast path): discard the sky-view table on the GPU when no
+  /// pixel shows the background (docs/sky-skipping.md); off forces it on.
+  bool sky_skipping = true;
 };
 
 /// Parses argv (without the program name). Throws UsageError with a message
