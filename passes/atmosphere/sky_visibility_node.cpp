@@ -15,7 +15,8 @@ constexpr rg::ResourceState k_host_written{VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCE
                                            VK_IMAGE_LAYOUT_UNDEFINED};
 constexpr rg::ResourceState k_host_read{VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT,
                                         VK_IMAGE_LAYOUT_UNDEFINED};
-constexpr uint32_t k_group = 16;  // local size of atmosphere_sky_visibility.comp
+// atmosphere_sky_visibility.comp: 8 x 8 invocations, each over an 8 x 8 texel tile.
+constexpr uint32_t k_texels_per_group = 8 * 8;
 
 }  // namespace
 
@@ -70,7 +71,7 @@ rg::BufferHandle SkyVisibilityNode::add(rg::RenderGraph& graph, rg::ImageHandle 
             .image(0, pc.image(d.depth).view(), pc.layout(d.depth), nearest_.handle())
             .buffer(1, pc.buffer(d.predicate).handle())
             .push(pc.context(), pc.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE);
-        vkCmdDispatch(pc.cmd(), groups(d.width, k_group), groups(d.height, k_group), 1);
+        vkCmdDispatch(pc.cmd(), groups(d.width, k_texels_per_group), groups(d.height, k_texels_per_group), 1);
       });
   return data.predicate;
 }
