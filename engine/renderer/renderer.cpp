@@ -244,13 +244,22 @@ void Renderer::import_resources(const FrameSettings& s) {
   sky_visibility_.import_into(pool);
 }
 
+namespace {
+// The proof reads every pixel; the table it may save costs per texel.
+bool sky_proof_affordable(const FrameSettings& s) {
+  const glm::uvec2 size = render_size(s);
+  const uint64_t texels = uint64_t(s.fast_sky.sky_view_width) * s.fast_sky.sky_view_height;
+  return uint64_t(size.x) * size.y <= uint64_t(s.fast_sky.sky_skip_pixels_per_texel) * texels;
+}
+}  // namespace
+
 bool Renderer::should_classify_sky(const FrameSettings& s) const {
   // Including the sky view is always correct; omitting it needs the GPU's proof.
   // The proof costs a pass over the depth, paid only where it can pay off: the
   // table would run this frame (its key changed), and the last frame showed no
   // background (a frame that did most likely does again: include it outright).
   if (!fast_sky_ || !s.skip_hidden_sky || !ctx_.features().conditional_rendering) return false;
-  if (previous_frame_saw_sky_) return false;
+  if (previous_frame_saw_sky_ || !sky_proof_affordable(s)) return false;
   return executor_.pool().cache_key(passes::atmosphere::SkyViewNode::k_pass_name) != sky_view_key_;
 }
 
@@ -366,7 +375,8 @@ std::string Renderer::graph_dot(const FrameSettings& settings) {
   // The dump shows the fast path's nodes for a camera at the world origin.
   fast_sky_ = settings.lighting == LightingMode::Atmosphere && settings.sky_path == SkyPath::Fast;
   // ...and, where the device can skip it, the sky view conditional on the classification.
-  classify_sky_ = fast_sky_ && settings.skip_hidden_sky && ctx_.features().conditional_rendering;
+  classify_sky_ =
+      fast_sky_ && settings.skip_hidden_sky && ctx_.features().conditional_rendering && sky_proof_affordable(settings);
   rg::RenderGraph graph;
   declare_frame(graph, settings, glm::vec3(0.0f));
   return compile(graph).to_dot(graph);

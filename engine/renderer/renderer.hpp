@@ -49,6 +49,13 @@ struct FastSkySettings {
   uint32_t sky_view_width = 192;   ///< azimuth texels (sun side to anti-sun side)
   uint32_t sky_view_height = 108;  ///< zenith texels, even: half sky rays, half ground rays
   glm::uvec3 froxels{32, 32, 32};  ///< screen x, screen y, distance slices
+  /// Sky skipping (docs/sky-skipping.md) proves "no background" by reading every
+  /// pixel, and saves the sky view's cost per texel: it is tried only while the
+  /// frame has at most this many pixels per sky-view texel. On lavapipe 22.3 a
+  /// sky-view texel costs about as much as ~50-100 depth texels, so the default
+  /// (64) tries it up to ~1.3 Mpixel with the default table (1280x720 yes,
+  /// 1920x1080 no: there the proof cost as much as it saved).
+  uint32_t sky_skip_pixels_per_texel = 64;
   friend bool operator==(const FastSkySettings&, const FastSkySettings&) = default;
 };
 

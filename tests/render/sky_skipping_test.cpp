@@ -217,6 +217,16 @@ TEST_F(SkySkippingTest, TheGraphDumpShowsTheClassificationAndTheConditionalSkyVi
   EXPECT_EQ(skipping_->graph_dot(forced).find("sky_visibility"), std::string::npos);
 }
 
+// The proof reads every pixel, so a frame with many pixels per sky-view texel does not pay for it.
+TEST_F(SkySkippingTest, AFrameTooLargeForTheProofIncludesTheSkyViewOutright) {
+  settings_.fast_sky.sky_skip_pixels_per_texel = 0;
+  const renderer::Frame f = render_both(k_inside);
+  EXPECT_FALSE(f.sky_classified);
+  EXPECT_FALSE(ran(f, SkyVisibilityNode::k_pass_name));
+  EXPECT_TRUE(ran(f, SkyViewNode::k_pass_name));
+  EXPECT_EQ(skipping_->graph_dot(settings_).find("sky_visibility"), std::string::npos);
+}
+
 // Nothing to skip: the full path shades background pixels inside the lighting
 // pass (none, no work), and without the atmosphere there is no sky at all.
 TEST_F(SkySkippingTest, FullPathAndPlainModeHaveNoSkyNodes) {
