@@ -12,11 +12,15 @@
 #include "rendergraph/graph.hpp"
 
 #include <map>
+#include <optional>
+#include <string_view>
 #include <memory>
 #include <string>
 #include <vector>
 
 namespace skyglass::rg {
+
+enum class ConditionOutcome : uint8_t;  // executor.hpp
 
 class ResourcePool {
  public:
@@ -37,9 +41,18 @@ class ResourcePool {
   CompileContext compile_context(const RenderGraph& graph) const;
   /// Records what a frame did: final states of persistent resources, cache keys
   /// of cached passes that ran, and validity of written persistent contents.
-  void commit_frame(const RenderGraph& graph, const CompiledGraph& compiled);
+  /// `conditional` holds what the GPU did with each executed conditional pass
+  /// (by pass index; Executor::execute says what each outcome means here).
+  void commit_frame(const RenderGraph& graph, const CompiledGraph& compiled,
+                    const std::map<uint32_t, ConditionOutcome>& conditional = {});
   /// Forgets persistent contents (forces every cached pass to run again).
   void invalidate_persistent();
+
+  /// The persistent image called `name` and the state the last frame left it in
+  /// (null when there is none): for tests and debugging tools.
+  const core::Image* persistent_image(std::string_view name, ResourceState* state = nullptr) const;
+  /// The key the cached pass `pass` last committed (nullopt: none; it will run).
+  std::optional<uint64_t> cache_key(std::string_view pass) const;
 
   const core::Image& image(uint32_t resource) const;
   const core::Buffer& buffer(uint32_t resource) const;

@@ -68,13 +68,13 @@ std::array<uint32_t, 4> parse_size4(const std::string& flag, const std::string& 
 std::string usage() {
   return "usage:\n"
          "  skyglass render --scene PATH.gltf|.glb|.json [--view NAME] --width W --height H --out FILE.exr [--png FILE.png]\n"
-         "                  [--camera N] [--exposure EV100|auto] [--timings [--frames N]]\n"
+         "                  [--camera N] [--exposure EV100|auto] [--timings [--frames N] [--camera-step DX,DY,DZ]]\n"
          "                  [--atmosphere on|off] [--frustum-culling on|off] [--sun-elevation DEG --sun-azimuth DEG |\n"
          "                   --time ISO8601 --lat DEG --lon DEG] [--visibility-km X] [--altitude-offset M]\n"
          "                  [--eye X,Y,Z --look-at X,Y,Z [--fov DEG]] [--orders N] [--lut-fp32]\n"
          "                  [--transparency forward|wboit|linked-list|reference|inferred] [--list-depth K]\n"
          "                  [--inferred-lighting-scale 1|2|4]\n"
-         "                  [--sky-path full|fast [--sky-view-size W,H] [--froxels X,Y,Z]]\n"
+         "                  [--sky-path full|fast [--sky-view-size W,H] [--froxels X,Y,Z] [--sky-skipping on|off]]\n"
          "  skyglass graph  --scene PATH.gltf|.glb --dot FILE.dot [--width W --height H]\n"
          "  skyglass sky    --in QUERIES.csv --out RESULT.csv [LUT knobs] [--visibility-km X]\n"
          "  skyglass luts   --out DIR [LUT knobs] [--visibility-km X]   (EXR tables + per-step times)\n"
@@ -157,6 +157,7 @@ Options parse_options(const std::vector<std::string>& args) {
     else if (flag == "--view") o.view = value();
     else if (flag == "--frames") o.frames = parse_uint(flag, value(), 1, 100000);
     else if (flag == "--timings") o.timings = true;
+    else if (flag == "--camera-step") o.camera_step = parse_vec3(flag, value());
     else if (flag == "--transparency") {
       o.transparency = value();
       if (!passes::parse_technique(o.transparency))
@@ -174,6 +175,11 @@ Options parse_options(const std::vector<std::string>& args) {
         throw UsageError("--sky-view-size W,H needs an even H >= 4 (one half per ray family), got " +
                          std::to_string(v[1]));
       o.sky_view_size = std::array<uint32_t, 2>{v[0], v[1]};
+    }
+    else if (flag == "--sky-skipping") {
+      const std::string v = value();
+      if (v != "on" && v != "off") throw UsageError("--sky-skipping expects on or off, got '" + v + "'");
+      o.sky_skipping = v == "on";
     }
     else if (flag == "--froxels") {
       const std::vector<uint32_t> v = parse_uint_list(flag, value(), "X,Y,Z", 2, 256);
@@ -210,6 +216,7 @@ Options parse_options(const std::vector<std::string>& args) {
     return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
   };
   if (o.eye.has_value() != o.look_at.has_value()) throw UsageError("--eye and --look-at go together");
+  if (o.camera_step && !o.timings) throw UsageError("--camera-step moves the camera between timed frames: it needs --timings");
   if (!o.time_iso.empty() && (!o.latitude_deg || !o.longitude_deg))
     throw UsageError("--time needs --lat and --lon");
   if (!o.time_iso.empty() && o.sun_elevation_deg) throw UsageError("give either --time or --sun-elevation, not both");
