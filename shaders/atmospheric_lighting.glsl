@@ -59,6 +59,7 @@ vec3 sun_disc(vec3 view_ray, vec3 transmittance_to_top) {
   return atmosphere_solar_radiance() * transmittance_to_top * darkening;
 }
 
+#ifdef ATMOSPHERE_FAST_SKY
 void main() {
   ivec2 pixel = ivec2(gl_FragCoord.xy);
   float depth = texelFetch(gbuffer_depth, pixel, 0).r;
@@ -72,7 +73,6 @@ void main() {
     // A ray that reaches the planet beyond the scene sees its ground; only the
     // others get the sun disc.
     bool ground = atmosphere_ray_reaches_ground(camera_km, view_ray);
-#ifdef ATMOSPHERE_FAST_SKY
     SkyViewFrame frame = sky_view_frame(camera_km, sun);
     vec3 radiance = texture(sky_view_lut, sky_view_uv(frame, view_ray, ground, vec2(textureSize(sky_view_lut, 0)))).rgb;
     // The disc needs the transmittance to the top only where it is (one 2D lookup).
@@ -80,11 +80,6 @@ void main() {
       float r = clamp_radius(length(camera_km));
       radiance += sun_disc(view_ray, transmittance_to_top(transmittance_lut, r, clamp_cosine(dot(camera_km, view_ray) / r)));
     }
-#else
-    vec3 transmittance;
-    vec3 radiance = atmosphere_background_radiance(camera_km, view_ray, sun, ground, transmittance);
-    if (!ground) radiance += sun_disc(view_ray, transmittance);
-#endif
     out_radiance = vec4(radiance, 1.0);
     out_distance = 1.0 / 0.0;
     return;
@@ -110,3 +105,54 @@ void main() {
   out_radiance = vec4(surface * transmittance + inscatter, 1.0);
   out_distance = distance_m;
 }
+#else
+// Full path. Every pixel is one ray from the camera that ends on a G-buffer surface,
+// on the planet's ground beyond the scene (a background pixel whose ray reaches it),
+// or leaves the atmosphere (sky). All three run the same instructions with their
+// inputs selected per pixel, and read the 4D tables once (eight 3D samples): on
+// lavapipe both sides of a divergent branch run for every pixel of a SIMD group,
+// so a sky branch next to a surface branch cost their sum, 20 3D samples a pixel
+// (docs/lighting-cost.md).
+void main() {
+  ivec2 pixel = ivec2(gl_FragCoord.xy);
+  float depth = texelFetch(gbuffer_depth, pixel, 0).r;
+  bool background = depth >= 1.0;
+  vec2 ndc = (vec2(pixel) + 0.5) * camera.viewport.zw * 2.0 - 1.0;
+  vec3 camera_km = lighting.camera_km.xyz;
+  vec3 sun = lighting.sun_direction.xyz;
+
+  // A background pixel has no depth: any point along its ray serves.
+  vec4 world_h = camera.inverse_view_projection * vec4(ndc, background ? 0.5 : depth, 1.0);
+  vec3 world = world_h.xyz / world_h.w;
+  vec3 to_camera = camera.position.xyz - world;
+  float distance_m = length(to_camera);
+  vec3 v = to_camera / max(distance_m, 1e-6);
+  vec3 view_ray = normalize(world - camera.position.xyz);
+  // A background ray that reaches the planet beyond the scene sees its ground (the
+  // atmosphere's ground albedo); only the others see the sky and the sun disc.
+  bool ground = background && atmosphere_ray_reaches_ground(camera_km, view_ray);
+  bool sky = background && !ground;
+
+  vec3 gbuffer_albedo_value = texelFetch(gbuffer_albedo, pixel, 0).rgb;
+  vec3 gbuffer_normal_value = texelFetch(gbuffer_normal, pixel, 0).xyz;
+  vec4 gbuffer_material_value = texelFetch(gbuffer_material, pixel, 0);  // metallic, roughness, occlusion, unlit
+  vec3 gbuffer_emitted_value = texelFetch(gbuffer_emissive, pixel, 0).rgb;
+
+  vec3 end_km = background ? atmosphere_ground_point(camera_km, view_ray)
+                           : atmosphere_point_km(camera_km, camera.position.xyz, world);
+  vec3 albedo = background ? atmosphere.ground_albedo.rgb : gbuffer_albedo_value;
+  vec3 n = normalize(background ? end_km : gbuffer_normal_value);
+  vec4 material = background ? vec4(0.0, 1.0, 1.0, 0.0) : gbuffer_material_value;
+  vec3 emitted = background ? vec3(0.0) : gbuffer_emitted_value;
+  vec3 surface = shade_surface(end_km, n, background ? -view_ray : v, albedo, material.x, material.y, material.z);
+  surface = surface * (1.0 - material.w) + emitted;
+
+  vec3 transmittance;
+  vec3 inscatter = atmosphere_inscatter_along(transmittance_lut, scattering_lut, single_mie_lut, camera_km,
+                                              sky ? view_ray : normalize(end_km - camera_km), end_km, sky, sun,
+                                              transmittance);
+  vec3 radiance = sky ? inscatter + sun_disc(view_ray, transmittance) : surface * transmittance + inscatter;
+  out_radiance = vec4(radiance, 1.0);
+  out_distance = background ? 1.0 / 0.0 : distance_m;
+}
+#endif

@@ -23,6 +23,11 @@
 //     Aerial perspective: in-scattering between camera and point, clamped >= 0 (the
 //     difference of two table values cancels on short rays), with transmittance_out
 //     between them. `point` must be inside the atmosphere.
+//   vec3 atmosphere_inscatter_along(sampler2D transmittance, sampler3D scattering, sampler3D single_mie,
+//                                   vec3 camera, vec3 view_ray, vec3 point, bool to_top, vec3 sun_direction,
+//                                   out vec3 transmittance_out);
+//     Both of the above in one code path (to_top: the sky), for shaders that shade sky
+//     and surfaces in one pass: on lavapipe a divergent branch costs both of its sides.
 //   vec3 atmosphere_sun_and_sky_irradiance(sampler2D transmittance, sampler2D irradiance, vec3 point,
 //                                          vec3 normal, vec3 sun_direction, out vec3 sky_irradiance);
 //     Returns the sun's irradiance on a surface at `point` with `normal`; sky_irradiance
@@ -80,9 +85,19 @@ vec3 atmosphere_sky_radiance(sampler2D transmittance, sampler3D scattering, samp
   return max(atmosphere_inscatter(scattering, single_mie, r, mu, mu_s, nu, ground, 1.0), vec3(0.0));
 }
 
-vec3 atmosphere_sky_radiance_to_point(sampler2D transmittance, sampler3D scattering, sampler3D single_mie,
-                                      vec3 camera, vec3 point, vec3 sun_direction, out vec3 transmittance_out) {
-  vec3 view_ray = normalize(point - camera);
+// The in-scattering along a ray from `camera` (inside or above the atmosphere) with
+// direction `view_ray` that either ends at `point` (to_top false: aerial perspective,
+// view_ray = normalize(point - camera)) or leaves the atmosphere (to_top true: the sky
+// behind a background pixel, `point` unused). transmittance_out: between camera and
+// point, or to the top (0 when the ray hits the ground). Both cases run the same
+// instructions and lookups, selected per pixel rather than branched: lavapipe runs
+// every side of a divergent branch for all the pixels of a SIMD group, so a shader
+// that shades sky and surfaces in one pass pays one set of lookups instead of the
+// sum of both (docs/lighting-cost.md). to_top reads the point-side tables too and
+// ignores them.
+vec3 atmosphere_inscatter_along(sampler2D transmittance, sampler3D scattering, sampler3D single_mie, vec3 camera,
+                                vec3 view_ray, vec3 point, bool to_top, vec3 sun_direction,
+                                out vec3 transmittance_out) {
   float r, r_mu;
   transmittance_out = vec3(1.0);
   if (!atmosphere_enter(camera, view_ray, r, r_mu)) return vec3(0.0);
@@ -90,28 +105,37 @@ vec3 atmosphere_sky_radiance_to_point(sampler2D transmittance, sampler3D scatter
   float mu = clamp_cosine(r_mu / r);
   float mu_s = clamp_cosine(dot(camera, sun_direction) / r);
   float nu = clamp_cosine(dot(view_ray, sun_direction));
-  float d = length(point - camera);
-  bool ground = ray_hits_ground(r, mu);
-  if (!ground) {
+  bool ground = ray_hits_ground(r, mu);  // decided once, passed to every lookup
+  float d = to_top ? distance_to_top(r, mu) : length(point - camera);
+  if (!ground && !to_top) {
     // Sky rays just above the horizon: both table values come from texels whose
     // family boundary float cannot place exactly; keep a small margin above it.
     float mu_horizon = -safe_sqrt(1.0 - (ATMO_BOTTOM / r) * (ATMO_BOTTOM / r));
     mu = max(mu, mu_horizon + 0.004);
   }
-  transmittance_out = transmittance_segment(transmittance, r, mu, d, ground);
+  transmittance_out = transmittance_segment_or_to_top(transmittance, r, mu, d, ground, to_top);
   float r_p = clamp_radius(radius_after(r, mu, d));
   float mu_p = clamp_cosine((r * mu + d) / r_p);
   float mu_s_p = clamp_cosine((r * mu_s + d * nu) / r_p);
-  // With the sun below the horizon, single Mie is tiny and its difference noisy: fade it.
-  float mie_scale = smoothstep(0.0, 0.01, mu_s);
+  // With the sun below the horizon, single Mie is tiny and its difference noisy: fade it
+  // (aerial perspective only; the sky keeps its full single Mie, as it has no difference).
+  float mie_scale = to_top ? 1.0 : smoothstep(0.0, 0.01, mu_s);
   uvec4 size = atmosphere.scattering_size;
+  vec3 s_far = ray_scattering_lookup(scattering, size, r_p, mu_p, mu_s_p, nu, ground);
+  vec3 m_far = ray_scattering_lookup(single_mie, size, r_p, mu_p, mu_s_p, nu, ground);
   vec3 s = ray_scattering_lookup(scattering, size, r, mu, mu_s, nu, ground) -
-           transmittance_out * ray_scattering_lookup(scattering, size, r_p, mu_p, mu_s_p, nu, ground);
+           (to_top ? vec3(0.0) : transmittance_out * s_far);
   vec3 m = ray_scattering_lookup(single_mie, size, r, mu, mu_s, nu, ground) -
-           transmittance_out * ray_scattering_lookup(single_mie, size, r_p, mu_p, mu_s_p, nu, ground);
+           (to_top ? vec3(0.0) : transmittance_out * m_far);
   s = max(s, vec3(0.0));
   m = max(m, vec3(0.0)) * mie_scale;
   return s * rayleigh_phase(nu) + m * mie_phase(atmosphere.mie_extinction.w, nu);
+}
+
+vec3 atmosphere_sky_radiance_to_point(sampler2D transmittance, sampler3D scattering, sampler3D single_mie,
+                                      vec3 camera, vec3 point, vec3 sun_direction, out vec3 transmittance_out) {
+  return atmosphere_inscatter_along(transmittance, scattering, single_mie, camera, normalize(point - camera), point,
+                                    false, sun_direction, transmittance_out);
 }
 
 // Sunlight reaching `point`, for points inside or above the atmosphere.

@@ -61,13 +61,21 @@ vec3 transmittance_to_top(sampler2D table, float r, float mu) { return exp(-opti
 
 // Between the point at r and the point d further along mu. `ground` says which
 // ray family the ray belongs to; decide it once per ray (never per sample).
-vec3 transmittance_segment(sampler2D table, float r, float mu, float d, bool ground) {
+// to_top: the whole ray to the top of the atmosphere instead (0 for a ground ray),
+// with the same two lookups, selected rather than branched (atmosphere_inscatter_along).
+vec3 transmittance_segment_or_to_top(sampler2D table, float r, float mu, float d, bool ground, bool to_top) {
   float r_d = clamp_radius(radius_after(r, mu, d));
   float mu_d = clamp_cosine((r * mu + d) / r_d);
-  // Ground rays: read both ends looking up (-mu), where the table is defined.
-  vec3 near = ground ? optical_depth_to_top(table, r_d, -mu_d) : optical_depth_to_top(table, r, mu);
-  vec3 far = ground ? optical_depth_to_top(table, r, -mu) : optical_depth_to_top(table, r_d, mu_d);
+  // Ground rays: read both ends looking up (-mu), where the table is defined. The
+  // coordinates are selected, not the lookups: a ?: between two lookups is a branch,
+  // and lavapipe would sample both of its sides.
+  vec3 near = optical_depth_to_top(table, ground ? r_d : r, ground ? -mu_d : mu);
+  vec3 far = optical_depth_to_top(table, ground ? r : r_d, ground ? -mu : mu_d);
+  if (to_top) return ground ? vec3(0.0) : exp(-near);
   return exp(-max(near - far, vec3(0.0)));  // a difference of depths: no division, never above 1
+}
+vec3 transmittance_segment(sampler2D table, float r, float mu, float d, bool ground) {
+  return transmittance_segment_or_to_top(table, r, mu, d, ground, false);
 }
 
 // Sunlight reaching radius r with sun cosine mu_s: the part of the sun disc above
