@@ -60,50 +60,56 @@ vec3 sun_disc(vec3 view_ray, vec3 transmittance_to_top) {
 }
 
 #ifdef ATMOSPHERE_FAST_SKY
+// Fast path, one code path for every pixel as on the full path (below): background
+// pixels read the sky-view LUT (one 2D sample), surfaces the froxels (two 3D
+// samples) and the irradiance LUT, and one transmittance lookup serves both the
+// sun disc of a sky pixel (to the top along the view ray) and the sunlight on a
+// surface (to the top along the sun ray from it).
 void main() {
   ivec2 pixel = ivec2(gl_FragCoord.xy);
   float depth = texelFetch(gbuffer_depth, pixel, 0).r;
+  bool background = depth >= 1.0;
   vec2 ndc = (vec2(pixel) + 0.5) * camera.viewport.zw * 2.0 - 1.0;
   vec3 camera_km = lighting.camera_km.xyz;
   vec3 sun = lighting.sun_direction.xyz;
 
-  if (depth >= 1.0) {
-    vec4 far_h = camera.inverse_view_projection * vec4(ndc, 0.5, 1.0);
-    vec3 view_ray = normalize(far_h.xyz / far_h.w - camera.position.xyz);
-    // A ray that reaches the planet beyond the scene sees its ground; only the
-    // others get the sun disc.
-    bool ground = atmosphere_ray_reaches_ground(camera_km, view_ray);
-    SkyViewFrame frame = sky_view_frame(camera_km, sun);
-    vec3 radiance = texture(sky_view_lut, sky_view_uv(frame, view_ray, ground, vec2(textureSize(sky_view_lut, 0)))).rgb;
-    // The disc needs the transmittance to the top only where it is (one 2D lookup).
-    if (!ground && dot(view_ray, sun) >= lighting.sun_direction.w) {
-      float r = clamp_radius(length(camera_km));
-      radiance += sun_disc(view_ray, transmittance_to_top(transmittance_lut, r, clamp_cosine(dot(camera_km, view_ray) / r)));
-    }
-    out_radiance = vec4(radiance, 1.0);
-    out_distance = 1.0 / 0.0;
-    return;
-  }
-
-  vec4 world_h = camera.inverse_view_projection * vec4(ndc, depth, 1.0);
+  // A background pixel has no depth: any point along its ray serves.
+  vec4 world_h = camera.inverse_view_projection * vec4(ndc, background ? 0.5 : depth, 1.0);
   vec3 world = world_h.xyz / world_h.w;
   vec3 to_camera = camera.position.xyz - world;
   float distance_m = length(to_camera);
   vec3 v = to_camera / max(distance_m, 1e-6);
+  vec3 view_ray = normalize(world - camera.position.xyz);
+  // A background ray that reaches the planet beyond the scene sees its ground (in
+  // the sky-view LUT's lower half); only the others get the sun disc.
+  bool ground = atmosphere_ray_reaches_ground(camera_km, view_ray);
+  bool sky = background && !ground;
   vec3 point_km = atmosphere_point_km(camera_km, camera.position.xyz, world);
+
+  float r_sun, mu_sun;
+  bool sun_ray_inside = atmosphere_sun_ray(point_km, sun, r_sun, mu_sun);
+  float r_camera = clamp_radius(length(camera_km));
+  float mu_view = clamp_cosine(dot(camera_km, view_ray) / r_camera);
+  vec3 to_top = transmittance_to_top(transmittance_lut, sky ? r_camera : r_sun, sky ? mu_view : mu_sun);
+  vec3 sun_transmittance = sun_ray_inside ? to_top * sun_disc_above_horizon(r_sun, mu_sun) : vec3(1.0);
 
   vec3 albedo = texelFetch(gbuffer_albedo, pixel, 0).rgb;
   vec3 n = normalize(texelFetch(gbuffer_normal, pixel, 0).xyz);
   vec4 material = texelFetch(gbuffer_material, pixel, 0);  // metallic, roughness, occlusion, unlit
   vec3 emitted = texelFetch(gbuffer_emissive, pixel, 0).rgb;
-
-  vec3 surface = shade_surface(point_km, n, v, albedo, material.x, material.y, material.z);
+  vec3 surface = atmosphere_surface_radiance_given(point_km, n, v, sun, albedo, material.x, material.y, material.z,
+                                                   sun_transmittance);
   surface = surface * (1.0 - material.w) + emitted;
   vec3 transmittance;
   vec3 inscatter = surface_aerial_perspective(camera_km, point_km, sun, (vec2(pixel) + 0.5) * camera.viewport.zw,
                                               distance_m, transmittance);
-  out_radiance = vec4(surface * transmittance + inscatter, 1.0);
-  out_distance = distance_m;
+
+  SkyViewFrame frame = sky_view_frame(camera_km, sun);
+  vec3 sky_view = texture(sky_view_lut, sky_view_uv(frame, view_ray, ground, vec2(textureSize(sky_view_lut, 0)))).rgb;
+  vec3 radiance = background ? sky_view + (sky ? sun_disc(view_ray, to_top) : vec3(0.0))
+                             : surface * transmittance + inscatter;
+  out_radiance = vec4(radiance, 1.0);
+  out_distance = background ? 1.0 / 0.0 : distance_m;
 }
 #else
 // Full path. Every pixel is one ray from the camera that ends on a G-buffer surface,

@@ -138,25 +138,43 @@ vec3 atmosphere_sky_radiance_to_point(sampler2D transmittance, sampler3D scatter
                                     false, sun_direction, transmittance_out);
 }
 
-// Sunlight reaching `point`, for points inside or above the atmosphere.
-vec3 atmosphere_sun_transmittance(sampler2D transmittance, vec3 point, vec3 sun_direction) {
-  float r, r_mu;
-  vec3 p = point;
-  if (!atmosphere_enter(p, sun_direction, r, r_mu)) return vec3(1.0);
-  r = clamp_radius(r);
-  return transmittance_to_sun(transmittance, r, clamp_cosine(r_mu / r));
-}
-
-vec3 atmosphere_sun_and_sky_irradiance(sampler2D transmittance, sampler2D irradiance, vec3 point, vec3 normal,
-                                       vec3 sun_direction, out vec3 sky_irradiance) {
+// The same with the sun's transmittance to `point` already known (a caller that
+// shares that lookup with another use, e.g. the fast path's sun disc).
+vec3 atmosphere_sun_and_sky_irradiance_given(sampler2D irradiance, vec3 point, vec3 normal, vec3 sun_direction,
+                                             vec3 sun_transmittance, out vec3 sky_irradiance) {
   float r = length(point);
   vec3 up = point / r;
   float mu_s = clamp_cosine(dot(up, sun_direction));
   // Above the top the whole atmosphere lies below the local horizon: no sky light from above.
   sky_irradiance = r > ATMO_TOP ? vec3(0.0)
                                 : irradiance_lookup(irradiance, r, mu_s) * (1.0 + dot(normal, up)) * 0.5;
-  return atmosphere.solar_irradiance.rgb * atmosphere_sun_transmittance(transmittance, point, sun_direction) *
+  return atmosphere.solar_irradiance.rgb * sun_transmittance *
          max(dot(normal, sun_direction), 0.0);
+}
+
+// The transmittance-table coordinates of the sun ray from `point` (inside or above
+// the atmosphere); false when it misses the atmosphere (transmittance 1).
+bool atmosphere_sun_ray(vec3 point, vec3 sun_direction, out float r, out float mu_s) {
+  float r_mu;
+  vec3 p = point;
+  bool inside = atmosphere_enter(p, sun_direction, r, r_mu);
+  r = clamp_radius(r);
+  mu_s = clamp_cosine(r_mu / r);
+  return inside;
+}
+
+// Sunlight reaching `point`, for points inside or above the atmosphere.
+vec3 atmosphere_sun_transmittance(sampler2D transmittance, vec3 point, vec3 sun_direction) {
+  float r, mu_s;
+  if (!atmosphere_sun_ray(point, sun_direction, r, mu_s)) return vec3(1.0);
+  return transmittance_to_sun(transmittance, r, mu_s);
+}
+
+vec3 atmosphere_sun_and_sky_irradiance(sampler2D transmittance, sampler2D irradiance, vec3 point, vec3 normal,
+                                       vec3 sun_direction, out vec3 sky_irradiance) {
+  return atmosphere_sun_and_sky_irradiance_given(irradiance, point, normal, sun_direction,
+                                                 atmosphere_sun_transmittance(transmittance, point, sun_direction),
+                                                 sky_irradiance);
 }
 
 // Planet-centred km of a world point, from camera-relative offsets (float keeps

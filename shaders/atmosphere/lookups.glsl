@@ -80,11 +80,16 @@ vec3 transmittance_segment(sampler2D table, float r, float mu, float d, bool gro
 
 // Sunlight reaching radius r with sun cosine mu_s: the part of the sun disc above
 // the horizon (linear fade over the disc) times the transmittance.
-vec3 transmittance_to_sun(sampler2D table, float r, float mu_s) {
+// sun_disc_above_horizon: that fraction alone, for a caller that read the
+// transmittance itself.
+float sun_disc_above_horizon(float r, float mu_s) {
   float sin_h = ATMO_BOTTOM / r;
   float cos_h = -safe_sqrt(1.0 - sin_h * sin_h);
   float alpha = atmosphere.solar_irradiance.w;
-  return transmittance_to_top(table, r, mu_s) * smoothstep(-sin_h * alpha, sin_h * alpha, mu_s - cos_h);
+  return smoothstep(-sin_h * alpha, sin_h * alpha, mu_s - cos_h);
+}
+vec3 transmittance_to_sun(sampler2D table, float r, float mu_s) {
+  return transmittance_to_top(table, r, mu_s) * sun_disc_above_horizon(r, mu_s);
 }
 
 // ---- irradiance (sky only; the direct sun term is analytic) ----

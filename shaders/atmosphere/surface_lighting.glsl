@@ -6,11 +6,14 @@
 #ifndef SKYGLASS_ATMOSPHERE_SURFACE_LIGHTING_GLSL
 #define SKYGLASS_ATMOSPHERE_SURFACE_LIGHTING_GLSL
 
-// Radiance reflected towards `v` by a surface at `p_km` (planet-centred km).
-vec3 atmosphere_surface_radiance(vec3 p_km, vec3 n, vec3 v, vec3 sun, vec3 albedo, float metallic, float roughness,
-                                 float occlusion) {
+// Radiance reflected towards `v` by a surface at `p_km` (planet-centred km), with
+// the sun's transmittance to it given (atmosphere_sun_transmittance), for a caller
+// that shares that lookup.
+vec3 atmosphere_surface_radiance_given(vec3 p_km, vec3 n, vec3 v, vec3 sun, vec3 albedo, float metallic,
+                                       float roughness, float occlusion, vec3 sun_transmittance) {
   vec3 sky_irradiance;
-  vec3 sun_irradiance = atmosphere_sun_and_sky_irradiance(transmittance_lut, irradiance_lut, p_km, n, sun, sky_irradiance);
+  vec3 sun_irradiance =
+      atmosphere_sun_and_sky_irradiance_given(irradiance_lut, p_km, n, sun, sun_transmittance, sky_irradiance);
   SurfaceBrdf brdf = make_surface_brdf(albedo, metallic, roughness);
   float ndl = max(dot(n, sun), 0.0);
   // evaluate_brdf already includes n.l, and so does sun_irradiance: divide one out.
@@ -19,6 +22,13 @@ vec3 atmosphere_surface_radiance(vec3 p_km, vec3 n, vec3 v, vec3 sun, vec3 albed
   // the same irradiance weighted with Fresnel at normal incidence (no sky probe).
   vec3 reflected = (brdf.diffuse_color + brdf.f0 * (1.0 - brdf.alpha)) * sky_irradiance / PI * occlusion;
   return direct + reflected;
+}
+
+// Radiance reflected towards `v` by a surface at `p_km` (planet-centred km).
+vec3 atmosphere_surface_radiance(vec3 p_km, vec3 n, vec3 v, vec3 sun, vec3 albedo, float metallic, float roughness,
+                                 float occlusion) {
+  return atmosphere_surface_radiance_given(p_km, n, v, sun, albedo, metallic, roughness, occlusion,
+                                           atmosphere_sun_transmittance(transmittance_lut, p_km, sun));
 }
 
 #endif
