@@ -59,6 +59,32 @@ vec3 sun_disc(vec3 view_ray, vec3 transmittance_to_top) {
   return atmosphere_solar_radiance() * transmittance_to_top * darkening;
 }
 
+// This fragment's G-buffer pixel as a ray from the camera: both sky paths start here.
+struct PixelRay {
+  ivec2 pixel;
+  bool background;  // depth 1: nothing drawn
+  vec3 world;       // the surface point, or (background) any point along the ray
+  float distance_m; // camera to `world`
+  vec3 v;           // towards the camera
+  vec3 view_ray;    // from the camera
+};
+
+PixelRay pixel_ray() {
+  PixelRay r;
+  r.pixel = ivec2(gl_FragCoord.xy);
+  float depth = texelFetch(gbuffer_depth, r.pixel, 0).r;
+  r.background = depth >= 1.0;
+  vec2 ndc = (vec2(r.pixel) + 0.5) * camera.viewport.zw * 2.0 - 1.0;
+  // A background pixel has no depth: any point along its ray serves.
+  vec4 world_h = camera.inverse_view_projection * vec4(ndc, r.background ? 0.5 : depth, 1.0);
+  r.world = world_h.xyz / world_h.w;
+  vec3 to_camera = camera.position.xyz - r.world;
+  r.distance_m = length(to_camera);
+  r.v = to_camera / max(r.distance_m, 1e-6);
+  r.view_ray = normalize(r.world - camera.position.xyz);
+  return r;
+}
+
 #ifdef ATMOSPHERE_FAST_SKY
 // Fast path, one code path for every pixel as on the full path (below): background
 // pixels read the sky-view LUT (one 2D sample), surfaces the froxels (two 3D
@@ -66,20 +92,13 @@ vec3 sun_disc(vec3 view_ray, vec3 transmittance_to_top) {
 // sun disc of a sky pixel (to the top along the view ray) and the sunlight on a
 // surface (to the top along the sun ray from it).
 void main() {
-  ivec2 pixel = ivec2(gl_FragCoord.xy);
-  float depth = texelFetch(gbuffer_depth, pixel, 0).r;
-  bool background = depth >= 1.0;
-  vec2 ndc = (vec2(pixel) + 0.5) * camera.viewport.zw * 2.0 - 1.0;
+  PixelRay ray = pixel_ray();
+  ivec2 pixel = ray.pixel;
+  bool background = ray.background;
+  vec3 world = ray.world, v = ray.v, view_ray = ray.view_ray;
+  float distance_m = ray.distance_m;
   vec3 camera_km = lighting.camera_km.xyz;
   vec3 sun = lighting.sun_direction.xyz;
-
-  // A background pixel has no depth: any point along its ray serves.
-  vec4 world_h = camera.inverse_view_projection * vec4(ndc, background ? 0.5 : depth, 1.0);
-  vec3 world = world_h.xyz / world_h.w;
-  vec3 to_camera = camera.position.xyz - world;
-  float distance_m = length(to_camera);
-  vec3 v = to_camera / max(distance_m, 1e-6);
-  vec3 view_ray = normalize(world - camera.position.xyz);
   // A background ray that reaches the planet beyond the scene sees its ground (in
   // the sky-view LUT's lower half); only the others get the sun disc.
   bool ground = atmosphere_ray_reaches_ground(camera_km, view_ray);
@@ -120,20 +139,13 @@ void main() {
 // so a sky branch next to a surface branch cost their sum, 20 3D samples a pixel
 // (docs/lighting-cost.md).
 void main() {
-  ivec2 pixel = ivec2(gl_FragCoord.xy);
-  float depth = texelFetch(gbuffer_depth, pixel, 0).r;
-  bool background = depth >= 1.0;
-  vec2 ndc = (vec2(pixel) + 0.5) * camera.viewport.zw * 2.0 - 1.0;
+  PixelRay ray = pixel_ray();
+  ivec2 pixel = ray.pixel;
+  bool background = ray.background;
+  vec3 world = ray.world, v = ray.v, view_ray = ray.view_ray;
+  float distance_m = ray.distance_m;
   vec3 camera_km = lighting.camera_km.xyz;
   vec3 sun = lighting.sun_direction.xyz;
-
-  // A background pixel has no depth: any point along its ray serves.
-  vec4 world_h = camera.inverse_view_projection * vec4(ndc, background ? 0.5 : depth, 1.0);
-  vec3 world = world_h.xyz / world_h.w;
-  vec3 to_camera = camera.position.xyz - world;
-  float distance_m = length(to_camera);
-  vec3 v = to_camera / max(distance_m, 1e-6);
-  vec3 view_ray = normalize(world - camera.position.xyz);
   // A background ray that reaches the planet beyond the scene sees its ground (the
   // atmosphere's ground albedo); only the others see the sky and the sun disc.
   bool ground = background && atmosphere_ray_reaches_ground(camera_km, view_ray);
