@@ -31,7 +31,8 @@ std::vector<core::DescriptorBinding> insert_bindings() {
   constexpr uint32_t first = TransparentGeometry::k_first_extra_binding;
   return {{first, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, fs},
           {first + 1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, fs},
-          {first + 2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, fs}};
+          {first + 2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, fs},
+          {first + 3, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, fs}};
 }
 
 }  // namespace
@@ -49,7 +50,8 @@ ListTransparency::ListTransparency(core::Context& ctx, bool reference, const Tra
                       {{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT},
                        {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT},
                        {2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT},
-                       {3, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT}}),
+                       {3, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT},
+                       {4, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT}}),
       counters_(ctx, LIST_COUNTER_COUNT * sizeof(uint32_t),
                 VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT, core::MemoryUsage::Readback,
                 "list.counters"),
@@ -101,6 +103,10 @@ void ListTransparency::ensure_buffers(uint32_t width, uint32_t height) {
     heads_ = core::Buffer(ctx_, VkDeviceSize(width) * height * sizeof(uint32_t),
                           VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                           core::MemoryUsage::DeviceLocal, "list.heads");
+    occupied_ = core::Buffer(ctx_, (LIST_OCCUPIED_HEADER_WORDS + VkDeviceSize(width) * height) * sizeof(uint32_t),
+                             VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT |
+                                 VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                             core::MemoryUsage::DeviceLocal, "list.occupied");
     width_ = width;
     height_ = height;
   }
@@ -118,25 +124,30 @@ rg::ImageHandle ListTransparency::add(rg::RenderGraph& graph, const Transparency
   const rg::BufferHandle counters = graph.import_buffer(prefix + ".counters", {counters_.size()}, k_ready, k_host_read);
   const rg::BufferHandle uniforms = graph.import_buffer(prefix + ".uniforms", {uniforms_.size()}, k_host_written);
   const rg::BufferHandle pool = graph.import_buffer(prefix + ".pool", {pool_.size()}, k_ready);
+  const rg::BufferHandle occupied = graph.import_buffer(prefix + ".occupied", {occupied_.size()}, k_ready);
 
   struct Clear {
-    rg::BufferHandle heads, counters;
+    rg::BufferHandle heads, counters, occupied;
   };
   const Clear& clear = graph.add_pass<Clear>(
       prefix + ".clear", rg::PassType::Transfer,
       [&](rg::PassBuilder& b, Clear& d) {
         d.heads = b.write(heads, rg::Access::TransferDst);
         d.counters = b.write(counters, rg::Access::TransferDst);
+        d.occupied = b.write(occupied, rg::Access::TransferDst);
       },
       [](const Clear& d, rg::PassContext& pc) {
         vkCmdFillBuffer(pc.cmd(), pc.buffer(d.heads).handle(), 0, VK_WHOLE_SIZE, LIST_END);
         vkCmdFillBuffer(pc.cmd(), pc.buffer(d.counters).handle(), 0, VK_WHOLE_SIZE, 0u);
+        // An empty dispatch (0 x 1 x 1) and no pixels; the pixel slots need no clear.
+        const std::array<uint32_t, LIST_OCCUPIED_HEADER_WORDS> header{0u, 1u, 1u, 0u};
+        vkCmdUpdateBuffer(pc.cmd(), pc.buffer(d.occupied).handle(), 0, sizeof(header), header.data());
       });
 
   struct Insert {
     TransparencyInputs in;
     std::vector<uint32_t> order;
-    rg::BufferHandle heads, counters, uniforms, pool;
+    rg::BufferHandle heads, counters, uniforms, pool, occupied;
   };
   const Insert& insert = graph.add_pass<Insert>(
       prefix + ".insert", rg::PassType::Graphics,
@@ -147,31 +158,33 @@ rg::ImageHandle ListTransparency::add(rg::RenderGraph& graph, const Transparency
         d.heads = b.write(clear.heads, rg::Access::StorageBufferWrite, rg::Stage::Fragment);
         d.counters = b.write(clear.counters, rg::Access::StorageBufferWrite, rg::Stage::Fragment);
         d.pool = b.write(pool, rg::Access::StorageBufferWrite, rg::Stage::Fragment);
+        d.occupied = b.write(clear.occupied, rg::Access::StorageBufferWrite, rg::Stage::Fragment);
       },
       [this](const Insert& d, rg::PassContext& pc) {
         constexpr uint32_t first = TransparentGeometry::k_first_extra_binding;
         geometry_.draw(pc, d.in, {}, d.order, [&](core::DescriptorWriter& w) {
           w.buffer(first, pc.buffer(d.uniforms).handle())
               .buffer(first + 1, pc.buffer(d.heads).handle())
-              .buffer(first + 2, pc.buffer(d.counters).handle());
+              .buffer(first + 2, pc.buffer(d.counters).handle())
+              .buffer(first + 3, pc.buffer(d.occupied).handle());
         });
       });
 
   struct Resolve {
-    rg::BufferHandle heads, counters, uniforms, pool;
+    rg::BufferHandle heads, counters, uniforms, pool, occupied;
     rg::ImageHandle radiance;
-    uint32_t width = 0, height = 0;
   };
   const Resolve& resolve = graph.add_pass<Resolve>(
       prefix + ".resolve", rg::PassType::Compute,
       [&](rg::PassBuilder& b, Resolve& d) {
-        d.width = in.width;
-        d.height = in.height;
         d.uniforms = b.read(uniforms, rg::Access::UniformBuffer, rg::Stage::Compute);
         d.heads = b.read(insert.heads, rg::Access::StorageBufferRead, rg::Stage::Compute);
         d.pool = b.read(insert.pool, rg::Access::StorageBufferRead, rg::Stage::Compute);
         d.counters = b.write(insert.counters, rg::Access::StorageBufferWrite, rg::Stage::Compute);
         d.radiance = b.write(in.radiance, rg::Access::StorageImageReadWrite, rg::Stage::Compute);
+        // The insert pass sized the dispatch: one invocation per occupied pixel.
+        d.occupied = b.read(insert.occupied, rg::Access::StorageBufferRead, rg::Stage::Compute);
+        b.read(insert.occupied, rg::Access::IndirectBuffer);
       },
       [this](const Resolve& d, rg::PassContext& pc) {
         VkCommandBuffer cmd = pc.cmd();
@@ -181,8 +194,9 @@ rg::ImageHandle ListTransparency::add(rg::RenderGraph& graph, const Transparency
             .buffer(1, pc.buffer(d.heads).handle())
             .buffer(2, pc.buffer(d.counters).handle())
             .image(3, pc.image(d.radiance).view(), pc.layout(d.radiance))
+            .buffer(4, pc.buffer(d.occupied).handle())
             .push(pc.context(), cmd, VK_PIPELINE_BIND_POINT_COMPUTE);
-        vkCmdDispatch(cmd, (d.width + 7) / 8, (d.height + 7) / 8, 1);
+        vkCmdDispatchIndirect(cmd, pc.buffer(d.occupied).handle(), 0);
       });
   return resolve.radiance;
 }
@@ -193,6 +207,7 @@ void ListTransparency::import_into(rg::ResourcePool& pool) const {
   pool.import_buffer(prefix + ".counters", counters_);
   pool.import_buffer(prefix + ".uniforms", uniforms_);
   pool.import_buffer(prefix + ".pool", pool_);
+  pool.import_buffer(prefix + ".occupied", occupied_);
 }
 
 bool ListTransparency::after_frame() {
@@ -205,7 +220,7 @@ bool ListTransparency::after_frame() {
   stats_.merged = counters[LIST_COUNTER_MERGED];
   stats_.capacity_nodes = rendered_capacity;
   stats_.pool_bytes = pool_.size();
-  stats_.memory_bytes = pool_.size() + heads_.size() + counters_.size() + uniforms_.size();
+  stats_.memory_bytes = pool_.size() + heads_.size() + counters_.size() + uniforms_.size() + occupied_.size();
   stats_.occupancy = rendered_capacity ? double(std::min(requested, rendered_capacity)) / double(rendered_capacity) : 0.0;
   const FragmentPoolDecision decision = sizer_->after_frame(requested);
   // The pool is resized in the next add(); a lost fragment makes this frame render again.

@@ -5,7 +5,8 @@
 //   list.insert   BLEND draws: one node per visible fragment (global atomic counter,
 //                 atomic exchange of the pixel's head); nodes in a buffer-device-address
 //                 pool, so the pool may exceed maxStorageBufferRange (128 MiB on lavapipe)
-//   list.resolve  sort + composite over the lit opaque image
+//   list.resolve  sort + composite over the lit opaque image, dispatched (indirect)
+//                 over the pixels the insert pass listed as occupied
 // LinkedList: 16-byte fp16 nodes, the K nearest kept sorted, the rest merged into
 // a counted tail layer (transparent_list_resolve.frag). Reference: 32-byte fp32
 // nodes, complete sort (transparent_reference_resolve.frag).
@@ -46,7 +47,7 @@ class ListTransparency final : public TransparencyNode {
   core::PipelineLayout resolve_layout_;
   core::Pipeline resolve_;
   std::unique_ptr<FragmentPoolSizer> sizer_;
-  core::Buffer heads_, counters_, uniforms_, pool_;
+  core::Buffer heads_, counters_, uniforms_, pool_, occupied_;
   uint64_t pool_capacity_ = 0;  ///< nodes the current pool holds (excluding the guard)
   uint32_t width_ = 0, height_ = 0;
 };

@@ -15,8 +15,15 @@ struct ListUniforms {
 // Counters (storage buffer, zeroed each frame; read by the host after it).
 #define LIST_COUNTER_ALLOCATED 0  // fragments that asked for a node (may exceed the capacity)
 #define LIST_COUNTER_MERGED 1     // fragments beyond K nearest, merged into the tail
-#define LIST_COUNTER_MAX_DEPTH 2  // longest per-pixel list seen by the resolve
 #define LIST_COUNTER_COUNT 4
+
+// Occupied pixels (storage buffer): the insert pass appends a pixel the first
+// time a fragment lands on it, and the resolve dispatches over that list only.
+// Header (cleared each frame to {0, 1, 1, 0}): x, y, z a VkDispatchIndirectCommand
+// whose x counts LIST_OCCUPIED_GROUP-invocation workgroups, w the number of
+// pixels; then one pixel index (y * width + x) per occupied pixel.
+#define LIST_OCCUPIED_GROUP 64
+#define LIST_OCCUPIED_HEADER_WORDS 4
 
 // Node of the linked list (16 bytes): next index, distance (float bits),
 // premultiplied fogged colour as fp16 and transmittance (1 - alpha) as unorm16:

@@ -1,6 +1,9 @@
 // Reading the linked lists the insert pass built (transparent_list_insert.glsl).
 // Bindings of the resolve passes (compute, set 0): 0 ListUniforms, 1 heads, 2 counters,
-// 3 the lit opaque radiance (rgba32f storage image), composited in place.
+// 3 the lit opaque radiance (rgba32f storage image), composited in place, 4 the
+// occupied pixels the insert pass listed: the dispatch covers those only (on a
+// CPU rasterizer a full-screen pass paid every walk's straight-line code for every
+// empty pixel: 319 of 695 ms of a 1080p frame with 27k fragments).
 #ifndef SKYGLASS_LIST_NODES_GLSL
 #define SKYGLASS_LIST_NODES_GLSL
 
@@ -15,8 +18,12 @@ layout(std430, set = 0, binding = 2) buffer Counters { uint counters[]; };
 layout(buffer_reference, std430, buffer_reference_align = 16) readonly buffer NodePool { uvec4 nodes[]; };
 
 layout(set = 0, binding = 3, rgba32f) uniform image2D radiance;
+layout(std430, set = 0, binding = 4) readonly buffer Occupied {
+  uvec4 occupied_header;  // w: pixels listed
+  uint occupied_pixels[];
+};
 
-layout(local_size_x = 8, local_size_y = 8) in;
+layout(local_size_x = LIST_OCCUPIED_GROUP) in;
 
 // The sort order of every list technique: distance, then the packed fp16
 // colour and transmittance bits. It is a total order on distinct fragments, so
@@ -28,10 +35,13 @@ bool key_less(uvec3 a, uvec3 b) {
   return a.z < b.z;
 }
 
-// The pixel of this invocation; false outside the image.
+// The occupied pixel of this invocation; false past the end of the list.
 bool list_pixel(out uvec2 pixel) {
-  pixel = gl_GlobalInvocationID.xy;
-  return pixel.x < list.pool.w && pixel.y < list.params.x;
+  uint i = gl_GlobalInvocationID.x;
+  if (i >= occupied_header.w) return false;
+  uint p = occupied_pixels[i];
+  pixel = uvec2(p % list.pool.w, p / list.pool.w);
+  return true;
 }
 
 uint list_head(uvec2 pixel) { return heads[pixel.y * list.pool.w + pixel.x]; }

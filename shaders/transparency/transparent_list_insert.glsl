@@ -16,6 +16,11 @@ layout(early_fragment_tests) in;
 layout(std140, set = 0, binding = 13) uniform ListBlock { ListUniforms list; };
 layout(std430, set = 0, binding = 14) buffer Heads { uint heads[]; };
 layout(std430, set = 0, binding = 15) buffer Counters { uint counters[]; };
+// The pixels with at least one node (transparency_types.h).
+layout(std430, set = 0, binding = 16) buffer Occupied {
+  uvec4 occupied_header;  // x workgroups of the resolve dispatch, y = z = 1, w pixels
+  uint occupied_pixels[];
+};
 layout(buffer_reference, std430, buffer_reference_align = 16) writeonly buffer NodePool { uvec4 nodes[]; };
 
 void main() {
@@ -24,7 +29,14 @@ void main() {
   uint index = atomicAdd(counters[LIST_COUNTER_ALLOCATED], 1u);
   if (index >= list.pool.z) return;
   uvec2 pixel = uvec2(gl_FragCoord.xy);
-  uint next = atomicExchange(heads[pixel.y * list.pool.w + pixel.x], index);
+  uint pixel_index = pixel.y * list.pool.w + pixel.x;
+  uint next = atomicExchange(heads[pixel_index], index);
+  if (next == LIST_END) {  // this pixel's first node: it joins the resolve's dispatch
+    uint slot = atomicAdd(occupied_header.w, 1u);
+    occupied_pixels[slot] = pixel_index;
+    // Slot 64 g starts workgroup g, so x ends as ceil(pixels / 64).
+    if (slot % LIST_OCCUPIED_GROUP == 0u) atomicAdd(occupied_header.x, 1u);
+  }
   // fp16 range: HDR beyond 65504 (a sun glint) is clamped rather than turned into inf.
   vec3 c = min(f.premultiplied.rgb, vec3(65504.0));
   float t = 1.0 - f.premultiplied.a;
