@@ -16,7 +16,8 @@ namespace {
 struct Options {
   SceneSweep sweep;
   uint32_t frames = 10, warmup = 2, pass_frames = 3;
-  std::vector<std::string> lighting{"plain", "atmosphere"};
+  // --lighting: plain deferred and/or atmospheric lighting rows.
+  bool plain = true, atmosphere = true;
   bool opaque_only = false;
 };
 
@@ -32,12 +33,16 @@ Options parse(const std::vector<std::string>& args) {
     if (flag == "--frames") o.frames = to_uint(flag, value());
     else if (flag == "--warmup") o.warmup = to_uint(flag, value());
     else if (flag == "--pass-frames") o.pass_frames = to_uint(flag, value());
-    else if (flag == "--lighting") o.lighting = split(value());
+    else if (flag == "--lighting") {
+      const std::vector<std::string> lighting = split(value());
+      check_values("--lighting", lighting, {"plain", "atmosphere"}, false);
+      o.plain = std::count(lighting.begin(), lighting.end(), "plain") > 0;
+      o.atmosphere = std::count(lighting.begin(), lighting.end(), "atmosphere") > 0;
+    }
     else if (flag == "--opaque-only") o.opaque_only = true;
     else throw UsageError("unknown option '" + flag + "'");
   }
   o.sweep.check();
-  check_values("--lighting", o.lighting, {"plain", "atmosphere"}, false);
   return o;
 }
 
@@ -126,8 +131,6 @@ int run_frames(const std::vector<std::string>& args) {
       for (const std::string& technique : techniques) {
         // Plain lighting has no sky path: time it once per technique and set
         // each sky path's atmosphere row against it.
-        const bool plain = std::count(o.lighting.begin(), o.lighting.end(), "plain") > 0;
-        const bool atmosphere = std::count(o.lighting.begin(), o.lighting.end(), "atmosphere") > 0;
         const auto settings = [&](bool atmo, const std::string& sky_path) {
           return with_variant(scene_settings(sc.file, sw.width, sw.height, atmo), technique, sky_path);
         };
@@ -140,14 +143,14 @@ int run_frames(const std::vector<std::string>& args) {
                      ratio, pass_cell(t)});
         };
         Timing plain_timing;
-        if (plain) {
+        if (o.plain) {
           plain_timing = time_view(r, view, settings(false, sw.sky_paths.front()), o);
           add_row(plain_timing, "-", "plain", "-");
         }
-        if (atmosphere)
+        if (o.atmosphere)
           for (const std::string& sky_path : sw.sky_paths) {
             const Timing t = time_view(r, view, settings(true, sky_path), o);
-            add_row(t, sky_path, "atmosphere", plain ? cell("%.3f", t.avg_ms / plain_timing.avg_ms) : "-");
+            add_row(t, sky_path, "atmosphere", o.plain ? cell("%.3f", t.avg_ms / plain_timing.avg_ms) : "-");
           }
       }
     }

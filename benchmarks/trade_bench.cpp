@@ -66,7 +66,7 @@ std::vector<glm::vec4> sky_grid() {
 }
 
 struct Case {
-  std::string size, format, orders, sky_path;
+  std::string preset, size, format, orders, sky_path;
   atmo::LutSettings settings;
   bool finest = false;
 };
@@ -116,17 +116,21 @@ int run_trade(const std::vector<std::string>& args) {
   std::vector<Case> cases;
   // One reference for the whole table: the finest tables on the first sky path
   // (full). The fast path's rows, its finest tables included, are errors against it.
+  // The reference is the first preset's finest tables; every preset's grid is set against it.
+  const std::string& reference_preset = m.presets.front();
   for (const std::string& sky_path : sw.sky_paths) {
-    cases.push_back({finest_size, "fp32", finest_orders, sky_path,
-                     lut_settings_for(m, m.presets.front(), finest_size, "fp32", finest_orders),
+    cases.push_back({reference_preset, finest_size, "fp32", finest_orders, sky_path,
+                     lut_settings_for(m, reference_preset, finest_size, "fp32", finest_orders),
                      sky_path == sw.sky_paths.front()});
-    for (const std::string& size : m.sizes)
-      for (const std::string& format : m.formats)
-        for (const std::string& orders : m.orders) {
-          if (size == finest_size && format == "fp32" && orders == finest_orders) continue;
-          cases.push_back({size, format, orders, sky_path, lut_settings_for(m, m.presets.front(), size, format, orders),
-                           false});
-        }
+    for (const std::string& preset : m.presets)
+      for (const std::string& size : m.sizes)
+        for (const std::string& format : m.formats)
+          for (const std::string& orders : m.orders) {
+            if (preset == reference_preset && size == finest_size && format == "fp32" && orders == finest_orders)
+              continue;
+            cases.push_back({preset, size, format, orders, sky_path,
+                             lut_settings_for(m, preset, size, format, orders), false});
+          }
   }
 
   core::Context ctx(quiet_context_options());
@@ -134,7 +138,8 @@ int run_trade(const std::vector<std::string>& args) {
                {"resolution: " + std::to_string(sw.width) + "x" + std::to_string(sw.height),
                 "scene: " + sc.name + ", views " + sc.views[0] + " and " + sc.views[1],
                 "scene draws: opaque only (BLEND draws dropped)",
-                "reference: the finest setting (" + finest_size + ", fp32, orders " + finest_orders + ")",
+                "reference: the finest setting (preset " + reference_preset + ", " + finest_size + ", fp32, orders " +
+                    finest_orders + ")",
                 "method: precompute = sum of the LUT steps, each submitted on its own on a fresh executor; lighting = "
                 "median wall clock of the 'lighting' pass over " + std::to_string(o.pass_frames) +
                 " frames per view (one submit per pass); sky error = |L - L_ref| / L_ref of sky luminance on a "
@@ -153,7 +158,7 @@ int run_trade(const std::vector<std::string>& args) {
 
   ResultTable table({"size", "scattering", "format", "orders", "orders_used", "sky_path", "precompute_ms",
                      "lighting_ms", "lut_mib", "sky_rel_err_mean", "sky_rel_err_max", "rmse_rel_" + sc.views[0],
-                     "rmse_rel_" + sc.views[1]},
+                     "rmse_rel_" + sc.views[1], "preset"},
                     sw.csv);
   Measured reference;
   for (const Case& c : cases) {
@@ -196,7 +201,7 @@ int run_trade(const std::vector<std::string>& args) {
                c.format, c.orders, std::to_string(me.precompute.orders_used), c.sky_path,
                cell("%.1f", me.precompute.total_ms), cell("%.2f", me.lighting_ms),
                cell("%.3f", mib(atmo::output_bytes(c.settings))), cell("%.4g", err_sum / double(grid.size())),
-               cell("%.4g", err_max), rmse[0], rmse[1]});
+               cell("%.4g", err_max), rmse[0], rmse[1], c.preset});
   }
   table.finish();
   std::printf("elapsed: %.1f s\n",

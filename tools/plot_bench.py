@@ -81,7 +81,8 @@ def plot_trade(rows, out):
     for r in rows:
         if "(reference)" in r["size"]:
             continue
-        label = f"{r['size']} o{r['orders']} {r['format']}"
+        preset = "" if r.get("preset", "default") == "default" else f"{r['preset']} "
+        label = f"{preset}{r['size']} o{r['orders']} {r['format']}"
         m = markers.get(r["format"], "^")
         sky = float(r["sky_rel_err_mean"])
         img = sum(float(r[v]) for v in views) / len(views)

@@ -224,8 +224,10 @@ TEST(BenchProcessTest, TradeSmokeRunMeasuresAgainstTheFinestSetting) {
   expect_header(r.output, "64x36");
   std::vector<std::string> header;
   const auto rows = csv_rows(csv, header);
-  ASSERT_EQ(header.size(), 13u);
+  ASSERT_EQ(header.size(), 14u);
   EXPECT_EQ(header[11], "rmse_rel_road_ahead");
+  EXPECT_EQ(header[13], "preset");
+  for (const auto& row : rows) EXPECT_EQ(row[13], "default") << "no --presets: LutSettings{} only";
   // The finest (default fp32, 1 order) first, then half fp16 and default fp16;
   // then the same three tables on the fast sky path, against the same reference.
   ASSERT_EQ(rows.size(), 6u) << r.output;
@@ -236,7 +238,7 @@ TEST(BenchProcessTest, TradeSmokeRunMeasuresAgainstTheFinestSetting) {
   for (const auto& m : markdown_rows(r.output, "default")) md.push_back(m);
   for (const auto& m : markdown_rows(r.output, "default (reference)")) md.insert(md.begin(), m);
   // Markdown rows in the order collected: the reference, the "half" rows, the "default" rows.
-  expect_same_table(md, {rows[0], rows[1], rows[4], rows[2], rows[3], rows[5]}, 13);
+  expect_same_table(md, {rows[0], rows[1], rows[4], rows[2], rows[3], rows[5]}, 14);
   for (size_t row = 0; row < 3; ++row) {
     const auto& c = rows[row];
     EXPECT_EQ(c[5], "full");
