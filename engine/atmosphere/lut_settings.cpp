@@ -8,17 +8,19 @@
 namespace skyglass::atmosphere {
 
 LutSettings LutSettings::fast() {
-  // Measured one knob at a time against the defaults (sky luminance on a grid of
-  // viewers, tools/atmosphere/sky_error.py; mean / max relative error, sun up):
-  // 50 single-scattering segments 1e-4 / 1.2e-2; 30 multiple-scattering segments
-  // 1.3e-3 / 2.4e-2; halving the density grid's r and mu 2.5e-3 / 3.4e-2 (halving
-  // mu_s too costs 130 % at twilight); 8 density directions 1.6e-2 / 5.2e-2 and
-  // 3 orders 1.1e-2 / 4.1e-2 cost too much accuracy for the time they save, so
-  // they stay at 16 and 4.
+  // Sky luminance against a converged integration (400 / 200 segments), 315
+  // queries 10 m up (view zenith 0-100 deg, sun zenith 20-98 deg, azimuth 0-180 deg),
+  // mean / max relative error, 2026-12-14 (docs/atmosphere-luts.md):
+  //   clear air, sun up 1.1e-3 / 4.8e-3, twilight 1.1e-2 / 5.3e-2;
+  //   30 km visibility (the village scene), sun up 1.6e-2 / 0.11, twilight 2.0e-2 / 0.14.
+  // Halving the density grid's r as well (16 x 64) was 0.20 / 0.84 mean / max in
+  // 30 km haze and 0.31 max at clear twilight; 8-12 density directions cost
+  // 0.11-0.15 mean at twilight; so the density grid halves mu only and the
+  // directions stay 16. Precompute 4.7 s at order 4 on lavapipe (2 cores).
   LutSettings s;
-  s.density = {16, 64, 32, 8};
+  s.density = {32, 64, 32, 8};
   s.single_segments = 50;
-  s.multiple_segments = 30;
+  s.multiple_segments = 20;
   return s;
 }
 

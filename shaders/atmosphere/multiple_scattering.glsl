@@ -2,13 +2,14 @@
 // (rgba16f or rgba32f), since storage images need their format in the shader
 // (lavapipe lacks shaderStorageImage{Read,Write}WithoutFormat).
 // Multiple scattering of order k: the density J_k integrated along each ray
-// (trapezoid rule over LutSettings::multiple_segments segments, default 50, attenuated by the transmittance from the
-// ray's origin). Writes the order's delta (with phase, the input of order k+1)
+// (log-linear rule over LutSettings::multiple_segments segments, default 50, crowded
+// towards the ray's lowest point, attenuated by the transmittance from the ray's origin). Writes the order's delta (with phase, the input of order k+1)
 // and adds delta / rayleigh_phase(nu) to the scattering table; order 2 starts
 // the table from single Rayleigh, so that a skipped single-scattering node never
 // leaves a stale sum behind.
 layout(local_size_x = 8, local_size_y = 8, local_size_z = 1) in;
 #include "atmosphere/atmosphere_common.glsl"
+#include "atmosphere/ray_nodes.glsl"
 layout(set = 0, binding = 1) uniform sampler2D transmittance;
 layout(set = 0, binding = 2) uniform sampler3D density;
 layout(set = 0, binding = 3, rgba32f) uniform writeonly image3D out_delta;
@@ -24,21 +25,31 @@ void main() {
   float r, mu, mu_s, nu;
   bool ground;
   scattering_parameters(size, texel, r, mu, mu_s, nu, ground);
-  float step = distance_to_nearest_boundary(r, mu, ground) / float(segments);
-  vec3 sum = vec3(0.0);
+  // Nodes crowd towards the ray's lowest point and each segment takes the
+  // log-linear rule (lookups.glsl): in haze the transmittance from the origin
+  // falls by orders of magnitude along a long ray, and the former trapezoid over
+  // 50 uniform segments read the village's 30 km visibility sky 7 % high on average
+  // (30 % near the horizon) against a converged integration.
+  RayNodes nodes = ray_nodes(r, mu, distance_to_nearest_boundary(r, mu, ground), segments);
+  vec3 sum = vec3(0.0), f0 = vec3(0.0), f_start = vec3(0.0);
+  float d_prev = 0.0;
   for (int i = 0; i <= segments; ++i) {
-    float d = float(i) * step;
+    float d = ray_node_distance(nodes, i);
     float r_d = clamp_radius(radius_after(r, mu, d));
     float mu_d = clamp_cosine((r * mu + d) / r_d);
     float mu_s_d = clamp_cosine((r * mu_s + d * nu) / r_d);
     vec3 j = scattering_lookup(density, pc.source_size, r_d, mu_d, mu_s_d, nu, ground);
-    float w = (i == 0 || i == segments) ? 0.5 : 1.0;
-    sum += w * j * transmittance_segment(transmittance, r, mu, d, ground);
+    vec3 f1 = j * transmittance_segment(transmittance, r, mu, d, ground);
+    if (i > 0) sum += log_linear_integral(f0, f1, d - d_prev);
+    else f_start = f1;
+    f0 = f1;
+    d_prev = d;
   }
-  // Ground rays are stored divided by ground_ray_scale (lookups.glsl): sum * step /
-  // (d / (1 + d / 1 km)) = sum / segments * (1 + d / 1 km), defined even for d = 0.
-  float length_to_boundary = step * float(segments);
-  vec3 delta = ground ? sum / float(segments) * (1.0 + length_to_boundary / k_ground_scale_km) : sum * step;
+  // Ground rays are stored divided by ground_ray_scale (lookups.glsl): d / (1 + d / 1 km);
+  // at the ground itself (zero length) the limit is the integrand at the start.
+  float length_to_boundary = nodes.length_to_boundary;
+  float scale = length_to_boundary / (1.0 + length_to_boundary / k_ground_scale_km);
+  vec3 delta = ground ? (scale > 0.0 ? sum / scale : f_start) : sum;
   imageStore(out_delta, ivec3(texel), vec4(delta, 1.0));
   vec3 base = pc.params.z == 1u ? imageLoad(single_rayleigh, ivec3(texel)).rgb : imageLoad(scattering, ivec3(texel)).rgb;
   imageStore(scattering, ivec3(texel), vec4(base + delta / rayleigh_phase(nu), 1.0));

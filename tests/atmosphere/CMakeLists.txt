@@ -12,6 +12,7 @@ add_executable(atmosphere_tests
   smoke_test.cpp
   cache_test.cpp
   physics_test.cpp
+  haze_convergence_test.cpp
   extremes_test.cpp
   adaptive_orders_test.cpp
   overrides_test.cpp)
