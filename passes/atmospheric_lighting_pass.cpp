@@ -8,6 +8,7 @@
 #include "rendergraph/executor/pass_context.hpp"
 
 #include <array>
+#include <string>
 
 namespace skyglass::passes {
 namespace {
@@ -22,27 +23,56 @@ std::vector<core::DescriptorBinding> bindings(bool fast) {
   return b;
 }
 
+// One lighting pipeline. The split draws (`compare` other than ALWAYS) test a
+// fragment depth of 1 (the viewport's depth range is [1, 1]) against the G-buffer
+// depth without writing it: LESS_OR_EQUAL passes where nothing was drawn (depth 1,
+// the shaders' `depth >= 1`), GREATER everywhere else, so every pixel is shaded by
+// exactly one of the two draws.
+core::Pipeline pipeline(core::Context& ctx, const core::PipelineLayout& layout, const std::string& name,
+                        const std::string& fragment_shader, VkCompareOp compare) {
+  core::GraphicsPipelineDesc desc;
+  desc.name = name;
+  desc.vertex_shader = "fullscreen.vert";
+  desc.fragment_shader = fragment_shader;
+  desc.color_formats = {DeferredLightingPass::k_radiance_format, DeferredLightingPass::k_distance_format};
+  if (compare != VK_COMPARE_OP_ALWAYS) {
+    desc.depth_test = true;
+    desc.depth_write = false;
+    desc.depth_compare = compare;
+    desc.depth_format = GbufferPass::k_depth_format;
+  }
+  return core::Pipeline(ctx, layout, desc);
+}
+
 }  // namespace
 
 AtmosphericLightingPass::AtmosphericLightingPass(core::Context& ctx)
     : layout_(ctx, "atmospheric_lighting", bindings(false)),
       fast_layout_(ctx, "atmospheric_lighting.fast", bindings(true)),
       nearest_(nearest_clamp_sampler(ctx)) {
-  core::GraphicsPipelineDesc desc;
-  desc.name = "atmospheric_lighting";
-  desc.vertex_shader = "fullscreen.vert";
-  desc.fragment_shader = "atmospheric_lighting_full.frag";
-  desc.color_formats = {DeferredLightingPass::k_radiance_format, DeferredLightingPass::k_distance_format};
-  pipeline_ = core::Pipeline(ctx, layout_, desc);
-  desc.name = "atmospheric_lighting.fast";
-  desc.fragment_shader = "atmospheric_lighting_fast.frag";
-  fast_pipeline_ = core::Pipeline(ctx, fast_layout_, desc);
+  constexpr VkCompareOp k_background = VK_COMPARE_OP_LESS_OR_EQUAL, k_surfaces = VK_COMPARE_OP_GREATER;
+  full_.single = pipeline(ctx, layout_, "atmospheric_lighting", "atmospheric_lighting_full.frag", VK_COMPARE_OP_ALWAYS);
+  // The full path's background draw runs the one-draw shader: with the surface side
+  // folded away, 12 of 57,600 horizon pixels of the village changed by up to 1 %
+  // (the near-horizon table lookups amplify last-bit differences of the ray), and
+  // that side is cheap next to the eight 3D samples a background pixel still reads.
+  full_.background =
+      pipeline(ctx, layout_, "atmospheric_lighting.background", "atmospheric_lighting_full.frag", k_background);
+  full_.surfaces =
+      pipeline(ctx, layout_, "atmospheric_lighting.surfaces", "atmospheric_lighting_full_surfaces.frag", k_surfaces);
+  fast_.single =
+      pipeline(ctx, fast_layout_, "atmospheric_lighting.fast", "atmospheric_lighting_fast.frag", VK_COMPARE_OP_ALWAYS);
+  fast_.background = pipeline(ctx, fast_layout_, "atmospheric_lighting.fast.background",
+                              "atmospheric_lighting_fast_background.frag", k_background);
+  fast_.surfaces = pipeline(ctx, fast_layout_, "atmospheric_lighting.fast.surfaces",
+                            "atmospheric_lighting_fast_surfaces.frag", k_surfaces);
 }
 
 LightingOutputs AtmosphericLightingPass::add(rg::RenderGraph& graph, const GbufferOutputs& gbuffer,
                                              rg::BufferHandle camera, rg::BufferHandle lighting,
                                              const atmosphere::LutHandles& luts, VkSampler lut_sampler, uint32_t width,
-                                             uint32_t height, const atmosphere::FastSkyHandles& fast) const {
+                                             uint32_t height, const atmosphere::FastSkyHandles& fast,
+                                             bool split_by_depth) const {
   struct Data {
     GbufferOutputs gbuffer;
     atmosphere::LutHandles luts;
@@ -51,6 +81,7 @@ LightingOutputs AtmosphericLightingPass::add(rg::RenderGraph& graph, const Gbuff
     VkSampler lut_sampler = VK_NULL_HANDLE;
     LightingOutputs out;
     uint32_t width = 0, height = 0;
+    bool split = false;
   };
   const Data& data = graph.add_pass<Data>(
       "lighting", rg::PassType::Graphics,
@@ -75,6 +106,10 @@ LightingOutputs AtmosphericLightingPass::add(rg::RenderGraph& graph, const Gbuff
         d.gbuffer.normal = b.read(gbuffer.normal, rg::Access::Sampled, rg::Stage::Fragment);
         d.gbuffer.material = b.read(gbuffer.material, rg::Access::Sampled, rg::Stage::Fragment);
         d.gbuffer.depth = b.read(gbuffer.depth, rg::Access::Sampled, rg::Stage::Fragment);
+        // Split: the same depth is also the draws' read-only depth attachment; both
+        // accesses share DEPTH_READ_ONLY_OPTIMAL, so the compiler merges them.
+        d.split = split_by_depth;
+        if (d.split) b.read(gbuffer.depth, rg::Access::DepthAttachmentRead);
         d.gbuffer.emissive = b.read(gbuffer.emissive, rg::Access::Sampled, rg::Stage::Fragment);
         const auto image = [&](VkFormat f) { return rg::ImageDesc{width, height, 1, 1, 1, f}; };
         d.out.radiance = b.write(b.create_image("hdr", image(DeferredLightingPass::k_radiance_format)),
@@ -86,9 +121,22 @@ LightingOutputs AtmosphericLightingPass::add(rg::RenderGraph& graph, const Gbuff
         VkCommandBuffer cmd = pc.cmd();
         std::array colors{color_attachment(pc.image(d.out.radiance).view(), false),
                           color_attachment(pc.image(d.out.distance).view(), false)};
-        begin_fullscreen(cmd, colors, d.width, d.height);
         const bool use_fast = d.fast.valid();
-        (use_fast ? fast_pipeline_ : pipeline_).bind(cmd);
+        const PathPipelines& path = use_fast ? fast_ : full_;
+        if (d.split) {
+          VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+          depth.imageView = pc.image(d.gbuffer.depth).view();
+          depth.imageLayout = pc.layout(d.gbuffer.depth);
+          depth.loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;
+          depth.storeOp = VK_ATTACHMENT_STORE_OP_NONE;  // read only: the G-buffer's depth stays as it is
+          begin_fullscreen(cmd, colors, d.width, d.height, &depth);
+          // Every fragment of the full-screen triangle at depth 1 (see pipeline()).
+          const VkViewport far_plane{0.0f, 0.0f, float(d.width), float(d.height), 1.0f, 1.0f};
+          vkCmdSetViewport(cmd, 0, 1, &far_plane);
+        } else {
+          begin_fullscreen(cmd, colors, d.width, d.height);
+        }
+        (d.split ? path.surfaces : path.single).bind(cmd);
         const VkSampler s = nearest_.handle();
         const auto image = [&](rg::ImageHandle h) { return pc.image(h).view(); };
         core::DescriptorWriter writer(use_fast ? fast_layout_ : layout_);
@@ -110,6 +158,11 @@ LightingOutputs AtmosphericLightingPass::add(rg::RenderGraph& graph, const Gbuff
               .image(14, image(d.fast.aerial_transmittance), pc.layout(d.fast.aerial_transmittance), d.lut_sampler);
         writer.push(pc.context(), cmd, VK_PIPELINE_BIND_POINT_GRAPHICS);
         vkCmdDraw(cmd, 3, 1, 0, 0);
+        if (d.split) {
+          // Same layout, so the pushed descriptors stay bound.
+          path.background.bind(cmd);
+          vkCmdDraw(cmd, 3, 1, 0, 0);
+        }
         vkCmdEndRendering(cmd);
       });
   return data.out;

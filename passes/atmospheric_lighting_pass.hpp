@@ -6,7 +6,12 @@
 // the same outputs as the plain DeferredLightingPass, so everything after it
 // (tonemap, readback, transparency) is shared by both modes. Two pipelines: the
 // full sky path evaluates the 4D tables per pixel; the fast one reads the
-// per-frame sky-view LUT and froxel volume (FastSkyHandles) instead.
+// per-frame sky-view LUT and froxel volume (FastSkyHandles) instead. Each path
+// runs as two draws by default: the G-buffer depth is bound read-only as the depth
+// attachment (and sampled), a fragment depth of 1 passes LESS_OR_EQUAL only on
+// background pixels and GREATER only on surfaces, and a draw's shader holds only
+// its kind's code (but the full path's background draw; lavapipe skips the pixels a
+// failed early depth test rejects, never a branch; docs/lighting-cost.md).
 #include "engine/core/pipeline.hpp"
 #include "engine/core/sampler.hpp"
 #include "passes/atmosphere/atmosphere_luts.hpp"
@@ -22,13 +27,19 @@ class AtmosphericLightingPass {
   explicit AtmosphericLightingPass(core::Context& ctx);
   /// `lighting` holds AtmosphericLightingUniforms; `lut_sampler` samples the LUTs
   /// (linear, clamp to edge). With valid `fast` handles the fast sky path runs.
+  /// `split_by_depth` false draws every pixel with one shader (the same image).
   LightingOutputs add(rg::RenderGraph& graph, const GbufferOutputs& gbuffer, rg::BufferHandle camera,
                       rg::BufferHandle lighting, const atmosphere::LutHandles& luts, VkSampler lut_sampler,
-                      uint32_t width, uint32_t height, const atmosphere::FastSkyHandles& fast = {}) const;
+                      uint32_t width, uint32_t height, const atmosphere::FastSkyHandles& fast = {},
+                      bool split_by_depth = true) const;
 
  private:
+  /// One sky path's pipelines: every pixel in one draw, or background and surfaces apart.
+  struct PathPipelines {
+    core::Pipeline single, background, surfaces;
+  };
   core::PipelineLayout layout_, fast_layout_;
-  core::Pipeline pipeline_, fast_pipeline_;
+  PathPipelines full_, fast_;
   core::Sampler nearest_;
 };
 

@@ -34,15 +34,17 @@ inline void set_viewport(VkCommandBuffer cmd, uint32_t width, uint32_t height) {
   vkCmdSetScissor(cmd, 0, 1, &scissor);
 }
 
-/// Begins dynamic rendering of a full-screen pass (no depth) into `colors` and
-/// sets the dynamic state every full-screen triangle draw needs.
+/// Begins dynamic rendering of a full-screen pass into `colors` (and `depth`, if
+/// given: e.g. a depth buffer read only to pick pixels by the depth test) and sets
+/// the dynamic state every full-screen triangle draw needs.
 inline void begin_fullscreen(VkCommandBuffer cmd, std::span<const VkRenderingAttachmentInfo> colors, uint32_t width,
-                             uint32_t height) {
+                             uint32_t height, const VkRenderingAttachmentInfo* depth = nullptr) {
   VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
   rendering.renderArea = {{0, 0}, {width, height}};
   rendering.layerCount = 1;
   rendering.colorAttachmentCount = static_cast<uint32_t>(colors.size());
   rendering.pColorAttachments = colors.data();
+  rendering.pDepthAttachment = depth;
   vkCmdBeginRendering(cmd, &rendering);
   set_viewport(cmd, width, height);
   vkCmdSetCullMode(cmd, VK_CULL_MODE_NONE);

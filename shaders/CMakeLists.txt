@@ -9,6 +9,11 @@ skyglass_compile_shaders(skyglass_shaders
   lens_warp.comp
   atmospheric_lighting_full.frag
   atmospheric_lighting_fast.frag
+  # The same lighting as two draws split by the depth test (the full path's background
+  # draw runs atmospheric_lighting_full.frag; passes/atmospheric_lighting_pass.cpp).
+  atmospheric_lighting_full_surfaces.frag
+  atmospheric_lighting_fast_background.frag
+  atmospheric_lighting_fast_surfaces.frag
   # Atmosphere (issue 3): precomputation nodes and the query used by `skyglass sky` and the tests.
   atmosphere/atmosphere_transmittance.comp
   atmosphere/atmosphere_direct_irradiance.comp

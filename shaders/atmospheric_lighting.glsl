@@ -10,6 +10,13 @@
 // with ATMOSPHERE_FAST_SKY defined (the fast sky path, docs/fast-sky-path.md)
 // background pixels read the per-frame sky-view LUT and surfaces the froxel
 // volume instead of evaluating the 4D tables per pixel.
+// The pass draws twice, with the G-buffer depth bound read-only as the depth
+// attachment: the depth test picks each draw's pixels, so in
+// atmospheric_lighting_*_surfaces.frag and atmospheric_lighting_fast_background.frag
+// `background` is a compile-time constant and the other kind's code folds away (the
+// full path's background draw runs this whole body: see the pass). On lavapipe a
+// failed early depth test is the only thing that skips a group of pixels; a branch
+// runs both of its sides (docs/lighting-cost.md).
 #include "shared/gpu_types.h"
 #include "shared/lighting_types.h"
 #include "common/brdf.glsl"
@@ -38,6 +45,11 @@ layout(set = 0, binding = 14) uniform sampler3D aerial_transmittance_lut;
 #include "atmosphere/background.glsl"
 #include "atmosphere/aerial_perspective.glsl"
 #include "atmosphere/sky_view.glsl"
+
+#if defined(ATMOSPHERE_LIGHTING_BACKGROUND) || defined(ATMOSPHERE_LIGHTING_SURFACES)
+// The depth test must run before the shader so that a group it fails is not shaded.
+layout(early_fragment_tests) in;
+#endif
 
 layout(location = 0) in vec2 in_uv;
 layout(location = 0) out vec4 out_radiance;  // RGBA32F spectral radiance
@@ -72,8 +84,18 @@ struct PixelRay {
 PixelRay pixel_ray() {
   PixelRay r;
   r.pixel = ivec2(gl_FragCoord.xy);
+#if defined(ATMOSPHERE_LIGHTING_BACKGROUND)
+  // The background draw: the depth test passed only where nothing was drawn.
+  float depth = 1.0;
+  r.background = true;
+#elif defined(ATMOSPHERE_LIGHTING_SURFACES)
+  // The surface draw: the depth test passed only where the G-buffer holds a surface.
+  float depth = texelFetch(gbuffer_depth, r.pixel, 0).r;
+  r.background = false;
+#else
   float depth = texelFetch(gbuffer_depth, r.pixel, 0).r;
   r.background = depth >= 1.0;
+#endif
   vec2 ndc = (vec2(r.pixel) + 0.5) * camera.viewport.zw * 2.0 - 1.0;
   // A background pixel has no depth: any point along its ray serves.
   vec4 world_h = camera.inverse_view_projection * vec4(ndc, r.background ? 0.5 : depth, 1.0);

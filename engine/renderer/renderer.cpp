@@ -179,7 +179,7 @@ void Renderer::declare_frame(rg::RenderGraph& graph, const FrameSettings& frame,
       fast.aerial_transmittance = volume.transmittance;
     }
     lit = atmospheric_lighting_.add(graph, gbuffer, camera, atmo_lighting, luts, luts_.sampler().handle(), s.width,
-                                    s.height, fast);
+                                    s.height, fast, s.split_lighting_by_depth);
     transparent.fast_sky = fast;
     transparent.lighting = atmo_lighting;
     transparent.atmosphere = true;

@@ -83,6 +83,12 @@ struct FrameSettings {
   /// from this frame's depth whether any pixel does, and discard the sky-view
   /// table's work when none does (docs/sky-skipping.md). false forces the table on.
   bool skip_hidden_sky = true;
+  /// Atmosphere mode: shade the background and the surface pixels in two draws
+  /// that the depth test picks from the G-buffer depth, so neither runs the other
+  /// kind's shader code (on lavapipe a branch runs both of its sides). false: one
+  /// draw for every pixel, the reference the split is tested against (the same
+  /// image; docs/lighting-cost.md).
+  bool split_lighting_by_depth = true;
   bool time_each_pass = false;  ///< exact per-pass wall-clock times (one submit per pass)
   /// Leave out of the G-buffer the opaque draws whose world bounds lie outside
   /// the view frustum (the image is the same: they cover no pixel). Off only to

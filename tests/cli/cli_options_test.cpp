@@ -41,6 +41,14 @@ TEST(CliOptions, CameraStepMovesTheCameraBetweenTimedFramesOnly) {
             std::string::npos);
 }
 
+TEST(CliOptions, LightingDrawsAreSplitOrSingle) {
+  EXPECT_TRUE(parse_options({"render", "--scene", "a.glb", "--out", "o.exr"}).split_lighting);
+  EXPECT_FALSE(
+      parse_options({"render", "--scene", "a.glb", "--out", "o.exr", "--lighting-draws", "single"}).split_lighting);
+  EXPECT_NE(rejection({"render", "--scene", "a.glb", "--out", "o.exr", "--lighting-draws", "both"}).find("--lighting-draws"),
+            std::string::npos);
+}
+
 TEST(CliOptions, SkySkippingIsOnOrOff) {
   EXPECT_TRUE(parse_options({"render", "--scene", "a.glb", "--out", "o.exr"}).sky_skipping);
   EXPECT_FALSE(parse_options({"render", "--scene", "a.glb", "--out", "o.exr", "--sky-skipping", "off"}).sky_skipping);

@@ -86,6 +86,9 @@ TEST(AtmosphereFrameBlocksCompute, FastSkyTableNodesReadStorageBuffers) {
 
 INSTANTIATE_TEST_SUITE_P(Shaders, AtmosphereFrameBlocks,
                          ::testing::Values("atmospheric_lighting_full.frag", "atmospheric_lighting_fast.frag",
+                                           "atmospheric_lighting_full_surfaces.frag",
+                                           "atmospheric_lighting_fast_background.frag",
+                                           "atmospheric_lighting_fast_surfaces.frag",
                                            "transparent_forward_atmosphere.frag",
                                            "transparent_forward_atmosphere_fast.frag",
                                            "transparent_wboit_accumulate_atmosphere.frag",

@@ -75,6 +75,7 @@ std::string usage() {
          "                  [--transparency forward|wboit|linked-list|reference|inferred] [--list-depth K]\n"
          "                  [--inferred-lighting-scale 1|2|4]\n"
          "                  [--sky-path full|fast [--sky-view-size W,H] [--froxels X,Y,Z] [--sky-skipping on|off]]\n"
+         "                  [--lighting-draws split|single]\n"
          "  skyglass graph  --scene PATH.gltf|.glb --dot FILE.dot [--width W --height H]\n"
          "  skyglass sky    --in QUERIES.csv --out RESULT.csv [LUT knobs] [--visibility-km X]\n"
          "  skyglass luts   --out DIR [LUT knobs] [--visibility-km X]   (EXR tables + per-step times)\n"
@@ -180,6 +181,12 @@ Options parse_options(const std::vector<std::string>& args) {
       const std::string v = value();
       if (v != "on" && v != "off") throw UsageError("--sky-skipping expects on or off, got '" + v + "'");
       o.sky_skipping = v == "on";
+    }
+    else if (flag == "--lighting-draws") {
+      const std::string v = value();
+      if (v != "split" && v != "single")
+        throw UsageError("--lighting-draws expects split or single, got '" + v + "'");
+      o.split_lighting = v == "split";
     }
     else if (flag == "--froxels") {
       const std::vector<uint32_t> v = parse_uint_list(flag, value(), "X,Y,Z", 2, 256);

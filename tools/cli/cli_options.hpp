@@ -69,6 +69,7 @@ struct Options {
   /// --sky-skipping on|off (fast path): discard the sky-view table on the GPU when no
   /// pixel shows the background (docs/sky-skipping.md); off forces it on.
   bool sky_skipping = true;
+  bool split_lighting = true;  ///< --lighting-draws: atmosphere lighting as two draws split by depth
 };
 
 /// Parses argv (without the program name). Throws UsageError with a message

@@ -170,6 +170,7 @@ renderer::FrameSettings frame_settings(const cli::Options& o) {
     s.fast_sky.sky_view_height = (*o.sky_view_size)[1];
   }
   s.skip_hidden_sky = o.sky_skipping;
+  s.split_lighting_by_depth = o.split_lighting;
   if (o.froxels) s.fast_sky.froxels = {(*o.froxels)[0], (*o.froxels)[1], (*o.froxels)[2]};
   return s;
 }
