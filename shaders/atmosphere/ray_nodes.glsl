@@ -19,6 +19,10 @@ RayNodes ray_nodes(float r, float mu, float length_to_boundary, int segments) {
   n.length_to_boundary = length_to_boundary;
   n.d_low = clamp(-r * mu, 0.0, length_to_boundary);
   n.n_before = clamp(int(round(float(segments) * n.d_low / max(length_to_boundary, 1e-30))), 0, segments);
+  // At least one segment on each side of the lowest point that has length: rounding
+  // to none put node 0 at d_low (or the last node there) and skipped a piece of the ray.
+  if (n.d_low > 0.0) n.n_before = max(n.n_before, 1);
+  if (n.d_low < length_to_boundary) n.n_before = min(n.n_before, segments - 1);
   n.segments = segments;
   return n;
 }

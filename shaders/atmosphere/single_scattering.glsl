@@ -34,6 +34,10 @@ void main() {
   float length_to_boundary = distance_to_nearest_boundary(r, mu, ground);
   float d_low = clamp(-r * mu, 0.0, length_to_boundary);
   int n_before = clamp(int(round(float(segments) * d_low / max(length_to_boundary, 1e-30))), 0, segments);
+  // At least one segment on each side of the lowest point that has length: rounding
+  // to none skipped [0, d_low) (1.7 % of Mie on a horizontal ray 5 km up).
+  if (d_low > 0.0) n_before = max(n_before, 1);
+  if (d_low < length_to_boundary) n_before = min(n_before, segments - 1);
   float d_prev = 0.0;
   float inv_hr = atmosphere.rayleigh_scattering.w, inv_hm = atmosphere.mie_scattering.w;
   vec3 rayleigh = vec3(0.0), mie = vec3(0.0), f_r0 = vec3(0.0), f_m0 = vec3(0.0);
