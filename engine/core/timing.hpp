@@ -6,6 +6,7 @@
 
 #include <chrono>
 #include <cstdint>
+#include <ctime>
 #include <vector>
 
 namespace skyglass::core {
@@ -50,5 +51,15 @@ class WallClock {
  private:
   std::chrono::steady_clock::time_point start_;
 };
+
+/// CPU time (ms) used so far by every thread of this process (CLOCK_PROCESS_CPUTIME_ID) or by
+/// the calling thread (CLOCK_THREAD_CPUTIME_ID). On lavapipe the "GPU" is the process's own
+/// rasteriser threads, so a pass's process CPU time is its cost even on a loaded machine,
+/// where wall clock mostly measures the other jobs.
+inline double cpu_time_ms(clockid_t clock = CLOCK_PROCESS_CPUTIME_ID) {
+  timespec t{};
+  clock_gettime(clock, &t);
+  return double(t.tv_sec) * 1e3 + double(t.tv_nsec) * 1e-6;
+}
 
 }  // namespace skyglass::core

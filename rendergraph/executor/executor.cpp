@@ -96,16 +96,22 @@ FrameStats Executor::execute(const RenderGraph& graph, const CompiledGraph& comp
     // Barriers stay outside: only the pass's own draws and dispatches are predicated.
     if (pass.conditional())
       ctx_.cmd_begin_conditional_rendering(cmd, pool_.buffer(pass.condition).handle(), pass.condition_offset);
+    const double record_start = core::cpu_time_ms(CLOCK_THREAD_CPUTIME_ID);
     pass.execute(pass_ctx);
     if (pass.conditional()) ctx_.cmd_end_conditional_rendering(cmd);
-    PassTiming timing{pass.name, 0.0};
+    PassTiming timing{pass.name};
+    timing.record_cpu_ms = core::cpu_time_ms(CLOCK_THREAD_CPUTIME_ID) - record_start;
     const bool last = i + 1 == compiled.order.size();
     if (last) record_barriers(cmd, compiled.final_barriers);
     if (options.time_each_pass || last) {
       // One submission per pass gives its exact wall-clock time on any driver.
+      const double cpu_start = core::cpu_time_ms();
       const double ms = ctx_.submit_and_wait(cmd);
       cmd = VK_NULL_HANDLE;
-      if (options.time_each_pass) timing.wall_ms = ms;
+      if (options.time_each_pass) {
+        timing.wall_ms = ms;
+        timing.cpu_ms = core::cpu_time_ms() - cpu_start;
+      }
     }
     stats.passes.push_back(timing);
   }

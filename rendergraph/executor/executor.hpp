@@ -24,6 +24,11 @@ struct ExecuteOptions {
 struct PassTiming {
   std::string name;
   double wall_ms = 0;  ///< submit → fence, only with time_each_pass
+  /// CPU time of the whole process from submit to fence (lavapipe: the rasteriser
+  /// threads doing the pass's work), only with time_each_pass.
+  double cpu_ms = 0;
+  /// CPU time of the recording thread in the pass's execute callback (command recording).
+  double record_cpu_ms = 0;
 };
 
 /// What the GPU did with an executed conditional pass (PassBuilder::conditional_on).

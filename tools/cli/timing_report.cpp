@@ -16,6 +16,8 @@ void TimingReport::add(const rg::FrameStats& stats) {
   for (const rg::PassTiming& p : stats.passes) {
     if (!pass_ms_.count(p.name)) order_.push_back(p.name);
     pass_ms_[p.name].push_back(p.wall_ms);
+    pass_cpu_ms_[p.name].push_back(p.cpu_ms);
+    pass_record_ms_[p.name].push_back(p.record_cpu_ms);
   }
   frame_ms_.push_back(stats.frame_wall_ms);
   transient_bytes_ = stats.transient_bytes;
@@ -23,16 +25,18 @@ void TimingReport::add(const rg::FrameStats& stats) {
 
 std::string TimingReport::format(uint32_t width, uint32_t height) const {
   std::string out;
-  char line[160];
+  char line[200];
   std::snprintf(line, sizeof line, "timings at %ux%u over %zu frame(s), wall clock per pass (ms):\n", width, height,
                 frame_ms_.size());
   out += line;
-  std::snprintf(line, sizeof line, "  %-34s %10s %10s %10s\n", "pass", "median", "min", "max");
+  std::snprintf(line, sizeof line, "  %-34s %10s %10s %10s %10s %10s\n", "pass", "median", "min", "max", "cpu",
+                "record");
   out += line;
   for (const std::string& name : order_) {
     const std::vector<double>& v = pass_ms_.at(name);
-    std::snprintf(line, sizeof line, "  %-34s %10.3f %10.3f %10.3f\n", name.c_str(), median(v),
-                  *std::min_element(v.begin(), v.end()), *std::max_element(v.begin(), v.end()));
+    std::snprintf(line, sizeof line, "  %-34s %10.3f %10.3f %10.3f %10.3f %10.3f\n", name.c_str(), median(v),
+                  *std::min_element(v.begin(), v.end()), *std::max_element(v.begin(), v.end()),
+                  median(pass_cpu_ms_.at(name)), median(pass_record_ms_.at(name)));
     out += line;
   }
   std::snprintf(line, sizeof line, "  %-34s %10.3f %10.3f %10.3f\n", "frame", median(frame_ms_),

@@ -1,5 +1,5 @@
 #pragma once
-// Collects per-pass wall-clock times over several frames and prints medians.
+// Collects per-pass wall-clock and CPU times over several frames and prints medians.
 #include "rendergraph/executor/executor.hpp"
 
 #include <map>
@@ -11,12 +11,15 @@ namespace skyglass::cli {
 class TimingReport {
  public:
   void add(const rg::FrameStats& stats);
-  /// A table: pass, median ms, min, max; then the frame time and memory.
+  /// A table: pass, median wall ms, min, max, median process CPU ms while it ran and
+  /// median CPU ms of its command recording; then the frame time and memory.
   std::string format(uint32_t width, uint32_t height) const;
 
  private:
   std::vector<std::string> order_;
   std::map<std::string, std::vector<double>> pass_ms_;
+  std::map<std::string, std::vector<double>> pass_cpu_ms_;
+  std::map<std::string, std::vector<double>> pass_record_ms_;
   std::vector<double> frame_ms_;
   uint64_t transient_bytes_ = 0;
 };
