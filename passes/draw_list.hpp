@@ -32,6 +32,12 @@ struct DrawItem {
   static constexpr uint32_t k_texture_slots = 5;
   std::array<VkImageView, k_texture_slots> texture_views{};
   std::array<VkSampler, k_texture_slots> texture_samplers{};
+  /// Bit per slot whose texture is the material's own (not a fallback), and
+  /// whether the material is alphaMode MASK: the G-buffer picks its pipeline
+  /// variant from these (passes/gbuffer_variant.hpp). The defaults ask for
+  /// every feature, which is right for any material.
+  uint32_t texture_mask = (1u << k_texture_slots) - 1u;
+  bool alpha_test = true;
 };
 
 struct DrawList {

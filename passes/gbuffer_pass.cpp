@@ -12,6 +12,7 @@
 
 #include <array>
 #include <cstddef>
+#include <string>
 
 namespace skyglass::passes {
 
@@ -27,17 +28,24 @@ GbufferPass::GbufferPass(core::Context& ctx)
                {5, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
                {6, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT}},
               sizeof(gpu::DrawConstants), VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT) {
+  pipeline(GbufferVariant{});  // the general variant: a bad shader fails at construction, not mid-frame
+}
+
+const core::Pipeline& GbufferPass::pipeline(const GbufferVariant& variant) const {
+  const auto found = pipelines_.find(variant.key());
+  if (found != pipelines_.end()) return found->second;
   core::GraphicsPipelineDesc desc;
-  desc.name = "gbuffer";
+  desc.name = "gbuffer.variant" + std::to_string(variant.key());
   set_scene_vertex_input(desc);
   desc.fragment_shader = "gbuffer.frag";
+  desc.fragment_constants = variant.constants();
 
   desc.depth_test = true;
   desc.depth_write = true;
   desc.depth_compare = VK_COMPARE_OP_LESS;
   desc.color_formats = {k_albedo_format, k_normal_format, k_material_format, k_emissive_format};
   desc.depth_format = k_depth_format;
-  pipeline_ = core::Pipeline(ctx, layout_, desc);
+  return pipelines_.emplace(variant.key(), core::Pipeline(ctx_, layout_, desc)).first->second;
 }
 
 GbufferOutputs GbufferPass::add(rg::RenderGraph& graph, const GbufferInputs& in) const {
@@ -84,7 +92,6 @@ GbufferOutputs GbufferPass::add(rg::RenderGraph& graph, const GbufferInputs& in)
         rendering.pDepthAttachment = &depth;
         vkCmdBeginRendering(cmd, &rendering);
         set_viewport(cmd, d.in.width, d.in.height);
-        pipeline_.bind(cmd);
 
         const VkBuffer vertex_buffer = pc.buffer(d.in.vertices).handle();
         const VkDeviceSize zero = 0;
@@ -97,9 +104,18 @@ GbufferOutputs GbufferPass::add(rg::RenderGraph& graph, const GbufferInputs& in)
         // draw's textures differ from the previous draw's (consecutive draws of
         // one model, e.g. the ground tiles or a forest, share them). Per-draw
         // cost is what bounds this pass on lavapipe.
+        // The draws keep their order (equal depths: the first draw wins), so the
+        // pipeline changes wherever the next draw's variant differs; pushed
+        // descriptors and constants survive the change (one layout).
         const DrawItem* pushed = nullptr;
+        const core::Pipeline* bound = nullptr;
         for (uint32_t draw_index = 0; draw_index < d.in.draws->items.size(); ++draw_index) {
           const DrawItem& item = d.in.draws->items[draw_index];
+          const core::Pipeline& p = pipeline(d.in.material_variants ? GbufferVariant::of(item) : GbufferVariant{});
+          if (bound != &p) {
+            p.bind(cmd);
+            bound = &p;
+          }
           if (!pushed || pushed->texture_views != item.texture_views ||
               pushed->texture_samplers != item.texture_samplers) {
             core::DescriptorWriter writer(layout_);

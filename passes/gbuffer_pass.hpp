@@ -8,7 +8,10 @@
 // sees a texture.
 #include "engine/core/pipeline.hpp"
 #include "passes/draw_list.hpp"
+#include "passes/gbuffer_variant.hpp"
 #include "rendergraph/graph.hpp"
+
+#include <map>
 
 namespace skyglass::passes {
 
@@ -20,6 +23,9 @@ struct GbufferInputs {
   const DrawList* draws = nullptr;  ///< must outlive the frame's execution
   uint32_t width = 0;
   uint32_t height = 0;
+  /// Draw each material with the pipeline variant of the features it uses
+  /// (the image is the same; false: the general variant for every draw, to check that).
+  bool material_variants = true;
 };
 
 struct GbufferOutputs {
@@ -43,11 +49,15 @@ class GbufferPass {
 
   explicit GbufferPass(core::Context& ctx);
   GbufferOutputs add(rg::RenderGraph& graph, const GbufferInputs& in) const;
+  /// The variant's pipeline, created on first use (a scene needs a handful).
+  const core::Pipeline& pipeline(const GbufferVariant& variant) const;
+  /// Pipeline variants created so far.
+  size_t variant_count() const { return pipelines_.size(); }
 
  private:
   core::Context& ctx_;
   core::PipelineLayout layout_;
-  core::Pipeline pipeline_;
+  mutable std::map<uint32_t, core::Pipeline> pipelines_;  ///< by GbufferVariant::key()
 };
 
 }  // namespace skyglass::passes

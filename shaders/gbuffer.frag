@@ -15,6 +15,12 @@ layout(set = 0, binding = 5) uniform sampler2D occlusion_texture;
 layout(set = 0, binding = 6) uniform sampler2D emissive_texture;
 layout(push_constant) uniform Push { DrawConstants draw; };
 
+// The pipeline's variant (passes/gbuffer_variant.hpp). The defaults are the
+// general shader: every slot may be sampled, MASK materials may discard.
+layout(constant_id = 0) const uint k_compiled_slots = 0x1Fu;
+layout(constant_id = 1) const bool k_alpha_test = true;
+#define MATERIAL_COMPILED_SLOTS k_compiled_slots
+
 #include "common/material.glsl"
 
 layout(location = 0) in vec3 in_normal;
@@ -33,7 +39,8 @@ void main() {
   MaterialData m = materials[draw.material.x];
   MaterialInputs i = MaterialInputs(in_normal, in_uv, in_uv1, in_tangent, in_bitangent, in_color, gl_FrontFacing);
   vec4 base = material_base_color(m, i);
-  if (m.params.w == 1.0 && base.a < m.params.z) discard;  // alphaMode MASK
+  // alphaMode MASK. Compiled out of the OPAQUE variants, which keeps early depth testing on for them.
+  if (k_alpha_test && m.params.w == 1.0 && base.a < m.params.z) discard;
   SurfacePoint s = evaluate_material(m, i, base);
 
   out_albedo = vec4(s.base.rgb, 1.0);

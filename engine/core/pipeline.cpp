@@ -63,6 +63,15 @@ Pipeline::Pipeline(Context& ctx, const PipelineLayout& layout, const GraphicsPip
   ShaderModule vs(device_, desc.vertex_shader);
   ShaderModule fs(device_, desc.fragment_shader);
   std::array stages{stage(VK_SHADER_STAGE_VERTEX_BIT, vs.module), stage(VK_SHADER_STAGE_FRAGMENT_BIT, fs.module)};
+  std::vector<VkSpecializationMapEntry> constant_entries;
+  for (uint32_t i = 0; i < desc.fragment_constants.size(); ++i)
+    constant_entries.push_back({i, i * uint32_t(sizeof(uint32_t)), sizeof(uint32_t)});
+  VkSpecializationInfo specialization{};
+  specialization.mapEntryCount = static_cast<uint32_t>(constant_entries.size());
+  specialization.pMapEntries = constant_entries.data();
+  specialization.dataSize = desc.fragment_constants.size() * sizeof(uint32_t);
+  specialization.pData = desc.fragment_constants.data();
+  if (!constant_entries.empty()) stages[1].pSpecializationInfo = &specialization;
 
   VkPipelineVertexInputStateCreateInfo vertex_input{};
 

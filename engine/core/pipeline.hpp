@@ -28,6 +28,9 @@ struct GraphicsPipelineDesc {
   VkFormat depth_format = VK_FORMAT_UNDEFINED;
   /// One entry per color attachment; empty means "no blending" for all.
   std::vector<VkPipelineColorBlendAttachmentState> blend;
+  /// Fragment-stage specialization constants: entry i is `constant_id = i`
+  /// (a 32-bit uint, or a bool as VkBool32). Empty: the shader's defaults.
+  std::vector<uint32_t> fragment_constants;
 };
 
 struct ComputePipelineDesc {

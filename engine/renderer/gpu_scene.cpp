@@ -110,8 +110,11 @@ GpuScene::GpuScene(core::Context& ctx, const scene::Scene& scene) : ctx_(ctx) {
     const scene::TextureRef* slots[passes::DrawItem::k_texture_slots] = {
         &m.base_color_texture, &m.metallic_roughness_texture, &m.normal_texture, &m.occlusion_texture,
         &m.emissive_texture};
+    item.texture_mask = 0;
+    item.alpha_test = m.alpha_mode == scene::AlphaMode::Mask;
     for (uint32_t slot = 0; slot < passes::DrawItem::k_texture_slots; ++slot) {
       const scene::TextureRef& t = *slots[slot];
+      if (t.image >= 0 && static_cast<size_t>(t.image) < scene.images.size()) item.texture_mask |= 1u << slot;
       item.texture_views[slot] = texture_view(scene, t.image, srgb_slot(slot), slot == MATERIAL_SLOT_NORMAL);
       const bool sampled = t.sampler >= 0 && static_cast<size_t>(t.sampler) < scene.samplers.size();
       item.texture_samplers[slot] =

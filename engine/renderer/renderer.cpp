@@ -157,6 +157,7 @@ void Renderer::declare_frame(rg::RenderGraph& graph, const FrameSettings& frame,
   const rg::BufferHandle materials = graph.import_buffer("scene.materials", buffer_desc(scene_->materials()), k_uploaded);
 
   passes::GbufferInputs in{camera, vertices, indices, materials, &gbuffer_draws_, s.width, s.height};
+  in.material_variants = s.gbuffer_material_variants;
   const passes::GbufferOutputs gbuffer = gbuffer_.add(graph, in);
   passes::LightingOutputs lit;
   passes::TransparencyInputs transparent;

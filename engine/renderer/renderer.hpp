@@ -88,6 +88,10 @@ struct FrameSettings {
   /// the view frustum (the image is the same: they cover no pixel). Off only to
   /// check that claim.
   bool frustum_culling = true;
+  /// Draw each material with a G-buffer pipeline variant that compiles in only
+  /// the textures and alpha test it uses (passes/gbuffer_variant.hpp); the image
+  /// is the same. Off only to check that claim and to measure the gain.
+  bool gbuffer_material_variants = true;
   /// How BLEND materials are drawn; a scene without any adds no transparency pass.
   passes::TransparencySettings transparency;
   /// A distorted camera: the frame is rendered as a pinhole view of

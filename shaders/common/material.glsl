@@ -4,8 +4,14 @@
 //   base_color_texture, metallic_roughness_texture, normal_texture,
 //   occlusion_texture, emissive_texture
 // sRGB slots (base colour, emissive) are sRGB image views, so every sample is linear.
+// A shader may also define MATERIAL_COMPILED_SLOTS (a bit per slot, e.g. a
+// specialization constant) to leave out the slots its pipeline never samples.
 #ifndef SKYGLASS_MATERIAL_GLSL
 #define SKYGLASS_MATERIAL_GLSL
+
+#ifndef MATERIAL_COMPILED_SLOTS
+#define MATERIAL_COMPILED_SLOTS 0x1Fu
+#endif
 
 // The interpolated vertex attributes a material reads.
 struct MaterialInputs {
@@ -29,7 +35,9 @@ struct SurfacePoint {
   bool unlit;       // KHR_materials_unlit
 };
 
-bool material_has_texture(MaterialData m, int slot) { return (m.flags.x & (1u << slot)) != 0u; }
+bool material_has_texture(MaterialData m, int slot) {
+  return (MATERIAL_COMPILED_SLOTS & (1u << slot)) != 0u && (m.flags.x & (1u << slot)) != 0u;
+}
 
 // The slot's UV set, through its KHR_texture_transform.
 vec2 material_slot_uv(MaterialData m, int slot, MaterialInputs i) {

@@ -49,6 +49,7 @@ ModelShot shoot(core::Context& ctx, const scene::Scene& s, const ShotOptions& o)
   settings.height = o.height;
   settings.sun_direction = glm::normalize(o.sun ? *o.sun : dir + o.up * 0.5f);
   settings.transparency = o.transparency;
+  settings.gbuffer_material_variants = o.gbuffer_material_variants;
   shot.frame = r.render(shot.view, settings);
   // SKYGLASS_TEST_DUMP=DIR keeps every shot as a PNG, for looking at failures.
   if (const char* dump = std::getenv("SKYGLASS_TEST_DUMP")) {

@@ -37,6 +37,7 @@ struct ShotOptions {
   std::optional<glm::vec3> sun;
   /// How BLEND materials are drawn.
   passes::TransparencySettings transparency;
+  bool gbuffer_material_variants = true;  ///< FrameSettings::gbuffer_material_variants
 };
 
 /// Renders `s` looking at its bounds from `o.from`.

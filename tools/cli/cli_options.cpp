@@ -69,7 +69,8 @@ std::string usage() {
   return "usage:\n"
          "  skyglass render --scene PATH.gltf|.glb|.json [--view NAME] --width W --height H --out FILE.exr [--png FILE.png]\n"
          "                  [--camera N] [--exposure EV100|auto] [--timings [--frames N] [--camera-step DX,DY,DZ]]\n"
-         "                  [--atmosphere on|off] [--frustum-culling on|off] [--sun-elevation DEG --sun-azimuth DEG |\n"
+         "                  [--atmosphere on|off] [--frustum-culling on|off] [--gbuffer-variants on|off]\n"
+         "                  [--sun-elevation DEG --sun-azimuth DEG |\n"
          "                   --time ISO8601 --lat DEG --lon DEG] [--visibility-km X] [--altitude-offset M]\n"
          "                  [--eye X,Y,Z --look-at X,Y,Z [--fov DEG]] [--orders N] [--lut-fp32]\n"
          "                  [--transparency forward|wboit|linked-list|reference|inferred] [--list-depth K]\n"
@@ -124,6 +125,11 @@ Options parse_options(const std::vector<std::string>& args) {
       const std::string& v = value();
       if (v != "on" && v != "off") throw UsageError("--frustum-culling expects on or off, got '" + v + "'");
       o.frustum_culling = v == "on";
+    }
+    else if (flag == "--gbuffer-variants") {
+      const std::string& v = value();
+      if (v != "on" && v != "off") throw UsageError("--gbuffer-variants expects on or off, got '" + v + "'");
+      o.gbuffer_variants = v == "on";
     }
     else if (flag == "--sun-elevation") o.sun_elevation_deg = float(parse_number(flag, value(), -90.0, 90.0));
     else if (flag == "--sun-azimuth") o.sun_azimuth_deg = float(parse_number(flag, value(), -360.0, 360.0));

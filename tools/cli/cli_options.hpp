@@ -36,6 +36,7 @@ struct Options {
   bool auto_exposure = false;    ///< --exposure auto
   bool atmosphere = true;        ///< --atmosphere on|off
   bool frustum_culling = true;   ///< --frustum-culling on|off (off: every opaque draw, to compare)
+  bool gbuffer_variants = true;  ///< --gbuffer-variants on|off (off: the general G-buffer shader, to compare)
   std::optional<float> sun_elevation_deg;  ///< --sun-elevation DEG
   float sun_azimuth_deg = 180.0f;          ///< --sun-azimuth DEG (clockwise from north = -Z)
   std::string time_iso;                    ///< --time ISO8601 (with --lat/--lon)

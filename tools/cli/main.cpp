@@ -141,6 +141,7 @@ renderer::FrameSettings frame_settings(const cli::Options& o) {
   s.height = o.height;
   s.lighting = o.atmosphere ? renderer::LightingMode::Atmosphere : renderer::LightingMode::Plain;
   s.frustum_culling = o.frustum_culling;
+  s.gbuffer_material_variants = o.gbuffer_variants;
   if (o.auto_exposure || (o.atmosphere && !o.exposure_ev100)) {
     s.exposure_mode = passes::ExposureSettings::Mode::Auto;
   } else if (o.exposure_ev100) {
