@@ -7,6 +7,7 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include <cmath>
+#include <limits>
 
 namespace skyglass::scene::gltf {
 namespace {
@@ -99,7 +100,12 @@ std::vector<glm::mat4> gpu_instances(const Context& ctx, const tinygltf::Node& n
     const tinygltf::Value& v = attributes.Get(name);
     if (v.Type() == tinygltf::NULL_TYPE) return;
     if (!v.IsNumber()) ctx.fail(ext + name + " must be an accessor index");
-    data = read_accessor(ctx, static_cast<int>(v.GetNumberAsInt()), components, ext + name);
+    // tinygltf's GetNumberAsInt converts a real without a range check (undefined
+    // for 4e111, found by the fuzzer): read it as a double and check it first.
+    const double index = v.GetNumberAsDouble();
+    if (!(index >= 0.0 && index <= double(std::numeric_limits<int>::max())) || index != std::floor(index))
+      ctx.fail(ext + name + " must be an accessor index, got " + std::to_string(index));
+    data = read_accessor(ctx, static_cast<int>(index), components, ext + name);
     if (any && data.count != count)
       ctx.fail(ext + name + " has " + std::to_string(data.count) + " elements, the other attributes " +
                std::to_string(count));
