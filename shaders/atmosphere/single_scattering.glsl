@@ -14,11 +14,11 @@
 // crowded towards the ray's lowest point.
 layout(local_size_x = 8, local_size_y = 8, local_size_z = 1) in;
 #include "atmosphere/atmosphere_common.glsl"
+#include "atmosphere/ray_nodes.glsl"  // node spacing (0.25 uniform at 50 segments hurt twilight Rayleigh)
 layout(set = 0, binding = 1) uniform sampler2D transmittance;
 layout(set = 0, binding = 2, TABLE_FORMAT) uniform writeonly image3D out_rayleigh;
 layout(set = 0, binding = 3, TABLE_FORMAT) uniform writeonly image3D out_mie;
 
-const float k_linear_part = 0.5;  // node spacing: this much uniform, the rest quadratic (not tuned: 0.25 at 50 segments hurt twilight Rayleigh)
 
 void main() {
   uvec4 size = pc.target_size;
@@ -31,26 +31,14 @@ void main() {
   // Nodes crowd quadratically towards the ray's lowest point (the start of upward
   // rays, the tangent point of rays that dip, the end of ground rays), where the
   // dense air is: the Mie integrand of a long ground ray lives in its last km.
-  float length_to_boundary = distance_to_nearest_boundary(r, mu, ground);
-  float d_low = clamp(-r * mu, 0.0, length_to_boundary);
-  int n_before = clamp(int(round(float(segments) * d_low / max(length_to_boundary, 1e-30))), 0, segments);
-  // At least one segment on each side of the lowest point that has length: rounding
-  // to none skipped [0, d_low) (1.7 % of Mie on a horizontal ray 5 km up).
-  if (d_low > 0.0) n_before = max(n_before, 1);
-  if (d_low < length_to_boundary) n_before = min(n_before, segments - 1);
+  RayNodes nodes = ray_nodes(r, mu, distance_to_nearest_boundary(r, mu, ground), segments);
+  float length_to_boundary = nodes.length_to_boundary;
   float d_prev = 0.0;
   float inv_hr = atmosphere.rayleigh_scattering.w, inv_hm = atmosphere.mie_scattering.w;
   vec3 rayleigh = vec3(0.0), mie = vec3(0.0), f_r0 = vec3(0.0), f_m0 = vec3(0.0);
   vec3 f_r_start = vec3(0.0), f_m_start = vec3(0.0);
   for (int i = 0; i <= segments; ++i) {
-    float d;
-    if (i <= n_before) {
-      float t = float(n_before - i) / float(max(n_before, 1));
-      d = d_low - d_low * (k_linear_part * t + (1.0 - k_linear_part) * t * t);
-    } else {
-      float t = float(i - n_before) / float(segments - n_before);
-      d = d_low + (length_to_boundary - d_low) * (k_linear_part * t + (1.0 - k_linear_part) * t * t);
-    }
+    float d = ray_node_distance(nodes, i);
     float step = d - d_prev;
     d_prev = d;
     float r_d = clamp_radius(radius_after(r, mu, d));
