@@ -114,6 +114,17 @@ std::vector<float> table_floats(const void* data, size_t texels, VkFormat format
   return out;
 }
 
+void decode_log_table(HostTable& t) {
+  // The sky-ray half of each slice's mu rows holds the logarithm of its values
+  // (lookups.glsl, encode_table); the host sees radiance. Alpha is unused.
+  const size_t row = size_t(t.width) * 4;
+  for (size_t i = 0; i < t.rgba.size(); i += 4) {
+    const size_t mu_index = (i / row) % t.height;
+    if (mu_index < t.height / 2) continue;  // ground rays: linear
+    for (size_t c = 0; c < 3; ++c) t.rgba[i + c] = std::exp(t.rgba[i + c]);
+  }
+}
+
 PrecomputeRun run_frame(core::Context& ctx, rg::Executor& executor, AtmosphereLuts& luts,
                         const SkyQueryNode* query_node, const RunRequest& request) {
   PrecomputeRun run;
@@ -183,6 +194,7 @@ PrecomputeRun run_frame(core::Context& ctx, rg::Executor& executor, AtmosphereLu
       const core::Buffer& b = *buffers[buffers.size() - tables.size() + i].second;
       HostTable t{tables[i].desc.width, tables[i].desc.height, tables[i].desc.depth, {}};
       t.rgba = table_floats(b.mapped(), size_t(t.width) * t.height * t.depth, tables[i].desc.format);
+      if (i == 1 || i == 2) decode_log_table(t);
       HostTable* slot[] = {&host.transmittance, &host.scattering, &host.single_mie, &host.irradiance};
       *slot[i] = std::move(t);
     }

@@ -50,5 +50,7 @@ PrecomputeRun run_frame(core::Context& ctx, rg::Executor& executor, AtmosphereLu
 
 /// Converts fp16 / fp32 table bytes to floats.
 std::vector<float> table_floats(const void* data, size_t texels, VkFormat format);
+/// Scattering and single-Mie tables as stored (sky-ray rows: log of the value, lookups.glsl) to radiance.
+void decode_log_table(HostTable& t);
 
 }  // namespace skyglass::passes::atmosphere

@@ -23,13 +23,14 @@ void main() {
   uvec4 size = pc.target_size;
   uvec3 texel;
   if (texel_in_table(size, texel)) {
-    vec3 table = max(texelFetch(scattering, ivec3(texel), 0).rgb, vec3(0.0));
+    bool ground_half = texel.y < size.y / 2u;  // the tables' ground-ray rows are linear
+    vec3 table = decode_table(texelFetch(scattering, ivec3(texel), 0).rgb, ground_half);
     vec3 value = table;
     if (pc.params.x == 1u) {
       float r, mu, mu_s, nu;
       bool ground;
       scattering_parameters(size, texel, r, mu, mu_s, nu, ground);
-      vec3 added = max(texelFetch(delta, ivec3(texel), 0).rgb, vec3(0.0)) / rayleigh_phase(nu);
+      vec3 added = decode_table(texelFetch(delta, ivec3(texel), 0).rgb, ground) / rayleigh_phase(nu);
       vec3 floor_value = k_relative_floor * vec3(uintBitsToFloat(result[0]), uintBitsToFloat(result[1]),
                                                  uintBitsToFloat(result[2]));
       value = added / max(max(table, floor_value), vec3(1e-30));

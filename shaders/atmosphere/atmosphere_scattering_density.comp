@@ -102,6 +102,6 @@ void main() {
       weight += dir.w * p;
     }
     vec3 j = beta_r * rayleigh + beta_m * (mie / max(weight, 1e-30));
-    imageStore(out_density, ivec3(texel), vec4(j, 1.0));
+    imageStore(out_density, ivec3(texel), vec4(encode_table(j, ground), 1.0));
   }
 }

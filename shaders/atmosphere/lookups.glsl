@@ -98,6 +98,27 @@ vec3 irradiance_lookup(sampler2D table, float r, float mu_s) {
 }
 
 // ---- 4D scattering tables ----
+// Every 4D table (single Rayleigh and Mie, scattering densities, multiple-scattering
+// deltas and their sum) stores its sky-ray half (rays that reach the top of the
+// atmosphere) as the natural logarithm of the value, so that the hardware filter
+// and the blend between nu slices interpolate geometrically there; the ground-ray
+// half stays linear (the mu split keeps the halves from being filtered together).
+// Sky-ray values are exponential in the coordinates along which they change
+// fastest: Mie at the tangent point of a grazing ray falls e-fold per 1.2 km of
+// tangent altitude, the sun's transmittance at the terminator by decades within
+// one mu_s texel, and a linear blend there read up to 22 % off between texels
+// (issue 3). Ground rays are short and near-linear where they matter (the road in
+// front of a camera, or below an aircraft, whose view towards the nadir spans
+// one mu texel), and the geometric blend read them up to 2x further off than the
+// linear one. fp16 keeps 11 bits of a logarithm: 0.1 % rounding within e^+-4 of 1
+// (day-time sky values, see ray_length_scale), 0.4 % down to e^-16. Zero (the
+// earth's shadow) is stored as the floor, e^-80.
+const float k_log_table_floor = -80.0;
+vec3 encode_table(vec3 value, bool ground) {
+  return ground ? value : max(log(max(value, vec3(1e-35))), vec3(k_log_table_floor));
+}
+vec3 decode_table(vec3 stored, bool ground) { return ground ? stored : exp(stored); }
+
 vec3 scattering_lookup(sampler3D table, uvec4 size, float r, float mu, float mu_s, float nu, bool ground) {
   vec4 uvwz = scattering_uvwz(size, clamp_radius(r), clamp_cosine(mu), clamp_cosine(mu_s), clamp_cosine(nu), ground);
   float x = uvwz.x * float(size.w - 1u);
@@ -106,25 +127,34 @@ vec3 scattering_lookup(sampler3D table, uvec4 size, float r, float mu, float mu_
   float n = float(size.w);
   vec3 a = texture(table, vec3((slice + uvwz.y) / n, uvwz.z, uvwz.w)).rgb;
   vec3 b = texture(table, vec3((min(slice + 1.0, n - 1.0) + uvwz.y) / n, uvwz.z, uvwz.w)).rgb;
-  return mix(a, b, f);
+  return decode_table(mix(a, b, f), ground);
 }
 
 // The ray-integrated tables (single Rayleigh and Mie, multiple scattering and its
-// per-order deltas) store ground rays divided by s(d) = d / (1 + d / 1 km), d the
-// distance to the ground. Near the ground S ~ beta T_sun d, with d ~ altitude for
-// nadir rays but ~ sqrt(altitude) for grazing ones, so S itself is far from linear
-// between the first r texels (ground, 62 m up) and read 1.5-7x too high a few
-// metres up; S / d is smooth there and tends to the local scattering at the
-// ground. s saturates at 1 km so that long ground rays keep their magnitude (S / d
-// of a 300 km ray underflows fp16).
+// per-order deltas) store each ray's radiance divided by a function s of its
+// length d (to the ground, or to the top of the atmosphere). Near the ground
+// S ~ beta T_sun d, with d ~ altitude for nadir rays but ~ sqrt(altitude) for
+// grazing ones, so S itself is far from linear between the first r texels (ground,
+// 62 m up) and read 1.5-7x too high a few metres up; upward rays near the top
+// shrink to nothing the same way, and their S = 0 at the top texel would pull the
+// logarithmic interpolation to zero between the last two r texels. S / d is smooth
+// at both ends and tends to the local scattering there.
+//   ground rays (linear): s = d / (1 + d / 1 km), saturating so that a 300 km
+//     ray's value does not underflow fp16;
+//   sky rays (logarithmic, no underflow): s = d / 100 km, the unit keeping the
+//     logarithms of day-time values within +-4.
+// At d = 0 a texel holds the limit: the integrand at the start / s'(0).
 const float k_ground_scale_km = 1.0;
-float ground_ray_scale(float r, float mu, bool ground) {
-  if (!ground) return 1.0;
-  float d = distance_to_bottom(clamp_radius(r), clamp_cosine(mu));
-  return d / (1.0 + d / k_ground_scale_km);
+const float k_sky_length_unit_km = 100.0;
+float length_scale(float d, bool ground) {
+  return ground ? d / (1.0 + d / k_ground_scale_km) : d / k_sky_length_unit_km;
+}
+float length_scale_slope_at_zero(bool ground) { return ground ? 1.0 : 1.0 / k_sky_length_unit_km; }
+float ray_length_scale(float r, float mu, bool ground) {
+  return length_scale(distance_to_nearest_boundary(clamp_radius(r), clamp_cosine(mu), ground), ground);
 }
 vec3 ray_scattering_lookup(sampler3D table, uvec4 size, float r, float mu, float mu_s, float nu, bool ground) {
-  return scattering_lookup(table, size, r, mu, mu_s, nu, ground) * ground_ray_scale(r, mu, ground);
+  return scattering_lookup(table, size, r, mu, mu_s, nu, ground) * ray_length_scale(r, mu, ground);
 }
 
 #endif

@@ -45,12 +45,12 @@ void main() {
     f0 = f1;
     d_prev = d;
   }
-  // Ground rays are stored divided by ground_ray_scale (lookups.glsl): d / (1 + d / 1 km);
-  // at the ground itself (zero length) the limit is the integrand at the start.
+  // Rays are stored divided by ray_length_scale (lookups.glsl); at the ground or
+  // the top (zero length) the limit, from the integrand at the start.
   float length_to_boundary = nodes.length_to_boundary;
-  float scale = length_to_boundary / (1.0 + length_to_boundary / k_ground_scale_km);
-  vec3 delta = ground ? (scale > 0.0 ? sum / scale : f_start) : sum;
-  imageStore(out_delta, ivec3(texel), vec4(delta, 1.0));
+  float scale = length_scale(length_to_boundary, ground);
+  vec3 delta = scale > 0.0 ? sum / scale : f_start / length_scale_slope_at_zero(ground);
+  imageStore(out_delta, ivec3(texel), vec4(encode_table(delta, ground), 1.0));
   vec3 base = pc.params.z == 1u ? imageLoad(single_rayleigh, ivec3(texel)).rgb : imageLoad(scattering, ivec3(texel)).rgb;
-  imageStore(scattering, ivec3(texel), vec4(base + delta / rayleigh_phase(nu), 1.0));
+  imageStore(scattering, ivec3(texel), vec4(encode_table(decode_table(base, ground) + delta / rayleigh_phase(nu), ground), 1.0));
 }

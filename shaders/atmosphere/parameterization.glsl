@@ -38,14 +38,23 @@ float clamp_radius(float r) { return clamp(r, ATMO_BOTTOM, ATMO_TOP); }
 // r^2 - bottom^2 written as a product: no cancellation at the ground.
 float rho_squared(float r) { return max((r - ATMO_BOTTOM) * (r + ATMO_BOTTOM), 0.0); }
 
+// Each distance is the smaller or larger root of d^2 + 2 r mu d + (r^2 - R^2) = 0.
+// Where the root is a difference of two nearly equal terms (an upward ray near the
+// top, any ground ray near the ground: -r mu and the square root are ~6000 km and
+// differ by metres, below float's 0.5 m resolution there) it is taken as
+// (r^2 - R^2) / (other root) instead: short rays keep their length to 1e-7
+// relative, which the tables' S / d needs (lookups.glsl, ray_length_scale).
 float distance_to_top(float r, float mu) {
-  float disc = (ATMO_TOP - r) * (ATMO_TOP + r) + r * r * mu * mu;
-  return max(-r * mu + safe_sqrt(disc), 0.0);
+  float c = (ATMO_TOP - r) * (ATMO_TOP + r);
+  float root = safe_sqrt(c + r * r * mu * mu);
+  return max(mu > 0.0 ? c / (r * mu + root) : -r * mu + root, 0.0);
 }
 
 float distance_to_bottom(float r, float mu) {
   float disc = r * r * mu * mu - rho_squared(r);
-  return max(-r * mu - safe_sqrt(disc), 0.0);
+  float far_root = -r * mu + safe_sqrt(disc);
+  // A ray that misses the ground (disc < 0) gets the distance to its lowest point.
+  return disc >= 0.0 && far_root > 0.0 ? rho_squared(r) / far_root : max(-r * mu, 0.0);
 }
 
 // Tested on the discriminant itself, never through a NaN (Vulkan does not promise IEEE NaN rules).

@@ -56,14 +56,12 @@ void main() {
     f_r0 = f_r1;
     f_m0 = f_m1;
   }
-  // Ground rays are stored divided by ground_ray_scale (lookups.glsl); at the
-  // ground itself (zero length) the limit is the integrand at the start.
-  if (ground) {
-    float scale = length_to_boundary / (1.0 + length_to_boundary / k_ground_scale_km);
-    rayleigh = scale > 0.0 ? rayleigh / scale : f_r_start;
-    mie = scale > 0.0 ? mie / scale : f_m_start;
-  }
+  // Rays are stored divided by ray_length_scale (lookups.glsl); at the ground
+  // or the top (zero length) the limit is the integrand at the start.
+  float scale = length_scale(length_to_boundary, ground);
+  rayleigh = scale > 0.0 ? rayleigh / scale : f_r_start / length_scale_slope_at_zero(ground);
+  mie = scale > 0.0 ? mie / scale : f_m_start / length_scale_slope_at_zero(ground);
   vec3 sun = atmosphere.solar_irradiance.rgb;
-  imageStore(out_rayleigh, ivec3(texel), vec4(rayleigh * sun * atmosphere.rayleigh_scattering.rgb, 1.0));
-  imageStore(out_mie, ivec3(texel), vec4(mie * sun * atmosphere.mie_scattering.rgb, 1.0));
+  imageStore(out_rayleigh, ivec3(texel), vec4(encode_table(rayleigh * sun * atmosphere.rayleigh_scattering.rgb, ground), 1.0));
+  imageStore(out_mie, ivec3(texel), vec4(encode_table(mie * sun * atmosphere.mie_scattering.rgb, ground), 1.0));
 }

@@ -138,7 +138,7 @@ TEST_F(AtmosphereOrdersTest, EachOrderContributesLessThanThePrevious) {
               l = s_k * ReferenceAtmosphere::rayleigh_phase(nu) + t[0].single_mie.rgba[i + size_t(c)] * ref.mie_phase(nu);
             else
               l = (s_k - t[size_t(k - 2)].scattering.rgba[i + size_t(c)]) * ReferenceAtmosphere::rayleigh_phase(nu);
-            l *= geo.ground_ray_scale(r, mu, ground);  // ground texels hold radiance / ground_ray_scale
+            l *= geo.ray_length_scale(r, mu, ground);  // texels hold radiance / ray_length_scale
             radiance[size_t(k - 1)][size_t(c)] += l;
             lum += l;
           }

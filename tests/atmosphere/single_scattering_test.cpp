@@ -1,7 +1,8 @@
 // Single scattering tables (default size) vs the CPU integrator, at texel
 // centres (read back) and between texels (through the renderer's lookup).
 // Issue limits: 1 % away from the horizon, 2 % within 2 degrees of it (asserted so far:
-// the 99th percentile at texel centres and looser between-texel bounds, see the end).
+// the 99th percentile at texel centres, and between texels the 99th percentile of
+// Rayleigh plus looser bounds, see the end).
 #include "tests/atmosphere/atmosphere_test_support.hpp"
 #include "tests/atmosphere/cpu_reference.hpp"
 #include "tests/atmosphere/table_coords.hpp"
@@ -129,7 +130,7 @@ TEST_F(AtmosphereSingleScatteringTest, MatchesReferenceAtTexelCentresAndBetween)
 
   std::vector<Sample> centres;
   std::vector<size_t> index;
-  std::vector<double> length;  // ground texels hold radiance / ground_ray_scale
+  std::vector<double> length;  // texels hold radiance / ray_length_scale
   for (uint32_t zz = 0; zz < z.r; zz += 3)
     for (uint32_t y = 0; y < z.mu; y += 5)
       for (uint32_t x = 0; x < z.nu * z.mu_s; x += 7) {
@@ -137,7 +138,7 @@ TEST_F(AtmosphereSingleScatteringTest, MatchesReferenceAtTexelCentresAndBetween)
         geo.scattering_texel(x, y, zz, z.r, z.mu, z.mu_s, z.nu, c.r, c.mu, c.mu_s, c.nu, c.ground);
         centres.push_back(c);
         index.push_back((size_t(zz) * z.mu + y) * z.nu * z.mu_s + x);
-        length.push_back(geo.ground_ray_scale(c.r, c.mu, c.ground));
+        length.push_back(geo.ray_length_scale(c.r, c.mu, c.ground));
       }
   const Summary sc = compare(ref, centres, [&](size_t i, double* r, double* m) {
     for (int c = 0; c < 3; ++c)
@@ -154,13 +155,22 @@ TEST_F(AtmosphereSingleScatteringTest, MatchesReferenceAtTexelCentresAndBetween)
       EXPECT_LE(sc.s[t][0][w][1].p99, 0.01) << "texel centres, far from horizon, type " << t << " twilight " << w;
       EXPECT_LE(sc.s[t][1][w][1].p99, 0.02) << "texel centres, near horizon, type " << t << " twilight " << w;
     }
-  // Between texels, sun up, far from the horizon: what storing ground rays divided
-  // by d / (1 + d / 1 km) bought (before it: Rayleigh p99 6.9e-2, Mie max 0.46, from
-  // metre-long ground rays near r = bottom). Still above the issue's 1 %: the rest
-  // comes from high viewers' rays that graze the ground (Mie lives at their tangent
-  // point) and from mu_s near the horizon and at twilight; see the issue-3 report.
-  EXPECT_LE(b.s[0][0][0][1].p99, 0.02) << "Rayleigh between texels, far from horizon, sun up";
-  EXPECT_LE(b.s[1][0][0][1].max, 0.15) << "Mie between texels, far from horizon, sun up";
+  // Between texels, sun up: what the logarithmic sky-ray tables and S / d
+  // (lookups.glsl) bought. Before them (linear tables, only ground rays divided by
+  // a length): Rayleigh far from the horizon p99 1.5e-2, Mie p99 6.7e-2 far from and
+  // 0.12 near the horizon, Mie max 0.10 far from it. The issue's 1 % / 2 % now hold
+  // for the 99th percentile of Rayleigh; the maxima and Mie are still above them:
+  // the rest comes from ground rays of high viewers near the horizon (Mie at their
+  // far end) and from suns within ~3 degrees of the horizon, whose transmittance
+  // changes by decades within one mu_s texel.
+  EXPECT_LE(b.s[0][0][0][1].p99, 0.01) << "Rayleigh between texels, far from horizon, sun up";
+  EXPECT_LE(b.s[0][1][0][1].p99, 0.02) << "Rayleigh between texels, near horizon, sun up";
+  EXPECT_LE(b.s[1][0][0][1].p99, 0.02) << "Mie between texels, far from horizon, sun up";
+  EXPECT_LE(b.s[1][1][0][1].p99, 0.06) << "Mie between texels, near horizon, sun up";
+  EXPECT_LE(b.s[0][0][0][1].max, 0.16) << "Rayleigh between texels, far from horizon, sun up";
+  EXPECT_LE(b.s[0][1][0][1].max, 0.08) << "Rayleigh between texels, near horizon, sun up";
+  EXPECT_LE(b.s[1][0][0][1].max, 0.08) << "Mie between texels, far from horizon, sun up";
+  EXPECT_LE(b.s[1][1][0][1].max, 0.25) << "Mie between texels, near horizon, sun up";
 }
 
 }  // namespace

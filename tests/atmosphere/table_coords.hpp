@@ -14,14 +14,17 @@ struct TableGeometry {
     return std::max(-r * mu + std::sqrt(std::max(r * r * (mu * mu - 1) + top * top, 0.0)), 0.0);
   }
 
-  /// The ray-integrated scattering tables store ground rays divided by
-  /// d / (1 + d / 1 km), d the distance to the ground (ground_ray_scale in
-  /// shaders/atmosphere/lookups.glsl): multiply a texel by this to get radiance.
-  double ground_ray_scale(double r, double mu, bool ground) const {
-    if (!ground) return 1.0;
-    const double disc = r * r * (mu * mu - 1) + bottom * bottom;
-    const double d = std::max(-r * mu - std::sqrt(std::max(disc, 0.0)), 0.0);
-    return d / (1.0 + d / 1.0);
+  /// The ray-integrated scattering tables store each ray divided by a function
+  /// of its length d (ray_length_scale in shaders/atmosphere/lookups.glsl):
+  /// d / (1 + d / 1 km) for ground rays, d / 100 km for sky rays (d to the top).
+  /// Multiply a texel by this to get radiance.
+  double ray_length_scale(double r, double mu, bool ground) const {
+    if (ground) {
+      const double disc = r * r * (mu * mu - 1) + bottom * bottom;
+      const double d = std::max(-r * mu - std::sqrt(std::max(disc, 0.0)), 0.0);
+      return d / (1.0 + d / 1.0);
+    }
+    return distance_to_top(r, mu) / 100.0;
   }
 
   void transmittance_texel(uint32_t x, uint32_t y, uint32_t w, uint32_t h, double& r, double& mu) const {
