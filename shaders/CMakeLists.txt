@@ -25,6 +25,12 @@ skyglass_compile_shaders(skyglass_shaders
   atmosphere/atmosphere_multiple_scattering_fp32.comp
   atmosphere/atmosphere_query.comp
   atmosphere/atmosphere_order_contribution.comp
+  # More than three wavelengths: each band's tables projected onto the channels.
+  atmosphere/atmosphere_spectral_projection_accumulate_fp16.comp
+  atmosphere/atmosphere_spectral_projection_accumulate_fp32.comp
+  atmosphere/atmosphere_spectral_projection_finish_fp16.comp
+  atmosphere/atmosphere_spectral_projection_finish_fp32.comp
+  atmosphere/atmosphere_spectral_projection_irradiance.comp
   # Fast sky path (issue 10): per-frame sky-view LUT and aerial-perspective froxels.
   atmosphere/atmosphere_sky_view.comp
   atmosphere/atmosphere_aerial_perspective.comp

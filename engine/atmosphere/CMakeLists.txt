@@ -5,5 +5,6 @@ skyglass_library(skyglass_atmosphere STATIC
   lut_settings.cpp
   cache_keys.cpp
   gpu_uniforms.cpp
+  spectrum.cpp
   atmosphere_overrides.cpp)
 target_link_libraries(skyglass_atmosphere PUBLIC glm::glm)

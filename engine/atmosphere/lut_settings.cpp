@@ -67,8 +67,13 @@ void validate(const LutSettings& s) {
   if (s.adaptive && !(std::isfinite(s.epsilon) && s.epsilon > 0.0))
     e.push_back("epsilon = " + std::to_string(s.epsilon) + ": must be > 0");
   if (s.adaptive) at_least(s.max_orders, 2, "max_orders");
-  if (s.wavelengths != 3)
-    e.push_back("wavelengths = " + std::to_string(s.wavelengths) + ": only 3 (680, 550, 440 nm) are supported");
+  if (s.wavelengths != 3 && (s.wavelengths < 6 || s.wavelengths > 30 || s.wavelengths % 3 != 0))
+    e.push_back("wavelengths = " + std::to_string(s.wavelengths) +
+                ": must be 3 (the channels, 680, 550, 440 nm) or a multiple of 3 from 6 to 30 (bands of three "
+                "wavelengths over 400-700 nm, projected onto the channels)");
+  if (s.adaptive && s.wavelengths != 3)
+    e.push_back("adaptive orders with wavelengths = " + std::to_string(s.wavelengths) +
+                ": adaptive orders need 3 wavelengths (use a fixed number of orders)");
   if (e.empty()) return;
   std::string text = "invalid atmosphere LUT settings:";
   for (const std::string& p : e) text += "\n  " + p;
@@ -89,8 +94,13 @@ uint64_t intermediate_bytes(const LutSettings& s) {
   // Direct and delta irradiance (fp32); single Rayleigh (table precision); the
   // multiple-scattering delta (fp32) and the density at its own size (fp32).
   const uint64_t scattering_texel = s.fp32_scattering ? 16 : 8;
-  return 2 * uint64_t(s.irradiance_width) * s.irradiance_height * 16 + texels(s.scattering) * scattering_texel +
-         texels(s.scattering) * 16 + texels(resolved_density_size(s)) * 16;
+  const uint64_t one_band = 2 * uint64_t(s.irradiance_width) * s.irradiance_height * 16 +
+                            texels(s.scattering) * scattering_texel + texels(s.scattering) * 16 +
+                            texels(resolved_density_size(s)) * 16;
+  if (s.wavelengths == 3) return one_band;
+  // More wavelengths: every band keeps its own tables, outputs included (the
+  // outputs proper are the projected sums).
+  return uint64_t(s.wavelengths / 3) * (one_band + output_bytes(s));
 }
 
 std::string describe(const LutSettings& s) {
@@ -104,6 +114,7 @@ std::string describe(const LutSettings& s) {
     o << "adaptive orders (eps " << s.epsilon << ", max " << s.max_orders << ")";
   else
     o << s.orders << " order(s)";
+  if (s.wavelengths != 3) o << ", " << s.wavelengths << " wavelengths";
   return o.str();
 }
 

@@ -39,7 +39,10 @@ struct LutSettings {
   /// Scattering and single-Mie tables in RGBA32F (otherwise RGBA16F). Transmittance
   /// and irradiance are always RGBA32F.
   bool fp32_scattering = false;
-  /// Wavelengths (only 3 are supported: 680, 550, 440 nm).
+  /// Wavelengths the precomputation samples: 3 = the channels' own (680, 550,
+  /// 440 nm); 6..30 (multiples of 3) = evenly over 400-700 nm, precomputed in bands
+  /// of three and projected onto the channels keeping luminance and chromaticity
+  /// (engine/atmosphere/spectrum.hpp). Costs one precomputation per band.
   uint32_t wavelengths = 3;
 
   /// The documented fast setting (issue 3: a tenth of the reference's order-4 time

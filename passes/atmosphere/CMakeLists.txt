@@ -9,6 +9,7 @@ skyglass_library(skyglass_atmosphere_passes STATIC
   indirect_irradiance_node.cpp
   multiple_scattering_node.cpp
   order_contribution_node.cpp
+  spectral_projection_node.cpp
   atmosphere_luts.cpp
   sky_query_node.cpp
   fast_sky_table_inputs.cpp

@@ -1,6 +1,7 @@
 #include "passes/atmosphere/atmosphere_luts.hpp"
 
 #include "engine/atmosphere/gpu_uniforms.hpp"
+#include "engine/atmosphere/spectrum.hpp"
 #include "engine/core/context.hpp"
 #include "passes/atmosphere/frame_blocks.hpp"
 
@@ -28,18 +29,51 @@ AtmosphereLuts::AtmosphereLuts(core::Context& ctx)
       density_(ctx),
       indirect_irradiance_(ctx),
       multiple_scattering_(ctx),
-      order_contribution_(ctx) {
+      order_contribution_(ctx),
+      projection_(ctx) {
   configure(atmo::earth(), atmo::LutSettings{});
 }
 
 void AtmosphereLuts::configure(const atmo::AtmosphereParameters& params, const atmo::LutSettings& settings) {
   const gpu::AtmosphereUniforms u = atmo::make_uniforms(params, settings);  // validates both
+  std::vector<Band> bands;
+  if (settings.wavelengths > 3) {
+    // One precomputation per band of three sampled wavelengths, each with the
+    // parameters at its wavelengths, projected onto the channels (spectrum.hpp).
+    const std::vector<double> nm = atmo::sampled_wavelengths(settings.wavelengths);
+    const std::vector<atmo::Rgb> w = atmo::channel_projection(nm);
+    atmo::Hasher all;
+    for (size_t b = 0; b < nm.size() / 3; ++b) {
+      Band band;
+      band.wavelengths_nm = {nm[3 * b], nm[3 * b + 1], nm[3 * b + 2]};
+      band.parameters = atmo::parameters_at(params, band.wavelengths_nm);
+      band.uniforms = atmo::make_uniforms(band.parameters, settings);
+      band.keys = atmo::cache_keys(band.parameters, settings);
+      for (size_t c = 0; c < 3; ++c)
+        for (size_t i = 0; i < 3; ++i) band.weights[c][i] = w[3 * b + i][c];
+      all.add(band.keys.multiple_base).add(band.weights[0]).add(band.weights[1]).add(band.weights[2]);
+      bands.push_back(band);
+    }
+    // Any band's change reruns every projection: the first one overwrites the sum.
+    for (size_t b = 0; b < bands.size(); ++b) bands[b].projection_key = atmo::Hasher().add(all.value()).add(uint64_t(b)).value();
+  }
   std::memcpy(uniforms_.mapped(), &u, sizeof u);
+  while (band_uniforms_.size() < bands.size())
+    band_uniforms_.push_back(std::make_unique<core::Buffer>(
+        ctx_, sizeof(gpu::AtmosphereUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, core::MemoryUsage::Upload,
+        band_uniforms_name(band_uniforms_.size())));
+  for (size_t b = 0; b < bands.size(); ++b)
+    std::memcpy(band_uniforms_[b]->mapped(), &bands[b].uniforms, sizeof(gpu::AtmosphereUniforms));
   const atmo::CacheKeys keys = atmo::cache_keys(params, settings);
   if (!(keys == keys_)) adaptive_orders_ = 0;  // new tables: the old count says nothing about them
   params_ = params;
   settings_ = settings;
   keys_ = keys;
+  bands_ = std::move(bands);
+}
+
+std::string AtmosphereLuts::band_uniforms_name(size_t band) {
+  return std::string(k_uniforms_name) + ".band" + std::to_string(band);
 }
 
 LutHandles AtmosphereLuts::add(rg::RenderGraph& graph) const {
@@ -68,32 +102,59 @@ LutHandles AtmosphereLuts::add(rg::RenderGraph& graph, uint32_t orders) const {
   in.uniforms = graph.import_buffer(k_uniforms_name, rg::BufferDesc{uniforms_.size()}, k_host_written);
   in.linear = linear_.handle();
   in.settings = &settings_;
+  if (bands_.empty()) return add_precomputation(graph, in, keys_, orders);
 
+  // More wavelengths: the renderer's transmittance stays at the channels'
+  // wavelengths (the sun, and the attenuation of surfaces); the radiance tables
+  // are the projected sums of the bands'.
   LutHandles out;
   out.uniforms = in.uniforms;
   out.orders = orders;
   out.transmittance = transmittance_.add(graph, in, keys_.transmittance);
-  const rg::ImageHandle direct = direct_irradiance_.add(graph, in, out.transmittance, keys_.direct_irradiance);
-  const SingleScattering single = single_scattering_.add(graph, in, out.transmittance, keys_.single_scattering);
+  ProjectedTables sum;
+  for (size_t b = 0; b < bands_.size(); ++b) {
+    NodeInputs band_in = in;
+    band_in.uniforms = graph.import_buffer(band_uniforms_name(b), rg::BufferDesc{band_uniforms_[b]->size()},
+                                           k_host_written);
+    band_in.prefix = "atmosphere.band" + std::to_string(b);
+    const LutHandles band = add_precomputation(graph, band_in, bands_[b].keys, orders);
+    sum = projection_.add(graph, in, uint32_t(b), b + 1 == bands_.size(),
+                          BandTables{band.scattering, band.single_mie, band.irradiance, bands_[b].weights}, sum,
+                          bands_[b].projection_key);
+  }
+  out.scattering = sum.scattering;
+  out.single_mie = sum.single_mie;
+  out.irradiance = sum.irradiance;
+  return out;
+}
+
+LutHandles AtmosphereLuts::add_precomputation(rg::RenderGraph& graph, const NodeInputs& in,
+                                              const atmo::CacheKeys& keys, uint32_t orders) const {
+  LutHandles out;
+  out.uniforms = in.uniforms;
+  out.orders = orders;
+  out.transmittance = transmittance_.add(graph, in, keys.transmittance);
+  const rg::ImageHandle direct = direct_irradiance_.add(graph, in, out.transmittance, keys.direct_irradiance);
+  const SingleScattering single = single_scattering_.add(graph, in, out.transmittance, keys.single_scattering);
   out.single_mie = single.mie;
   if (orders == 1) {
     out.scattering = single.rayleigh;
-    out.irradiance = indirect_irradiance_.add_zero(graph, in, keys_.for_order(keys_.direct_irradiance, 1, 0));
+    out.irradiance = indirect_irradiance_.add_zero(graph, in, keys.for_order(keys.direct_irradiance, 1, 0));
     return out;
   }
   rg::ImageHandle ground_irradiance = direct, previous_multiple, density;
   for (uint32_t k = 2; k <= orders; ++k) {
     DensityInputs density_in{k, out.transmittance, single.rayleigh, single.mie, previous_multiple, ground_irradiance,
                              density};
-    density = density_.add(graph, in, density_in, keys_.for_order(keys_.multiple_base, k, 0));
+    density = density_.add(graph, in, density_in, keys.for_order(keys.multiple_base, k, 0));
     IndirectInputs indirect_in{k, single.rayleigh, single.mie, previous_multiple, out.irradiance, ground_irradiance};
     const IndirectIrradiance indirect =
-        indirect_irradiance_.add(graph, in, indirect_in, keys_.for_order(keys_.multiple_base, k, 1));
+        indirect_irradiance_.add(graph, in, indirect_in, keys.for_order(keys.multiple_base, k, 1));
     out.irradiance = indirect.irradiance;
     ground_irradiance = indirect.delta;
     MultipleInputs multiple_in{k, out.transmittance, density, single.rayleigh, out.scattering, previous_multiple};
     const MultipleScattering multiple =
-        multiple_scattering_.add(graph, in, multiple_in, keys_.for_order(keys_.multiple_base, k, 2));
+        multiple_scattering_.add(graph, in, multiple_in, keys.for_order(keys.multiple_base, k, 2));
     out.scattering = multiple.scattering;
     previous_multiple = multiple.delta;
     out.last_delta = multiple.delta;
@@ -101,6 +162,9 @@ LutHandles AtmosphereLuts::add(rg::RenderGraph& graph, uint32_t orders) const {
   return out;
 }
 
-void AtmosphereLuts::import_into(rg::ResourcePool& pool) const { pool.import_buffer(k_uniforms_name, uniforms_); }
+void AtmosphereLuts::import_into(rg::ResourcePool& pool) const {
+  pool.import_buffer(k_uniforms_name, uniforms_);
+  for (size_t b = 0; b < bands_.size(); ++b) pool.import_buffer(band_uniforms_name(b), *band_uniforms_[b]);
+}
 
 }  // namespace skyglass::passes::atmosphere

@@ -21,8 +21,14 @@
 #include "passes/atmosphere/order_contribution_node.hpp"
 #include "passes/atmosphere/scattering_density_node.hpp"
 #include "passes/atmosphere/single_scattering_node.hpp"
+#include "passes/atmosphere/spectral_projection_node.hpp"
 #include "passes/atmosphere/transmittance_node.hpp"
 #include "rendergraph/executor/resource_pool.hpp"
+
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
 
 namespace skyglass::passes::atmosphere {
 
@@ -69,6 +75,20 @@ class AtmosphereLuts {
   const atmo::CacheKeys& keys() const { return keys_; }
 
  private:
+  /// LutSettings::wavelengths > 3: one band of three sampled wavelengths.
+  struct Band {
+    atmo::Rgb wavelengths_nm{};
+    atmo::AtmosphereParameters parameters;
+    gpu::AtmosphereUniforms uniforms{};
+    atmo::CacheKeys keys;
+    std::array<atmo::Rgb, 3> weights{};  ///< [channel][band wavelength]
+    uint64_t projection_key = 0;
+  };
+  static std::string band_uniforms_name(size_t band);
+  /// The whole precomputation for one set of uniforms (names prefixed by in.prefix).
+  LutHandles add_precomputation(rg::RenderGraph& graph, const NodeInputs& in, const atmo::CacheKeys& keys,
+                                uint32_t orders) const;
+
   core::Context& ctx_;
   core::Sampler linear_;
   core::Buffer uniforms_;
@@ -79,6 +99,9 @@ class AtmosphereLuts {
   IndirectIrradianceNode indirect_irradiance_;
   MultipleScatteringNode multiple_scattering_;
   OrderContributionNode order_contribution_;
+  SpectralProjectionNode projection_;
+  std::vector<std::unique_ptr<core::Buffer>> band_uniforms_;
+  std::vector<Band> bands_;
   atmo::AtmosphereParameters params_;
   atmo::LutSettings settings_;
   atmo::CacheKeys keys_;

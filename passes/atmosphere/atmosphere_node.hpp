@@ -19,6 +19,9 @@ struct NodeInputs {
   rg::BufferHandle uniforms;  ///< AtmosphereUniforms, read by every node at binding 0
   VkSampler linear = VK_NULL_HANDLE;
   const atmo::LutSettings* settings = nullptr;
+  /// Names of the node's passes and persistent tables start with this: one
+  /// precomputation per band of wavelengths keeps its own tables (spectrum.hpp).
+  std::string prefix = "atmosphere";
 };
 
 inline constexpr VkFormat k_fp32 = VK_FORMAT_R32G32B32A32_SFLOAT;

@@ -15,7 +15,9 @@ add_executable(atmosphere_tests
   haze_convergence_test.cpp
   extremes_test.cpp
   adaptive_orders_test.cpp
-  overrides_test.cpp)
+  overrides_test.cpp
+  spectrum_test.cpp
+  wavelengths_test.cpp)
 skyglass_warnings(atmosphere_tests)
 target_compile_definitions(atmosphere_tests PRIVATE SKYGLASS_SHADER_SOURCE_DIR="${PROJECT_SOURCE_DIR}/shaders")
 target_link_libraries(atmosphere_tests PRIVATE skyglass_atmosphere_passes skyglass_test_support GTest::gtest_main)

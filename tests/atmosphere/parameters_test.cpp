@@ -50,7 +50,7 @@ TEST(AtmosphereParameters, ValidationNamesEveryBadField) {
 TEST(AtmosphereParameters, SettingsValidationNamesTheKnob) {
   LutSettings s;
   s.scattering.mu = 31;
-  s.wavelengths = 15;
+  s.wavelengths = 16;  // not a multiple of 3
   try {
     validate(s);
     FAIL();

@@ -72,7 +72,7 @@ std::string usage() {
          "                  [--atmosphere on|off] [--frustum-culling on|off] [--gbuffer-variants on|off]\n"
          "                  [--sun-elevation DEG --sun-azimuth DEG |\n"
          "                   --time ISO8601 --lat DEG --lon DEG] [--visibility-km X] [--altitude-offset M]\n"
-         "                  [--eye X,Y,Z --look-at X,Y,Z [--fov DEG]] [--orders N] [--lut-fp32]\n"
+         "                  [--eye X,Y,Z --look-at X,Y,Z [--fov DEG]] [--orders N] [--lut-fp32] [--wavelengths N]\n"
          "                  [--transparency forward|wboit|linked-list|reference|inferred] [--list-depth K]\n"
          "                  [--inferred-lighting-scale 1|2|4]\n"
          "                  [--sky-path full|fast [--sky-view-size W,H] [--froxels X,Y,Z] [--sky-skipping on|off]]\n"
@@ -83,7 +83,7 @@ std::string usage() {
          "  skyglass stats  --scene PATH.gltf|.glb|.json [--view NAME] [--camera N] [--width W --height H]\n"
          "  LUT knobs: [--lut-preset default|fast] [--orders N | --adaptive EPS [--max-orders N]] [--lut-fp32]\n"
          "             [--scattering-size R,MU,MU_S,NU] [--density-size R,MU,MU_S,NU] [--density-directions N]\n"
-         "             [--segments SINGLE,MULTIPLE]\n"
+         "             [--segments SINGLE,MULTIPLE] [--wavelengths 3|6|9|..|30 (bands of 3 over 400-700 nm)]\n"
          "  (--scene FILE.json reads a scene file; --view NAME picks one of its views, default the first)\n"
          "environment: SKYGLASS_VALIDATION=1 (Khronos validation), SKYGLASS_DEVICE=<name substring>\n";
 }
@@ -143,6 +143,7 @@ Options parse_options(const std::vector<std::string>& args) {
     else if (flag == "--scattering-size") o.scattering_size = parse_size4(flag, value());
     else if (flag == "--density-size") o.density_size = parse_size4(flag, value());
     else if (flag == "--density-directions") o.density_directions = parse_uint(flag, value(), 2, 16);
+    else if (flag == "--wavelengths") o.wavelengths = parse_uint(flag, value(), 3, 30);
     else if (flag == "--segments") {
       const std::string& v = value();
       const size_t comma = v.find(',');

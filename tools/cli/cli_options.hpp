@@ -54,6 +54,7 @@ struct Options {
   std::optional<std::array<uint32_t, 4>> scattering_size;  ///< --scattering-size R,MU,MU_S,NU
   std::optional<std::array<uint32_t, 4>> density_size;     ///< --density-size R,MU,MU_S,NU
   std::optional<uint32_t> density_directions;              ///< --density-directions N
+  std::optional<uint32_t> wavelengths;                     ///< --wavelengths N
   std::optional<std::array<uint32_t, 2>> segments;         ///< --segments SINGLE,MULTIPLE (per ray)
   std::optional<double> adaptive_epsilon;                  ///< --adaptive EPS: adaptive orders
   std::optional<uint32_t> max_orders;                      ///< --max-orders N (with --adaptive)

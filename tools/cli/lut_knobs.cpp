@@ -15,6 +15,7 @@ atmosphere::LutSettings apply_lut_knobs(const Options& o, atmosphere::LutSetting
   if (o.scattering_size) s.scattering = size4(*o.scattering_size);
   if (o.density_size) s.density = size4(*o.density_size);
   if (o.density_directions) s.density_directions = *o.density_directions;
+  if (o.wavelengths) s.wavelengths = *o.wavelengths;
   if (o.segments) {
     s.single_segments = (*o.segments)[0];
     s.multiple_segments = (*o.segments)[1];
