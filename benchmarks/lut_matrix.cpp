@@ -19,6 +19,7 @@ bool LutMatrix::parse_flag(const std::string& flag, const std::function<const st
   else if (flag == "--sizes") sizes = split(value());
   else if (flag == "--formats") formats = split(value());
   else if (flag == "--presets") presets = split(value());
+  else if (flag == "--wavelengths") wavelengths = split(value());
   else if (flag == "--epsilon") epsilon = to_positive(flag, value());
   else if (flag == "--base") {
     const std::vector<std::string> v = split(value());
@@ -35,6 +36,7 @@ void LutMatrix::check() const {
   check_values("--sizes", sizes, {"half", "default", "double"}, false);
   check_values("--formats", formats, {"fp16", "fp32"}, false);
   check_values("--presets", presets, {"default", "fast"}, false);
+  for (const std::string& w : wavelengths) to_uint("--wavelengths", w);
 }
 
 std::string LutMatrix::usage() {
@@ -42,12 +44,15 @@ std::string LutMatrix::usage() {
          "  --sizes    half,default,double: every table axis x0.5 / x1 / x2\n"
          "  --formats  fp16,fp32: scattering table precision\n"
          "  --presets  default,fast: LutSettings{} or LutSettings::fast()\n"
+         "  --wavelengths comma list of LutSettings::wavelengths (3, or 6..30 in steps of 3; default 3);\n"
+         "             adaptive orders run with 3 only (other combinations are skipped)\n"
          "  --base     the 'default' scattering size R,MU,MU_S,NU (default 32,128,32,8)\n"
          "  --epsilon  adaptive orders threshold (default 0.01)\n";
 }
 
 atmo::LutSettings lut_settings_for(const LutMatrix& m, const std::string& preset, const std::string& size,
-                                   const std::string& format, const std::string& orders) {
+                                   const std::string& format, const std::string& orders,
+                                   const std::string& wavelengths) {
   atmo::LutSettings s = preset == "fast" ? atmo::LutSettings::fast() : atmo::LutSettings{};
   const atmo::ScatteringSize preset_density = atmo::resolved_density_size(s);
   const atmo::ScatteringSize preset_scattering = s.scattering;
@@ -74,6 +79,7 @@ atmo::LutSettings lut_settings_for(const LutMatrix& m, const std::string& preset
   s.irradiance_width = scale(s.irradiance_width, 2, false);
   s.irradiance_height = scale(s.irradiance_height, 2, false);
   s.fp32_scattering = format == "fp32";
+  s.wavelengths = to_uint("--wavelengths", wavelengths);
   if (orders == "adaptive") {
     s.adaptive = true;
     s.epsilon = m.epsilon;
@@ -83,6 +89,17 @@ atmo::LutSettings lut_settings_for(const LutMatrix& m, const std::string& preset
   atmo::validate(s);
   return s;
 }
+
+namespace {
+// "atmosphere.band2.single_scattering" -> "atmosphere.single_scattering": the bands
+// of LutSettings::wavelengths > 3 add to the same step columns.
+std::string step_name(const std::string& pass) {
+  const std::string band = "atmosphere.band";
+  if (pass.rfind(band, 0) != 0) return pass;
+  const size_t dot = pass.find('.', band.size());
+  return dot == std::string::npos ? pass : "atmosphere" + pass.substr(dot);
+}
+}  // namespace
 
 const std::vector<std::pair<std::string, std::string>>& precompute_steps() {
   // Every precompute pass name maps onto one column (orders >= 2 repeat density,
@@ -95,6 +112,7 @@ const std::vector<std::pair<std::string, std::string>>& precompute_steps() {
       {"atmosphere.indirect_irradiance", "indirect_irradiance"},
       {"atmosphere.multiple_scattering", "multiple_scattering"},
       {"atmosphere.order_contribution", "order_contribution"},
+      {"atmosphere.spectral_projection", "spectral_projection"},
   };
   return steps;
 }
@@ -118,7 +136,7 @@ PrecomputeTiming time_precompute(core::Context& ctx, const atmo::AtmosphereParam
   for (const auto& [prefix, column] : precompute_steps()) t.step_ms[column] = 0.0;
   for (const rg::PassTiming& p : run.stats.passes)
     for (const auto& [prefix, column] : precompute_steps())
-      if (p.name.rfind(prefix, 0) == 0) {
+      if (step_name(p.name).rfind(prefix, 0) == 0) {
         t.step_ms[column] += p.wall_ms;
         t.total_ms += p.wall_ms;
       }

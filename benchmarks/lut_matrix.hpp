@@ -28,10 +28,11 @@ struct LutMatrix {
   std::vector<std::string> sizes{"half", "default", "double"};
   std::vector<std::string> formats{"fp16", "fp32"};
   std::vector<std::string> presets{"default"};
+  std::vector<std::string> wavelengths{"3"};  ///< LutSettings::wavelengths values
   atmosphere::ScatteringSize base{32, 128, 32, 8};
   double epsilon = atmosphere::LutSettings{}.epsilon;
 
-  /// Consumes `flag` (--orders, --sizes, --formats, --presets, --base, --epsilon)
+  /// Consumes `flag` (--orders, --sizes, --formats, --presets, --wavelengths, --base, --epsilon)
   /// reading its value with `value`; false for any other flag.
   bool parse_flag(const std::string& flag, const std::function<const std::string&()>& value);
   /// UsageError for an unknown value.
@@ -44,7 +45,8 @@ struct LutMatrix {
 /// tables), "half" and "double" scale every table axis; "adaptive" orders use
 /// the matrix's epsilon, "preset" keeps the preset's own count.
 atmosphere::LutSettings lut_settings_for(const LutMatrix& m, const std::string& preset, const std::string& size,
-                                         const std::string& format, const std::string& orders);
+                                         const std::string& format, const std::string& orders,
+                                         const std::string& wavelengths = "3");
 
 /// The precompute step columns: (pass-name prefix, column name).
 const std::vector<std::pair<std::string, std::string>>& precompute_steps();

@@ -34,7 +34,7 @@ Options parse(const std::vector<std::string>& args) {
 }
 
 struct Result {
-  std::string preset, size, format, orders_requested;
+  std::string preset, size, format, orders_requested, wavelengths;
   atmo::LutSettings settings;
   PrecomputeTiming timing;
 };
@@ -43,6 +43,7 @@ struct Result {
 
 std::string precompute_usage() {
   return "usage: skyglass-bench precompute [--orders LIST] [--sizes LIST] [--formats LIST] [--presets LIST]\n"
+         "                                 [--wavelengths LIST]\n"
          "                                 [--base R,MU,MU_S,NU] [--epsilon EPS] [--csv FILE]\n" +
          LutMatrix::usage() +
          "  (defaults: orders 1,2,4,8,adaptive; sizes half,default,double; formats fp16,fp32; presets default)\n"
@@ -59,12 +60,15 @@ int run_precompute(const std::vector<std::string>& args) {
   for (const std::string& preset : m.presets)
     for (const std::string& size : m.sizes)
       for (const std::string& format : m.formats)
-        for (const std::string& orders : m.orders) {
-          Result r;
-          r.preset = preset, r.size = size, r.format = format, r.orders_requested = orders;
-          r.settings = lut_settings_for(m, preset, size, format, orders);
-          cases.push_back(r);
-        }
+        for (const std::string& orders : m.orders)
+          for (const std::string& wavelengths : m.wavelengths) {
+            if (orders == "adaptive" && wavelengths != "3") continue;  // needs 3 wavelengths
+            Result r;
+            r.preset = preset, r.size = size, r.format = format, r.orders_requested = orders;
+            r.wavelengths = wavelengths;
+            r.settings = lut_settings_for(m, preset, size, format, orders, wavelengths);
+            cases.push_back(r);
+          }
 
   core::Context ctx(quiet_context_options());
   print_header("precompute", ctx,
@@ -75,14 +79,14 @@ int run_precompute(const std::vector<std::string>& args) {
 
   // The CSV is long-form (one row per step), so it is written here rather than by ResultTable.
   std::printf("| preset | size | scattering | format | orders | used | transmittance | direct irr. | single | "
-              "density | indirect irr. | multiple | contribution | total ms | LUT MiB |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+              "density | indirect irr. | multiple | contribution | projection | total ms | LUT MiB | wavelengths |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   std::unique_ptr<std::ofstream> csv;
   if (!o.csv.empty()) {
     csv = std::make_unique<std::ofstream>(o.csv);
     if (!*csv) throw std::runtime_error("cannot write " + o.csv);
     *csv << "preset,size,scattering_r,scattering_mu,scattering_mu_s,scattering_nu,format,orders_requested,"
-            "orders_used,step,wall_ms,lut_mib\n";
+            "orders_used,step,wall_ms,lut_mib,wavelengths\n";
   }
   for (Result& r : cases) {
     r.timing = time_precompute(ctx, atmo::earth(), r.settings);
@@ -92,13 +96,13 @@ int run_precompute(const std::vector<std::string>& args) {
     std::printf("| %s | %s | %ux%ux%ux%u | %s | %s | %u |", r.preset.c_str(), r.size.c_str(), z.r, z.mu, z.mu_s, z.nu,
                 r.format.c_str(), r.orders_requested.c_str(), t.orders_used);
     for (const auto& [prefix, column] : precompute_steps()) std::printf(" %.1f |", t.step_ms.at(column));
-    std::printf(" %.1f | %.2f |\n", t.total_ms, lut_mib);
+    std::printf(" %.1f | %.2f | %s |\n", t.total_ms, lut_mib, r.wavelengths.c_str());
     std::fflush(stdout);
     if (csv) {
       const auto row = [&](const std::string& step, double ms) {
         *csv << r.preset << ',' << r.size << ',' << z.r << ',' << z.mu << ',' << z.mu_s << ',' << z.nu << ','
              << r.format << ',' << r.orders_requested << ',' << t.orders_used << ',' << step << ',' << ms << ','
-             << lut_mib << '\n';
+             << lut_mib << ',' << r.wavelengths << '\n';
       };
       for (const auto& [prefix, column] : precompute_steps()) row(column, t.step_ms.at(column));
       row("total", t.total_ms);

@@ -50,6 +50,11 @@ Options parse(const std::vector<std::string>& args) {
   }
   o.sweep.check();
   o.matrix.check();
+  // Its errors are against the finest 3-wavelength tables, which more wavelengths
+  // are not an approximation of (docs/atmosphere-luts.md, "More wavelengths").
+  if (o.matrix.wavelengths != std::vector<std::string>{"3"})
+    throw UsageError("trade: --wavelengths is not swept here (errors are against 3-wavelength tables); "
+                     "time it with `skyglass-bench precompute --wavelengths LIST`");
   if (o.sweep.views.size() != 2) throw UsageError("--views: trade measures exactly two views");
   return o;
 }

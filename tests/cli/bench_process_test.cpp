@@ -30,43 +30,45 @@ TEST(BenchProcessTest, PrecomputeSmokeRunPrintsTableAndCsv) {
   const fs::path csv = dir / "precompute.csv";
   const ProcessResult r = run_process(SKYGLASS_BENCH_EXECUTABLE,
                                       "precompute --base 4,8,4,2 --sizes default,double --formats fp16,fp32 "
-                                      "--orders 1,2,adaptive --csv " + csv.string(),
+                                      "--orders 1,2,adaptive --wavelengths 3,6 --csv " + csv.string(),
                                       dir / "log.txt");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   for (const char* key : {"- device: ", "- driver: ", "- commit: "})
     EXPECT_NE(r.output.find(key), std::string::npos) << key << " missing in\n" << r.output;
 
-  // Table rows: | preset | size | scattering | format | orders | used | 7 steps | total | MiB |
+  // Table rows: | preset | size | scattering | format | orders | used | 8 steps | total | MiB | wavelengths |
   size_t rows = 0;
   std::stringstream out(r.output);
   for (std::string line; std::getline(out, line);) {
     if (line.rfind("| default |", 0) != 0) continue;
     const std::vector<std::string> c = cells(line, '|');  // c[0] is the empty cell before the first '|'
-    ASSERT_EQ(c.size(), 16u) << line;
+    ASSERT_EQ(c.size(), 18u) << line;
     const int used = std::stoi(c[6]);
     EXPECT_GE(used, 1) << line;
     if (c[5] != "adaptive") {
       EXPECT_EQ(std::to_string(used), c[5]) << line;
     }
-    for (size_t i = 7; i < 16; ++i) {
+    for (size_t i = 7; i < 17; ++i) {
       const double v = std::stod(c[i]);
       EXPECT_TRUE(std::isfinite(v) && v >= 0.0) << line;
     }
     EXPECT_GT(std::stod(c[7]), 0.0) << "transmittance ran: " << line;
-    EXPECT_GT(std::stod(c[14]), 0.0) << "total: " << line;
-    EXPECT_GT(std::stod(c[15]), 0.0) << "LUT MiB: " << line;
+    EXPECT_GT(std::stod(c[15]), 0.0) << "total: " << line;
+    EXPECT_GT(std::stod(c[16]), 0.0) << "LUT MiB: " << line;
+    // The bands' projection runs exactly when there are more than 3 wavelengths.
+    EXPECT_EQ(std::stod(c[14]) > 0.0, c[17] == "6") << "projection: " << line;
     ++rows;
   }
-  EXPECT_EQ(rows, 2u * 2u * 3u) << r.output;
+  EXPECT_EQ(rows, 2u * 2u * (3u + 2u)) << r.output;  // adaptive runs with 3 wavelengths only
 
   std::ifstream f(csv);
   std::string header, line;
   ASSERT_TRUE(std::getline(f, header));
-  EXPECT_EQ(cells(header, ',').size(), 12u) << header;
+  EXPECT_EQ(cells(header, ',').size(), 13u) << header;
   size_t csv_rows = 0, totals = 0;
   while (std::getline(f, line)) {
     const std::vector<std::string> c = cells(line, ',');
-    ASSERT_EQ(c.size(), 12u) << line;
+    ASSERT_EQ(c.size(), 13u) << line;
     const double ms = std::stod(c[10]);
     EXPECT_TRUE(std::isfinite(ms) && ms >= 0.0) << line;
     if (c[9] == "total") {
@@ -76,7 +78,7 @@ TEST(BenchProcessTest, PrecomputeSmokeRunPrintsTableAndCsv) {
     ++csv_rows;
   }
   EXPECT_EQ(totals, rows);
-  EXPECT_EQ(csv_rows, rows * 8u);  // 7 steps + total per case
+  EXPECT_EQ(csv_rows, rows * 9u);  // 8 steps + total per case
   fs::remove_all(dir);
 }
 
