@@ -46,6 +46,20 @@ struct ErrorStats {
   }
 };
 
+/// Small tables (8 x 32 x 8 x 4 scattering, 64 x 16 transmittance, 16 x 8
+/// irradiance, 8 x 16 density directions) for tests about behaviour, not accuracy.
+inline atmo::LutSettings small_lut_settings(uint32_t orders) {
+  atmo::LutSettings s;
+  s.transmittance_width = 64;
+  s.transmittance_height = 16;
+  s.irradiance_width = 16;
+  s.irradiance_height = 8;
+  s.scattering = {8, 32, 8, 4};
+  s.density_directions = 8;
+  s.orders = orders;
+  return s;
+}
+
 class AtmosphereGpuTest : public VulkanTest {
  protected:
   pa::PrecomputeRun run(const atmo::AtmosphereParameters& p, const atmo::LutSettings& s, pa::RunRequest request) {

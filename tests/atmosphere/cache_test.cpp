@@ -14,17 +14,7 @@ class AtmosphereCacheTest : public VulkanTest {};
 
 using Names = std::set<std::string>;
 
-atmo::LutSettings tiny_settings() {
-  atmo::LutSettings s;
-  s.transmittance_width = 64;
-  s.transmittance_height = 16;
-  s.irradiance_width = 16;
-  s.irradiance_height = 8;
-  s.scattering = {8, 32, 8, 4};
-  s.density_directions = 8;
-  s.orders = 3;
-  return s;
-}
+atmo::LutSettings tiny_settings() { return small_lut_settings(3); }
 
 bool is_precompute(const std::string& name) {
   return name.rfind("atmosphere.", 0) == 0 && name != "atmosphere.query" && name != "atmosphere.readback";

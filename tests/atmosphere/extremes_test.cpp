@@ -17,17 +17,7 @@ class AtmosphereExtremesTest : public AtmosphereGpuTest {};
 
 constexpr double k_deg = 180.0 / 3.14159265358979323846;
 
-atmo::LutSettings extreme_settings() {
-  atmo::LutSettings s;
-  s.transmittance_width = 64;
-  s.transmittance_height = 16;
-  s.irradiance_width = 16;
-  s.irradiance_height = 8;
-  s.scattering = {8, 32, 8, 4};
-  s.density_directions = 8;
-  s.orders = 4;
-  return s;
-}
+atmo::LutSettings extreme_settings() { return small_lut_settings(4); }
 
 std::vector<glm::vec4> extreme_queries(const atmo::AtmosphereParameters& p) {
   const double top_m = p.top_radius_m - p.bottom_radius_m;

@@ -90,14 +90,7 @@ TEST(AtmospherePhysics, UniformSkyGivesPiLOnHorizontalGround) {
 class AtmosphereOrdersTest : public AtmosphereGpuTest {};
 
 atmo::LutSettings order_settings(uint32_t orders) {
-  atmo::LutSettings s;
-  s.transmittance_width = 64;
-  s.transmittance_height = 16;
-  s.irradiance_width = 16;
-  s.irradiance_height = 8;
-  s.scattering = {8, 32, 8, 4};
-  s.density_directions = 8;
-  s.orders = orders;
+  atmo::LutSettings s = small_lut_settings(orders);
   s.fp32_scattering = true;  // differences of accumulations: fp16 would round the higher orders away
   return s;
 }

@@ -98,14 +98,7 @@ TEST_F(AtmosphereWavelengthsTest, SingleScatteringIsTheProjectedCpuReference) {
 // only the nodes after single scattering, in every band.
 TEST_F(AtmosphereWavelengthsTest, DaylightAgreesWithThreeAndEveryBandCaches) {
   const atmo::AtmosphereParameters p = atmo::earth();
-  atmo::LutSettings s;
-  s.transmittance_width = 64;
-  s.transmittance_height = 16;
-  s.irradiance_width = 16;
-  s.irradiance_height = 8;
-  s.scattering = {8, 32, 8, 4};
-  s.density_directions = 8;
-  s.orders = 3;
+  atmo::LutSettings s = small_lut_settings(3);
   pa::RunRequest request;
   for (float sun : {30.0f, 60.0f})
     for (float view : {0.0f, 45.0f, 80.0f, 120.0f}) request.queries.push_back({2.0f, view, sun, 90.0f});
