@@ -64,6 +64,8 @@ CacheKeys cache_keys(const AtmosphereParameters& p, const LutSettings& s) {
                             .add(uint64_t(z.nu))
                             .add(uint64_t(s.fp32_scattering))
                             .add(uint64_t(s.single_segments))
+                            // The output tables are the bands' projection when wavelengths > 3.
+                            .add(uint64_t(s.wavelengths))
                             .value();
   const ScatteringSize d = resolved_density_size(s);
   Hasher m;

@@ -25,7 +25,7 @@ class Hasher {
 struct CacheKeys {
   uint64_t transmittance = 0;      ///< radii, extinction profiles, table size
   uint64_t direct_irradiance = 0;  ///< + solar irradiance, sun radius, irradiance size
-  uint64_t single_scattering = 0;  ///< + scattering coefficients, mu_s_min, table size/format
+  uint64_t single_scattering = 0;  ///< + scattering coefficients, mu_s_min, table size/format, wavelengths
   /// Orders >= 2 (density, indirect irradiance, multiple scattering) add the
   /// order index to this: + Mie g, ground albedo, density grid/directions, and the
   /// order policy (fixed N, or adaptive with its epsilon).

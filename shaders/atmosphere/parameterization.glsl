@@ -18,8 +18,9 @@
 //       ground along mu_s (d_min = top - bottom, d_max = H), A the same at mu_s_min;
 //       u = tc(max(1 - a / A, 0) / (1 + a)); suns below mu_s_min clamp to the edge texel.
 //     nu: (nu + 1) / 2 over N_nu slices that include both ends, blended by hand.
-//     Ground-ray texels of the ray-integrated tables hold S / (d / (1 + d / 1 km)), d the
-//     distance to the ground (lookups.glsl, ray_scattering_lookup).
+//     Texels of the ray-integrated tables hold S / s(d), d the ray's length (ground rays
+//     d / (1 + d / 1 km), sky rays d / 100 km); sky-ray rows store the logarithm
+//     (lookups.glsl, ray_length_scale and encode_table).
 //   Irradiance E(r, mu_s): u = tc((mu_s + 1) / 2), v = tc((r - bottom) / (top - bottom)).
 #ifndef SKYGLASS_ATMOSPHERE_PARAMETERIZATION_GLSL
 #define SKYGLASS_ATMOSPHERE_PARAMETERIZATION_GLSL

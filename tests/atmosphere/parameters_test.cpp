@@ -92,6 +92,13 @@ TEST(AtmosphereCacheKeys, EachKeyCoversExactlyItsParameters) {
   orders.orders = 3;
   EXPECT_EQ(cache_keys(earth(), orders).single_scattering, base.single_scattering);
   EXPECT_NE(cache_keys(earth(), orders).multiple_base, base.multiple_base);
+  // More wavelengths change every table the renderer reads but its transmittance
+  // (kept at the channels' wavelengths); the renderer reconfigures on these keys.
+  LutSettings wavelengths = s;
+  wavelengths.wavelengths = 15;
+  EXPECT_EQ(cache_keys(earth(), wavelengths).transmittance, base.transmittance);
+  EXPECT_NE(cache_keys(earth(), wavelengths).single_scattering, base.single_scattering);
+  EXPECT_NE(cache_keys(earth(), wavelengths).multiple_base, base.multiple_base);
 }
 
 TEST(AtmosphereUniforms, AreInKilometres) {
