@@ -30,7 +30,7 @@ void main() {
     uvec4 size = atmosphere.scattering_size;
     results[5u * i + 0u] = vec4(ground ? vec3(0.0) : transmittance_to_top(transmittance, r, mu), 0.0);
     results[5u * i + 1u] = vec4(ray_scattering_lookup(scattering, size, r, mu, mu_s, nu, ground), 0.0);
-    results[5u * i + 2u] = vec4(ray_scattering_lookup(single_mie, size, r, mu, mu_s, nu, ground), 0.0);
+    results[5u * i + 2u] = vec4(mie_ray_scattering_lookup(single_mie, size, r, mu, mu_s, nu, ground), 0.0);
     results[5u * i + 3u] = vec4(irradiance_lookup(irradiance, r, mu_s), 0.0);
     results[5u * i + 4u] = vec4(ground ? 1.0 : 0.0, 0.0, 0.0, 0.0);
     return;

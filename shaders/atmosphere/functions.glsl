@@ -67,7 +67,7 @@ vec3 atmosphere_inscatter(sampler3D scattering, sampler3D single_mie, float r, f
                           bool ground, float mie_scale) {
   uvec4 size = atmosphere.scattering_size;
   vec3 s = ray_scattering_lookup(scattering, size, r, mu, mu_s, nu, ground);
-  vec3 m = ray_scattering_lookup(single_mie, size, r, mu, mu_s, nu, ground) * mie_scale;
+  vec3 m = mie_ray_scattering_lookup(single_mie, size, r, mu, mu_s, nu, ground) * mie_scale;
   return s * rayleigh_phase(nu) + m * mie_phase(atmosphere.mie_extinction.w, nu);
 }
 
@@ -122,10 +122,10 @@ vec3 atmosphere_inscatter_along(sampler2D transmittance, sampler3D scattering, s
   float mie_scale = to_top ? 1.0 : smoothstep(0.0, 0.01, mu_s);
   uvec4 size = atmosphere.scattering_size;
   vec3 s_far = ray_scattering_lookup(scattering, size, r_p, mu_p, mu_s_p, nu, ground);
-  vec3 m_far = ray_scattering_lookup(single_mie, size, r_p, mu_p, mu_s_p, nu, ground);
+  vec3 m_far = mie_ray_scattering_lookup(single_mie, size, r_p, mu_p, mu_s_p, nu, ground);
   vec3 s = ray_scattering_lookup(scattering, size, r, mu, mu_s, nu, ground) -
            (to_top ? vec3(0.0) : transmittance_out * s_far);
-  vec3 m = ray_scattering_lookup(single_mie, size, r, mu, mu_s, nu, ground) -
+  vec3 m = mie_ray_scattering_lookup(single_mie, size, r, mu, mu_s, nu, ground) -
            (to_top ? vec3(0.0) : transmittance_out * m_far);
   s = max(s, vec3(0.0));
   m = max(m, vec3(0.0)) * mie_scale;

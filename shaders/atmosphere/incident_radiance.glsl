@@ -9,7 +9,7 @@ vec3 incident_radiance(sampler3D single_rayleigh, sampler3D single_mie, sampler3
                        uint previous_order, float r, float mu, float mu_s, float nu, bool ground) {
   if (previous_order == 1u) {
     vec3 rayleigh = ray_scattering_lookup(single_rayleigh, size, r, mu, mu_s, nu, ground);
-    vec3 mie = ray_scattering_lookup(single_mie, size, r, mu, mu_s, nu, ground);
+    vec3 mie = mie_ray_scattering_lookup(single_mie, size, r, mu, mu_s, nu, ground);
     return rayleigh * rayleigh_phase(nu) + mie * mie_phase(atmosphere.mie_extinction.w, nu);
   }
   return ray_scattering_lookup(previous_multiple, size, r, mu, mu_s, nu, ground);

@@ -119,7 +119,10 @@ vec3 encode_table(vec3 value, bool ground) {
 }
 vec3 decode_table(vec3 stored, bool ground) { return ground ? stored : exp(stored); }
 
-vec3 scattering_lookup(sampler3D table, uvec4 size, float r, float mu, float mu_s, float nu, bool ground) {
+// log_offset: subtracted from a sky-ray value before it is exponentiated (the single
+// Mie table's density factor, mie_log_offset); 0 for every other table.
+vec3 scattering_lookup_offset(sampler3D table, uvec4 size, float r, float mu, float mu_s, float nu, bool ground,
+                              float log_offset) {
   vec4 uvwz = scattering_uvwz(size, clamp_radius(r), clamp_cosine(mu), clamp_cosine(mu_s), clamp_cosine(nu), ground);
   float x = uvwz.x * float(size.w - 1u);
   float slice = floor(x);
@@ -127,7 +130,10 @@ vec3 scattering_lookup(sampler3D table, uvec4 size, float r, float mu, float mu_
   float n = float(size.w);
   vec3 a = texture(table, vec3((slice + uvwz.y) / n, uvwz.z, uvwz.w)).rgb;
   vec3 b = texture(table, vec3((min(slice + 1.0, n - 1.0) + uvwz.y) / n, uvwz.z, uvwz.w)).rgb;
-  return decode_table(mix(a, b, f), ground);
+  return decode_table(mix(a, b, f) - (ground ? 0.0 : log_offset), ground);
+}
+vec3 scattering_lookup(sampler3D table, uvec4 size, float r, float mu, float mu_s, float nu, bool ground) {
+  return scattering_lookup_offset(table, size, r, mu, mu_s, nu, ground, 0.0);
 }
 
 // The ray-integrated tables (single Rayleigh and Mie, multiple scattering and its
@@ -155,6 +161,30 @@ float ray_length_scale(float r, float mu, bool ground) {
 }
 vec3 ray_scattering_lookup(sampler3D table, uvec4 size, float r, float mu, float mu_s, float nu, bool ground) {
   return scattering_lookup(table, size, r, mu, mu_s, nu, ground) * ray_length_scale(r, mu, ground);
+}
+
+// The single-Mie table's sky rows hold S / s(d) further divided by the Mie density
+// at the ray's lowest point (the viewer, or the tangent point of a downward sky
+// ray): log S + h_low / H_M. Mie falls e-fold per 1.2 km of that altitude, and the
+// r texels are uniform in rho, so h ~ rho^2 / 2R: between two r texels a linear
+// blend of log S reads h up to (rho spacing)^2 / 16R = 15 m off, a 1.3 % error of
+// every Mie value (issue 3); the exact h_low of the query removes it. Rayleigh's
+// 8 km scale makes the same error 0.2 %, and its table holds the multiple orders
+// too, so it keeps S / s(d). Ground rows (linear, lowest point on the ground) and
+// the spectral projection (the offset is the same for every band) need nothing.
+float lowest_altitude(float r, float mu) {
+  if (mu >= 0.0) return max(r - ATMO_BOTTOM, 0.0);
+  // r sqrt(1 - mu^2) - bottom = (rho^2 - r^2 mu^2) / (r sqrt(1 - mu^2) + bottom): no
+  // difference of two ~6360 km numbers.
+  float r_mu = r * mu;
+  return max(rho_squared(r) - r_mu * r_mu, 0.0) / (r * safe_sqrt(1.0 - mu * mu) + ATMO_BOTTOM);
+}
+float mie_log_offset(float r, float mu, bool ground) {
+  return ground ? 0.0 : lowest_altitude(clamp_radius(r), clamp_cosine(mu)) * atmosphere.mie_scattering.w;
+}
+vec3 mie_ray_scattering_lookup(sampler3D table, uvec4 size, float r, float mu, float mu_s, float nu, bool ground) {
+  return scattering_lookup_offset(table, size, r, mu, mu_s, nu, ground, mie_log_offset(r, mu, ground)) *
+         ray_length_scale(r, mu, ground);
 }
 
 #endif

@@ -63,5 +63,7 @@ void main() {
   mie = scale > 0.0 ? mie / scale : f_m_start / length_scale_slope_at_zero(ground);
   vec3 sun = atmosphere.solar_irradiance.rgb;
   imageStore(out_rayleigh, ivec3(texel), vec4(encode_table(rayleigh * sun * atmosphere.rayleigh_scattering.rgb, ground), 1.0));
-  imageStore(out_mie, ivec3(texel), vec4(encode_table(mie * sun * atmosphere.mie_scattering.rgb, ground), 1.0));
+  // The Mie table's sky rows are further divided by the Mie density at the ray's lowest point (mie_log_offset).
+  vec3 mie_stored = encode_table(mie * sun * atmosphere.mie_scattering.rgb, ground) + mie_log_offset(r, mu, ground);
+  imageStore(out_mie, ivec3(texel), vec4(mie_stored, 1.0));
 }

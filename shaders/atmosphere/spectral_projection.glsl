@@ -32,16 +32,21 @@ void main() {
   uvec3 texel = gl_GlobalInvocationID;
   if (texel.x >= size.z * size.w || texel.y >= size.y || texel.z >= size.x) return;
   ivec3 t = ivec3(texel);
-  bool ground = texel.y < size.y / 2u;  // ground-ray rows are linear
+  float r, mu, mu_s, nu;
+  bool ground;  // ground-ray rows are linear
+  scattering_parameters(size, texel, r, mu, mu_s, nu, ground);
+  // Single Mie's sky rows carry the density offset (lookups.glsl, mie_log_offset):
+  // the sum is kept of the values themselves.
+  float mie_offset = mie_log_offset(r, mu, ground);
   vec3 s = project(decode_table(imageLoad(band_scattering, t).rgb, ground));
-  vec3 m = project(decode_table(imageLoad(band_single_mie, t).rgb, ground));
+  vec3 m = project(decode_table(imageLoad(band_single_mie, t).rgb - mie_offset, ground));
   if (projection.flags.x == 0u) {
     s += imageLoad(sum_scattering, t).rgb;
     m += imageLoad(sum_single_mie, t).rgb;
   }
 #ifdef FINISH
   imageStore(scattering, t, vec4(encode_table(max(s, vec3(0.0)), ground), 1.0));
-  imageStore(single_mie, t, vec4(encode_table(max(m, vec3(0.0)), ground), 1.0));
+  imageStore(single_mie, t, vec4(encode_table(max(m, vec3(0.0)), ground) + mie_offset, 1.0));
 #else
   imageStore(sum_scattering, t, vec4(s, 1.0));
   imageStore(sum_single_mie, t, vec4(m, 1.0));

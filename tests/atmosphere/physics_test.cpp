@@ -120,6 +120,7 @@ TEST_F(AtmosphereOrdersTest, EachOrderContributesLessThanThePrevious) {
         bool ground;
         geo.scattering_texel(x, y, zr, z.r, z.mu, z.mu_s, z.nu, r, mu, mu_s, nu, ground);
         const size_t i = ((size_t(zr) * z.mu + y) * z.nu * z.mu_s + x) * 4;
+        const double mie_factor = geo.mie_density_factor(r, mu, ground, p.mie_scale_height_m / 1000);
         ++texels;
         double prev_lum = 0;
         for (int k = 1; k <= max_orders; ++k) {
@@ -128,7 +129,8 @@ TEST_F(AtmosphereOrdersTest, EachOrderContributesLessThanThePrevious) {
             const double s_k = t[size_t(k - 1)].scattering.rgba[i + size_t(c)];
             double l;
             if (k == 1)
-              l = s_k * ReferenceAtmosphere::rayleigh_phase(nu) + t[0].single_mie.rgba[i + size_t(c)] * ref.mie_phase(nu);
+              l = s_k * ReferenceAtmosphere::rayleigh_phase(nu) +
+                  t[0].single_mie.rgba[i + size_t(c)] * mie_factor * ref.mie_phase(nu);
             else
               l = (s_k - t[size_t(k - 2)].scattering.rgba[i + size_t(c)]) * ReferenceAtmosphere::rayleigh_phase(nu);
             l *= geo.ray_length_scale(r, mu, ground);  // texels hold radiance / ray_length_scale

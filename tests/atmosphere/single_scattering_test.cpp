@@ -130,7 +130,7 @@ TEST_F(AtmosphereSingleScatteringTest, MatchesReferenceAtTexelCentresAndBetween)
 
   std::vector<Sample> centres;
   std::vector<size_t> index;
-  std::vector<double> length;  // texels hold radiance / ray_length_scale
+  std::vector<double> length, mie_factor;  // texels hold radiance / ray_length_scale (Mie: / density too)
   for (uint32_t zz = 0; zz < z.r; zz += 3)
     for (uint32_t y = 0; y < z.mu; y += 5)
       for (uint32_t x = 0; x < z.nu * z.mu_s; x += 7) {
@@ -139,10 +139,11 @@ TEST_F(AtmosphereSingleScatteringTest, MatchesReferenceAtTexelCentresAndBetween)
         centres.push_back(c);
         index.push_back((size_t(zz) * z.mu + y) * z.nu * z.mu_s + x);
         length.push_back(geo.ray_length_scale(c.r, c.mu, c.ground));
+        mie_factor.push_back(geo.mie_density_factor(c.r, c.mu, c.ground, p.mie_scale_height_m / 1000));
       }
   const Summary sc = compare(ref, centres, [&](size_t i, double* r, double* m) {
     for (int c = 0; c < 3; ++c)
-      r[c] = ray.rgba[4 * index[i] + c] * length[i], m[c] = mie.rgba[4 * index[i] + c] * length[i];
+      r[c] = ray.rgba[4 * index[i] + c] * length[i], m[c] = mie.rgba[4 * index[i] + c] * length[i] * mie_factor[i];
   }, "texel centres");
   const Summary b = compare(ref, between, [&](size_t i, double* r, double* m) {
     for (int c = 0; c < 3; ++c) r[c] = out.results[5 * i + 1][c], m[c] = out.results[5 * i + 2][c];
@@ -159,13 +160,15 @@ TEST_F(AtmosphereSingleScatteringTest, MatchesReferenceAtTexelCentresAndBetween)
   // (lookups.glsl) bought. Before them (linear tables, only ground rays divided by
   // a length): Rayleigh far from the horizon p99 1.5e-2, Mie p99 6.7e-2 far from and
   // 0.12 near the horizon, Mie max 0.10 far from it. The 1 % / 2 % now hold
-  // for the 99th percentile of Rayleigh; the maxima and Mie are still above them:
-  // the rest comes from ground rays of high viewers near the horizon (Mie at their
-  // far end) and from suns within ~3 degrees of the horizon, whose transmittance
-  // changes by decades within one mu_s texel.
+  // for the 99th percentile of Rayleigh, and of Mie away from the horizon since its
+  // sky rows are also divided by the Mie density at the ray's lowest point (before:
+  // p99 1.15e-2, mean 2.1e-3; lookups.glsl, mie_log_offset). The maxima and Mie near
+  // the horizon are still above them: the rest comes from ground rays of high viewers
+  // near the horizon (Mie at their far end) and from suns within ~3 degrees of the
+  // horizon, whose transmittance changes by decades within one mu_s texel.
   EXPECT_LE(b.s[0][0][0][1].p99, 0.01) << "Rayleigh between texels, far from horizon, sun up";
   EXPECT_LE(b.s[0][1][0][1].p99, 0.02) << "Rayleigh between texels, near horizon, sun up";
-  EXPECT_LE(b.s[1][0][0][1].p99, 0.02) << "Mie between texels, far from horizon, sun up";
+  EXPECT_LE(b.s[1][0][0][1].p99, 0.01) << "Mie between texels, far from horizon, sun up";
   EXPECT_LE(b.s[1][1][0][1].p99, 0.06) << "Mie between texels, near horizon, sun up";
   EXPECT_LE(b.s[0][0][0][1].max, 0.16) << "Rayleigh between texels, far from horizon, sun up";
   EXPECT_LE(b.s[0][1][0][1].max, 0.08) << "Rayleigh between texels, near horizon, sun up";

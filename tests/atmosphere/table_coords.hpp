@@ -27,6 +27,15 @@ struct TableGeometry {
     return distance_to_top(r, mu) / 100.0;
   }
 
+  /// The single-Mie table's sky rows are further divided by the Mie density at the
+  /// ray's lowest point (mie_log_offset in lookups.glsl); multiply a single-Mie texel
+  /// by this as well. mie_scale_height in km.
+  double mie_density_factor(double r, double mu, bool ground, double mie_scale_height) const {
+    if (ground) return 1.0;
+    const double h = mu >= 0 ? r - bottom : r * std::sqrt(std::max(1 - mu * mu, 0.0)) - bottom;
+    return std::exp(-std::max(h, 0.0) / mie_scale_height);
+  }
+
   void transmittance_texel(uint32_t x, uint32_t y, uint32_t w, uint32_t h, double& r, double& mu) const {
     const double x_mu = double(x) / (w - 1), x_r = double(y) / (h - 1);
     const double rho = H() * x_r;

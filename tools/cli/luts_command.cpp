@@ -64,11 +64,12 @@ int run_luts_command(const std::filesystem::path& out_dir, const atmosphere::Atm
   write_table(out_dir / "scattering.exr", t.scattering, layout4d,
               "RGB: single Rayleigh + multiple scattering / Rayleigh phase, W m^-2 nm^-1 (multiply by the phase "
               "function in sr^-1 to get W m^-2 sr^-1 nm^-1) at 680/550/440 nm; ground rays (first half of each "
-              "slice's mu rows) and sky rays alike divided by d / 100 km, d their length (the EXR holds the decoded values; "
-              "the GPU table holds their natural logarithm); A: 1");
+              "slice's mu rows) divided by d / (1 + d / 1 km), sky rays by d / 100 km, d the ray's length (the EXR holds "
+              "the decoded values; the GPU table holds the sky rows' natural logarithm); A: 1");
   write_table(out_dir / "single_mie.exr", t.single_mie, layout4d,
               "RGB: single Mie scattering without phase, W m^-2 nm^-1 (multiply by the Cornette-Shanks phase); "
-              "every ray divided by d / 100 km, d its length (decoded, as scattering); A: 1");
+              "every ray divided by its length function, as scattering, and sky rays also by the Mie density "
+              "exp(-h / H_M) at the ray's lowest point, h its altitude (decoded, as scattering); A: 1");
   write_table(out_dir / "irradiance.exr", t.irradiance,
               "2D: column = (mu_s + 1) / 2, row = (r - bottom) / (top - bottom)",
               "RGB: sky (indirect, orders 2..N) irradiance on a horizontal surface, W m^-2 nm^-1; A: 1");
