@@ -5,6 +5,7 @@
 #include "engine/atmosphere/atmosphere_parameters.hpp"
 #include "engine/atmosphere/lut_settings.hpp"
 #include "passes/atmosphere/lut_readback.hpp"
+#include "tests/support/small_lut_settings.hpp"  // small_lut_settings(orders)
 #include "tests/support/vulkan_test.hpp"
 
 #include <algorithm>
@@ -45,20 +46,6 @@ struct ErrorStats {
     std::printf("[ errors ] %-58s n=%-6zu max %.3e  p99 %.3e  mean %.3e\n", what.c_str(), count, max, p99, mean);
   }
 };
-
-/// Small tables (8 x 32 x 8 x 4 scattering, 64 x 16 transmittance, 16 x 8
-/// irradiance, 8 x 16 density directions) for tests about behaviour, not accuracy.
-inline atmo::LutSettings small_lut_settings(uint32_t orders) {
-  atmo::LutSettings s;
-  s.transmittance_width = 64;
-  s.transmittance_height = 16;
-  s.irradiance_width = 16;
-  s.irradiance_height = 8;
-  s.scattering = {8, 32, 8, 4};
-  s.density_directions = 8;
-  s.orders = orders;
-  return s;
-}
 
 class AtmosphereGpuTest : public VulkanTest {
  protected:

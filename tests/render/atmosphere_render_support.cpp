@@ -6,25 +6,12 @@
 
 namespace skyglass::test {
 
-atmosphere::LutSettings small_luts(bool fp32) {
-  atmosphere::LutSettings s;
-  s.transmittance_width = 64;
-  s.transmittance_height = 16;
-  s.irradiance_width = 16;
-  s.irradiance_height = 8;
-  s.scattering = {8, 32, 8, 4};
-  s.density_directions = 8;
-  s.orders = 2;
-  s.fp32_scattering = fp32;
-  return s;
-}
-
 renderer::FrameSettings atmosphere_settings(uint32_t w, uint32_t h, bool fp32) {
   renderer::FrameSettings s;
   s.width = w;
   s.height = h;
   s.lighting = renderer::LightingMode::Atmosphere;
-  s.luts = small_luts(fp32);
+  s.luts = small_lut_settings(2, fp32);
   s.exposure_mode = passes::ExposureSettings::Mode::Ev100;
   s.exposure = 12.0f;
   return s;

@@ -3,14 +3,15 @@
 // tables, frame settings, a camera by pitch and yaw, and pixel statistics.
 #include "engine/renderer/renderer.hpp"
 #include "engine/scene/view.hpp"
+#include "tests/support/small_lut_settings.hpp"
 
 #include <glm/glm.hpp>
 
 namespace skyglass::test {
 
-/// Small tables: these tests check robustness, trends and the fast path against
-/// the full one, not table accuracy (tests/atmosphere checks that).
-atmosphere::LutSettings small_luts(bool fp32);
+/// Frame settings with small tables (tests/support/small_lut_settings.hpp, 2 orders):
+/// these tests check robustness, trends and the fast path against the full one, not
+/// table accuracy (tests/atmosphere checks that).
 renderer::FrameSettings atmosphere_settings(uint32_t w, uint32_t h, bool fp32 = false);
 /// A camera at `eye`; yaw 0 looks north (-Z), positive yaw turns east (+X), as sun azimuths do.
 scene::ViewSetup look(glm::vec3 eye, float pitch_deg, float yaw_deg = 0.0f, float fov_deg = 60.0f,

@@ -10,6 +10,7 @@
 #include "engine/scene/view.hpp"
 #include "engine/sun/solar_position.hpp"
 #include "outdoor_scene.hpp"
+#include "tests/support/small_lut_settings.hpp"
 #include "tests/support/vulkan_test.hpp"
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -32,13 +33,7 @@ renderer::Frame render_golden_view(core::Context& ctx, float sun_elevation) {
   s.width = k_width;
   s.height = k_height;
   s.lighting = renderer::LightingMode::Atmosphere;
-  s.luts.transmittance_width = 64;
-  s.luts.transmittance_height = 16;
-  s.luts.irradiance_width = 16;
-  s.luts.irradiance_height = 8;
-  s.luts.scattering = {8, 32, 8, 4};
-  s.luts.density_directions = 8;
-  s.luts.orders = 2;
+  s.luts = test::small_lut_settings(2);
   s.exposure_mode = passes::ExposureSettings::Mode::Ev100;
   s.exposure = 12.0f;
   s.sun_direction = sun::sun_direction(sun_elevation, 330.0);
