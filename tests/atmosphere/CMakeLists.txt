@@ -23,3 +23,9 @@ target_compile_definitions(atmosphere_tests PRIVATE SKYGLASS_SHADER_SOURCE_DIR="
 target_link_libraries(atmosphere_tests PRIVATE skyglass_atmosphere_passes skyglass_test_support GTest::gtest_main)
 gtest_discover_tests(atmosphere_tests TEST_PREFIX "atmosphere." DISCOVERY_TIMEOUT 60
   PROPERTIES ENVIRONMENT "SKYGLASS_VALIDATION=1" TIMEOUT 300)
+
+# Diagnostic, not a test: the tables' interpolation error with exact texel values
+# (docs/atmosphere-luts.md, "Accuracy of single scattering between texels").
+add_executable(atmosphere_interpolation_probe interpolation_probe.cpp cpu_reference.cpp)
+skyglass_warnings(atmosphere_interpolation_probe)
+target_link_libraries(atmosphere_interpolation_probe PRIVATE skyglass_atmosphere Threads::Threads)
