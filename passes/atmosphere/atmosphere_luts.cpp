@@ -44,11 +44,10 @@ void AtmosphereLuts::configure(const atmo::AtmosphereParameters& params, const a
     const std::vector<atmo::Rgb> w = atmo::channel_projection(nm);
     atmo::Hasher all;
     for (size_t b = 0; b < nm.size() / 3; ++b) {
+      const atmo::AtmosphereParameters at_band = atmo::parameters_at(params, {nm[3 * b], nm[3 * b + 1], nm[3 * b + 2]});
       Band band;
-      band.wavelengths_nm = {nm[3 * b], nm[3 * b + 1], nm[3 * b + 2]};
-      band.parameters = atmo::parameters_at(params, band.wavelengths_nm);
-      band.uniforms = atmo::make_uniforms(band.parameters, settings);
-      band.keys = atmo::cache_keys(band.parameters, settings);
+      band.uniforms = atmo::make_uniforms(at_band, settings);
+      band.keys = atmo::cache_keys(at_band, settings);
       for (size_t c = 0; c < 3; ++c)
         for (size_t i = 0; i < 3; ++i) band.weights[c][i] = w[3 * b + i][c];
       all.add(band.keys.multiple_base).add(band.weights[0]).add(band.weights[1]).add(band.weights[2]);

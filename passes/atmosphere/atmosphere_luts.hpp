@@ -76,9 +76,7 @@ class AtmosphereLuts {
 
  private:
   /// LutSettings::wavelengths > 3: one band of three sampled wavelengths.
-  struct Band {
-    atmo::Rgb wavelengths_nm{};
-    atmo::AtmosphereParameters parameters;
+  struct Band {  ///< what a band's frames need: its uniforms, keys and projection
     gpu::AtmosphereUniforms uniforms{};
     atmo::CacheKeys keys;
     std::array<atmo::Rgb, 3> weights{};  ///< [channel][band wavelength]
