@@ -16,6 +16,7 @@
 //                            the viewer (an experiment; not what the tables do)
 //   --max-altitude KM        only queries up to this altitude
 #include "engine/atmosphere/atmosphere_parameters.hpp"
+#include "tests/atmosphere/between_texel_queries.hpp"
 #include "tests/atmosphere/cpu_reference.hpp"
 #include "tests/atmosphere/table_coords.hpp"
 
@@ -25,7 +26,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <random>
 #include <string>
 #include <thread>
 #include <vector>
@@ -39,10 +39,7 @@ struct Options {
   double max_altitude_km = 1e9;
 };
 
-struct Query {
-  double r, mu, mu_s, nu;
-  bool ground;
-};
+using Query = ScatteringQuery;
 
 using Key = std::array<int, 4>;  // texel indices r, mu, mu_s, nu
 
@@ -186,21 +183,10 @@ int run(int argc, char** argv) {
   const ReferenceAtmosphere ref(p, atmosphere::resolved_mu_s_min(p, false));
   const Probe probe(ref, o);
 
-  // The single-scattering test's queries (same seed and draws), sun up only.
-  std::mt19937 rng(7);
-  std::uniform_real_distribution<double> u(0.0, 1.0);
+  // The single-scattering test's queries, sun up only.
   std::vector<Query> qs;
-  for (int i = 0; i < 1500; ++i) {
-    Query q;
-    q.r = ref.bottom() + 60.0 * std::pow(u(rng), 2.0);
-    const double mu_h = -std::sqrt(std::max(1 - (ref.bottom() / q.r) * (ref.bottom() / q.r), 0.0));
-    q.mu = i % 3 == 0 ? std::clamp(mu_h + 0.06 * (u(rng) - 0.5), -1.0, 1.0) : 2 * u(rng) - 1;
-    q.mu_s = ref.mu_s_min() + (1 - ref.mu_s_min()) * u(rng);
-    const double spread = std::sqrt((1 - q.mu * q.mu) * (1 - q.mu_s * q.mu_s));
-    q.nu = q.mu * q.mu_s + spread * (2 * u(rng) - 1);
-    q.ground = ref.hits_ground(q.r, q.mu);
+  for (const Query& q : between_texel_queries(ref))
     if (q.mu_s >= 0 && q.r - ref.bottom() <= o.max_altitude_km) qs.push_back(q);
-  }
   if (qs.empty()) {
     std::fprintf(stderr, "interpolation_probe: no query below --max-altitude\n");
     return 2;

@@ -4,12 +4,12 @@
 // the 99th percentile at texel centres, and between texels the 99th percentile of
 // Rayleigh plus looser bounds, see the end).
 #include "tests/atmosphere/atmosphere_test_support.hpp"
+#include "tests/atmosphere/between_texel_queries.hpp"
 #include "tests/atmosphere/cpu_reference.hpp"
 #include "tests/atmosphere/table_coords.hpp"
 
 #include <cstdlib>
 #include <functional>
-#include <random>
 #include <thread>
 
 namespace skyglass::test {
@@ -17,10 +17,7 @@ namespace {
 
 class AtmosphereSingleScatteringTest : public AtmosphereGpuTest {};
 
-struct Sample {
-  double r, mu, mu_s, nu;
-  bool ground;
-};
+using Sample = ScatteringQuery;
 
 bool near_horizon(const ReferenceAtmosphere& ref, const Sample& s) {
   const double mu_h = -std::sqrt(std::max(1 - (ref.bottom() / s.r) * (ref.bottom() / s.r), 0.0));
@@ -105,25 +102,11 @@ TEST_F(AtmosphereSingleScatteringTest, MatchesReferenceAtTexelCentresAndBetween)
   const atmo::ScatteringSize& z = s.scattering;
 
   // Between texels: random (r, mu, mu_s, nu) with the sun above mu_s_min.
-  std::mt19937 rng(7);
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  std::vector<Sample> between;
+  const std::vector<Sample> between = between_texel_queries(ref);
   pa::RunRequest request;
   request.read_tables = true;
   request.mode = pa::QueryMode::Lookup;
-  for (int i = 0; i < 1500; ++i) {
-    Sample q;
-    q.r = ref.bottom() + 60.0 * std::pow(u(rng), 2.0);
-    const double mu_h = -std::sqrt(std::max(1 - (ref.bottom() / q.r) * (ref.bottom() / q.r), 0.0));
-    q.mu = i % 3 == 0 ? std::clamp(mu_h + 0.06 * (u(rng) - 0.5), -1.0, 1.0) : 2 * u(rng) - 1;
-    q.mu_s = ref.mu_s_min() + (1 - ref.mu_s_min()) * u(rng);
-    const double spread = std::sqrt((1 - q.mu * q.mu) * (1 - q.mu_s * q.mu_s));
-    q.nu = q.mu * q.mu_s + spread * (2 * u(rng) - 1);
-    q.r = double(float(q.r)), q.mu = double(float(q.mu)), q.mu_s = double(float(q.mu_s)), q.nu = double(float(q.nu));
-    q.ground = ref.hits_ground(q.r, q.mu);
-    between.push_back(q);
-    request.queries.push_back({float(q.r), float(q.mu), float(q.mu_s), float(q.nu)});
-  }
+  for (const Sample& q : between) request.queries.push_back({float(q.r), float(q.mu), float(q.mu_s), float(q.nu)});
   const pa::PrecomputeRun out = run(p, s, request);
   const pa::HostTable& ray = out.tables->scattering;  // order 1: single Rayleigh
   const pa::HostTable& mie = out.tables->single_mie;
