@@ -167,11 +167,11 @@ vec3 ray_scattering_lookup(sampler3D table, uvec4 size, float r, float mu, float
 // at the ray's lowest point (the viewer, or the tangent point of a downward sky
 // ray): log S + h_low / H_M. Mie falls e-fold per 1.2 km of that altitude, and the
 // r texels are uniform in rho, so h ~ rho^2 / 2R: between two r texels a linear
-// blend of log S reads h up to (rho spacing)^2 / 16R = 15 m off, a 1.3 % error of
+// blend of log S reads h up to (rho spacing)^2 / 8R = 16 m off, a 1.3 % error of
 // every Mie value (issue 3); the exact h_low of the query removes it. Rayleigh's
 // 8 km scale makes the same error 0.2 %, and its table holds the multiple orders
-// too, so it keeps S / s(d). Ground rows (linear, lowest point on the ground) and
-// the spectral projection (the offset is the same for every band) need nothing.
+// too, so it keeps S / s(d). Ground rows (linear, lowest point on the ground) keep
+// it too; the spectral projection removes the offset and restores it per texel.
 float lowest_altitude(float r, float mu) {
   if (mu >= 0.0) return max(r - ATMO_BOTTOM, 0.0);
   // r sqrt(1 - mu^2) - bottom = (rho^2 - r^2 mu^2) / (r sqrt(1 - mu^2) + bottom): no
