@@ -15,6 +15,15 @@
 //   --ground-sun-factor      also divide ground rows by the sun's transmittance at
 //                            the viewer (an experiment; not what the tables do)
 //   --max-altitude KM        only queries up to this altitude
+//   --ground-encoding E      how ground rows are stored: linear (what the tables
+//                            do), log, or root:K (the K-th root, decoded as the
+//                            K-th power); an experiment
+//   --nu-mapping M           nu slices: cosine ((nu + 1) / 2, what the tables do),
+//                            azimuth-cosine (the cosine of the view-sun azimuth:
+//                            every slice inside the nu range that mu and mu_s
+//                            allow) or azimuth (that azimuth, linearly); an
+//                            experiment
+//   --worst N                also list the N largest errors, with their query
 #include "engine/atmosphere/atmosphere_parameters.hpp"
 #include "tests/atmosphere/between_texel_queries.hpp"
 #include "tests/atmosphere/cpu_reference.hpp"
@@ -33,11 +42,32 @@
 namespace skyglass::test {
 namespace {
 
+enum class NuMapping { Cosine, AzimuthCosine, Azimuth };
+
 struct Options {
   int nr = 32, nmu = 128, nmus = 32, nnu = 8;
   bool mie_density = true, ground_sun_factor = false;
   double max_altitude_km = 1e9;
+  double ground_root = 1;  // ground rows store v^(1 / ground_root); 0: log v
+  NuMapping nu_mapping = NuMapping::Cosine;
+  int worst = 0;
 };
+
+// nu = mu mu_s + spread cos(azimuth): the nu range a (mu, mu_s) allows.
+double nu_spread(double mu, double mu_s) { return std::sqrt(std::max((1 - mu * mu) * (1 - mu_s * mu_s), 0.0)); }
+
+// The unit coordinate of nu along the nu axis, and back.
+double unit_from_nu(NuMapping m, double nu, double mu, double mu_s) {
+  if (m == NuMapping::Cosine) return (nu + 1) / 2;
+  const double spread = nu_spread(mu, mu_s);
+  const double c = spread < 1e-12 ? 0.0 : std::clamp((nu - mu * mu_s) / spread, -1.0, 1.0);
+  return m == NuMapping::AzimuthCosine ? (c + 1) / 2 : 1 - std::acos(c) / M_PI;
+}
+double nu_from_unit(NuMapping m, double x, double mu, double mu_s) {
+  if (m == NuMapping::Cosine) return std::clamp(2 * x - 1, mu * mu_s - nu_spread(mu, mu_s), mu * mu_s + nu_spread(mu, mu_s));
+  const double c = m == NuMapping::AzimuthCosine ? 2 * x - 1 : std::cos(M_PI * (1 - x));
+  return mu * mu_s + nu_spread(mu, mu_s) * c;
+}
 
 using Query = ScatteringQuery;
 
@@ -65,7 +95,7 @@ class Probe {
     const double A = (geo_.distance_to_top(geo_.bottom, geo_.mu_s_min) - d_min) / (d_max - d_min);
     const double a = (geo_.distance_to_top(geo_.bottom, q.mu_s) - d_min) / (d_max - d_min);
     return {rho / geo_.H() * (o_.nr - 1), f_mu, std::max(1 - a / A, 0.0) / (1 + a) * (o_.nmus - 1),
-            (q.nu + 1) / 2 * (o_.nnu - 1)};
+            unit_from_nu(o_.nu_mapping, q.nu, q.mu, q.mu_s) * (o_.nnu - 1)};
   }
 
   // The lower corner of the blend: the mu half of the query's ray family only.
@@ -79,6 +109,7 @@ class Probe {
     Query c;
     geo_.scattering_texel(uint32_t(k[3] * o_.nmus + k[2]), uint32_t(k[1]), uint32_t(k[0]), o_.nr, o_.nmu, o_.nmus,
                           o_.nnu, c.r, c.mu, c.mu_s, c.nu, c.ground);
+    c.nu = nu_from_unit(o_.nu_mapping, double(k[3]) / (o_.nnu - 1), c.mu, c.mu_s);
     return c;
   }
 
@@ -117,7 +148,7 @@ class Probe {
     for (int k = 0; k < 3; ++k) {
       const double v[2] = {ray.v[k] / s, mie.v[k] / s};
       for (int t = 0; t < 2; ++t)
-        e[3 * t + k] = c.ground ? v[t] * std::exp(off[3 * t + k])
+        e[3 * t + k] = c.ground ? encode_ground(v[t] * std::exp(off[3 * t + k]))
                                 : std::max(std::log(std::max(v[t], 1e-300)), -80.0) + off[3 * t + k];
     }
     return e;
@@ -128,12 +159,20 @@ class Probe {
     offsets(q, off);
     const double s = length_scale(q);
     for (int k = 0; k < 3; ++k) {
-      ray[k] = s * (q.ground ? blended[k] * std::exp(-off[k]) : std::exp(blended[k] - off[k]));
-      mie[k] = s * (q.ground ? blended[3 + k] * std::exp(-off[3 + k]) : std::exp(blended[3 + k] - off[3 + k]));
+      ray[k] = s * (q.ground ? decode_ground(blended[k]) * std::exp(-off[k]) : std::exp(blended[k] - off[k]));
+      mie[k] = s * (q.ground ? decode_ground(blended[3 + k]) * std::exp(-off[3 + k]) : std::exp(blended[3 + k] - off[3 + k]));
     }
   }
 
  private:
+  double encode_ground(double v) const {
+    if (o_.ground_root == 0) return std::max(std::log(std::max(v, 1e-300)), -80.0);
+    return std::pow(std::max(v, 0.0), 1 / o_.ground_root);
+  }
+  double decode_ground(double b) const {
+    return o_.ground_root == 0 ? std::exp(b) : std::pow(std::max(b, 0.0), o_.ground_root);
+  }
+
   const ReferenceAtmosphere& ref_;
   Options o_;
   TableGeometry geo_;
@@ -164,6 +203,30 @@ bool parse(int argc, char** argv, Options& o) {
       o.ground_sun_factor = true;
     } else if (a == "--max-altitude" && i + 1 < argc) {
       o.max_altitude_km = std::atof(argv[++i]);
+    } else if (a == "--ground-encoding" && i + 1 < argc) {
+      const std::string e = argv[++i];
+      if (e == "linear") {
+        o.ground_root = 1;
+      } else if (e == "log") {
+        o.ground_root = 0;
+      } else if (e.rfind("root:", 0) == 0 && std::atof(e.c_str() + 5) >= 1) {
+        o.ground_root = std::atof(e.c_str() + 5);
+      } else {
+        return false;
+      }
+    } else if (a == "--nu-mapping" && i + 1 < argc) {
+      const std::string m = argv[++i];
+      if (m == "cosine") {
+        o.nu_mapping = NuMapping::Cosine;
+      } else if (m == "azimuth-cosine") {
+        o.nu_mapping = NuMapping::AzimuthCosine;
+      } else if (m == "azimuth") {
+        o.nu_mapping = NuMapping::Azimuth;
+      } else {
+        return false;
+      }
+    } else if (a == "--worst" && i + 1 < argc) {
+      o.worst = std::max(0, std::atoi(argv[++i]));
     } else {
       return false;
     }
@@ -176,7 +239,8 @@ int run(int argc, char** argv) {
   if (!parse(argc, argv, o)) {
     std::fprintf(stderr,
                  "usage: interpolation_probe [--size R,MU,MU_S,NU] [--no-mie-density] [--ground-sun-factor] "
-                 "[--max-altitude KM]\n");
+                 "[--max-altitude KM] [--ground-encoding linear|log|root:K] [--nu-mapping cosine|azimuth-cosine|azimuth] "
+                 "[--worst N]\n");
     return 2;
   }
   const atmosphere::AtmosphereParameters p = atmosphere::earth();
@@ -214,6 +278,13 @@ int run(int argc, char** argv) {
     for (int c = 0; c < 3; ++c)
       floor_r[c] = std::max(floor_r[c], 1e-3 * exact_r[i].v[c]), floor_m[c] = std::max(floor_m[c], 1e-3 * exact_m[i].v[c]);
   std::vector<double> errors[2][2];  // [rayleigh|mie][far|near horizon]
+  struct Worst {
+    double error, of_max;  // of_max: the exact value over its channel's largest
+    size_t query;
+    int quantity, channel;
+    bool near;
+  };
+  std::vector<Worst> worst;
   for (size_t i = 0; i < qs.size(); ++i) {
     const Key b = probe.base(qs[i], f[i]);
     double w[4];
@@ -233,10 +304,19 @@ int run(int argc, char** argv) {
     for (int c = 0; c < 3; ++c) {
       errors[0][near].push_back(std::abs(ray[c] - exact_r[i].v[c]) / std::max(exact_r[i].v[c], floor_r[c]));
       errors[1][near].push_back(std::abs(mie[c] - exact_m[i].v[c]) / std::max(exact_m[i].v[c], floor_m[c]));
+      worst.push_back({errors[0][near].back(), exact_r[i].v[c] / (1e3 * floor_r[c]), i, 0, c, near});
+      worst.push_back({errors[1][near].back(), exact_m[i].v[c] / (1e3 * floor_m[c]), i, 1, c, near});
     }
   }
-  std::printf("table %d x %d x %d x %d, Mie density offset %s, ground sun factor %s, %zu queries (sun up)\n", o.nr,
-              o.nmu, o.nmus, o.nnu, o.mie_density ? "on" : "off", o.ground_sun_factor ? "on" : "off", qs.size());
+  const char* mappings[] = {"cosine", "azimuth-cosine", "azimuth"};
+  char ground_rows[32] = "linear";
+  if (o.ground_root == 0) std::snprintf(ground_rows, sizeof ground_rows, "log");
+  if (o.ground_root > 1) std::snprintf(ground_rows, sizeof ground_rows, "root %g", o.ground_root);
+  std::printf(
+      "table %d x %d x %d x %d, Mie density offset %s, ground sun factor %s, ground rows %s, nu mapping %s, %zu "
+      "queries (sun up)\n",
+      o.nr, o.nmu, o.nmus, o.nnu, o.mie_density ? "on" : "off", o.ground_sun_factor ? "on" : "off",
+      ground_rows, mappings[int(o.nu_mapping)], qs.size());
   const char* names[2][2] = {{"Rayleigh, > 2 deg from horizon", "Rayleigh, < 2 deg"},
                              {"Mie, > 2 deg from horizon", "Mie, < 2 deg"}};
   for (int t = 0; t < 2; ++t)
@@ -250,6 +330,21 @@ int run(int argc, char** argv) {
       std::printf("  %-32s n=%-5zu max %.3e  p99 %.3e  mean %.3e\n", names[t][h], e.size(), e.back(), e[p99],
                   mean / double(e.size()));
     }
+  const size_t listed = std::min(worst.size(), size_t(o.worst));
+  std::partial_sort(worst.begin(), worst.begin() + std::ptrdiff_t(listed), worst.end(),
+                    [](const Worst& a, const Worst& b) { return a.error > b.error; });
+  if (listed > 0)
+    std::printf("largest errors (of max: the exact value over its channel's largest; angles in degrees):\n");
+  for (size_t k = 0; k < listed; ++k) {
+    const Worst& w = worst[k];
+    const Query& q = qs[w.query];
+    const double horizon = 180.0 - std::acos(std::sqrt(std::max(1 - std::pow(ref.bottom() / q.r, 2), 0.0))) * 180 / M_PI;
+    std::printf("  %-8s %s ch%d  error %.3e  of max %.1e  %s ray  altitude %7.3f km  view zenith %7.3f (horizon %7.3f)  "
+                "sun zenith %6.3f  nu %+.4f\n",
+                w.quantity ? "Mie" : "Rayleigh", w.near ? "< 2 deg" : "> 2 deg", w.channel, w.error, w.of_max,
+                q.ground ? "ground" : "sky", q.r - ref.bottom(), std::acos(std::clamp(q.mu, -1.0, 1.0)) * 180 / M_PI,
+                horizon, std::acos(std::clamp(q.mu_s, -1.0, 1.0)) * 180 / M_PI, q.nu);
+  }
   return 0;
 }
 
