@@ -24,6 +24,8 @@
 //                            allow) or azimuth (that azimuth, linearly); an
 //                            experiment
 //   --worst N                also list the N largest errors, with their query
+//   --queries N              draw N queries instead of the test's 1,500 (the
+//                            same generator: the first 1,500 are the test's)
 #include "engine/atmosphere/atmosphere_parameters.hpp"
 #include "tests/atmosphere/between_texel_queries.hpp"
 #include "tests/atmosphere/cpu_reference.hpp"
@@ -51,6 +53,7 @@ struct Options {
   double ground_root = 1;  // ground rows store v^(1 / ground_root); 0: log v
   NuMapping nu_mapping = NuMapping::Cosine;
   int worst = 0;
+  int queries = 1500;
 };
 
 // nu = mu mu_s + spread cos(azimuth): the nu range a (mu, mu_s) allows.
@@ -227,6 +230,9 @@ bool parse(int argc, char** argv, Options& o) {
       }
     } else if (a == "--worst" && i + 1 < argc) {
       o.worst = std::max(0, std::atoi(argv[++i]));
+    } else if (a == "--queries" && i + 1 < argc) {
+      o.queries = std::atoi(argv[++i]);
+      if (o.queries < 1) return false;
     } else {
       return false;
     }
@@ -240,16 +246,16 @@ int run(int argc, char** argv) {
     std::fprintf(stderr,
                  "usage: interpolation_probe [--size R,MU,MU_S,NU] [--no-mie-density] [--ground-sun-factor] "
                  "[--max-altitude KM] [--ground-encoding linear|log|root:K] [--nu-mapping cosine|azimuth-cosine|azimuth] "
-                 "[--worst N]\n");
+                 "[--worst N] [--queries N]\n");
     return 2;
   }
   const atmosphere::AtmosphereParameters p = atmosphere::earth();
   const ReferenceAtmosphere ref(p, atmosphere::resolved_mu_s_min(p, false));
   const Probe probe(ref, o);
 
-  // The single-scattering test's queries, sun up only.
+  // The single-scattering test's queries (or more from the same generator), sun up only.
   std::vector<Query> qs;
-  for (const Query& q : between_texel_queries(ref))
+  for (const Query& q : between_texel_queries(ref, o.queries))
     if (q.mu_s >= 0 && q.r - ref.bottom() <= o.max_altitude_km) qs.push_back(q);
   if (qs.empty()) {
     std::fprintf(stderr, "interpolation_probe: no query below --max-altitude\n");
