@@ -27,7 +27,12 @@ struct LutSettings {
   uint32_t density_directions = 16;
   /// Integration segments along each table ray: single scattering (log-linear rule,
   /// crowded towards the ray's lowest point) and multiple scattering (trapezoid).
-  uint32_t single_segments = 100;
+  /// 300 single: with 100, long ground rays of high viewers with a low sun (the
+  /// earth's shadow crosses their last, hazy km) read single Mie up to 3.2 % off
+  /// at texel centres; 200 read 1.1 %, 300 keeps every texel centre within the
+  /// issue's 1 % / 2 % with the sun up (single_scattering_test.cpp). It costs
+  /// ~3 s more precompute on lavapipe.
+  uint32_t single_segments = 300;
   uint32_t multiple_segments = 50;
   /// Scattering orders (1 = single scattering only). Ignored when adaptive.
   uint32_t orders = 4;

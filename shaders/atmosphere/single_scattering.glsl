@@ -10,8 +10,8 @@
 // the sun's transmittance changes by orders of magnitude within one segment, and
 // the former trapezoid rule on the transmittance product (convex in d) over 50
 // uniform segments read 5-50 % high there (issue 3; single_scattering_test.cpp).
-// LutSettings::single_segments segments (default 100), half uniform and half
-// crowded towards the ray's lowest point.
+// LutSettings::single_segments segments (default 300, see lut_settings.hpp), half
+// uniform and half crowded towards the ray's lowest point.
 layout(local_size_x = 8, local_size_y = 8, local_size_z = 1) in;
 #include "atmosphere/atmosphere_common.glsl"
 #include "atmosphere/ray_nodes.glsl"  // node spacing (0.25 uniform at 50 segments hurt twilight Rayleigh)

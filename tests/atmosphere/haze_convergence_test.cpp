@@ -1,12 +1,13 @@
 // Convergence of the integrations along table rays in haze: the village scenes'
 // 30 km visibility puts ~13 optical depths of Mie along a horizontal ray near
 // the ground, so the transmittance from the viewer falls by orders of magnitude
-// within a few segments. The default segment counts (100 single, 50 multiple) and
+// within a few segments. The default segment counts (300 single, 50 multiple) and
 // the fast preset's (50, 20) must give the sky luminance of a converged
 // integration (400, 200) within a few percent. With the multiple-scattering
 // trapezoid over uniform segments this was up to 30 % off at default counts
 // (docs/atmosphere-luts.md). Small tables: the property is along rays, not
-// between texels.
+// between texels. 100 single segments (the default until it went to 300 for the
+// default tables' texel centres) stays checked as the lower bound it was.
 #include "tests/atmosphere/atmosphere_test_support.hpp"
 
 namespace skyglass::test {
@@ -40,9 +41,12 @@ TEST_F(AtmosphereHazeConvergenceTest, SkyLuminanceMatchesAConvergedIntegrationIn
   struct Case {
     const char* name;
     uint32_t single, multiple;
-    double max_error;  // measured at these sizes: 1.8e-2 / 6.9e-2
+    double max_error;  // measured at these sizes: 1.8e-2 (100/50) / 6.9e-2 (fast)
   };
-  for (const Case& c : {Case{"default 100/50", 100, 50, 0.025}, Case{"fast 50/20", 50, 20, 0.09}}) {
+  const atmo::LutSettings defaults, fast = atmo::LutSettings::fast();
+  for (const Case& c : {Case{"default", defaults.single_segments, defaults.multiple_segments, 0.025},
+                        Case{"former default", 100, 50, 0.025},
+                        Case{"fast", fast.single_segments, fast.multiple_segments, 0.09}}) {
     atmo::LutSettings s = small_settings(3);
     s.single_segments = c.single;
     s.multiple_segments = c.multiple;
@@ -53,7 +57,8 @@ TEST_F(AtmosphereHazeConvergenceTest, SkyLuminanceMatchesAConvergedIntegrationIn
       errors.push_back(std::abs(l[i] - ref[i]) / ref[i]);
     }
     const ErrorStats e = ErrorStats::of(errors);
-    e.print(std::string("30 km haze, segments ") + c.name + " vs 400/200");
+    e.print(std::string("30 km haze, segments ") + c.name + " " + std::to_string(c.single) + "/" +
+            std::to_string(c.multiple) + " vs 400/200");
     EXPECT_LT(e.max, c.max_error) << c.name;
   }
 }

@@ -1,8 +1,9 @@
 // Single scattering tables (default size) vs the CPU integrator, at texel
 // centres (read back) and between texels (through the renderer's lookup).
 // Issue limits: 1 % away from the horizon, 2 % within 2 degrees of it (asserted so far:
-// the 99th percentile at texel centres, and between texels the 99th percentile of
-// Rayleigh plus looser bounds, see the end).
+// at texel centres the maxima with the sun up and the 99th percentile at twilight,
+// between texels the 99th percentiles but Mie's near the horizon, plus looser
+// bounds; see the end).
 #include "tests/atmosphere/atmosphere_test_support.hpp"
 #include "tests/atmosphere/between_texel_queries.hpp"
 #include "tests/atmosphere/cpu_reference.hpp"
@@ -131,14 +132,19 @@ TEST_F(AtmosphereSingleScatteringTest, MatchesReferenceAtTexelCentresAndBetween)
   const Summary b = compare(ref, between, [&](size_t i, double* r, double* m) {
     for (int c = 0; c < 3; ++c) r[c] = out.results[5 * i + 1][c], m[c] = out.results[5 * i + 2][c];
   }, "between texels");
-  // What holds today (issue 3 targets: 1 % / 2 % max everywhere; NOT met yet): texel
-  // centres, 99th percentile within the targets in every region, with the 1e-3 floor
-  // (radiance below 1e-3 of the channel's maximum counts as absolute error).
-  for (int t = 0; t < 2; ++t)
+  // What holds today (issue 3 targets: 1 % / 2 % max everywhere; NOT met yet), with
+  // the 1e-3 floor (radiance below 1e-3 of the channel's maximum counts as absolute
+  // error). Texel centres: the maxima with the sun up (measured 8.4e-3 / 9.9e-3 for
+  // Mie, 5.1e-3 / 8.3e-3 for Rayleigh; with the former 100 segments per ray Mie
+  // read 3.2e-2 / 2.1e-2, lut_settings.hpp), the 99th percentile at twilight too.
+  for (int t = 0; t < 2; ++t) {
+    EXPECT_LE(sc.s[t][0][0][1].max, 0.01) << "texel centres, far from horizon, sun up, type " << t;
+    EXPECT_LE(sc.s[t][1][0][1].max, 0.02) << "texel centres, near horizon, sun up, type " << t;
     for (int w = 0; w < 2; ++w) {
       EXPECT_LE(sc.s[t][0][w][1].p99, 0.01) << "texel centres, far from horizon, type " << t << " twilight " << w;
       EXPECT_LE(sc.s[t][1][w][1].p99, 0.02) << "texel centres, near horizon, type " << t << " twilight " << w;
     }
+  }
   // Between texels, sun up: what the logarithmic sky-ray tables and S / d
   // (lookups.glsl) bought. Before them (linear tables, only ground rays divided by
   // a length): Rayleigh far from the horizon p99 1.5e-2, Mie p99 6.7e-2 far from and
