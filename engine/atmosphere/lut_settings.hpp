@@ -30,8 +30,9 @@ struct LutSettings {
   /// 300 single: with 100, long ground rays of high viewers with a low sun (the
   /// earth's shadow crosses their last, hazy km) read single Mie up to 3.2 % off
   /// at texel centres; 200 read 1.1 %, 300 keeps every texel centre within the
-  /// issue's 1 % / 2 % with the sun up (single_scattering_test.cpp). It costs
-  /// ~3 s more precompute on lavapipe.
+  /// issue's 1 % / 2 % with the sun up (single_scattering_test.cpp). The step's
+  /// cost is linear in it: 2.7 s at 100, 7.7-9.3 s at 300 on lavapipe (2 cores,
+  /// 2026-12-14; docs/RESULTS.md).
   uint32_t single_segments = 300;
   uint32_t multiple_segments = 50;
   /// Scattering orders (1 = single scattering only). Ignored when adaptive.
