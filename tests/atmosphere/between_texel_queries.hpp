@@ -16,6 +16,11 @@ struct ScatteringQuery {
   bool ground;
 };
 
+/// The "near the horizon": the view direction within 2 degrees of it.
+inline bool near_horizon(const ReferenceAtmosphere& ref, const ScatteringQuery& q) {
+  return std::abs(std::acos(std::clamp(q.mu, -1.0, 1.0)) - std::acos(ref.horizon_mu(q.r))) < 2.0 * M_PI / 180.0;
+}
+
 /// `count` draws (seed 7): altitude quadratic towards the ground up to 60 km, a
 /// third of the view directions within 0.03 of the horizon's mu, the sun anywhere
 /// above mu_s_min, nu any geometrically possible value. Rounded to float, as the
@@ -27,8 +32,7 @@ inline std::vector<ScatteringQuery> between_texel_queries(const ReferenceAtmosph
   for (int i = 0; i < count; ++i) {
     ScatteringQuery q;
     q.r = ref.bottom() + 60.0 * std::pow(u(rng), 2.0);
-    const double mu_h = -std::sqrt(std::max(1 - (ref.bottom() / q.r) * (ref.bottom() / q.r), 0.0));
-    q.mu = i % 3 == 0 ? std::clamp(mu_h + 0.06 * (u(rng) - 0.5), -1.0, 1.0) : 2 * u(rng) - 1;
+    q.mu = i % 3 == 0 ? std::clamp(ref.horizon_mu(q.r) + 0.06 * (u(rng) - 0.5), -1.0, 1.0) : 2 * u(rng) - 1;
     q.mu_s = ref.mu_s_min() + (1 - ref.mu_s_min()) * u(rng);
     const double spread = std::sqrt((1 - q.mu * q.mu) * (1 - q.mu_s * q.mu_s));
     q.nu = q.mu * q.mu_s + spread * (2 * u(rng) - 1);

@@ -37,6 +37,9 @@ ReferenceAtmosphere::ReferenceAtmosphere(const atmosphere::AtmosphereParameters&
 bool ReferenceAtmosphere::hits_ground(double r, double mu) const {
   return mu < 0 && r * r * (mu * mu - 1) + bottom_ * bottom_ >= 0;
 }
+double ReferenceAtmosphere::horizon_mu(double r) const {
+  return -std::sqrt(std::max(1 - (bottom_ / r) * (bottom_ / r), 0.0));
+}
 double ReferenceAtmosphere::distance_to_top(double r, double mu) const {
   return std::max(-r * mu + std::sqrt(std::max(r * r * (mu * mu - 1) + top_ * top_, 0.0)), 0.0);
 }
@@ -87,8 +90,7 @@ Spectrum ReferenceAtmosphere::transmittance_to_sun(double r, double mu_s) const 
   const double vis = sun_visibility(r, mu_s);
   if (vis <= 0) return t;
   // Within the fade the sun is partly below the horizon: its light grazes the horizon.
-  const double mu_h = -std::sqrt(std::max(1 - (bottom_ / r) * (bottom_ / r), 0.0));
-  const Spectrum od = optical_depth_to_top(r, std::max(mu_s, mu_h), 16);
+  const Spectrum od = optical_depth_to_top(r, std::max(mu_s, horizon_mu(r)), 16);
   for (int c = 0; c < 3; ++c) t.v[c] = vis * std::exp(-od.v[c]);
   return t;
 }

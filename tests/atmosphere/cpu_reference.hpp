@@ -24,6 +24,8 @@ class ReferenceAtmosphere {
   double top() const { return top_; }
   double mu_s_min() const { return mu_s_min_; }
   bool hits_ground(double r, double mu) const;
+  /// Cosine of the view zenith angle of the horizon seen from radius r (<= 0).
+  double horizon_mu(double r) const;
   double distance_to_top(double r, double mu) const;
   double distance_to_bottom(double r, double mu) const;
 

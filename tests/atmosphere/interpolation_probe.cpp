@@ -66,8 +66,8 @@ double unit_from_nu(NuMapping m, double nu, double mu, double mu_s) {
   const double c = spread < 1e-12 ? 0.0 : std::clamp((nu - mu * mu_s) / spread, -1.0, 1.0);
   return m == NuMapping::AzimuthCosine ? (c + 1) / 2 : 1 - std::acos(c) / M_PI;
 }
+// (Cosine, the tables' own mapping, comes from TableGeometry::scattering_texel.)
 double nu_from_unit(NuMapping m, double x, double mu, double mu_s) {
-  if (m == NuMapping::Cosine) return std::clamp(2 * x - 1, mu * mu_s - nu_spread(mu, mu_s), mu * mu_s + nu_spread(mu, mu_s));
   const double c = m == NuMapping::AzimuthCosine ? 2 * x - 1 : std::cos(M_PI * (1 - x));
   return mu * mu_s + nu_spread(mu, mu_s) * c;
 }
@@ -112,7 +112,7 @@ class Probe {
     Query c;
     geo_.scattering_texel(uint32_t(k[3] * o_.nmus + k[2]), uint32_t(k[1]), uint32_t(k[0]), o_.nr, o_.nmu, o_.nmus,
                           o_.nnu, c.r, c.mu, c.mu_s, c.nu, c.ground);
-    c.nu = nu_from_unit(o_.nu_mapping, double(k[3]) / (o_.nnu - 1), c.mu, c.mu_s);
+    if (o_.nu_mapping != NuMapping::Cosine) c.nu = nu_from_unit(o_.nu_mapping, double(k[3]) / (o_.nnu - 1), c.mu, c.mu_s);
     return c;
   }
 
@@ -128,8 +128,7 @@ class Probe {
     }
     if (!o_.ground_sun_factor) return;
     // The sun's optical depth at the viewer, the sun held at the viewer's horizon below it.
-    const double mu_h = -std::sqrt(std::max(1 - (ref_.bottom() / q.r) * (ref_.bottom() / q.r), 0.0));
-    const Spectrum od = ref_.optical_depth_to_top(q.r, std::max(q.mu_s, mu_h), 64);
+    const Spectrum od = ref_.optical_depth_to_top(q.r, std::max(q.mu_s, ref_.horizon_mu(q.r)), 64);
     for (int c = 0; c < 3; ++c) out[c] = out[3 + c] = od.v[c];
   }
 
@@ -305,8 +304,7 @@ int run(int argc, char** argv) {
     }
     double ray[3], mie[3];
     probe.decode(qs[i], blended, ray, mie);
-    const double mu_h = -std::sqrt(std::max(1 - (ref.bottom() / qs[i].r) * (ref.bottom() / qs[i].r), 0.0));
-    const bool near = std::abs(std::acos(std::clamp(qs[i].mu, -1.0, 1.0)) - std::acos(mu_h)) < 2.0 * M_PI / 180.0;
+    const bool near = near_horizon(ref, qs[i]);
     for (int c = 0; c < 3; ++c) {
       errors[0][near].push_back(std::abs(ray[c] - exact_r[i].v[c]) / std::max(exact_r[i].v[c], floor_r[c]));
       errors[1][near].push_back(std::abs(mie[c] - exact_m[i].v[c]) / std::max(exact_m[i].v[c], floor_m[c]));
@@ -344,7 +342,7 @@ int run(int argc, char** argv) {
   for (size_t k = 0; k < listed; ++k) {
     const Worst& w = worst[k];
     const Query& q = qs[w.query];
-    const double horizon = 180.0 - std::acos(std::sqrt(std::max(1 - std::pow(ref.bottom() / q.r, 2), 0.0))) * 180 / M_PI;
+    const double horizon = std::acos(ref.horizon_mu(q.r)) * 180 / M_PI;
     std::printf("  %-8s %s ch%d  error %.3e  of max %.1e  %s ray  altitude %7.3f km  view zenith %7.3f (horizon %7.3f)  "
                 "sun zenith %6.3f  nu %+.4f\n",
                 w.quantity ? "Mie" : "Rayleigh", w.near ? "< 2 deg" : "> 2 deg", w.channel, w.error, w.of_max,

@@ -20,11 +20,6 @@ class AtmosphereSingleScatteringTest : public AtmosphereGpuTest {};
 
 using Sample = ScatteringQuery;
 
-bool near_horizon(const ReferenceAtmosphere& ref, const Sample& s) {
-  const double mu_h = -std::sqrt(std::max(1 - (ref.bottom() / s.r) * (ref.bottom() / s.r), 0.0));
-  return std::abs(std::acos(std::clamp(s.mu, -1.0, 1.0)) - std::acos(mu_h)) < 2.0 * 3.14159265358979 / 180.0;
-}
-
 // Relative error, with a floor so that texels in the earth's shadow (values ~0) do
 // not divide by zero: 1e-4 of the largest reference value of the channel.
 // [rayleigh|mie][far|near horizon][sun up|twilight][floor 1e-4|1e-3]

@@ -28,8 +28,7 @@ TEST_F(AtmosphereTransmittanceTest, MatchesReferenceOpticalDepth) {
   std::vector<std::pair<double, double>> points;
   for (double alt : {0.0, 0.001, 0.05, 0.3, 1.0, 2.5, 7.0, 15.0, 33.0, 59.999}) {
     const double r = ref.bottom() + alt;
-    const double mu_h = -std::sqrt(std::max(1 - (ref.bottom() / r) * (ref.bottom() / r), 0.0));
-    const double h_angle = std::acos(mu_h);
+    const double h_angle = std::acos(ref.horizon_mu(r));
     for (int i = 0; i <= 60; ++i) {
       const double above = std::pow(10.0, -4.0 + 4.3 * i / 60.0);  // 1e-4 .. 2 rad above the horizon
       const double mu = std::cos(std::max(h_angle - above, 0.0));
