@@ -64,4 +64,7 @@ skyglass_compile_shaders(skyglass_shaders
   transparency/inferred_material_atmosphere.frag
   transparency/inferred_gbuffer_atmosphere_fast.frag
   transparency/inferred_material_atmosphere_fast.frag
+  # Driver probe of the texture level of detail in helper lanes (tests/core/helper_lane_lod_test.cpp).
+  ${PROJECT_SOURCE_DIR}/tests/core/shaders/mip_level_probe.vert
+  ${PROJECT_SOURCE_DIR}/tests/core/shaders/mip_level_probe.frag
 )

@@ -24,11 +24,11 @@ layout(constant_id = 1) const bool k_alpha_test = true;
 #include "common/material.glsl"
 
 layout(location = 0) in vec3 in_normal;
-layout(location = 1) in vec2 in_uv;
-layout(location = 2) in vec2 in_uv1;
-layout(location = 3) in vec3 in_tangent;
-layout(location = 4) in vec3 in_bitangent;
-layout(location = 5) in vec4 in_color;
+layout(location = 1) in vec3 in_tangent;
+layout(location = 2) in vec3 in_bitangent;
+layout(location = 3) in vec4 in_color;
+layout(location = 5) in vec4 in_slot_uv[3];
+layout(location = 8) flat in uint in_textured;
 
 layout(location = 0) out vec4 out_albedo;    // RGBA8_SRGB: linear base colour, a = 1
 layout(location = 1) out vec4 out_normal;    // RGBA16F: world normal, a = 1 marks geometry
@@ -37,7 +37,7 @@ layout(location = 3) out vec4 out_emissive;  // RGBA32F: emitted radiance (linea
 
 void main() {
   MaterialData m = materials[draw.material.x];
-  MaterialInputs i = MaterialInputs(in_normal, in_uv, in_uv1, in_tangent, in_bitangent, in_color, gl_FrontFacing);
+  MaterialInputs i = MaterialInputs(in_normal, in_slot_uv, in_tangent, in_bitangent, in_color, gl_FrontFacing, in_textured);
   vec4 base = material_base_color(m, i);
   // alphaMode MASK. Compiled out of the OPAQUE variants, which keeps early depth testing on for them.
   if (k_alpha_test && m.params.w == 1.0 && base.a < m.params.z) discard;

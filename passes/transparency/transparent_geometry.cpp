@@ -21,7 +21,7 @@ constexpr VkShaderStageFlags k_fragment = VK_SHADER_STAGE_FRAGMENT_BIT;
 std::vector<core::DescriptorBinding> bindings(bool atmosphere, const std::vector<core::DescriptorBinding>& extra) {
   std::vector<core::DescriptorBinding> b{
       {0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_VERTEX_BIT | k_fragment},
-      {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, k_fragment}};
+      {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_VERTEX_BIT | k_fragment}};  // UV transforms in the vertex stage
   for (uint32_t slot = 0; slot < DrawItem::k_texture_slots; ++slot)
     b.push_back({GbufferPass::k_first_texture_binding + slot, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, k_fragment});
   b.push_back({7, atmosphere ? k_atmosphere_frame_block_descriptor : VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, k_fragment});

@@ -13,15 +13,18 @@
 #define MATERIAL_COMPILED_SLOTS 0x1Fu
 #endif
 
-// The interpolated vertex attributes a material reads.
+// The interpolated vertex attributes a material reads. Texture coordinates and
+// the texture mask come from the vertex stage (gbuffer.vert), never from the
+// material buffer: mip selection must see valid values in helper lanes
+// (common/material_uv.glsl).
 struct MaterialInputs {
   vec3 normal;
-  vec2 uv;
-  vec2 uv1;
+  vec4 slot_uv[3];  // material_slot_uvs(): the slot's UV set through its KHR_texture_transform
   vec3 tangent;
   vec3 bitangent;
   vec4 color;  // COLOR_0
   bool front_facing;
+  uint textured;  // bit per slot with a texture (MaterialData::flags.x, flat)
 };
 
 // A resolved surface point.
@@ -35,21 +38,22 @@ struct SurfacePoint {
   bool unlit;       // KHR_materials_unlit
 };
 
-bool material_has_texture(MaterialData m, int slot) {
-  return (MATERIAL_COMPILED_SLOTS & (1u << slot)) != 0u && (m.flags.x & (1u << slot)) != 0u;
+// The branch on this is uniform across every quad (a flat input), so implicit
+// derivatives inside it are defined.
+bool material_has_texture(MaterialInputs i, int slot) {
+  return (MATERIAL_COMPILED_SLOTS & (1u << slot)) != 0u && (i.textured & (1u << slot)) != 0u;
 }
 
-// The slot's UV set, through its KHR_texture_transform.
-vec2 material_slot_uv(MaterialData m, int slot, MaterialInputs i) {
-  vec3 uv = vec3((m.flags.z & (1u << slot)) != 0u ? i.uv1 : i.uv, 1.0);
-  return vec2(dot(m.uv_transform[2 * slot].xyz, uv), dot(m.uv_transform[2 * slot + 1].xyz, uv));
+vec2 material_slot_uv(int slot, MaterialInputs i) {
+  vec4 pair = i.slot_uv[slot / 2];
+  return (slot & 1) == 0 ? pair.xy : pair.zw;
 }
 
 // Base colour and coverage only (what alpha tests need before the rest).
 vec4 material_base_color(MaterialData m, MaterialInputs i) {
   vec4 base = m.base_color_factor * i.color;
-  if (material_has_texture(m, MATERIAL_SLOT_BASE_COLOR))
-    base *= texture(base_color_texture, material_slot_uv(m, MATERIAL_SLOT_BASE_COLOR, i));
+  if (material_has_texture(i, MATERIAL_SLOT_BASE_COLOR))
+    base *= texture(base_color_texture, material_slot_uv(MATERIAL_SLOT_BASE_COLOR, i));
   return base;
 }
 
@@ -66,8 +70,8 @@ SurfacePoint evaluate_material(MaterialData m, MaterialInputs i, vec4 base) {
     t = -t;
     b = -b;
   }
-  if (material_has_texture(m, MATERIAL_SLOT_NORMAL) && dot(t, t) > 1e-12 && dot(b, b) > 1e-12) {
-    vec3 tn = texture(normal_texture, material_slot_uv(m, MATERIAL_SLOT_NORMAL, i)).xyz * 2.0 - 1.0;
+  if (material_has_texture(i, MATERIAL_SLOT_NORMAL) && dot(t, t) > 1e-12 && dot(b, b) > 1e-12) {
+    vec3 tn = texture(normal_texture, material_slot_uv(MATERIAL_SLOT_NORMAL, i)).xyz * 2.0 - 1.0;
     tn.xy *= m.params2.x;  // normalTexture.scale
     vec3 mapped = mat3(normalize(t), normalize(b), n) * tn;
     if (dot(mapped, mapped) > 1e-12) n = normalize(mapped);
@@ -76,20 +80,20 @@ SurfacePoint evaluate_material(MaterialData m, MaterialInputs i, vec4 base) {
 
   s.metallic = m.params.x;
   s.roughness = m.params.y;
-  if (material_has_texture(m, MATERIAL_SLOT_METALLIC_ROUGHNESS)) {
-    vec4 mr = texture(metallic_roughness_texture, material_slot_uv(m, MATERIAL_SLOT_METALLIC_ROUGHNESS, i));
+  if (material_has_texture(i, MATERIAL_SLOT_METALLIC_ROUGHNESS)) {
+    vec4 mr = texture(metallic_roughness_texture, material_slot_uv(MATERIAL_SLOT_METALLIC_ROUGHNESS, i));
     s.roughness *= mr.g;
     s.metallic *= mr.b;
   }
   s.metallic = clamp(s.metallic, 0.0, 1.0);
   s.roughness = clamp(s.roughness, 0.0, 1.0);
   s.occlusion = 1.0;
-  if (material_has_texture(m, MATERIAL_SLOT_OCCLUSION))
-    s.occlusion = 1.0 + m.params2.y * (texture(occlusion_texture, material_slot_uv(m, MATERIAL_SLOT_OCCLUSION, i)).r - 1.0);
+  if (material_has_texture(i, MATERIAL_SLOT_OCCLUSION))
+    s.occlusion = 1.0 + m.params2.y * (texture(occlusion_texture, material_slot_uv(MATERIAL_SLOT_OCCLUSION, i)).r - 1.0);
   s.occlusion = clamp(s.occlusion, 0.0, 1.0);
   s.emissive = m.emissive_factor.rgb;
-  if (material_has_texture(m, MATERIAL_SLOT_EMISSIVE))
-    s.emissive *= texture(emissive_texture, material_slot_uv(m, MATERIAL_SLOT_EMISSIVE, i)).rgb;
+  if (material_has_texture(i, MATERIAL_SLOT_EMISSIVE))
+    s.emissive *= texture(emissive_texture, material_slot_uv(MATERIAL_SLOT_EMISSIVE, i)).rgb;
   s.unlit = m.flags.w != 0u;
   // KHR_materials_unlit: the base colour (x COLOR_0) is the radiance; lighting skips it.
   if (s.unlit) s.emissive = base.rgb;

@@ -55,12 +55,12 @@ layout(set = 0, binding = 7) uniform Lighting { PlainLightingUniforms lighting; 
 #include "transparency/surface_radiance.glsl"
 
 layout(location = 0) in vec3 in_normal;
-layout(location = 1) in vec2 in_uv;
-layout(location = 2) in vec2 in_uv1;
-layout(location = 3) in vec3 in_tangent;
-layout(location = 4) in vec3 in_bitangent;
-layout(location = 5) in vec4 in_color;
-layout(location = 6) in vec3 in_world;
+layout(location = 1) in vec3 in_tangent;
+layout(location = 2) in vec3 in_bitangent;
+layout(location = 3) in vec4 in_color;
+layout(location = 4) in vec3 in_world;
+layout(location = 5) in vec4 in_slot_uv[3];
+layout(location = 8) flat in uint in_textured;
 
 // Coverage of a transparent fragment: what every technique needs before (or
 // instead of) lighting it.
@@ -76,7 +76,7 @@ struct TransparentCoverage {
 TransparentCoverage transparent_coverage() {
   TransparentCoverage c;
   c.m = materials[draw.material.x];
-  c.i = MaterialInputs(in_normal, in_uv, in_uv1, in_tangent, in_bitangent, in_color, gl_FrontFacing);
+  c.i = MaterialInputs(in_normal, in_slot_uv, in_tangent, in_bitangent, in_color, gl_FrontFacing, in_textured);
   c.base = material_base_color(c.m, c.i);
   c.alpha = clamp(c.base.a, 0.0, 1.0);
   c.distance_m = length(camera.position.xyz - in_world);

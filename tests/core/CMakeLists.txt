@@ -11,6 +11,7 @@ add_executable(core_tests
   context_test.cpp
   errors_test.cpp
   formats_test.cpp
+  helper_lane_lod_test.cpp
   image_test.cpp
   memory_test.cpp
   object_counts_test.cpp
