@@ -156,7 +156,7 @@ struct Engine::Impl {
     std::lock_guard lock(render_mutex);
     guarded(ErrorCode::Device, "cannot upload " + path.string() + ": ", [&] {
       try {
-        renderer->load_scene(file->scene);
+        renderer->load_scene(file->scene, {.max_anisotropy = options.texture_anisotropy});
       } catch (...) {
         scene_file.reset();  // the renderer dropped the old scene before the upload failed
         throw;

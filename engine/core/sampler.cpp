@@ -18,7 +18,7 @@ void Sampler::destroy() noexcept {
 
 Sampler::Sampler(Context& ctx, VkFilter mag, VkFilter min, VkSamplerMipmapMode mipmap,
                  VkSamplerAddressMode u, VkSamplerAddressMode v, VkSamplerAddressMode w,
-                 float max_lod, bool anisotropy)
+                 float max_lod, float max_anisotropy)
     : device_(ctx.device()) {
   VkSamplerCreateInfo info{};
   info.sType = VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO;
@@ -31,12 +31,19 @@ Sampler::Sampler(Context& ctx, VkFilter mag, VkFilter min, VkSamplerMipmapMode m
   info.minLod = 0.0f;
   info.maxLod = max_lod;
   info.borderColor = VK_BORDER_COLOR_FLOAT_TRANSPARENT_BLACK;
-  if (anisotropy && ctx.features().sampler_anisotropy) {
+  const float anisotropy = effective_anisotropy(ctx, max_anisotropy);
+  if (anisotropy > 1.0f) {
     info.anisotropyEnable = VK_TRUE;
-    info.maxAnisotropy = std::min(16.0f, ctx.limits().maxSamplerAnisotropy);
+    info.maxAnisotropy = anisotropy;
   }
+  max_anisotropy_ = anisotropy;
   vk_check(vkCreateSampler(device_, &info, nullptr, &sampler_), "vkCreateSampler");
   count_created(ObjectKind::Sampler);
+}
+
+float effective_anisotropy(const Context& ctx, float requested) {
+  if (!ctx.features().sampler_anisotropy || !(requested > 1.0f)) return 1.0f;  // NaN too
+  return std::min({requested, 16.0f, ctx.limits().maxSamplerAnisotropy});
 }
 
 Sampler::~Sampler() {
@@ -44,13 +51,16 @@ Sampler::~Sampler() {
 }
 
 Sampler::Sampler(Sampler&& other) noexcept
-    : device_(other.device_), sampler_(std::exchange(other.sampler_, VK_NULL_HANDLE)) {}
+    : device_(other.device_),
+      sampler_(std::exchange(other.sampler_, VK_NULL_HANDLE)),
+      max_anisotropy_(other.max_anisotropy_) {}
 
 Sampler& Sampler::operator=(Sampler&& other) noexcept {
   if (this != &other) {
     destroy();
     device_ = other.device_;
     sampler_ = std::exchange(other.sampler_, VK_NULL_HANDLE);
+    max_anisotropy_ = other.max_anisotropy_;
   }
   return *this;
 }

@@ -67,7 +67,7 @@ gpu::MaterialData material_data(const scene::Material& m) {
 
 }  // namespace
 
-GpuScene::GpuScene(core::Context& ctx, const scene::Scene& scene) : ctx_(ctx) {
+GpuScene::GpuScene(core::Context& ctx, const scene::Scene& scene, const TextureFiltering& filtering) : ctx_(ctx) {
   if (scene.vertices.empty() || scene.indices.empty())
     throw std::runtime_error("scene '" + scene.source + "' has no geometry to draw");
   vertices_ = make_buffer(ctx, bytes_of(scene.vertices), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, "scene.vertices");
@@ -85,14 +85,20 @@ GpuScene::GpuScene(core::Context& ctx, const scene::Scene& scene) : ctx_(ctx) {
   white_ = make_texture(white, 1, 1, VK_FORMAT_R8G8B8A8_UNORM, "texture.white");
   flat_normal_ = make_texture(flat_normal, 1, 1, VK_FORMAT_R8G8B8A8_UNORM, "texture.flat_normal");
 
-  for (const scene::SamplerDesc& sd : scene.samplers)
+  // Trilinear wherever the file allows mipmaps, anisotropic on top of it. A
+  // sampler the file made NEAREST or mip-less stays exactly as the file says.
+  for (const scene::SamplerDesc& sd : scene.samplers) {
+    const bool trilinear = sd.min == scene::Filter::Linear && sd.mipmaps && sd.mip == scene::Filter::Linear;
     samplers_.push_back(std::make_unique<core::Sampler>(
         ctx, to_vk(sd.mag), to_vk(sd.min),
         sd.mip == scene::Filter::Nearest ? VK_SAMPLER_MIPMAP_MODE_NEAREST : VK_SAMPLER_MIPMAP_MODE_LINEAR,
-        to_vk(sd.wrap_u), to_vk(sd.wrap_v), VK_SAMPLER_ADDRESS_MODE_REPEAT, sd.mipmaps ? VK_LOD_CLAMP_NONE : 0.0f));
-  samplers_.push_back(std::make_unique<core::Sampler>(ctx, VK_FILTER_LINEAR, VK_FILTER_LINEAR,
-                                                      VK_SAMPLER_MIPMAP_MODE_LINEAR, VK_SAMPLER_ADDRESS_MODE_REPEAT,
-                                                      VK_SAMPLER_ADDRESS_MODE_REPEAT, VK_SAMPLER_ADDRESS_MODE_REPEAT));
+        to_vk(sd.wrap_u), to_vk(sd.wrap_v), VK_SAMPLER_ADDRESS_MODE_REPEAT, sd.mipmaps ? VK_LOD_CLAMP_NONE : 0.0f,
+        trilinear ? filtering.max_anisotropy : 1.0f));
+  }
+  samplers_.push_back(std::make_unique<core::Sampler>(
+      ctx, VK_FILTER_LINEAR, VK_FILTER_LINEAR, VK_SAMPLER_MIPMAP_MODE_LINEAR, VK_SAMPLER_ADDRESS_MODE_REPEAT,
+      VK_SAMPLER_ADDRESS_MODE_REPEAT, VK_SAMPLER_ADDRESS_MODE_REPEAT, VK_LOD_CLAMP_NONE, filtering.max_anisotropy));
+  max_anisotropy_ = samplers_.back()->max_anisotropy();
 
   for (const scene::Draw& draw : scene.draws) {
     const scene::Primitive& p = scene.primitives.at(draw.primitive);

@@ -18,9 +18,18 @@
 
 namespace skyglass::renderer {
 
+/// How material textures are filtered (trilinear with full mip chains always).
+struct TextureFiltering {
+  /// Anisotropic filtering: up to this many samples along a footprint's long
+  /// axis, for samplers the file leaves trilinear; 1 = off. Clamped to the
+  /// device's limit and to 16; off where the device lacks samplerAnisotropy.
+  float max_anisotropy = 16.0f;
+  friend bool operator==(const TextureFiltering&, const TextureFiltering&) = default;
+};
+
 class GpuScene {
  public:
-  GpuScene(core::Context& ctx, const scene::Scene& scene);
+  GpuScene(core::Context& ctx, const scene::Scene& scene, const TextureFiltering& filtering = {});
 
   const core::Buffer& vertices() const { return vertices_; }
   const core::Buffer& indices() const { return indices_; }
@@ -30,6 +39,8 @@ class GpuScene {
   /// BLEND draws (including transmission materials), for a transparency pass.
   const passes::DrawList& blend_draws() const { return blend_; }
   uint64_t bytes() const { return bytes_; }
+  /// The anisotropy trilinear material samplers got on this device (1 = off).
+  float max_anisotropy() const { return max_anisotropy_; }
 
  private:
   core::Image make_texture(const uint8_t* rgba8, uint32_t width, uint32_t height, VkFormat format,
@@ -46,6 +57,7 @@ class GpuScene {
   passes::DrawList opaque_;
   passes::DrawList blend_;
   uint64_t bytes_ = 0;
+  float max_anisotropy_ = 1.0f;
 };
 
 }  // namespace skyglass::renderer

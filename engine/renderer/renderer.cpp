@@ -71,11 +71,15 @@ glm::vec3 Renderer::channel_scale(const FrameSettings& s) const {
   return glm::vec3(float(sun_luminance / e[0]), float(sun_luminance / e[1]), float(sun_luminance / e[2]));
 }
 
-void Renderer::load_scene(const scene::Scene& scene) {
+void Renderer::load_scene(const scene::Scene& scene, const TextureFiltering& filtering) {
   gbuffer_draws_.items.clear();  // holds the old scene's image views
   scene_.reset();  // free the old scene's memory before uploading the new one
-  scene_ = std::make_unique<GpuScene>(ctx_, scene);
+  scene_ = std::make_unique<GpuScene>(ctx_, scene, filtering);
   scene_bounds_ = scene.bounds;
+}
+
+float Renderer::texture_anisotropy() const {
+  return scene_ ? scene_->max_anisotropy() : 0.0f;
 }
 
 bool Renderer::prepare_fast_sky(const scene::ViewSetup& view, const FrameSettings& s,

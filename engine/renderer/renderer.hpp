@@ -139,8 +139,11 @@ class Renderer {
  public:
   explicit Renderer(core::Context& ctx);
 
-  /// Uploads a scene; replaces the previous one.
-  void load_scene(const scene::Scene& scene);
+  /// Uploads a scene; replaces the previous one. `filtering` sets how its
+  /// material textures are sampled.
+  void load_scene(const scene::Scene& scene, const TextureFiltering& filtering = {});
+  /// The loaded scene's material-texture anisotropy on this device (1 = off; 0 before a scene).
+  float texture_anisotropy() const;
   /// Renders one frame from `view` and waits for it.
   Frame render(const scene::ViewSetup& view, const FrameSettings& settings);
   /// The transparency technique of the last frame with BLEND draws (null before one).

@@ -295,3 +295,29 @@ TEST_F(ImageTest, ViewTypesFollowDepthAndLayers) {
       as_vector<float>(read_image(ctx(), depth, VK_IMAGE_LAYOUT_DEPTH_STENCIL_READ_ONLY_OPTIMAL)),
       z);
 }
+
+TEST_F(ImageTest, GeneratedMipsOfSrgbImagesAverageInLinearLight) {
+  // A texel checker of black and white: the mean in linear light is 0.5, which
+  // is sRGB 188; averaging the encoded bytes would give 128 (too dark, the
+  // classic gamma-space mip error that darkens fine detail at a distance).
+  constexpr uint32_t size = 8;
+  Image image(ctx(), {.width = size,
+                      .height = size,
+                      .mip_levels = full_mip_count(size, size),
+                      .format = VK_FORMAT_R8G8B8A8_SRGB,
+                      .usage = k_rw,
+                      .name = "srgb_checker"});
+  std::vector<uint8_t> level0(size * size * 4);
+  for (uint32_t y = 0; y < size; ++y)
+    for (uint32_t x = 0; x < size; ++x)
+      for (uint32_t c = 0; c < 4; ++c) level0[(y * size + x) * 4 + c] = c == 3 || (x + y) % 2 ? 255 : 0;
+  upload_image(ctx(), image, bytes_of(level0), k_read, true);
+  for (uint32_t mip = 1; mip < image.mip_levels(); ++mip) {
+    const auto got = read_image(ctx(), image, k_read, mip);
+    for (size_t i = 0; i < got.size(); i += 4)
+      for (size_t c = 0; c < 3; ++c) {
+        const int v = std::to_integer<int>(got[i + c]);
+        ASSERT_NEAR(v, 188, 2) << "mip " << mip << " byte " << i + c;
+      }
+  }
+}

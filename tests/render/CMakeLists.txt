@@ -12,7 +12,7 @@ gtest_discover_tests(render_tests TEST_PREFIX "render." DISCOVERY_TIMEOUT 60
 # glTF sample models with a pass/fail look, and a sweep of the shared pool.
 add_executable(model_render_tests model_render.cpp gltf_pass_fail_test.cpp gltf_orientation_test.cpp
   gbuffer_variants_test.cpp
-  shared_models_render_test.cpp)
+  shared_models_render_test.cpp texture_fidelity_test.cpp)
 skyglass_warnings(model_render_tests)
 target_link_libraries(model_render_tests PRIVATE skyglass_renderer skyglass_io skyglass_test_support GTest::gtest_main)
 target_include_directories(model_render_tests PRIVATE ${PROJECT_SOURCE_DIR})

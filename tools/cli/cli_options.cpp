@@ -70,6 +70,7 @@ std::string usage() {
          "  skyglass render --scene PATH.gltf|.glb|.json [--view NAME] --width W --height H --out FILE.exr [--png FILE.png]\n"
          "                  [--camera N] [--exposure EV100|auto] [--timings [--frames N] [--camera-step DX,DY,DZ]]\n"
          "                  [--atmosphere on|off] [--frustum-culling on|off] [--gbuffer-variants on|off]\n"
+         "                  [--anisotropy N (1..16, 1 = off; default the device maximum up to 16)]\n"
          "                  [--sun-elevation DEG --sun-azimuth DEG |\n"
          "                   --time ISO8601 --lat DEG --lon DEG] [--visibility-km X] [--altitude-offset M]\n"
          "                  [--eye X,Y,Z --look-at X,Y,Z [--fov DEG]] [--orders N] [--lut-fp32] [--wavelengths N]\n"
@@ -132,6 +133,7 @@ Options parse_options(const std::vector<std::string>& args) {
       if (v != "on" && v != "off") throw UsageError("--gbuffer-variants expects on or off, got '" + v + "'");
       o.gbuffer_variants = v == "on";
     }
+    else if (flag == "--anisotropy") o.anisotropy = float(parse_uint(flag, value(), 1, 16));
     else if (flag == "--sun-elevation") o.sun_elevation_deg = float(parse_number(flag, value(), -90.0, 90.0));
     else if (flag == "--sun-azimuth") o.sun_azimuth_deg = float(parse_number(flag, value(), -360.0, 360.0));
     else if (flag == "--time") o.time_iso = value();

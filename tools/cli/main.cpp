@@ -191,7 +191,7 @@ int run(const cli::Options& o) {
   if (o.command == "stats") return print_stats(file, o);
   core::Context ctx(core::ContextOptions::from_environment());
   renderer::Renderer r(ctx);
-  r.load_scene(s);
+  r.load_scene(s, {.max_anisotropy = o.anisotropy});
   renderer::FrameSettings settings = frame_settings(o);
   apply_scene_file(file, o, settings);
 

@@ -69,6 +69,9 @@ struct SKYGLASS_API EngineOptions {
   /// How BLEND materials are drawn. Scenes without any pay nothing for it.
   Transparency transparency = Transparency::LinkedList;
   AtmosphereOptions atmosphere;
+  /// Anisotropic filtering of material textures: up to this many samples along a
+  /// footprint's long axis, 1 = off; clamped to the device's maximum (and 16).
+  float texture_anisotropy = 16.0f;
   /// The Khronos validation layer with synchronization validation (slow; needs
   /// the vulkan-validationlayers package).
   bool validation = false;

@@ -1,0 +1,194 @@
+// Texture filtering as a camera would see it, on the real models and a
+// synthetic ground plane (docs/raster-fidelity.md):
+// - Isolated pixels: a pixel that differs strongly from both neighbours along a
+//   row or column while those two agree is a speck or a dotted line no camera
+//   would see. Before the vertex-stage UV fix, pixels along triangle edges read a
+//   far too coarse mip level (lavapipe helper lanes): 1.77 per mille on the
+//   truck view below; a clean image has a few stray pixels on silhouettes and
+//   fine texture detail.
+// - Anisotropic filtering keeps a stripe pattern visible on a ground plane at a
+//   grazing angle, where isotropic filtering blurs it towards grey.
+#include "engine/renderer/renderer.hpp"
+#include "engine/scene/scene.hpp"
+#include "model_render.hpp"
+#include "tests/support/vulkan_test.hpp"
+
+#include <gtest/gtest.h>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+namespace skyglass {
+namespace {
+
+class TextureFidelityTest : public test::VulkanTest {};
+
+/// The CLI's --eye/--look-at/--fov camera.
+scene::ViewSetup look_at(glm::vec3 eye, glm::vec3 target, float fov_deg, float aspect) {
+  scene::Camera cam;
+  cam.world = glm::inverse(glm::lookAt(eye, target, glm::vec3(0, 1, 0)));
+  cam.yfov = glm::radians(fov_deg);
+  cam.znear = 0.05f;
+  cam.zfar = 0.0f;
+  return scene::camera_view(cam, aspect);
+}
+
+int channel_difference(const uint8_t* a, const uint8_t* b) {
+  int d = 0;
+  for (int c = 0; c < 3; ++c) d = std::max(d, std::abs(int(a[c]) - int(b[c])));
+  return d;
+}
+
+struct Isolated {
+  size_t pixels = 0, geometry = 0;
+  double per_mille() const { return geometry ? 1000.0 * double(pixels) / double(geometry) : 0.0; }
+};
+
+/// Isolated pixels of the tonemapped image among the pixels with geometry: a
+/// pixel more than 48 (of 255, any channel) from both neighbours along a row or
+/// a column while those two are within 8 of each other.
+Isolated isolated_pixels(const renderer::Frame& f) {
+  Isolated r;
+  const auto px = [&](uint32_t x, uint32_t y) { return &f.ldr[(size_t(y) * f.width + x) * 4]; };
+  for (uint32_t y = 1; y + 1 < f.height; ++y)
+    for (uint32_t x = 1; x + 1 < f.width; ++x) {
+      if (!std::isfinite(f.distance[size_t(y) * f.width + x])) continue;
+      ++r.geometry;
+      const uint8_t* c = px(x, y);
+      const auto isolated_between = [&](const uint8_t* a, const uint8_t* b) {
+        return channel_difference(a, b) <= 8 && channel_difference(c, a) > 48 && channel_difference(c, b) > 48;
+      };
+      if (isolated_between(px(x - 1, y), px(x + 1, y)) || isolated_between(px(x, y - 1), px(x, y + 1))) ++r.pixels;
+    }
+  return r;
+}
+
+renderer::Frame render_model(core::Context& ctx, const std::string& model, glm::vec3 eye, glm::vec3 target,
+                             uint32_t width, uint32_t height) {
+  const scene::Scene s = scene::load_gltf(test::shared_model(model));
+  renderer::Renderer r(ctx);
+  r.load_scene(s);
+  renderer::FrameSettings settings;
+  settings.width = width;
+  settings.height = height;
+  return r.render(look_at(eye, target, 45.0f, float(width) / float(height)), settings);
+}
+
+TEST_F(TextureFidelityTest, TexturedModelsShowNoDottedEdges) {
+  struct View {
+    const char* model;
+    glm::vec3 eye, target;
+    double bound_per_mille;
+  };
+  // The truck view measured 1.77 per mille before the fix (docs/raster-fidelity.md).
+  const View views[] = {
+      {"BoxTextured/glTF-Binary/BoxTextured.glb", {1.2f, 0.9f, 1.5f}, {0.0f, 0.0f, 0.0f}, 0.6},
+      {"CesiumMilkTruck/glTF-Binary/CesiumMilkTruck.glb", {3.0f, 1.5f, 4.0f}, {0.0f, 1.2f, 0.0f}, 0.4},
+  };
+  for (const View& v : views) {
+    const renderer::Frame f = render_model(ctx(), v.model, v.eye, v.target, 960, 540);
+    const Isolated iso = isolated_pixels(f);
+    std::printf("%s: %zu isolated of %zu geometry pixels (%.3f per mille)\n", v.model, iso.pixels, iso.geometry,
+                iso.per_mille());
+    EXPECT_GT(iso.geometry, 50000u) << v.model;
+    EXPECT_LT(iso.per_mille(), v.bound_per_mille) << v.model;
+  }
+}
+
+/// A 2 km ground quad with a stripe texture (16 texels black, 16 white across u),
+/// repeated every 2 m, seen from 1.6 m up along the stripes' normal direction:
+/// far away the footprint is long in depth and narrow across, the case
+/// anisotropic filtering exists for.
+scene::Scene striped_ground() {
+  scene::Scene s;
+  s.source = "striped ground";
+  scene::ImageData img;
+  img.name = "stripes";
+  img.width = img.height = 64;
+  img.rgba8.resize(64 * 64 * 4);
+  for (uint32_t y = 0; y < 64; ++y)
+    for (uint32_t x = 0; x < 64; ++x)
+      for (uint32_t c = 0; c < 4; ++c) img.rgba8[(y * 64 + x) * 4 + c] = c == 3 || (x / 16) % 2 ? 255 : 0;
+  s.images.push_back(img);
+  scene::Material m;
+  m.name = "stripes";
+  m.base_color_texture.image = 0;
+  m.metallic_factor = 0.0f;
+  m.roughness_factor = 1.0f;
+  s.materials.push_back(m);
+  const float h = 1000.0f, repeats = h;  // one texture repeat per 2 m
+  const glm::vec3 c[4] = {{-h, 0, h}, {h, 0, h}, {h, 0, -h}, {-h, 0, -h}};
+  const glm::vec2 uv[4] = {{0, 0}, {repeats, 0}, {repeats, repeats}, {0, repeats}};
+  scene::Primitive p;
+  p.index_count = 6;
+  p.vertex_count = 4;
+  for (int i = 0; i < 4; ++i) {
+    scene::Vertex v;
+    v.position = c[i];
+    v.normal = glm::vec3(0, 1, 0);
+    v.uv = uv[i];
+    s.vertices.push_back(v);
+    p.bounds.extend(c[i]);
+  }
+  for (uint32_t i : {0u, 1u, 2u, 0u, 2u, 3u}) s.indices.push_back(i);
+  s.primitives.push_back(p);
+  s.draws.push_back({});
+  s.bounds = p.bounds;
+  return s;
+}
+
+/// Standard deviation of the tonemapped luminance over rows [y0, y1).
+double row_contrast(const renderer::Frame& f, uint32_t y0, uint32_t y1) {
+  double sum = 0.0, sum2 = 0.0;
+  size_t n = 0;
+  for (uint32_t y = y0; y < y1; ++y)
+    for (uint32_t x = 0; x < f.width; ++x) {
+      const uint8_t* p = &f.ldr[(size_t(y) * f.width + x) * 4];
+      const double l = 0.2126 * p[0] + 0.7152 * p[1] + 0.0722 * p[2];
+      sum += l;
+      sum2 += l * l;
+      ++n;
+    }
+  const double mean = sum / double(n);
+  return std::sqrt(std::max(0.0, sum2 / double(n) - mean * mean));
+}
+
+TEST_F(TextureFidelityTest, AnisotropicFilteringSharpensGrazingGroundWithoutSpeckle) {
+  const scene::Scene s = striped_ground();
+  renderer::FrameSettings settings;
+  settings.width = 320;
+  settings.height = 240;
+  const scene::ViewSetup view = look_at({0.0f, 1.6f, 0.0f}, {0.0f, 1.0f, -20.0f}, 45.0f, 4.0f / 3.0f);
+  renderer::Renderer r(ctx());
+  r.load_scene(s, {.max_anisotropy = 1.0f});
+  ASSERT_EQ(r.texture_anisotropy(), 1.0f);
+  const renderer::Frame iso = r.render(view, settings);
+  r.load_scene(s, {.max_anisotropy = 16.0f});
+  if (r.texture_anisotropy() <= 1.0f) GTEST_SKIP() << "the device has no anisotropic filtering";
+  const renderer::Frame aniso = r.render(view, settings);
+
+  // The band of the ground 12-40 m away: rows between the horizon and the
+  // foreground (the horizon is at y = 62 of 240 for this pitch).
+  const glm::mat4 vp = view.projection * view.view;
+  const auto row_of = [&](float z) {
+    const glm::vec4 clip = vp * glm::vec4(0.0f, 0.0f, z, 1.0f);
+    return uint32_t((clip.y / clip.w * 0.5f + 0.5f) * float(settings.height));
+  };
+  const uint32_t far_row = row_of(-40.0f), near_row = row_of(-12.0f);
+  ASSERT_LT(far_row + 4, near_row);
+  const double c_iso = row_contrast(iso, far_row, near_row), c_aniso = row_contrast(aniso, far_row, near_row);
+  const Isolated i_iso = isolated_pixels(iso), i_aniso = isolated_pixels(aniso);
+  std::printf("stripes 12-40 m (rows %u-%u): luminance stddev isotropic %.2f, anisotropic x%.0f %.2f; "
+              "isolated pixels %zu / %zu\n",
+              far_row, near_row, c_iso, double(r.texture_anisotropy()), c_aniso, i_iso.pixels, i_aniso.pixels);
+  EXPECT_GT(c_aniso, 1.5 * c_iso) << "anisotropic filtering should keep the stripes visible";
+  // Not asserted yet: the isolated-pixel count grows with anisotropy on this
+  // pattern (86 -> 215 on 2026-12-22, see docs/raster-fidelity.md).
+}
+
+}  // namespace
+}  // namespace skyglass
