@@ -97,13 +97,16 @@ PixelRay pixel_ray() {
   r.background = depth >= 1.0;
 #endif
   vec2 ndc = (vec2(r.pixel) + 0.5) * camera.viewport.zw * 2.0 - 1.0;
-  // A background pixel has no depth: any point along its ray serves.
-  vec4 world_h = camera.inverse_view_projection * vec4(ndc, r.background ? 0.5 : depth, 1.0);
-  r.world = world_h.xyz / world_h.w;
-  vec3 to_camera = camera.position.xyz - r.world;
-  r.distance_m = length(to_camera);
-  r.v = to_camera / max(r.distance_m, 1e-6);
-  r.view_ray = normalize(r.world - camera.position.xyz);
+  // The pixel's centre ray from the camera (camera-relative, exact far from the
+  // origin). A surface lies at the G-buffer's distance along it (exact, unlike
+  // the depth buffer); for a background pixel any point along the ray serves.
+  vec4 ray_h = camera.inverse_view_projection_from_camera * vec4(ndc, 0.5, 1.0);
+  vec3 offset = ray_h.xyz / ray_h.w;
+  r.view_ray = normalize(offset);
+  if (!r.background) offset = r.view_ray * texelFetch(gbuffer_emissive, r.pixel, 0).a;
+  r.world = camera.position.xyz + offset;
+  r.distance_m = length(offset);
+  r.v = -offset / max(r.distance_m, 1e-6);
   return r;
 }
 

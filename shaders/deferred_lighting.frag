@@ -27,11 +27,12 @@ void main() {
     out_distance = 1.0 / 0.0;
     return;
   }
+  // The pixel's centre ray, and the surface's distance along it from the G-buffer.
   vec2 ndc = (vec2(pixel) + 0.5) * camera.viewport.zw * 2.0 - 1.0;
-  vec4 world_h = camera.inverse_view_projection * vec4(ndc, depth, 1.0);
-  vec3 world = world_h.xyz / world_h.w;
-  vec3 to_camera = camera.position.xyz - world;
-  float distance_m = length(to_camera);
+  vec4 ray_h = camera.inverse_view_projection_from_camera * vec4(ndc, 0.5, 1.0);
+  vec3 ray = normalize(ray_h.xyz / ray_h.w);
+  float distance_m = texelFetch(gbuffer_emissive, pixel, 0).a;
+  vec3 to_camera = -ray * distance_m;
 
   vec3 albedo = texelFetch(gbuffer_albedo, pixel, 0).rgb;
   vec3 n = normalize(texelFetch(gbuffer_normal, pixel, 0).xyz);

@@ -29,11 +29,16 @@ layout(location = 2) in vec3 in_bitangent;
 layout(location = 3) in vec4 in_color;
 layout(location = 5) in vec4 in_slot_uv[3];
 layout(location = 8) flat in uint in_textured;
+layout(location = 9) in vec3 in_from_camera;
 
 layout(location = 0) out vec4 out_albedo;    // RGBA8_SRGB: linear base colour, a = 1
 layout(location = 1) out vec4 out_normal;    // RGBA16F: world normal, a = 1 marks geometry
 layout(location = 2) out vec4 out_material;  // RGBA8: metallic, roughness, occlusion, unlit
-layout(location = 3) out vec4 out_emissive;  // RGBA32F: emitted radiance (linear), a = 0
+// RGBA32F: emitted radiance (linear); a: distance from the camera in metres, from
+// the interpolated camera-relative position. The lighting passes take the
+// distance from here, not from the depth buffer, whose 24-bit-mantissa
+// quantisation near 1 is centimetres at 100 m (docs/raster-fidelity.md).
+layout(location = 3) out vec4 out_emissive;
 
 void main() {
   MaterialData m = materials[draw.material.x];
@@ -46,5 +51,5 @@ void main() {
   out_albedo = vec4(s.base.rgb, 1.0);
   out_normal = vec4(s.n, 1.0);
   out_material = vec4(s.metallic, s.roughness, s.occlusion, s.unlit ? 1.0 : 0.0);
-  out_emissive = vec4(s.emissive, 0.0);
+  out_emissive = vec4(s.emissive, length(in_from_camera));
 }

@@ -28,6 +28,7 @@ layout(location = 3) out vec4 out_color;
 layout(location = 4) out vec3 out_world;        // world metres (lighting of transparent fragments)
 layout(location = 5) out vec4 out_slot_uv[3];   // locations 5-7: material_slot_uvs()
 layout(location = 8) flat out uint out_textured; // MaterialData::flags.x
+layout(location = 9) out vec3 out_from_camera;  // world - camera position: the exact view distance
 
 void main() {
   vec4 world = draw.world * vec4(in_position, 1.0);
@@ -39,6 +40,7 @@ void main() {
   out_bitangent = m * (cross(in_normal, in_tangent.xyz) * in_tangent.w);
   out_color = in_color;
   out_world = world.xyz;
+  out_from_camera = world.xyz - camera.position.xyz;
   MaterialData material = materials[draw.material.x];
   material_slot_uvs(material, in_uv, in_uv1, out_slot_uv);
   out_textured = material.flags.x;

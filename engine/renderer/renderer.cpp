@@ -1,5 +1,7 @@
 #include "engine/renderer/renderer.hpp"
 
+#include "engine/scene/large_triangles.hpp"
+
 #include "engine/renderer/draw_culling.hpp"
 
 #include "engine/atmosphere/gpu_uniforms.hpp"
@@ -74,7 +76,15 @@ glm::vec3 Renderer::channel_scale(const FrameSettings& s) const {
 void Renderer::load_scene(const scene::Scene& scene, const TextureFiltering& filtering) {
   gbuffer_draws_.items.clear();  // holds the old scene's image views
   scene_.reset();  // free the old scene's memory before uploading the new one
-  scene_ = std::make_unique<GpuScene>(ctx_, scene, filtering);
+  // Kilometre-sized triangles (ground and terrain tiles) are split first
+  // (engine/scene/large_triangles.hpp); other scenes upload as they are.
+  if (scene::has_large_triangles(scene)) {
+    scene::Scene split = scene;
+    scene::split_large_triangles(split);
+    scene_ = std::make_unique<GpuScene>(ctx_, split, filtering);
+  } else {
+    scene_ = std::make_unique<GpuScene>(ctx_, scene, filtering);
+  }
   scene_bounds_ = scene.bounds;
 }
 
@@ -306,6 +316,9 @@ Frame Renderer::render(const scene::ViewSetup& view, const FrameSettings& s) {
   camera.projection = view.projection;
   camera.view_projection = view.projection * view.view;
   camera.inverse_view_projection = glm::inverse(camera.view_projection);
+  glm::dmat4 view_rotation(view.view);
+  view_rotation[3] = glm::dvec4(0.0, 0.0, 0.0, 1.0);
+  camera.inverse_view_projection_from_camera = glm::mat4(glm::inverse(glm::dmat4(view.projection) * view_rotation));
   camera.position = glm::vec4(view.position, 1.0f);
   camera.viewport = glm::vec4(float(size.x), float(size.y), 1.0f / float(size.x), 1.0f / float(size.y));
   std::memcpy(camera_ubo_.mapped(), &camera, sizeof(camera));

@@ -11,6 +11,7 @@ skyglass_library(skyglass_scene STATIC
   gltf_image.cpp
   gltf_nodes.cpp
   tangents.cpp
+  large_triangles.cpp
   json_reader.cpp
   scene_file_parse.cpp
   scene_file_compose.cpp

@@ -14,6 +14,10 @@ struct CameraUniforms {
   mat4 inverse_view_projection;  // clip -> world, for position reconstruction
   vec4 position;                 // xyz: camera position in world metres
   vec4 viewport;                 // xy: size in pixels, zw: 1 / size
+  // clip -> world offset from the camera (the view's rotation only, inverted in
+  // double precision): pixel ray directions that stay exact far from the world
+  // origin, where unprojecting through inverse_view_projection cancels digits.
+  mat4 inverse_view_projection_from_camera;
 };
 
 // Per-draw constants (push constants, 128 bytes: the guaranteed minimum).

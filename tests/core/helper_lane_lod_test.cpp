@@ -36,18 +36,22 @@ using namespace skyglass;
 
 namespace {
 
-constexpr uint32_t k_size = 128;      // render target, pixels
-constexpr uint32_t k_texture = 256;   // probe texture, texels (9 levels)
+constexpr uint32_t k_size = 128;     // render target, pixels
+constexpr uint32_t k_texture = 256;  // probe texture, texels (9 levels)
 constexpr uint32_t k_levels = 9;
 
 enum class Source : uint32_t { None = 0, StorageBuffer = 1, PushConstant = 2, UniformBuffer = 3 };
 
 const char* name(Source s) {
   switch (s) {
-    case Source::None: return "varying";
-    case Source::StorageBuffer: return "storage buffer";
-    case Source::PushConstant: return "push constant";
-    case Source::UniformBuffer: return "uniform buffer";
+    case Source::None:
+      return "varying";
+    case Source::StorageBuffer:
+      return "storage buffer";
+    case Source::PushConstant:
+      return "push constant";
+    case Source::UniformBuffer:
+      return "uniform buffer";
   }
   return "?";
 }
@@ -263,7 +267,9 @@ Quad perspective_ground() {
   return q;
 }
 
-int level_of(float v) { return static_cast<int>(std::lround(v)); }
+int level_of(float v) {
+  return static_cast<int>(std::lround(v));
+}
 
 struct Mismatches {
   int covered = 0, wrong = 0, off_edge = 0;  // off_edge: wrong pixels farther than 4 px from any triangle edge
@@ -358,15 +364,16 @@ TEST_F(HelperLaneLodTest, StorageBufferLoadsInHelperLanes) {
   const Probe p = render(q, Source::StorageBuffer);
   const Mismatches m = compare(q, p, 0.05);
   const core::DeviceInfo& info = ctx().info();
-  std::printf("helper-lane probe (%s, %s): storage-buffer source, %d of %d pixels at a wrong level "
-              "(%d farther than 4 px from a triangle edge), coarsest level read %d\n",
-              info.name.c_str(), info.driver_info.c_str(), m.wrong, m.covered, m.off_edge, m.max_level);
+  std::printf(
+      "helper-lane probe (%s, %s): storage-buffer source, %d of %d pixels at a wrong level "
+      "(%d farther than 4 px from a triangle edge), coarsest level read %d\n",
+      info.name.c_str(), info.driver_info.c_str(), m.wrong, m.covered, m.off_edge, m.max_level);
   // Wherever it shows, the defect is confined to the pixels near an edge: the
   // 2x2 quads that hold helper lanes, widened on llvmpipe to the 8-lane vector
   // (two quads) that shares one level of detail (wrong pixels reach 3.2 px).
   EXPECT_EQ(m.off_edge, 0);
-  const bool documented = info.driver_name.find("llvmpipe") != std::string::npos &&
-                          info.driver_info.find("Mesa 22.") != std::string::npos;
+  const bool documented =
+      info.driver_name.find("llvmpipe") != std::string::npos && info.driver_info.find("Mesa 22.") != std::string::npos;
   if (documented) {
     // docs/raster-fidelity.md: Mesa 22.x llvmpipe loads storage buffers only in
     // covered lanes and gives helper lanes 0. If this starts to fail, the driver

@@ -1,13 +1,14 @@
 // Texture filtering as a camera would see it, on the real models and a
 // synthetic ground plane (docs/raster-fidelity.md):
-// - Isolated pixels: a pixel that differs strongly from both neighbours along a
-//   row or column while those two agree is a speck or a dotted line no camera
-//   would see. Before the vertex-stage UV fix, pixels along triangle edges read a
-//   far too coarse mip level (lavapipe helper lanes): 1.77 per mille on the
-//   truck view below; a clean image has a few stray pixels on silhouettes and
-//   fine texture detail.
+// - Specks: a pixel that differs strongly from pixels 1-2 away on both sides
+//   along a row or column while those two agree is a dot or a thin line no
+//   camera would see. Before the vertex-stage UV fix, pixels along triangle
+//   edges read a far too coarse mip level (lavapipe helper lanes): 31.1 per
+//   mille on the truck view below and 4.7 on BoxTextured; a clean image keeps
+//   a few on silhouettes and fine texture detail.
 // - Anisotropic filtering keeps a stripe pattern visible on a ground plane at a
-//   grazing angle, where isotropic filtering blurs it towards grey.
+//   grazing angle, where isotropic filtering blurs it towards grey, and adds no
+//   specks where the pattern is resolved.
 #include "engine/renderer/renderer.hpp"
 #include "engine/scene/scene.hpp"
 #include "model_render.hpp"
@@ -43,26 +44,32 @@ int channel_difference(const uint8_t* a, const uint8_t* b) {
   return d;
 }
 
-struct Isolated {
+struct Specks {
   size_t pixels = 0, geometry = 0;
   double per_mille() const { return geometry ? 1000.0 * double(pixels) / double(geometry) : 0.0; }
 };
 
-/// Isolated pixels of the tonemapped image among the pixels with geometry: a
-/// pixel more than 48 (of 255, any channel) from both neighbours along a row or
-/// a column while those two are within 8 of each other.
-Isolated isolated_pixels(const renderer::Frame& f) {
-  Isolated r;
+/// Thin specks of the tonemapped image among the pixels with geometry: a pixel
+/// more than 48 (of 255, any channel) from two pixels 1 or 2 away on either side
+/// along a row or a column that agree within 8. That is a dot or line up to
+/// 3 px wide on a flat surround; the wrong-level defect drew lines 2-3 px wide
+/// (a 2x2 quad, widened to llvmpipe's 8-lane vector), which a 1 px test misses.
+Specks specks(const renderer::Frame& f, uint32_t first_row = 0, uint32_t end_row = ~0u) {
+  Specks r;
   const auto px = [&](uint32_t x, uint32_t y) { return &f.ldr[(size_t(y) * f.width + x) * 4]; };
-  for (uint32_t y = 1; y + 1 < f.height; ++y)
-    for (uint32_t x = 1; x + 1 < f.width; ++x) {
+  for (uint32_t y = std::max(first_row, 2u); y + 2 < std::min(end_row, f.height); ++y)
+    for (uint32_t x = 2; x + 2 < f.width; ++x) {
       if (!std::isfinite(f.distance[size_t(y) * f.width + x])) continue;
       ++r.geometry;
       const uint8_t* c = px(x, y);
-      const auto isolated_between = [&](const uint8_t* a, const uint8_t* b) {
+      const auto speck_between = [&](const uint8_t* a, const uint8_t* b) {
         return channel_difference(a, b) <= 8 && channel_difference(c, a) > 48 && channel_difference(c, b) > 48;
       };
-      if (isolated_between(px(x - 1, y), px(x + 1, y)) || isolated_between(px(x, y - 1), px(x, y + 1))) ++r.pixels;
+      bool speck = false;
+      for (uint32_t l = 1; l <= 2 && !speck; ++l)
+        for (uint32_t k = 1; k <= 2 && !speck; ++k)
+          speck = speck_between(px(x - l, y), px(x + k, y)) || speck_between(px(x, y - l), px(x, y + k));
+      if (speck) ++r.pixels;
     }
   return r;
 }
@@ -84,15 +91,15 @@ TEST_F(TextureFidelityTest, TexturedModelsShowNoDottedEdges) {
     glm::vec3 eye, target;
     double bound_per_mille;
   };
-  // The truck view measured 1.77 per mille before the fix (docs/raster-fidelity.md).
+  // Before the fix: BoxTextured 4.7, the truck 31.1 per mille (docs/raster-fidelity.md).
   const View views[] = {
-      {"BoxTextured/glTF-Binary/BoxTextured.glb", {1.2f, 0.9f, 1.5f}, {0.0f, 0.0f, 0.0f}, 0.6},
-      {"CesiumMilkTruck/glTF-Binary/CesiumMilkTruck.glb", {3.0f, 1.5f, 4.0f}, {0.0f, 1.2f, 0.0f}, 0.4},
+      {"BoxTextured/glTF-Binary/BoxTextured.glb", {1.2f, 0.9f, 1.5f}, {0.0f, 0.0f, 0.0f}, 1.5},
+      {"CesiumMilkTruck/glTF-Binary/CesiumMilkTruck.glb", {3.0f, 1.5f, 4.0f}, {0.0f, 1.2f, 0.0f}, 1.5},
   };
   for (const View& v : views) {
     const renderer::Frame f = render_model(ctx(), v.model, v.eye, v.target, 960, 540);
-    const Isolated iso = isolated_pixels(f);
-    std::printf("%s: %zu isolated of %zu geometry pixels (%.3f per mille)\n", v.model, iso.pixels, iso.geometry,
+    const Specks iso = specks(f);
+    std::printf("%s: %zu specks of %zu geometry pixels (%.3f per mille)\n", v.model, iso.pixels, iso.geometry,
                 iso.per_mille());
     EXPECT_GT(iso.geometry, 50000u) << v.model;
     EXPECT_LT(iso.per_mille(), v.bound_per_mille) << v.model;
@@ -181,13 +188,18 @@ TEST_F(TextureFidelityTest, AnisotropicFilteringSharpensGrazingGroundWithoutSpec
   const uint32_t far_row = row_of(-40.0f), near_row = row_of(-12.0f);
   ASSERT_LT(far_row + 4, near_row);
   const double c_iso = row_contrast(iso, far_row, near_row), c_aniso = row_contrast(aniso, far_row, near_row);
-  const Isolated i_iso = isolated_pixels(iso), i_aniso = isolated_pixels(aniso);
-  std::printf("stripes 12-40 m (rows %u-%u): luminance stddev isotropic %.2f, anisotropic x%.0f %.2f; "
-              "isolated pixels %zu / %zu\n",
-              far_row, near_row, c_iso, double(r.texture_anisotropy()), c_aniso, i_iso.pixels, i_aniso.pixels);
+  // Specks where the stripes are resolved (nearer than 12 m: 4 px and wider), and
+  // over the whole frame (where far stripes 1-3 px wide count as specks too).
+  const Specks near_iso = specks(iso, near_row), near_aniso = specks(aniso, near_row);
+  const Specks all_iso = specks(iso), all_aniso = specks(aniso);
+  std::printf(
+      "stripes 12-40 m (rows %u-%u): luminance stddev isotropic %.2f, anisotropic x%.0f %.2f; "
+      "specks nearer than 12 m %zu / %zu, whole frame %zu / %zu\n",
+      far_row, near_row, c_iso, double(r.texture_anisotropy()), c_aniso, near_iso.pixels, near_aniso.pixels,
+      all_iso.pixels, all_aniso.pixels);
   EXPECT_GT(c_aniso, 1.5 * c_iso) << "anisotropic filtering should keep the stripes visible";
-  // Not asserted yet: the isolated-pixel count grows with anisotropy on this
-  // pattern (86 -> 215 on 2026-12-22, see docs/raster-fidelity.md).
+  EXPECT_LE(near_aniso.pixels, near_iso.pixels + near_iso.pixels / 10 + 2)
+      << "anisotropic filtering must not add specks where the pattern is resolved";
 }
 
 }  // namespace
