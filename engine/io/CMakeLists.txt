@@ -1,6 +1,8 @@
-# skyglass_io: image file output (EXR, PNG), always written atomically.
+# skyglass_io: image file output (EXR, PNG), always written atomically, and the
+# shared on-disk cache directory (file_cache).
 skyglass_library(skyglass_io STATIC
   atomic_write.cpp
+  file_cache.cpp
   exr.cpp
   png.cpp)
 # SYSTEM: the stb implementation is third-party code and must not trip -Werror.

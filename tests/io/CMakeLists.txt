@@ -1,7 +1,8 @@
-# io_tests: atomic writes, EXR and PNG round trips, error messages.
+# io_tests: atomic writes, EXR and PNG round trips, the cache directory, error messages.
 add_executable(io_tests
   atomic_write_test.cpp
   exr_test.cpp
+  file_cache_test.cpp
   png_test.cpp)
 skyglass_warnings(io_tests)
 target_link_libraries(io_tests PRIVATE skyglass_io GTest::gtest_main)
