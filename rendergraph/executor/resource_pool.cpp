@@ -1,6 +1,8 @@
 #include "rendergraph/executor/resource_pool.hpp"
 
 #include "engine/core/context.hpp"
+#include "engine/core/formats.hpp"
+#include "engine/core/transfer.hpp"
 #include "rendergraph/executor/executor.hpp"
 
 #include <algorithm>
@@ -40,6 +42,9 @@ bool executed_touches(const RenderGraph& graph, const CompiledGraph& compiled, u
   }
   return touched;
 }
+
+// Writes that also read what was there (their version - 1).
+bool reads_previous(Access a) { return a == Access::StorageImageReadWrite || a == Access::ColorAttachmentBlend; }
 
 }  // namespace
 
@@ -119,6 +124,7 @@ void ResourcePool::realize_transients(const RenderGraph& graph, const CompiledGr
 }
 
 void ResourcePool::realize(const RenderGraph& graph, const CompiledGraph& compiled) {
+  check_undefined_reads(graph, compiled);
   realize_transients(graph, compiled);
   images_ = transient_images_;
   buffers_ = transient_buffers_;
@@ -200,7 +206,10 @@ void ResourcePool::commit_frame(const RenderGraph& graph, const CompiledGraph& c
     if (!executed_touches(graph, compiled, r.resource, &wrote, conditional)) continue;
     Persistent& p = persistent_[n.name];
     p.state = r.final_state;
-    if (wrote) p.contents_valid = true;
+    if (wrote) {
+      p.contents_valid = true;
+      p.contents_undefined = false;
+    }
   }
   for (const CompiledPass& cp : compiled.order) {
     const PassNode& pass = graph.passes()[cp.pass];
@@ -212,6 +221,60 @@ void ResourcePool::commit_frame(const RenderGraph& graph, const CompiledGraph& c
       cache_keys_.erase(pass.name);  // its outputs may hold either key's contents
     // Discarded: the outputs still hold what the previous key made.
   }
+}
+
+ResourcePool::Persistent& ResourcePool::create_persistent_image(const std::string& name, const ImageDesc& desc,
+                                                                VkImageUsageFlags usage) {
+  Persistent& p = persistent_[name];
+  p = Persistent{};
+  p.kind = ResourceKind::Image;
+  p.image_desc = desc;
+  p.image_usage = usage | VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
+  ResourceNode node;
+  node.name = name;
+  node.image = desc;
+  p.image = std::make_unique<core::Image>(ctx_, image_info(node, p.image_usage));
+  p.bytes = core::Image::requirements(ctx_, image_info(node, p.image_usage)).size;
+  return p;
+}
+
+void ResourcePool::seed_image(const std::string& name, const ImageDesc& desc, VkImageUsageFlags usage,
+                              std::span<const std::byte> texels, VkImageLayout layout) {
+  const uint64_t expected =
+      uint64_t(desc.width) * desc.height * desc.depth * desc.array_layers * core::format_texel_size(desc.format);
+  if (desc.mip_levels != 1 || texels.size() != expected)
+    throw std::invalid_argument("seed_image('" + name + "'): " + std::to_string(texels.size()) +
+                                " bytes for an image of " + std::to_string(expected) + " (one mip level)");
+  Persistent& p = create_persistent_image(name, desc, usage);
+  core::upload_image(ctx_, *p.image, texels, layout, false);
+  // upload_image's last barrier makes the copy visible to every later command.
+  p.state = ResourceState{VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE, layout};
+  p.contents_valid = true;
+}
+
+void ResourcePool::seed_scratch_image(const std::string& name, const ImageDesc& desc, VkImageUsageFlags usage) {
+  Persistent& p = create_persistent_image(name, desc, usage);
+  p.state = ResourceState{VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE, VK_IMAGE_LAYOUT_UNDEFINED};
+  p.contents_valid = true;
+  p.contents_undefined = true;
+}
+
+void ResourcePool::check_undefined_reads(const RenderGraph& graph, const CompiledGraph& compiled) const {
+  for (const CompiledPass& cp : compiled.order)
+    for (const AccessRecord& a : graph.passes()[cp.pass].accesses) {
+      const ResourceNode& r = graph.resources()[a.resource];
+      if (r.lifetime != Lifetime::Persistent || r.kind != ResourceKind::Image) continue;
+      // Version 0 is what the resource held before the frame; a read-modify-write
+      // producing version 1 reads it too.
+      const bool reads_before_frame =
+          (!a.write && a.version == 0) || (a.write && a.version == 1 && reads_previous(a.access));
+      if (!reads_before_frame) continue;
+      const auto it = persistent_.find(r.name);
+      if (it != persistent_.end() && it->second.contents_undefined)
+        throw std::logic_error("pass '" + graph.passes()[cp.pass].name + "' reads persistent image '" + r.name +
+                               "', seeded as scratch with undefined contents: the passes that write it must run "
+                               "again (seed its contents instead, or seed none of its writers' keys)");
+    }
 }
 
 void ResourcePool::invalidate_persistent() {

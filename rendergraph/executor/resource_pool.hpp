@@ -13,6 +13,7 @@
 
 #include <map>
 #include <optional>
+#include <span>
 #include <string_view>
 #include <memory>
 #include <string>
@@ -48,6 +49,22 @@ class ResourcePool {
   /// Forgets persistent contents (forces every cached pass to run again).
   void invalidate_persistent();
 
+  // Seeding: contents made outside any frame (a disk cache of an earlier process),
+  // so that the cached passes that would make them are skipped as if they had run.
+  /// Creates (or recreates) the persistent image `name` for `desc` with `usage`
+  /// (plus sampled and transfer usage, as realize() gives every persistent image),
+  /// uploads `texels` (mip 0, tightly packed), leaves it in `layout` and marks its
+  /// contents valid. std::invalid_argument when the byte count does not match.
+  void seed_image(const std::string& name, const ImageDesc& desc, VkImageUsageFlags usage,
+                  std::span<const std::byte> texels, VkImageLayout layout);
+  /// Creates the persistent image `name` and marks it valid with undefined
+  /// contents: for scratch tables that only the seeded passes read, which are
+  /// skipped together. An executed pass that reads it before writing it is a
+  /// logic error (realize() throws naming both) rather than a silent wrong read.
+  void seed_scratch_image(const std::string& name, const ImageDesc& desc, VkImageUsageFlags usage);
+  /// Records `key` as the cached pass `pass`'s last key, as if it had run.
+  void seed_cache_key(const std::string& pass, uint64_t key) { cache_keys_[pass] = key; }
+
   /// The persistent image called `name` and the state the last frame left it in
   /// (null when there is none): for tests and debugging tools.
   const core::Image* persistent_image(std::string_view name, ResourceState* state = nullptr) const;
@@ -72,8 +89,11 @@ class ResourcePool {
     std::unique_ptr<core::Buffer> buffer;
     ResourceState state;
     bool contents_valid = false;
+    bool contents_undefined = false;  ///< seed_scratch_image: valid for skipping, never to be read
     uint64_t bytes = 0;
   };
+  Persistent& create_persistent_image(const std::string& name, const ImageDesc& desc, VkImageUsageFlags usage);
+  void check_undefined_reads(const RenderGraph& graph, const CompiledGraph& compiled) const;
   void realize_transients(const RenderGraph& graph, const CompiledGraph& compiled);
   void release_transients();
 
