@@ -16,6 +16,7 @@ skyglass_library(skyglass_atmosphere_passes STATIC
   sky_view_node.cpp
   sky_visibility_node.cpp
   aerial_perspective_node.cpp
-  lut_readback.cpp)
-target_link_libraries(skyglass_atmosphere_passes PUBLIC skyglass_atmosphere skyglass_rendergraph_executor skyglass_core
+  lut_readback.cpp
+  lut_cache.cpp)
+target_link_libraries(skyglass_atmosphere_passes PUBLIC skyglass_atmosphere skyglass_io skyglass_rendergraph_executor skyglass_core
   skyglass_shaders glm::glm)

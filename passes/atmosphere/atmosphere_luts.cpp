@@ -161,6 +161,45 @@ LutHandles AtmosphereLuts::add_precomputation(rg::RenderGraph& graph, const Node
   return out;
 }
 
+std::vector<CacheStage> AtmosphereLuts::cache_stages(uint32_t orders) const {
+  // Mirrors add_precomputation: the single-scattering steps (what a change of
+  // ground albedo or of the order count leaves valid) apart from the orders >= 2.
+  std::vector<CacheStage> stages;
+  const auto precomputation = [&](const std::string& p) {
+    stages.push_back({p + ".base",
+                      {p + ".transmittance", p + ".direct_irradiance", p + ".single_scattering"},
+                      {p + ".transmittance", p + ".direct_irradiance", p + ".single_rayleigh", p + ".single_mie"},
+                      {}});
+    CacheStage multiple{p + ".multiple", {}, {}, {}};
+    if (orders == 1) {
+      multiple.passes = {p + ".irradiance_zero"};
+      multiple.tables = {p + ".irradiance"};
+    } else {
+      for (uint32_t k = 2; k <= orders; ++k)
+        for (const char* step : {".scattering_density.", ".indirect_irradiance.", ".multiple_scattering."})
+          multiple.passes.push_back(p + step + std::to_string(k));
+      multiple.tables = {p + ".scattering", p + ".irradiance"};
+      multiple.scratch = {p + ".scattering_density", p + ".delta_irradiance", p + ".delta_multiple"};
+    }
+    stages.push_back(std::move(multiple));
+  };
+  if (bands_.empty()) {
+    precomputation("atmosphere");
+    return stages;
+  }
+  stages.push_back({"atmosphere.transmittance", {"atmosphere.transmittance"}, {"atmosphere.transmittance"}, {}});
+  CacheStage projection{"atmosphere.projection",
+                        {},
+                        {"atmosphere.scattering", "atmosphere.single_mie", "atmosphere.irradiance"},
+                        {"atmosphere.spectral_sum.scattering", "atmosphere.spectral_sum.single_mie"}};
+  for (size_t b = 0; b < bands_.size(); ++b) {
+    precomputation("atmosphere.band" + std::to_string(b));
+    projection.passes.push_back("atmosphere.spectral_projection." + std::to_string(b));
+  }
+  stages.push_back(std::move(projection));
+  return stages;
+}
+
 void AtmosphereLuts::import_into(rg::ResourcePool& pool) const {
   pool.import_buffer(k_uniforms_name, uniforms_);
   for (size_t b = 0; b < bands_.size(); ++b) pool.import_buffer(band_uniforms_name(b), *band_uniforms_[b]);

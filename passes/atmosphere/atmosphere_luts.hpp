@@ -45,6 +45,19 @@ struct LutHandles {
   uint32_t orders = 0;
 };
 
+/// A group of precomputation passes that a disk cache stores and restores as one
+/// file (passes/atmosphere/lut_cache.hpp): restoring `tables` and `scratch` and the
+/// passes' keys makes every pass of the group skip as if it had just run.
+struct CacheStage {
+  std::string name;                  ///< "atmosphere.base", "atmosphere.band1.multiple", ...
+  std::vector<std::string> passes;   ///< the cached passes whose work the stage replaces
+  std::vector<std::string> tables;   ///< persistent images stored with their final contents
+  /// Persistent images only the stage's own passes read (deltas, density): a
+  /// restored stage marks them valid with undefined contents, since a later rerun
+  /// of the stage rewrites them before reading (ResourcePool::seed_scratch_image).
+  std::vector<std::string> scratch;
+};
+
 class AtmosphereLuts {
  public:
   static constexpr const char* k_uniforms_name = "atmosphere.uniforms";
@@ -67,6 +80,10 @@ class AtmosphereLuts {
   /// Records the orders an adaptive precompute settled on (0 = not known yet).
   void set_adaptive_orders(uint32_t orders) { adaptive_orders_ = orders; }
   uint32_t adaptive_orders() const { return adaptive_orders_; }
+  /// The orders add(graph) declares: settings().orders, or the adaptive count (0 = not known yet).
+  uint32_t resolved_orders() const { return settings_.adaptive ? adaptive_orders_ : settings_.orders; }
+  /// The stages of the graph add(graph, orders) declares, upstream first.
+  std::vector<CacheStage> cache_stages(uint32_t orders) const;
 
   const core::Buffer& uniforms() const { return uniforms_; }
   const core::Sampler& sampler() const { return linear_; }

@@ -77,7 +77,7 @@ void append(rg::FrameStats& total, const rg::FrameStats& frame) {
 // after the frame. Stops at the first order whose largest relative contribution
 // is below epsilon (that order is kept: it has been computed), or at max_orders.
 void resolve_adaptive_orders(core::Context& ctx, rg::Executor& executor, AtmosphereLuts& luts, bool time_each_pass,
-                             PrecomputeRun& run) {
+                             LutCache* cache, PrecomputeRun& run) {
   const atmo::LutSettings& s = luts.settings();
   const char* name = "atmosphere.order_contribution";
   core::Buffer result(ctx, OrderContributionNode::k_result_bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
@@ -89,6 +89,11 @@ void resolve_adaptive_orders(core::Context& ctx, rg::Executor& executor, Atmosph
     const LutHandles h = luts.add(graph, k);
     luts.add_order_contribution(graph, h,
                                 graph.import_buffer(name, rg::BufferDesc{result.size()}, k_host_written, k_host_read));
+    // Only the single-scattering steps can come from the disk: the orders are being measured.
+    if (cache) {
+      const std::vector<std::string> restored = cache->restore(luts, graph, executor.pool(), k);
+      run.restored.insert(run.restored.end(), restored.begin(), restored.end());
+    }
     const rg::CompileResult compiled = rg::compile(graph, executor.compile_context(graph));
     if (!compiled.ok()) throw std::logic_error("adaptive atmosphere graph does not compile:\n" + compiled.error_text());
     luts.import_into(executor.pool());
@@ -128,8 +133,17 @@ void decode_log_table(HostTable& t) {
 PrecomputeRun run_frame(core::Context& ctx, rg::Executor& executor, AtmosphereLuts& luts,
                         const SkyQueryNode* query_node, const RunRequest& request) {
   PrecomputeRun run;
-  if (luts.settings().adaptive && !request.orders && luts.adaptive_orders() == 0)
-    resolve_adaptive_orders(ctx, executor, luts, request.time_each_pass, run);
+  if (luts.settings().adaptive && !request.orders && luts.adaptive_orders() == 0) {
+    if (request.cache)
+      if (const std::optional<uint32_t> orders = request.cache->adaptive_orders(luts)) {
+        luts.set_adaptive_orders(*orders);
+        run.orders_from_cache = true;
+      }
+    if (luts.adaptive_orders() == 0) {
+      resolve_adaptive_orders(ctx, executor, luts, request.time_each_pass, request.cache, run);
+      if (request.cache) request.cache->store_adaptive_orders(luts, luts.adaptive_orders());
+    }
+  }
   rg::RenderGraph graph;
   const uint32_t orders =
       request.orders.value_or(luts.settings().adaptive ? luts.adaptive_orders() : luts.settings().orders);
@@ -177,6 +191,10 @@ PrecomputeRun run_frame(core::Context& ctx, rg::Executor& executor, AtmosphereLu
     add_readback(graph, copies);
   }
 
+  if (request.cache) {
+    const std::vector<std::string> restored = request.cache->restore(luts, graph, executor.pool(), orders);
+    run.restored.insert(run.restored.end(), restored.begin(), restored.end());
+  }
   const rg::CompileResult compiled = rg::compile(graph, executor.compile_context(graph));
   if (!compiled.ok()) throw std::logic_error("atmosphere graph does not compile:\n" + compiled.error_text());
   luts.import_into(executor.pool());
@@ -184,6 +202,7 @@ PrecomputeRun run_frame(core::Context& ctx, rg::Executor& executor, AtmosphereLu
 
   run.orders = orders;
   append(run.stats, executor.execute(graph, *compiled.graph, rg::ExecuteOptions{request.time_each_pass}));
+  if (request.cache) run.stored = request.cache->store(luts, graph, executor.pool(), orders);
   if (results) {
     run.results.resize(request.queries.size() * SkyQueryNode::k_vec4_per_result);
     std::memcpy(run.results.data(), results->mapped(), run.results.size() * sizeof(glm::vec4));

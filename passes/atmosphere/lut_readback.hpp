@@ -4,6 +4,7 @@
 // The readback is a graph node (a side effect copying the persistent tables into
 // imported host-visible buffers), so the compiler orders and synchronizes it.
 #include "passes/atmosphere/atmosphere_luts.hpp"
+#include "passes/atmosphere/lut_cache.hpp"
 #include "passes/atmosphere/sky_query_node.hpp"
 #include "rendergraph/executor/executor.hpp"
 
@@ -30,6 +31,9 @@ struct PrecomputeRun {
   std::vector<double> order_contributions;
   std::optional<HostLuts> tables;    ///< with read_tables
   std::vector<glm::vec4> results;    ///< query results (5 vec4 per query)
+  std::vector<std::string> restored;  ///< cache stages uploaded from the disk cache (no pass of theirs ran)
+  std::vector<std::string> stored;    ///< cache stages written to the disk cache
+  bool orders_from_cache = false;     ///< adaptive: the order count came from the disk cache (no contributions)
 };
 
 struct RunRequest {
@@ -38,6 +42,7 @@ struct RunRequest {
   std::vector<glm::vec4> queries;
   QueryMode mode = QueryMode::SkyView;
   std::optional<uint32_t> orders;  ///< override of settings().orders (or of the adaptive count)
+  LutCache* cache = nullptr;       ///< tables kept on disk across processes (null = none)
 };
 
 /// Declares, compiles and executes one frame: the LUT nodes, then the queries and
@@ -45,6 +50,8 @@ struct RunRequest {
 /// With adaptive settings (and no `orders` override), the first call first runs one
 /// frame per order until the last order's contribution is below epsilon, records
 /// the count in `luts` (set_adaptive_orders) and in the result, then the frame.
+/// With a cache, stages found on disk are uploaded instead of computed, and those
+/// computed are written (PrecomputeRun::restored / stored say which).
 PrecomputeRun run_frame(core::Context& ctx, rg::Executor& executor, AtmosphereLuts& luts,
                         const SkyQueryNode* query_node, const RunRequest& request);
 

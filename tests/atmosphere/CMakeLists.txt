@@ -17,12 +17,13 @@ add_executable(atmosphere_tests
   adaptive_orders_test.cpp
   overrides_test.cpp
   spectrum_test.cpp
-  wavelengths_test.cpp)
+  wavelengths_test.cpp
+  lut_cache_test.cpp)
 skyglass_warnings(atmosphere_tests)
 target_compile_definitions(atmosphere_tests PRIVATE SKYGLASS_SHADER_SOURCE_DIR="${PROJECT_SOURCE_DIR}/shaders")
 target_link_libraries(atmosphere_tests PRIVATE skyglass_atmosphere_passes skyglass_test_support GTest::gtest_main)
 gtest_discover_tests(atmosphere_tests TEST_PREFIX "atmosphere." DISCOVERY_TIMEOUT 60
-  PROPERTIES ENVIRONMENT "SKYGLASS_VALIDATION=1" TIMEOUT 300)
+  PROPERTIES ENVIRONMENT "SKYGLASS_VALIDATION=1" ENVIRONMENT_MODIFICATION "SKYGLASS_LUT_CACHE=set:off" TIMEOUT 300)
 
 # Diagnostic, not a test: the tables' interpolation error with exact texel values
 # (docs/atmosphere-luts.md, "Accuracy of single scattering between texels").
