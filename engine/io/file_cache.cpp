@@ -4,6 +4,7 @@
 #include "engine/io/io_error.hpp"
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -46,28 +47,37 @@ bool valid_name(const std::string& name) {
   });
 }
 
-// Whole file, or nullopt when it does not exist; throws IoError when it exists
-// but cannot be read.
-std::optional<std::vector<std::byte>> read_whole(const std::filesystem::path& path) {
-  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-  if (fd < 0) {
-    if (errno == ENOENT) return std::nullopt;
-    throw IoError("cannot read " + path.string() + ": " + std::error_code(errno, std::generic_category()).message());
+// An open file descriptor, closed on scope exit.
+class Fd {
+ public:
+  explicit Fd(int fd) : fd_(fd) {}
+  ~Fd() {
+    if (fd_ >= 0) ::close(fd_);
   }
-  std::vector<std::byte> data;
-  std::byte chunk[1 << 16];
-  for (;;) {
-    const ssize_t n = ::read(fd, chunk, sizeof chunk);
-    if (n < 0) {
-      const int err = errno;
-      ::close(fd);
-      throw IoError("cannot read " + path.string() + ": " + std::error_code(err, std::generic_category()).message());
+  Fd(const Fd&) = delete;
+  Fd& operator=(const Fd&) = delete;
+  int get() const { return fd_; }
+
+ private:
+  int fd_;
+};
+
+std::string errno_text(int err) { return std::error_code(err, std::generic_category()).message(); }
+
+// Reads exactly `n` bytes; false at an early end of file. Throws IoError on a read error.
+bool read_exact(int fd, void* out, size_t n, const std::filesystem::path& path) {
+  auto* p = static_cast<char*>(out);
+  while (n > 0) {
+    const ssize_t got = ::read(fd, p, n);
+    if (got < 0) {
+      if (errno == EINTR) continue;
+      throw IoError("cannot read " + path.string() + ": " + errno_text(errno));
     }
-    if (n == 0) break;
-    data.insert(data.end(), chunk, chunk + n);
+    if (got == 0) return false;
+    p += got;
+    n -= size_t(got);
   }
-  ::close(fd);
-  return data;
+  return true;
 }
 
 }  // namespace
@@ -106,39 +116,45 @@ void FileCache::warn(const std::string& message) {
 
 std::optional<std::vector<std::byte>> FileCache::get(const std::string& name) {
   const std::filesystem::path path = path_of(name);
-  std::optional<std::vector<std::byte>> data;
+  std::vector<std::byte> payload;
   std::string problem;
   try {
-    data = read_whole(path);
-    if (!data) return std::nullopt;
+    const Fd fd(::open(path.c_str(), O_RDONLY | O_CLOEXEC));
+    if (fd.get() < 0) {
+      if (errno == ENOENT) return std::nullopt;
+      throw IoError("cannot read " + path.string() + ": " + errno_text(errno));
+    }
+    struct stat st {};
+    if (::fstat(fd.get(), &st) != 0) throw IoError("cannot read " + path.string() + ": " + errno_text(errno));
+    const uint64_t size = uint64_t(st.st_size);
+    Header h{};
+    std::string stored(name.size(), '\0');
+    if (size < sizeof h || !read_exact(fd.get(), &h, sizeof h, path))
+      problem = "truncated (" + std::to_string(size) + " bytes, shorter than the header)";
+    else if (std::memcmp(h.magic, k_magic, sizeof k_magic) != 0)
+      problem = "not a Skyglass cache file";
+    else if (h.layout_version != k_layout_version)
+      problem = "cache file layout version " + std::to_string(h.layout_version) + ", this build reads " +
+                std::to_string(k_layout_version);
+    else if (h.name_bytes != name.size() || !read_exact(fd.get(), stored.data(), stored.size(), path) ||
+             stored != name)
+      problem = "written for another entry (renamed or copied file)";
+    else if (header_checksum(h, name) != h.header_checksum)
+      problem = "header checksum mismatch";
+    else if (size - sizeof h - name.size() != h.payload_bytes)
+      problem = "size mismatch: " + std::to_string(size - sizeof h - name.size()) + " payload bytes, the header says " +
+                std::to_string(h.payload_bytes) + " (truncated?)";
+    else {
+      // One read straight into the result: the tables are tens of MiB.
+      payload.resize(size_t(h.payload_bytes));
+      if (!read_exact(fd.get(), payload.data(), payload.size(), path))
+        problem = "truncated while reading";
+      else if (checksum64(payload) != h.payload_checksum)
+        problem = "payload checksum mismatch (corrupt file)";
+    }
   } catch (const IoError& e) {
     problem = e.what();
   }
-  Header h{};
-  if (problem.empty()) {
-    if (data->size() < sizeof(Header)) {
-      problem = "truncated (" + std::to_string(data->size()) + " bytes, shorter than the header)";
-    } else {
-      std::memcpy(&h, data->data(), sizeof h);
-      if (std::memcmp(h.magic, k_magic, sizeof k_magic) != 0)
-        problem = "not a Skyglass cache file";
-      else if (h.layout_version != k_layout_version)
-        problem = "cache file layout version " + std::to_string(h.layout_version) + ", this build reads " +
-                  std::to_string(k_layout_version);
-      else if (h.name_bytes != name.size() || data->size() < sizeof h + h.name_bytes ||
-               std::memcmp(data->data() + sizeof h, name.data(), name.size()) != 0)
-        problem = "written for another entry (renamed or copied file)";
-      else if (header_checksum(h, name) != h.header_checksum)
-        problem = "header checksum mismatch";
-      else if (data->size() - sizeof h - h.name_bytes != h.payload_bytes)
-        problem = "size mismatch: " + std::to_string(data->size() - sizeof h - h.name_bytes) +
-                  " payload bytes, the header says " + std::to_string(h.payload_bytes) + " (truncated?)";
-    }
-  }
-  const size_t offset = sizeof h + name.size();
-  if (problem.empty() &&
-      checksum64(std::span(data->data() + offset, data->size() - offset)) != h.payload_checksum)
-    problem = "payload checksum mismatch (corrupt file)";
   if (!problem.empty()) {
     if (rejected_.insert(path.string()).second)
       warn("cache file " + path.string() + " ignored: " + problem + "; recomputing it");
@@ -148,8 +164,7 @@ std::optional<std::vector<std::byte>> FileCache::get(const std::string& name) {
   // effort: a read-only cache keeps its times).
   std::error_code ec;
   std::filesystem::last_write_time(path, std::filesystem::file_time_type::clock::now(), ec);
-  data->erase(data->begin(), data->begin() + std::ptrdiff_t(offset));
-  return data;
+  return payload;
 }
 
 bool FileCache::put(const std::string& name, std::span<const std::byte> payload) {
