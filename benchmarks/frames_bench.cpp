@@ -120,6 +120,7 @@ int run_frames(const std::vector<std::string>& args) {
                      "min_ms", "max_ms", "avg_fps", "min_fps", "max_fps", "atmosphere_over_plain", "pass_median_ms"},
                     sw.csv);
   renderer::Renderer r(ctx);
+  r.set_lut_cache(passes::atmosphere::lut_cache_options());  // SKYGLASS_LUT_CACHE, docs/lut-cache.md
   for (const SweepScene& sc : scenes) {
     if (sc.views.empty()) continue;
     r.load_scene(o.opaque_only ? without_blend_draws(sc.file.scene) : sc.file.scene);

@@ -98,6 +98,7 @@ int run_quality(const std::vector<std::string>& args) {
                      "max_abs", "max_abs_rel", "psnr_db", "ssim", "nonfinite_px", "diff_png"},
                     sw.csv);
   renderer::Renderer r(ctx);
+  r.set_lut_cache(passes::atmosphere::lut_cache_options());  // SKYGLASS_LUT_CACHE, docs/lut-cache.md
   for (const SweepScene& sc : scenes) {
     if (sc.views.empty()) continue;
     r.load_scene(sc.file.scene);

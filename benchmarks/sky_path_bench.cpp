@@ -161,6 +161,7 @@ int main(int argc, char** argv) {
       file.scene = scene::load_gltf(o.scene);
     }
     renderer::Renderer r(ctx);
+    r.set_lut_cache(passes::atmosphere::lut_cache_options());  // SKYGLASS_LUT_CACHE, docs/lut-cache.md
     r.load_scene(file.scene);
     const core::DeviceInfo& dev = ctx.info();
     std::printf("# skyglass-bench-sky-path\n\ndevice: %s | driver: %s | scene %s | sun %.1f deg, azimuth %.1f deg\n\n",

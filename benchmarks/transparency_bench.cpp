@@ -117,6 +117,7 @@ int main(int argc, char** argv) {
     const Options o = parse(argc, argv);
     core::Context ctx(core::ContextOptions::from_environment());
     renderer::Renderer r(ctx);
+    r.set_lut_cache(passes::atmosphere::lut_cache_options());  // SKYGLASS_LUT_CACHE, docs/lut-cache.md
     std::vector<uint32_t> order(o.layers);
     std::iota(order.begin(), order.end(), 0u);
     std::shuffle(order.begin(), order.end(), std::mt19937(7));

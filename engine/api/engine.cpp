@@ -117,6 +117,10 @@ EngineOptions EngineOptions::from_environment() {
   o.validation_fatal = o.validation;
   if (const char* c = std::getenv("SKYGLASS_PIPELINE_CACHE")) o.pipeline_cache_path = c;
   o.memory_budget_bytes = guarded(ErrorCode::InvalidOptions, "", [] { return core::memory_budget_from_environment(); });
+  const passes::atmosphere::LutCacheOptions luts =
+      guarded(ErrorCode::InvalidOptions, "", [] { return passes::atmosphere::lut_cache_options(); });
+  o.lut_cache_dir = luts.directory.string();
+  o.lut_cache_max_bytes = luts.max_bytes;
   return o;
 }
 
@@ -126,6 +130,7 @@ struct Engine::Impl {
     guarded(ErrorCode::Device, "cannot start Skyglass: ", [&] {
       context = std::make_unique<core::Context>(context_options(o));
       renderer = std::make_unique<renderer::Renderer>(*context);
+      if (!o.lut_cache_dir.empty()) renderer->set_lut_cache({o.lut_cache_dir, o.lut_cache_max_bytes});
     });
   }
 

@@ -71,6 +71,11 @@ glm::vec3 Renderer::channel_scale(const FrameSettings& s) const {
   return glm::vec3(float(sun_luminance / e[0]), float(sun_luminance / e[1]), float(sun_luminance / e[2]));
 }
 
+void Renderer::set_lut_cache(const passes::atmosphere::LutCacheOptions& options) {
+  lut_cache_.reset();
+  if (!options.directory.empty()) lut_cache_ = std::make_unique<passes::atmosphere::LutCache>(ctx_, options);
+}
+
 void Renderer::load_scene(const scene::Scene& scene) {
   gbuffer_draws_.items.clear();  // holds the old scene's image views
   scene_.reset();  // free the old scene's memory before uploading the new one
@@ -350,10 +355,20 @@ Frame Renderer::render(const scene::ViewSetup& view, const FrameSettings& s) {
   for (uint32_t attempt = 0;; ++attempt) {
     rg::RenderGraph graph;
     declare_frame(graph, s, view.position);
+    const bool cached_luts = lut_cache_ && s.lighting == LightingMode::Atmosphere;
+    if (cached_luts) {
+      const std::vector<std::string> restored =
+          lut_cache_->restore(luts_, graph, executor_.pool(), luts_.resolved_orders());
+      frame.lut_stages_restored.insert(frame.lut_stages_restored.end(), restored.begin(), restored.end());
+    }
     const rg::CompiledGraph compiled = compile(graph);
     import_resources(s);
     if (classify_sky_) sky_visibility_.begin_frame();
     frame.stats = executor_.execute(graph, compiled, rg::ExecuteOptions{s.time_each_pass});
+    if (cached_luts) {
+      const std::vector<std::string> stored = lut_cache_->store(luts_, graph, executor_.pool(), luts_.resolved_orders());
+      frame.lut_stages_stored.insert(frame.lut_stages_stored.end(), stored.begin(), stored.end());
+    }
     if (!frame.has_transparency || !transparency_->after_frame() || attempt >= 3) break;
   }
   if (frame.has_transparency) frame.transparency = transparency_->stats();
@@ -388,6 +403,9 @@ std::string Renderer::graph_dot(const FrameSettings& settings) {
       fast_sky_ && settings.skip_hidden_sky && ctx_.features().conditional_rendering && sky_proof_affordable(settings);
   rg::RenderGraph graph;
   declare_frame(graph, settings, glm::vec3(0.0f));
+  // Tables on disk count as computed: the dump shows their passes skipped.
+  if (lut_cache_ && settings.lighting == LightingMode::Atmosphere)
+    lut_cache_->restore(luts_, graph, executor_.pool(), luts_.resolved_orders());
   return compile(graph).to_dot(graph);
 }
 

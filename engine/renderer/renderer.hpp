@@ -10,6 +10,7 @@
 #include "engine/atmosphere/cache_keys.hpp"
 #include "passes/atmosphere/aerial_perspective_node.hpp"
 #include "passes/atmosphere/atmosphere_luts.hpp"
+#include "passes/atmosphere/lut_cache.hpp"
 #include "passes/atmosphere/sky_view_node.hpp"
 #include "passes/atmosphere/sky_visibility_node.hpp"
 #include "passes/atmospheric_lighting_pass.hpp"
@@ -131,6 +132,9 @@ struct Frame {
   /// the sky-view table was conditional on it; stats.conditional says what it decided).
   bool sky_classified = false;
   passes::TransparencyStats transparency;
+  /// Atmosphere tables this frame took from the disk cache instead of computing
+  /// them, and those it computed and wrote there (cache stage names).
+  std::vector<std::string> lut_stages_restored, lut_stages_stored;
   uint32_t opaque_draws = 0;        ///< OPAQUE + MASK draws of the scene
   uint32_t opaque_draws_drawn = 0;  ///< of those, the ones the G-buffer drew (inside the frustum)
 };
@@ -139,6 +143,9 @@ class Renderer {
  public:
   explicit Renderer(core::Context& ctx);
 
+  /// Keeps the atmosphere tables in `options.directory` across processes
+  /// (passes/atmosphere/lut_cache.hpp); an empty directory turns the cache off.
+  void set_lut_cache(const passes::atmosphere::LutCacheOptions& options);
   /// Uploads a scene; replaces the previous one.
   void load_scene(const scene::Scene& scene);
   /// Renders one frame from `view` and waits for it.
@@ -174,6 +181,7 @@ class Renderer {
   passes::TonemapPass tonemap_;
   passes::LensWarpPass lens_warp_;
   passes::atmosphere::AtmosphereLuts luts_;
+  std::unique_ptr<passes::atmosphere::LutCache> lut_cache_;
   passes::atmosphere::SkyViewNode sky_view_;
   passes::atmosphere::AerialPerspectiveNode aerial_perspective_;
   passes::atmosphere::SkyVisibilityNode sky_visibility_;

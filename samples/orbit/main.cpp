@@ -28,6 +28,7 @@ int main(int argc, char** argv) {
     const scene::Scene s = scene::load_gltf(argv[1]);
     core::Context ctx(core::ContextOptions::from_environment());
     renderer::Renderer r(ctx);
+    r.set_lut_cache(passes::atmosphere::lut_cache_options());  // SKYGLASS_LUT_CACHE, docs/lut-cache.md
     r.load_scene(s);
     renderer::FrameSettings settings;
     settings.width = 640;

@@ -63,6 +63,7 @@ struct Session {
 
 int run_headless(Session& s, core::Context& ctx) {
   renderer::Renderer r(ctx);
+  r.set_lut_cache(passes::atmosphere::lut_cache_options());  // SKYGLASS_LUT_CACHE, docs/lut-cache.md
   r.load_scene(s.scene.file.scene);
   for (uint32_t i = 0; i < s.options.frames; ++i) {
     s.settings.sun_direction = s.sun.direction();
@@ -84,6 +85,7 @@ int run_windowed(Session& s, core::ContextOptions context_options,
   core::Context ctx(context_options);
   validation = ctx.shared_validation();
   renderer::Renderer r(ctx);
+  r.set_lut_cache(passes::atmosphere::lut_cache_options());  // SKYGLASS_LUT_CACHE, docs/lut-cache.md
   r.load_scene(s.scene.file.scene);
   const bool capture = !o.out.empty();
   SwapchainPresenter presenter(ctx, window, capture);

@@ -7,7 +7,7 @@ target_link_libraries(render_tests PRIVATE skyglass_renderer skyglass_sun skygla
 target_compile_definitions(render_tests PRIVATE SKYGLASS_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets"
   SKYGLASS_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden")
 gtest_discover_tests(render_tests TEST_PREFIX "render." DISCOVERY_TIMEOUT 60
-  PROPERTIES ENVIRONMENT "SKYGLASS_VALIDATION=1" TIMEOUT 600)
+  PROPERTIES ENVIRONMENT "SKYGLASS_VALIDATION=1" ENVIRONMENT_MODIFICATION "SKYGLASS_LUT_CACHE=set:off" TIMEOUT 600)
 
 # glTF sample models with a pass/fail look, and a sweep of the shared pool.
 add_executable(model_render_tests model_render.cpp gltf_pass_fail_test.cpp gltf_orientation_test.cpp
@@ -22,4 +22,4 @@ endif()
 target_compile_definitions(model_render_tests PRIVATE SKYGLASS_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets"
   SKYGLASS_SHARED_ASSET_DIR="${SKYGLASS_SHARED_ASSET_DIR}")
 gtest_discover_tests(model_render_tests TEST_PREFIX "render." DISCOVERY_TIMEOUT 60
-  PROPERTIES ENVIRONMENT "SKYGLASS_VALIDATION=1" TIMEOUT 600)
+  PROPERTIES ENVIRONMENT "SKYGLASS_VALIDATION=1" ENVIRONMENT_MODIFICATION "SKYGLASS_LUT_CACHE=set:off" TIMEOUT 600)

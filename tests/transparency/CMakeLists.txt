@@ -14,4 +14,4 @@ target_link_libraries(transparency_render_tests PRIVATE skyglass_renderer skygla
 target_compile_definitions(transparency_render_tests PRIVATE SKYGLASS_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets"
   SKYGLASS_SHARED_ASSET_DIR="${PROJECT_SOURCE_DIR}/../shared/assets/gltf")
 gtest_discover_tests(transparency_render_tests TEST_PREFIX "transparency." DISCOVERY_TIMEOUT 60
-  PROPERTIES ENVIRONMENT "SKYGLASS_VALIDATION=1" TIMEOUT 600)
+  PROPERTIES ENVIRONMENT "SKYGLASS_VALIDATION=1" ENVIRONMENT_MODIFICATION "SKYGLASS_LUT_CACHE=set:off" TIMEOUT 600)

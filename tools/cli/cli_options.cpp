@@ -79,13 +79,16 @@ std::string usage() {
          "                  [--lighting-draws split|single]\n"
          "  skyglass graph  --scene PATH.gltf|.glb --dot FILE.dot [--width W --height H]\n"
          "  skyglass sky    --in QUERIES.csv --out RESULT.csv [LUT knobs] [--visibility-km X]\n"
-         "  skyglass luts   --out DIR [LUT knobs] [--visibility-km X]   (EXR tables + per-step times)\n"
+         "  skyglass luts   --out DIR | --into-cache [LUT knobs] [--visibility-km X]   (EXR tables + per-step times)\n"
          "  skyglass stats  --scene PATH.gltf|.glb|.json [--view NAME] [--camera N] [--width W --height H]\n"
          "  LUT knobs: [--lut-preset default|fast] [--orders N | --adaptive EPS [--max-orders N]] [--lut-fp32]\n"
          "             [--scattering-size R,MU,MU_S,NU] [--density-size R,MU,MU_S,NU] [--density-directions N]\n"
          "             [--segments SINGLE,MULTIPLE] [--wavelengths 3|6|9|..|30 (bands of 3 over 400-700 nm)]\n"
          "  (--scene FILE.json reads a scene file; --view NAME picks one of its views, default the first)\n"
-         "environment: SKYGLASS_VALIDATION=1 (Khronos validation), SKYGLASS_DEVICE=<name substring>\n";
+         "  render, graph, sky, luts: [--lut-cache DIR|off] keeps the atmosphere tables on disk across runs\n"
+         "             (default $SKYGLASS_LUT_CACHE, else $XDG_CACHE_HOME/skyglass/luts; docs/lut-cache.md)\n"
+         "environment: SKYGLASS_VALIDATION=1 (Khronos validation), SKYGLASS_DEVICE=<name substring>,\n"
+         "             SKYGLASS_LUT_CACHE=DIR|off, SKYGLASS_LUT_CACHE_MAX_MIB=N (default 2048)\n";
 }
 
 Options parse_options(const std::vector<std::string>& args) {
@@ -111,6 +114,11 @@ Options parse_options(const std::vector<std::string>& args) {
     else if (flag == "--out" && o.command == "luts") o.luts_out = value();
     else if (flag == "--png" && o.command == "render") o.out_png = value();
     else if (flag == "--dot" && o.command == "graph") o.out_dot = value();
+    else if (flag == "--lut-cache" && o.command != "stats") {
+      o.lut_cache = value();
+      if (o.lut_cache->empty()) throw UsageError("--lut-cache expects a directory or off, got ''");
+    }
+    else if (flag == "--into-cache" && o.command == "luts") o.into_cache = true;
     else if (flag == "--camera") o.camera = parse_uint(flag, value(), 0, 1u << 20);
     else if (flag == "--exposure") {
       const std::string& v = value();
@@ -220,7 +228,8 @@ Options parse_options(const std::vector<std::string>& args) {
     return o;
   }
   if (o.command == "luts") {
-    if (o.luts_out.empty()) throw UsageError("luts needs --out DIR");
+    if (o.luts_out.empty() && !o.into_cache) throw UsageError("luts needs --out DIR or --into-cache");
+    if (o.into_cache && o.lut_cache == "off") throw UsageError("--into-cache needs a cache: --lut-cache DIR, not off");
     return o;
   }
   if (o.scene.empty()) throw UsageError("--scene PATH is required");

@@ -50,6 +50,10 @@ struct Options {
   bool fp32_luts = false;          ///< --lut-fp32: RGBA32F scattering tables
   std::string sky_in, sky_out;     ///< sky: --in QUERIES.csv --out RESULT.csv
   std::string luts_out;            ///< luts: --out DIR
+  /// --lut-cache DIR|off (render, graph, sky, luts): where the atmosphere tables are
+  /// kept across processes; unset = SKYGLASS_LUT_CACHE or $XDG_CACHE_HOME/skyglass/luts.
+  std::optional<std::string> lut_cache;
+  bool into_cache = false;         ///< luts --into-cache: precompute into the cache (--out optional)
   // Further LUT knobs (tools/cli/lut_knobs.hpp turns them into LutSettings):
   std::optional<std::array<uint32_t, 4>> scattering_size;  ///< --scattering-size R,MU,MU_S,NU
   std::optional<std::array<uint32_t, 4>> density_size;     ///< --density-size R,MU,MU_S,NU

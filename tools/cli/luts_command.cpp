@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <iostream>
 #include <map>
+#include <memory>
 #include <string>
 
 namespace skyglass::cli {
@@ -31,21 +32,35 @@ void write_table(const std::filesystem::path& path, const pa::HostTable& t, cons
 }  // namespace
 
 int run_luts_command(const std::filesystem::path& out_dir, const atmosphere::AtmosphereParameters& params,
-                     const atmosphere::LutSettings& settings) {
+                     const atmosphere::LutSettings& settings, const pa::LutCacheOptions& cache_options) {
   atmosphere::validate(settings);  // before anything touches the disk
+  const bool write_exr = !out_dir.empty();
   std::error_code ec;
-  std::filesystem::create_directories(out_dir, ec);
-  if (ec || !std::filesystem::is_directory(out_dir))
+  if (write_exr) std::filesystem::create_directories(out_dir, ec);
+  if (write_exr && (ec || !std::filesystem::is_directory(out_dir)))
     throw io::IoError("cannot create the output folder " + out_dir.string() + ": " + ec.message());
   core::Context ctx(core::ContextOptions::from_environment());
   pa::AtmosphereLuts luts(ctx);
   luts.configure(params, settings);
   pa::SkyQueryNode query_node(ctx);
   rg::Executor executor(ctx);
+  std::unique_ptr<pa::LutCache> cache;
+  if (!cache_options.directory.empty()) cache = std::make_unique<pa::LutCache>(ctx, cache_options);
   pa::RunRequest request;
-  request.read_tables = true;
+  request.read_tables = write_exr;
   request.time_each_pass = true;  // one submit per step: its wall clock is its time
+  request.cache = cache.get();
   const pa::PrecomputeRun run = pa::run_frame(ctx, executor, luts, &query_node, request);
+  if (cache) {
+    const auto list = [](const std::vector<std::string>& names) {
+      std::string s;
+      for (const std::string& n : names) s += (s.empty() ? "" : ", ") + n;
+      return s.empty() ? std::string("none") : s;
+    };
+    std::cerr << "skyglass: LUT cache " << cache_options.directory.string() << ": restored " << list(run.restored)
+              << "; wrote " << list(run.stored) << (run.orders_from_cache ? "; adaptive order count from the cache" : "")
+              << "\n";
+  }
 
   const atmosphere::ScatteringSize& z = settings.scattering;
   const std::string n = [&] {
@@ -57,6 +72,7 @@ int run_luts_command(const std::filesystem::path& out_dir, const atmosphere::Atm
   const std::string layout4d =
       "4D (r, mu, mu_s, nu) packed as 2D: column = nu_index * N_mu_s + mu_s_index, row = r_index * N_mu + mu_index; " +
       n + "; parameterization in shaders/atmosphere/parameterization.glsl, docs/atmosphere-luts.md";
+  if (write_exr) {
   const pa::HostLuts& t = *run.tables;
   write_table(out_dir / "transmittance.exr", t.transmittance,
               "2D: column = mu (distance-to-top mapping, sky rays only), row = r (rho / H)",
@@ -73,6 +89,7 @@ int run_luts_command(const std::filesystem::path& out_dir, const atmosphere::Atm
   write_table(out_dir / "irradiance.exr", t.irradiance,
               "2D: column = (mu_s + 1) / 2, row = (r - bottom) / (top - bottom)",
               "RGB: sky (indirect, orders 2..N) irradiance on a horizontal surface, W m^-2 nm^-1; A: 1");
+  }
 
   // Per-step wall clock: every atmosphere node that ran (the readback is not a step).
   double total = 0.0;
@@ -90,8 +107,9 @@ int run_luts_command(const std::filesystem::path& out_dir, const atmosphere::Atm
   std::printf("  tables %.2f MiB (renderer) + %.2f MiB (cached intermediates)\n",
               double(atmosphere::output_bytes(settings)) / (1024.0 * 1024.0),
               double(atmosphere::intermediate_bytes(settings)) / (1024.0 * 1024.0));
-  std::cerr << "skyglass: wrote transmittance.exr, scattering.exr, single_mie.exr, irradiance.exr to "
-            << out_dir.string() << "\n";
+  if (write_exr)
+    std::cerr << "skyglass: wrote transmittance.exr, scattering.exr, single_mie.exr, irradiance.exr to "
+              << out_dir.string() << "\n";
   ctx.save_pipeline_cache();
   if (ctx.options().validation && (ctx.validation().error_count() > 0 || ctx.validation().warning_count() > 0)) {
     std::cerr << "skyglass: the validation layer reported " << ctx.validation().error_count() << " error(s) and "

@@ -6,13 +6,19 @@
 #include "engine/atmosphere/atmosphere_parameters.hpp"
 #include "engine/atmosphere/lut_settings.hpp"
 
+#include "passes/atmosphere/lut_cache.hpp"
+
 #include <filesystem>
 
 namespace skyglass::cli {
 
 /// Writes DIR/{transmittance,scattering,single_mie,irradiance}.exr atomically
-/// (DIR is created if missing) and prints the per-step table on stdout; returns 0.
+/// (DIR is created if missing; an empty `out_dir` writes none) and prints the
+/// per-step table on stdout; returns 0. With a cache directory, tables found
+/// there are uploaded instead of computed (the steps they replace are not
+/// listed) and computed ones are written there (`luts --into-cache`).
 int run_luts_command(const std::filesystem::path& out_dir, const atmosphere::AtmosphereParameters& params,
-                     const atmosphere::LutSettings& settings);
+                     const atmosphere::LutSettings& settings,
+                     const passes::atmosphere::LutCacheOptions& cache);
 
 }  // namespace skyglass::cli

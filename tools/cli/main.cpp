@@ -179,11 +179,11 @@ renderer::FrameSettings frame_settings(const cli::Options& o) {
 int run(const cli::Options& o) {
   if (o.command == "sky") {
     const renderer::FrameSettings s = frame_settings(o);
-    return cli::run_sky_command(o.sky_in, o.sky_out, s.atmosphere, s.luts);
+    return cli::run_sky_command(o.sky_in, o.sky_out, s.atmosphere, s.luts, passes::atmosphere::lut_cache_options(o.lut_cache));
   }
   if (o.command == "luts") {
     const renderer::FrameSettings s = frame_settings(o);
-    return cli::run_luts_command(o.luts_out, s.atmosphere, s.luts);
+    return cli::run_luts_command(o.luts_out, s.atmosphere, s.luts, passes::atmosphere::lut_cache_options(o.lut_cache));
   }
   // Load before touching Vulkan: a bad file fails fast with the loader's message.
   const scene::SceneFile file = load(o);
@@ -191,6 +191,7 @@ int run(const cli::Options& o) {
   if (o.command == "stats") return print_stats(file, o);
   core::Context ctx(core::ContextOptions::from_environment());
   renderer::Renderer r(ctx);
+  r.set_lut_cache(passes::atmosphere::lut_cache_options(o.lut_cache));
   r.load_scene(s);
   renderer::FrameSettings settings = frame_settings(o);
   apply_scene_file(file, o, settings);
@@ -209,6 +210,15 @@ int run(const cli::Options& o) {
   const scene::ViewSetup view = pick_view(file, o);
   settings.time_each_pass = o.timings;
   renderer::Frame frame = r.render(view, settings);
+  if (!frame.lut_stages_restored.empty() || !frame.lut_stages_stored.empty()) {
+    const auto list = [](const std::vector<std::string>& names) {
+      std::string text;
+      for (const std::string& n : names) text += (text.empty() ? "" : ", ") + n;
+      return text.empty() ? std::string("none") : text;
+    };
+    std::cerr << "skyglass: atmosphere tables: from the LUT cache " << list(frame.lut_stages_restored)
+              << "; computed and cached " << list(frame.lut_stages_stored) << "\n";
+  }
   if (o.timings) {
     // The first frame pays for shader JIT, allocation and the atmosphere
     // precompute (its cached LUT passes run only then): report it on its own.

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <memory>
 #include <iostream>
 #include <sstream>
 #include <stdexcept>
@@ -61,14 +62,18 @@ std::string format_sky_results(const std::vector<glm::vec4>& queries, const std:
 }
 
 int run_sky_command(const std::filesystem::path& in, const std::filesystem::path& out,
-                    const atmosphere::AtmosphereParameters& params, const atmosphere::LutSettings& settings) {
+                    const atmosphere::AtmosphereParameters& params, const atmosphere::LutSettings& settings,
+                    const passes::atmosphere::LutCacheOptions& cache_options) {
   const std::vector<glm::vec4> queries = read_sky_queries(in);
   core::Context ctx(core::ContextOptions::from_environment());
   passes::atmosphere::AtmosphereLuts luts(ctx);
   luts.configure(params, settings);
   passes::atmosphere::SkyQueryNode query_node(ctx);
   rg::Executor executor(ctx);
+  std::unique_ptr<passes::atmosphere::LutCache> cache;
+  if (!cache_options.directory.empty()) cache = std::make_unique<passes::atmosphere::LutCache>(ctx, cache_options);
   passes::atmosphere::RunRequest request;
+  request.cache = cache.get();
   request.queries = queries;
   request.mode = passes::atmosphere::QueryMode::SkyView;
   const passes::atmosphere::PrecomputeRun run = passes::atmosphere::run_frame(ctx, executor, luts, &query_node, request);

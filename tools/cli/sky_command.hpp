@@ -8,6 +8,8 @@
 
 #include <glm/glm.hpp>
 
+#include "passes/atmosphere/lut_cache.hpp"
+
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -23,6 +25,7 @@ std::string format_sky_results(const std::vector<glm::vec4>& queries, const std:
 
 /// Runs the precompute and the queries; writes `out` atomically; returns 0.
 int run_sky_command(const std::filesystem::path& in, const std::filesystem::path& out,
-                    const atmosphere::AtmosphereParameters& params, const atmosphere::LutSettings& settings);
+                    const atmosphere::AtmosphereParameters& params, const atmosphere::LutSettings& settings,
+                     const passes::atmosphere::LutCacheOptions& cache);
 
 }  // namespace skyglass::cli

@@ -77,6 +77,16 @@ struct SKYGLASS_API EngineOptions {
   bool validation_fatal = false;
   /// On-disk Vulkan pipeline cache; empty = none.
   std::string pipeline_cache_path;
+  /// Directory where the atmosphere tables are kept across processes, so that a
+  /// later Engine with the same atmosphere and LUT settings uploads them instead
+  /// of spending seconds on the precompute (docs/lut-cache.md); empty = none.
+  /// Many processes may share it; it may be read-only (a cache shipped in an
+  /// image); a damaged file is reported and recomputed, a directory that cannot
+  /// be written only warns.
+  std::string lut_cache_dir;
+  /// Size limit of lut_cache_dir in bytes: least recently used files are evicted
+  /// beyond it; 0 = no limit.
+  uint64_t lut_cache_max_bytes = 2ull << 30;
   /// Most device memory the Engine may hold, in bytes; 0 = what the device's heaps hold.
   /// A frame that would need more throws Error OutOfMemory naming the resource and
   /// its size, and the Engine stays usable.
@@ -86,7 +96,9 @@ struct SKYGLASS_API EngineOptions {
 
   /// Defaults, overridden by SKYGLASS_DEVICE=<substring>, SKYGLASS_VALIDATION=1
   /// (which also makes validation fatal), SKYGLASS_PIPELINE_CACHE=<path> and
-  /// SKYGLASS_MEMORY_BUDGET_MIB=<MiB>.
+  /// SKYGLASS_MEMORY_BUDGET_MIB=<MiB>; lut_cache_dir is SKYGLASS_LUT_CACHE=<dir>
+  /// ("off" = none), else $XDG_CACHE_HOME/skyglass/luts (or ~/.cache/skyglass/luts),
+  /// lut_cache_max_bytes SKYGLASS_LUT_CACHE_MAX_MIB=<MiB>.
   static EngineOptions from_environment();
 };
 
