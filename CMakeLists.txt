@@ -63,6 +63,16 @@ if(SKYGLASS_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   include(GoogleTest)
+  # The atmosphere tables' disk cache in tests (docs/lut-cache.md): tests run with
+  # SKYGLASS_LUT_CACHE=off unless they test the cache (each on its own temporary
+  # directory) or are smoke runs of whole programs, which share this directory.
+  # It is emptied at the start of every ctest run that includes one of them, so
+  # no run can pass on tables an earlier build left behind.
+  set(SKYGLASS_TEST_LUT_CACHE ${CMAKE_BINARY_DIR}/test-lut-cache)
+  add_test(NAME lut_cache.empty_shared_test_cache COMMAND ${CMAKE_COMMAND} -E rm -rf ${SKYGLASS_TEST_LUT_CACHE})
+  set_tests_properties(lut_cache.empty_shared_test_cache PROPERTIES FIXTURES_SETUP skyglass_test_lut_cache)
+  set(SKYGLASS_SHARED_LUT_CACHE_PROPERTIES FIXTURES_REQUIRED skyglass_test_lut_cache
+      ENVIRONMENT_MODIFICATION "SKYGLASS_LUT_CACHE=set:${SKYGLASS_TEST_LUT_CACHE}")
   foreach(dir support rendergraph core scene io sun atmosphere render transparency cli scenegen scenes soak api samples bench)
     if(EXISTS ${PROJECT_SOURCE_DIR}/tests/${dir}/CMakeLists.txt)
       add_subdirectory(tests/${dir})

@@ -19,10 +19,10 @@ add_test(NAME api.install_and_consume COMMAND ${CMAKE_COMMAND}
   -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer-work
   -DSCENE=${PROJECT_SOURCE_DIR}/assets/gltf/Box/glTF-Binary/Box.glb
   -P ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer_test.cmake)
-set_tests_properties(api.install_and_consume PROPERTIES ENVIRONMENT "SKYGLASS_VALIDATION=1" ENVIRONMENT_MODIFICATION "SKYGLASS_LUT_CACHE=set:off" TIMEOUT 600)
+set_tests_properties(api.install_and_consume PROPERTIES ENVIRONMENT "SKYGLASS_VALIDATION=1" ${SKYGLASS_SHARED_LUT_CACHE_PROPERTIES} TIMEOUT 600)
 
 add_test(NAME api.embed_rig_smoke COMMAND ${CMAKE_COMMAND}
   -DSCENEGEN=$<TARGET_FILE:skyglass-scenegen> -DRIG=$<TARGET_FILE:skyglass_embed_rig>
   -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/embed-rig-work
   -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_rig_smoke_test.cmake)
-set_tests_properties(api.embed_rig_smoke PROPERTIES ENVIRONMENT "SKYGLASS_VALIDATION=1" ENVIRONMENT_MODIFICATION "SKYGLASS_LUT_CACHE=set:off" TIMEOUT 600)
+set_tests_properties(api.embed_rig_smoke PROPERTIES ENVIRONMENT "SKYGLASS_VALIDATION=1" ${SKYGLASS_SHARED_LUT_CACHE_PROPERTIES} TIMEOUT 600)

@@ -21,13 +21,13 @@ foreach(technique ${SKYGLASS_TESTED_SAMPLES})
     -DSAMPLE=$<TARGET_FILE:${sample}> -DFRAMES=3 -DPNG_CHECK=$<TARGET_FILE:png_check>
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/${technique}-headless
     -P ${CMAKE_CURRENT_SOURCE_DIR}/sample_smoke_test.cmake)
-  set_tests_properties(samples.${technique}.headless PROPERTIES ENVIRONMENT "SKYGLASS_VALIDATION=1" ENVIRONMENT_MODIFICATION "SKYGLASS_LUT_CACHE=set:off" TIMEOUT 300)
+  set_tests_properties(samples.${technique}.headless PROPERTIES ENVIRONMENT "SKYGLASS_VALIDATION=1" ${SKYGLASS_SHARED_LUT_CACHE_PROPERTIES} TIMEOUT 300)
   if(XVFB_RUN)
     add_test(NAME samples.${technique}.window COMMAND ${CMAKE_COMMAND}
       -DSAMPLE=$<TARGET_FILE:${sample}> -DFRAMES=3 -DPNG_CHECK=$<TARGET_FILE:png_check> -DXVFB_RUN=${XVFB_RUN}
       -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/${technique}-window
       -P ${CMAKE_CURRENT_SOURCE_DIR}/sample_smoke_test.cmake)
-    set_tests_properties(samples.${technique}.window PROPERTIES ENVIRONMENT "SKYGLASS_VALIDATION=1" ENVIRONMENT_MODIFICATION "SKYGLASS_LUT_CACHE=set:off" TIMEOUT 300)
+    set_tests_properties(samples.${technique}.window PROPERTIES ENVIRONMENT "SKYGLASS_VALIDATION=1" ${SKYGLASS_SHARED_LUT_CACHE_PROPERTIES} TIMEOUT 300)
   else()
     message(WARNING "xvfb-run not found: the windowed sample tests are not registered (tools/install-deps.sh)")
   endif()
