@@ -250,6 +250,7 @@ std::vector<std::string> LutCache::restore(const AtmosphereLuts& luts, const rg:
       }
     if (!upstream) continue;
     const std::string name = entry_name(stage, graph);
+    if (bad_.count(name)) continue;  // reported once; the stage recomputes and replaces it
     std::optional<std::vector<std::byte>> payload = files_.get(name);
     if (!payload) continue;
     std::vector<std::pair<std::string, rg::ImageDesc>> expected;
@@ -257,6 +258,7 @@ std::vector<std::string> LutCache::restore(const AtmosphereLuts& luts, const rg:
     std::vector<StoredTable> tables;
     const std::string problem = parse(*payload, expected, tables);
     if (!problem.empty()) {
+      bad_.insert(name);
       const std::string path = files_.path_of(name).string();
       std::fprintf(stderr, "[skyglass] warning: LUT cache: cache file %s ignored: %s; recomputing it\n", path.c_str(),
                    problem.c_str());
@@ -287,7 +289,9 @@ std::vector<std::string> LutCache::store(const AtmosphereLuts& luts, const rg::R
     // checks is not written again, one that fails them is replaced.
     const std::filesystem::path path = files_.path_of(name);
     std::error_code ec;
-    if (std::filesystem::exists(path, ec) && !files_.rejected().count(path.string()) && files_.get(name)) continue;
+    if (std::filesystem::exists(path, ec) && !files_.rejected().count(path.string()) && !bad_.count(name) &&
+        files_.get(name))
+      continue;
     Writer w;
     w.u32(k_payload_version);
     w.u32(uint32_t(stage.tables.size()));

@@ -72,6 +72,7 @@ class LutCache {
   io::FileCache files_;
   uint64_t context_key_ = 0;  ///< device, driver, shaders, payload version
   std::set<std::string> on_disk_;  ///< entries restored or written by this process
+  std::set<std::string> bad_;      ///< entries whose tables did not match their graph (reported, then replaced)
 };
 
 }  // namespace skyglass::passes::atmosphere

@@ -206,6 +206,32 @@ TEST_F(AtmosphereLutCacheTest, DifferentTableSizesDoNotShareEntries) {
   EXPECT_EQ(r.executed, all_of(k_base, k_multiple));
 }
 
+// A file that passes its checksum but holds other tables than the graph's (an
+// older payload, another build's bug) is ignored like a damaged one and replaced.
+TEST_F(AtmosphereLutCacheTest, AnEntryWithTheWrongTablesIsRecomputedAndReplaced) {
+  const atmo::LutSettings s = small_lut_settings(2);
+  std::string base_entry;
+  {
+    pa::AtmosphereLuts luts(ctx());
+    luts.configure(atmo::earth(), s);
+    rg::RenderGraph graph;
+    luts.add(graph);
+    pa::LutCache cache(ctx(), {dir_, 0});
+    base_entry = cache.entry_name(luts.cache_stages(2).front(), graph);
+    ASSERT_EQ(base_entry.rfind("atmosphere.base-", 0), 0u) << base_entry;
+    const std::vector<std::byte> wrong(64, std::byte{1});
+    ASSERT_TRUE(cache.files().put(base_entry, wrong));
+  }
+  Process first(ctx(), dir_);
+  const Outcome r = first.run(atmo::earth(), s);
+  EXPECT_EQ(r.executed, all_of(k_base, k_multiple));
+  EXPECT_EQ(r.stored, (std::vector<std::string>{"atmosphere.base", "atmosphere.multiple"}));
+  Process second(ctx(), dir_);
+  const Outcome again = second.run(atmo::earth(), s);
+  EXPECT_TRUE(again.executed.empty());
+  expect_identical(r.tables, again.tables);
+}
+
 // Scratch images are valid for skipping only: a pass that reads one is caught.
 TEST_F(AtmosphereLutCacheTest, ReadingSeededScratchIsALogicError) {
   rg::Executor executor(ctx());
