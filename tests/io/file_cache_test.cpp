@@ -5,6 +5,7 @@
 #include "engine/io/file_cache.hpp"
 #include "tests/io/scratch_dir.hpp"
 
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -123,17 +124,44 @@ TEST(FileCache, UnwritableDirectoryWarnsOnceAndKeepsWorking) {
   EXPECT_FALSE(cache.get("a"));
 }
 
+// Root writes through directory permissions: then the reader runs in a child
+// process as nobody (the directory stays readable, not writable, for it).
 TEST(FileCache, ReadOnlyDirectoryStillServesItsFiles) {
-  if (::geteuid() == 0) GTEST_SKIP() << "root ignores directory permissions; cli.LutCache* covers a read-only mount";
   ScratchDir dir;
-  { FileCache writer(dir / "ro", 0); ASSERT_TRUE(writer.put("kept", bytes(256, 3))); }
-  std::filesystem::permissions(dir / "ro", std::filesystem::perms::owner_read | std::filesystem::perms::owner_exec);
-  Warnings w;
-  FileCache cache(dir / "ro", 0, w.sink());
-  EXPECT_TRUE(cache.get("kept"));
-  EXPECT_FALSE(cache.put("new", bytes(16, 4)));
-  EXPECT_EQ(w.messages.size(), 1u);
-  std::filesystem::permissions(dir / "ro", std::filesystem::perms::owner_all);
+  const std::vector<std::byte> kept = bytes(256, 3);
+  { FileCache writer(dir / "ro", 0); ASSERT_TRUE(writer.put("kept", kept)); }
+  namespace fs = std::filesystem;
+  fs::permissions(dir.path(), fs::perms::owner_all | fs::perms::group_exec | fs::perms::others_exec);
+  fs::permissions(dir / "ro", fs::perms::owner_read | fs::perms::owner_exec | fs::perms::group_read |
+                                  fs::perms::group_exec | fs::perms::others_read | fs::perms::others_exec);
+  // 0 = served its file, refused the write with exactly one warning.
+  const auto check = [&]() -> int {
+    int warnings = 0;
+    FileCache cache(dir / "ro", 0, [&](const std::string&) { ++warnings; });
+    const auto back = cache.get("kept");
+    if (!back || *back != kept) return 1;
+    if (cache.put("new", bytes(16, 4)) || cache.put("newer", bytes(16, 5))) return 2;
+    if (warnings != 1 || cache.writable()) return 3;
+    return fs::exists(dir / "ro" / "new.skycache") ? 4 : 0;
+  };
+  int result = 0;
+  if (::geteuid() != 0) {
+    result = check();
+  } else {
+    const pid_t child = ::fork();
+    ASSERT_GE(child, 0);
+    if (child == 0) {
+      if (::setgid(65534) != 0 || ::setuid(65534) != 0) ::_exit(10);
+      ::_exit(check());
+    }
+    int status = 0;
+    ASSERT_EQ(::waitpid(child, &status, 0), child);
+    ASSERT_TRUE(WIFEXITED(status));
+    result = WEXITSTATUS(status);
+  }
+  EXPECT_EQ(result, 0) << "1: not served, 2: a write succeeded, 3: not one warning, 4: a file appeared, "
+                          "10: cannot become nobody";
+  fs::permissions(dir / "ro", fs::perms::owner_all);
 }
 
 // Writers racing on one entry (threads here; cli.LutCache* races processes):
