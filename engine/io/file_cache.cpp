@@ -62,7 +62,9 @@ class Fd {
   int fd_;
 };
 
-std::string errno_text(int err) { return std::error_code(err, std::generic_category()).message(); }
+std::string errno_text(int err) {
+  return std::error_code(err, std::generic_category()).message();
+}
 
 // Reads exactly `n` bytes; false at an early end of file. Throws IoError on a read error.
 bool read_exact(int fd, void* out, size_t n, const std::filesystem::path& path) {
@@ -136,8 +138,7 @@ std::optional<std::vector<std::byte>> FileCache::get(const std::string& name) {
     else if (h.layout_version != k_layout_version)
       problem = "cache file layout version " + std::to_string(h.layout_version) + ", this build reads " +
                 std::to_string(k_layout_version);
-    else if (h.name_bytes != name.size() || !read_exact(fd.get(), stored.data(), stored.size(), path) ||
-             stored != name)
+    else if (h.name_bytes != name.size() || !read_exact(fd.get(), stored.data(), stored.size(), path) || stored != name)
       problem = "written for another entry (renamed or copied file)";
     else if (header_checksum(h, name) != h.header_checksum)
       problem = "header checksum mismatch";

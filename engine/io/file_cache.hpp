@@ -29,8 +29,7 @@ class FileCache {
   /// `dir` need not exist (the first write creates it). `max_bytes` bounds the
   /// total size of the cache files; 0 = no bound. `warn` receives each warning
   /// (default: one line on stderr).
-  FileCache(std::filesystem::path dir, uint64_t max_bytes,
-            std::function<void(const std::string&)> warn = {});
+  FileCache(std::filesystem::path dir, uint64_t max_bytes, std::function<void(const std::string&)> warn = {});
 
   /// The payload stored under `name` (letters, digits, '.', '_', '-'; at most 200
   /// characters; std::invalid_argument otherwise), or nullopt when there is none

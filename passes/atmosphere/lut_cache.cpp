@@ -47,10 +47,11 @@ atmo::Hasher& add_string(atmo::Hasher& h, const std::string& s) {
 }
 
 void add_settings(atmo::Hasher& h, const atmo::LutSettings& s) {
-  for (uint32_t v : {s.transmittance_width, s.transmittance_height, s.irradiance_width, s.irradiance_height,
-                     s.scattering.r, s.scattering.mu, s.scattering.mu_s, s.scattering.nu, s.density.r, s.density.mu,
-                     s.density.mu_s, s.density.nu, s.density_directions, s.single_segments, s.multiple_segments,
-                     s.orders, s.max_orders, s.wavelengths, uint32_t(s.adaptive), uint32_t(s.fp32_scattering)})
+  for (uint32_t v : {s.transmittance_width, s.transmittance_height, s.irradiance_width,   s.irradiance_height,
+                     s.scattering.r,        s.scattering.mu,        s.scattering.mu_s,    s.scattering.nu,
+                     s.density.r,           s.density.mu,           s.density.mu_s,       s.density.nu,
+                     s.density_directions,  s.single_segments,      s.multiple_segments,  s.orders,
+                     s.max_orders,          s.wavelengths,          uint32_t(s.adaptive), uint32_t(s.fp32_scattering)})
     h.add(uint64_t(v));
   h.add(s.epsilon);
 }
@@ -103,15 +104,15 @@ struct StoredTable {
 };
 
 // Empty string when the payload holds exactly `expected` (names and descriptions, in order).
-std::string parse(std::span<const std::byte> payload, const std::vector<std::pair<std::string, rg::ImageDesc>>& expected,
-                  std::vector<StoredTable>& out) {
+std::string parse(std::span<const std::byte> payload,
+                  const std::vector<std::pair<std::string, rg::ImageDesc>>& expected, std::vector<StoredTable>& out) {
   Reader r(payload);
   uint32_t version = 0, count = 0;
   if (!r.u32(version) || version != LutCache::k_payload_version)
     return "payload version " + std::to_string(version) + ", this build reads " +
            std::to_string(LutCache::k_payload_version);
-  if (!r.u32(count) || count != expected.size()) return "holds " + std::to_string(count) + " tables, expected " +
-                                                        std::to_string(expected.size());
+  if (!r.u32(count) || count != expected.size())
+    return "holds " + std::to_string(count) + " tables, expected " + std::to_string(expected.size());
   for (const auto& [name, desc] : expected) {
     uint32_t length = 0, w = 0, h = 0, d = 0, format = 0;
     uint64_t bytes = 0;
@@ -148,7 +149,8 @@ struct GraphIndex {
   }
 };
 
-bool resident(const CacheStage& s, const rg::RenderGraph& graph, const GraphIndex& index, const rg::ResourcePool& pool) {
+bool resident(const CacheStage& s, const rg::RenderGraph& graph, const GraphIndex& index,
+              const rg::ResourcePool& pool) {
   for (const std::string& p : s.passes)
     if (pool.cache_key(p) != graph.passes()[index.passes.at(p)].cache_key) return false;
   return true;

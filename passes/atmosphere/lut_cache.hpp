@@ -70,7 +70,7 @@ class LutCache {
  private:
   core::Context& ctx_;
   io::FileCache files_;
-  uint64_t context_key_ = 0;  ///< device, driver, shaders, payload version
+  uint64_t context_key_ = 0;       ///< device, driver, shaders, payload version
   std::set<std::string> on_disk_;  ///< entries restored or written by this process
   std::set<std::string> bad_;      ///< entries whose tables did not match their graph (reported, then replaced)
 };

@@ -22,7 +22,9 @@ namespace {
 namespace fs = std::filesystem;
 using Names = std::set<std::string>;
 
-bool is_precompute(const std::string& name) { return name.rfind("atmosphere.", 0) == 0 && name != "atmosphere.readback"; }
+bool is_precompute(const std::string& name) {
+  return name.rfind("atmosphere.", 0) == 0 && name != "atmosphere.readback";
+}
 
 struct Outcome {
   Names executed;
@@ -163,7 +165,7 @@ TEST_F(AtmosphereLutCacheTest, MoreWavelengthsRoundTripEveryBand) {
     Process first(ctx(), dir_);
     cold = first.run(atmo::earth(), s);
   }
-  const std::vector<std::string> stages{"atmosphere.transmittance", "atmosphere.band0.base",
+  const std::vector<std::string> stages{"atmosphere.transmittance",  "atmosphere.band0.base",
                                         "atmosphere.band0.multiple", "atmosphere.band1.base",
                                         "atmosphere.band1.multiple", "atmosphere.projection"};
   EXPECT_EQ(cold.stored, stages);
@@ -237,9 +239,10 @@ TEST_F(AtmosphereLutCacheTest, ReadingSeededScratchIsALogicError) {
   rg::Executor executor(ctx());
   const rg::ImageDesc desc{4, 4, 1, 1, 1, VK_FORMAT_R32G32B32A32_SFLOAT};
   executor.pool().seed_scratch_image("scratch", desc, VK_IMAGE_USAGE_STORAGE_BIT);
-  EXPECT_THROW(executor.pool().seed_image("table", desc, VK_IMAGE_USAGE_STORAGE_BIT,
-                                          std::vector<std::byte>(4 * 4 * 16 - 1), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL),
-               std::invalid_argument);
+  EXPECT_THROW(
+      executor.pool().seed_image("table", desc, VK_IMAGE_USAGE_STORAGE_BIT, std::vector<std::byte>(4 * 4 * 16 - 1),
+                                 VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL),
+      std::invalid_argument);
   rg::RenderGraph graph;
   const rg::ImageHandle scratch = graph.persistent_image("scratch", desc);
   struct Data {

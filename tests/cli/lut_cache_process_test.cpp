@@ -111,11 +111,10 @@ TEST_F(LutCacheProcessTest, SecondProcessRunsNoPrecomputePassAndWritesTheSameIma
   expect_same_image("cold", "warm");
 
   // The compiled graph shows it: every precompute pass is skipped (dotted).
-  const ProcessResult graph =
-      run_process(SKYGLASS_EXECUTABLE,
-                  "graph --scene " + scene_ + " --width 64 --height 36 " + k_small + " --lut-cache " + cache_.string() +
-                      " --dot " + (dir_ / "g.dot").string(),
-                  dir_ / "graph.log");
+  const ProcessResult graph = run_process(SKYGLASS_EXECUTABLE,
+                                          "graph --scene " + scene_ + " --width 64 --height 36 " + k_small +
+                                              " --lut-cache " + cache_.string() + " --dot " + (dir_ / "g.dot").string(),
+                                          dir_ / "graph.log");
   ASSERT_EQ(graph.exit_code, 0) << graph.output;
   const std::string dot = [&] {
     std::ifstream f(dir_ / "g.dot");
@@ -123,9 +122,12 @@ TEST_F(LutCacheProcessTest, SecondProcessRunsNoPrecomputePassAndWritesTheSameIma
     s << f.rdbuf();
     return s.str();
   }();
-  for (const char* pass : {"atmosphere.transmittance", "atmosphere.single_scattering", "atmosphere.multiple_scattering.2"})
-    EXPECT_TRUE(std::regex_search(dot, std::regex(std::string("style=dotted, label=\"") + pass + "\\\\n\\(cached, skipped")))
-        << pass << "\n" << dot;
+  for (const char* pass :
+       {"atmosphere.transmittance", "atmosphere.single_scattering", "atmosphere.multiple_scattering.2"})
+    EXPECT_TRUE(
+        std::regex_search(dot, std::regex(std::string("style=dotted, label=\"") + pass + "\\\\n\\(cached, skipped")))
+        << pass << "\n"
+        << dot;
 
   // Off: the precompute runs again and nothing is read.
   const ProcessResult off = render("off", "--lut-cache off");
@@ -153,16 +155,17 @@ TEST_F(LutCacheProcessTest, NewGroundAlbedoRecomputesOnlyTheHigherOrders) {
   const ProcessResult r = render("albedo");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const std::string first = first_frame(r.output);
-  for (const char* skipped : {"atmosphere.transmittance ", "atmosphere.direct_irradiance ", "atmosphere.single_scattering "})
+  for (const char* skipped :
+       {"atmosphere.transmittance ", "atmosphere.direct_irradiance ", "atmosphere.single_scattering "})
     EXPECT_EQ(first.find(skipped), std::string::npos) << skipped << " ran:\n" << first;
-  for (const char* ran : {"atmosphere.scattering_density.2", "atmosphere.indirect_irradiance.2",
-                          "atmosphere.multiple_scattering.2"})
+  for (const char* ran :
+       {"atmosphere.scattering_density.2", "atmosphere.indirect_irradiance.2", "atmosphere.multiple_scattering.2"})
     EXPECT_NE(first.find(ran), std::string::npos) << ran << " did not run:\n" << first;
   EXPECT_NE(r.output.find("from the LUT cache atmosphere.base; computed and cached atmosphere.multiple"),
             std::string::npos)
       << r.output;
   EXPECT_EQ(cache_files().size(), 3u);  // one base, two sets of higher orders
-  EXPECT_EQ(inode(base), base_inode);  // not written again
+  EXPECT_EQ(inode(base), base_inode);   // not written again
 
   const ProcessResult again = render("albedo_again");
   ASSERT_EQ(again.exit_code, 0) << again.output;
@@ -184,7 +187,7 @@ TEST_F(LutCacheProcessTest, CorruptTruncatedAndForeignFilesAreRejectedAndRecompu
     c = char(c ^ 0x04);
     f.write(&c, 1);
   }
-  fs::resize_file(multiple, fs::file_size(multiple) - 4096);  // truncated: a writer that died mid-copy
+  fs::resize_file(multiple, fs::file_size(multiple) - 4096);              // truncated: a writer that died mid-copy
   { std::ofstream(cache_ / "notes.skycache") << "someone else's file"; }  // not an entry name we ask for
   const ProcessResult r = render("repaired");
   ASSERT_EQ(r.exit_code, 0) << r.output;
@@ -235,9 +238,8 @@ TEST_F(LutCacheProcessTest, ProcessesWritingTheSameKeyAtOnceLeaveValidFiles) {
 }
 
 TEST_F(LutCacheProcessTest, ReadOnlyCacheServesItsTablesAndOnlyWarnsWhenItCannotKeepNewOnes) {
-  const ProcessResult fill = run_process(SKYGLASS_EXECUTABLE,
-                                         "luts --into-cache " + k_small + " --lut-cache " + cache_.string(),
-                                         dir_ / "fill.log");
+  const ProcessResult fill = run_process(
+      SKYGLASS_EXECUTABLE, "luts --into-cache " + k_small + " --lut-cache " + cache_.string(), dir_ / "fill.log");
   ASSERT_EQ(fill.exit_code, 0) << fill.output;
   EXPECT_NE(fill.output.find("wrote atmosphere.base, atmosphere.multiple"), std::string::npos) << fill.output;
   const ProcessResult cold = render("cold", "--lut-cache off");
@@ -266,9 +268,9 @@ TEST_F(LutCacheProcessTest, BadCacheOptionsAreUsageErrors) {
   EXPECT_EQ(run_process(SKYGLASS_EXECUTABLE, "render --scene " + k_box + " --out x.exr --lut-cache", dir_ / "c.log")
                 .exit_code,
             2);
-  const ProcessResult bad_limit = run_process("SKYGLASS_LUT_CACHE_MAX_MIB=lots " + std::string(SKYGLASS_EXECUTABLE),
-                                              "luts --into-cache " + k_small + " --lut-cache " + cache_.string(),
-                                              dir_ / "d.log");
+  const ProcessResult bad_limit =
+      run_process("SKYGLASS_LUT_CACHE_MAX_MIB=lots " + std::string(SKYGLASS_EXECUTABLE),
+                  "luts --into-cache " + k_small + " --lut-cache " + cache_.string(), dir_ / "d.log");
   EXPECT_EQ(bad_limit.exit_code, 1) << bad_limit.output;
   EXPECT_NE(bad_limit.output.find("SKYGLASS_LUT_CACHE_MAX_MIB='lots'"), std::string::npos) << bad_limit.output;
 }

@@ -129,7 +129,10 @@ TEST(FileCache, UnwritableDirectoryWarnsOnceAndKeepsWorking) {
 TEST(FileCache, ReadOnlyDirectoryStillServesItsFiles) {
   ScratchDir dir;
   const std::vector<std::byte> kept = bytes(256, 3);
-  { FileCache writer(dir / "ro", 0); ASSERT_TRUE(writer.put("kept", kept)); }
+  {
+    FileCache writer(dir / "ro", 0);
+    ASSERT_TRUE(writer.put("kept", kept));
+  }
   namespace fs = std::filesystem;
   fs::permissions(dir.path(), fs::perms::owner_all | fs::perms::group_exec | fs::perms::others_exec);
   fs::permissions(dir / "ro", fs::perms::owner_read | fs::perms::owner_exec | fs::perms::group_read |
