@@ -8,7 +8,7 @@
 skyglass_library(skyglass_image_metrics STATIC image_metrics.cpp)
 
 add_executable(skyglass-bench skyglass_bench.cpp bench_common.cpp lut_matrix.cpp bench_scenes.cpp
-  precompute_bench.cpp frames_bench.cpp quality_bench.cpp trade_bench.cpp
+  precompute_bench.cpp frames_bench.cpp quality_bench.cpp trade_bench.cpp lut_cache_bench.cpp
   # api::settings_of (the scene file's sun, exposure and atmosphere, as the
   # public API applies them) throws skyglass::Error; the static API library
   # leaves its definition to the shared one (as tests/api does).

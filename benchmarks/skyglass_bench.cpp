@@ -4,6 +4,7 @@
 // clocks: lavapipe's timestamps are unreliable around compute (lavapipe.md).
 #include "benchmarks/bench_common.hpp"
 #include "benchmarks/frames_bench.hpp"
+#include "benchmarks/lut_cache_bench.hpp"
 #include "benchmarks/precompute_bench.hpp"
 #include "benchmarks/quality_bench.hpp"
 #include "benchmarks/trade_bench.hpp"
@@ -31,6 +32,8 @@ const Subcommand k_subcommands[] = {
      "atmosphere LUT settings: precompute and lighting time, memory, error vs the finest"},
     {"precompute", skyglass::bench::run_precompute, skyglass::bench::precompute_usage,
      "atmosphere precompute time per LUT step over orders x sizes x formats"},
+    {"lut-cache", skyglass::bench::run_lut_cache, skyglass::bench::lut_cache_usage,
+     "whole-process render time with the LUT cache cold, warm, and without the atmosphere"},
 };
 
 int usage(std::ostream& out) {

@@ -272,6 +272,34 @@ TEST(BenchProcessTest, TradeSmokeRunMeasuresAgainstTheFinestSetting) {
   fs::remove_all(dir);
 }
 
+TEST(BenchProcessTest, LutCacheSmokeRunTimesColdWarmAndPlainProcesses) {
+  const fs::path dir = fresh_test_dir("skyglass-bench-");
+  const fs::path csv = dir / "lut_cache.csv";
+  const ProcessResult r = run_process(SKYGLASS_BENCH_EXECUTABLE,
+                                      "lut-cache --runs 1 --width 32 --height 18 --render-args "
+                                      "'--scattering-size 8,16,8,4 --density-directions 4 --orders 2' --csv " +
+                                          csv.string(),
+                                      dir / "log.txt");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  for (const char* key : {"- device: ", "- driver: ", "- commit: ", "- command: "})
+    EXPECT_NE(r.output.find(key), std::string::npos) << key << " missing in\n" << r.output;
+  std::map<std::string, int> rows;
+  std::ifstream f(csv);
+  std::string line;
+  std::getline(f, line);
+  EXPECT_EQ(line, "case,run,wall_s");
+  while (std::getline(f, line)) {
+    const std::vector<std::string> c = cells(line, ',');
+    ASSERT_EQ(c.size(), 3u) << line;
+    const double s = std::stod(c[2]);
+    EXPECT_TRUE(std::isfinite(s) && s > 0.0) << line;
+    ++rows[c[0]];
+  }
+  // One run and the median of each case.
+  EXPECT_EQ(rows, (std::map<std::string, int>{{"atmosphere_off", 2}, {"cold", 2}, {"warm", 2}}));
+  fs::remove_all(dir);
+}
+
 TEST(BenchProcessTest, UnknownValuesExitWithUsage) {
   const fs::path dir = fresh_test_dir("skyglass-bench-");
   const ProcessResult r = run_process(SKYGLASS_BENCH_EXECUTABLE, "precompute --sizes huge", dir / "log.txt");
@@ -279,7 +307,8 @@ TEST(BenchProcessTest, UnknownValuesExitWithUsage) {
   EXPECT_NE(r.output.find("huge"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("usage"), std::string::npos) << r.output;
   for (const char* args : {"frames --techniques nonsense", "quality --views no_such_view", "trade --views a",
-                           "frames --scene-dir /nonexistent", "frames --width 0", "nonsense"}) {
+                           "frames --scene-dir /nonexistent", "frames --width 0", "lut-cache --skyglass /nonexistent",
+                           "lut-cache --runs 0", "nonsense"}) {
     const ProcessResult bad = run_process(SKYGLASS_BENCH_EXECUTABLE, args, dir / "log.txt");
     EXPECT_EQ(bad.exit_code, 2) << args << "\n" << bad.output;
     EXPECT_NE(bad.output.find("usage"), std::string::npos) << args << "\n" << bad.output;
