@@ -74,7 +74,7 @@ TEST(FileCache, RejectsCorruptTruncatedAndForeignFilesOnce) {
   const auto damage = std::vector<std::pair<const char*, std::function<void(std::vector<char>&)>>>{
       {"flipped payload byte", [](std::vector<char>& b) { b[b.size() - 100] ^= 0x10; }},
       {"flipped header byte", [](std::vector<char>& b) { b[20] ^= 0x01; }},
-      {"truncated payload", [](std::vector<char>& b) { b.resize(b.size() - 1); }},
+      {"truncated payload", [](std::vector<char>& b) { b.pop_back(); }},
       {"truncated header", [](std::vector<char>& b) { b.resize(10); }},
       {"empty file", [](std::vector<char>& b) { b.clear(); }},
       {"extra bytes", [](std::vector<char>& b) { b.push_back('x'); }},
