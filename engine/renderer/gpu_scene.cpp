@@ -67,7 +67,17 @@ gpu::MaterialData material_data(const scene::Material& m) {
 
 }  // namespace
 
-GpuScene::GpuScene(core::Context& ctx, const scene::Scene& scene, const TextureFiltering& filtering) : ctx_(ctx) {
+float default_anisotropy(const core::Context& ctx) {
+  const core::DeviceInfo& d = ctx.info();
+  const bool llvmpipe_22 =
+      d.driver_name.find("llvmpipe") != std::string::npos && d.driver_info.find("Mesa 22.") != std::string::npos;
+  return llvmpipe_22 ? 1.0f : core::effective_anisotropy(ctx, 16.0f);
+}
+
+GpuScene::GpuScene(core::Context& ctx, const scene::Scene& scene, const TextureFiltering& requested)
+    : ctx_(ctx) {
+  TextureFiltering filtering = requested;
+  if (!(filtering.max_anisotropy > 0.0f)) filtering.max_anisotropy = default_anisotropy(ctx);
   if (scene.vertices.empty() || scene.indices.empty())
     throw std::runtime_error("scene '" + scene.source + "' has no geometry to draw");
   vertices_ = make_buffer(ctx, bytes_of(scene.vertices), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, "scene.vertices");

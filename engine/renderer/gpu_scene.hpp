@@ -23,9 +23,17 @@ struct TextureFiltering {
   /// Anisotropic filtering: up to this many samples along a footprint's long
   /// axis, for samplers the file leaves trilinear; 1 = off. Clamped to the
   /// device's limit and to 16; off where the device lacks samplerAnisotropy.
-  float max_anisotropy = 16.0f;
+  /// 0 = the device's default (default_anisotropy()).
+  float max_anisotropy = 0.0f;
   friend bool operator==(const TextureFiltering&, const TextureFiltering&) = default;
 };
+
+/// The anisotropy material textures get by default on this device: its maximum
+/// up to 16, except where its anisotropic filter is known to be defective:
+/// Mesa llvmpipe 22.x (lavapipe) scatters noise along texture edges under
+/// magnification (docs/raster-fidelity.md), so there it is 1 (off) unless the
+/// caller asks for more.
+float default_anisotropy(const core::Context& ctx);
 
 class GpuScene {
  public:

@@ -9,6 +9,7 @@
 // - Anisotropic filtering keeps a stripe pattern visible on a ground plane at a
 //   grazing angle, where isotropic filtering blurs it towards grey, and adds no
 //   specks where the pattern is resolved.
+#include "engine/io/png.hpp"
 #include "engine/renderer/renderer.hpp"
 #include "engine/scene/scene.hpp"
 #include "model_render.hpp"
@@ -22,6 +23,8 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <optional>
+#include <string>
 
 namespace skyglass {
 namespace {
@@ -59,9 +62,11 @@ Specks specks(const renderer::Frame& f, uint32_t first_row = 0, uint32_t end_row
   const auto px = [&](uint32_t x, uint32_t y) { return &f.ldr[(size_t(y) * f.width + x) * 4]; };
   for (uint32_t y = std::max(first_row, 2u); y + 2 < std::min(end_row, f.height); ++y)
     for (uint32_t x = 2; x + 2 < f.width; ++x) {
-      if (!std::isfinite(f.distance[size_t(y) * f.width + x])) continue;
-      ++r.geometry;
       const uint8_t* c = px(x, y);
+      // Geometry: an opaque surface, or (transparent surfaces have no distance)
+      // anything brighter than the black background of plain lighting.
+      if (!std::isfinite(f.distance[size_t(y) * f.width + x]) && c[0] == 0 && c[1] == 0 && c[2] == 0) continue;
+      ++r.geometry;
       const auto speck_between = [&](const uint8_t* a, const uint8_t* b) {
         return channel_difference(a, b) <= 8 && channel_difference(c, a) > 48 && channel_difference(c, b) > 48;
       };
@@ -201,6 +206,123 @@ TEST_F(TextureFidelityTest, AnisotropicFilteringSharpensGrazingGroundWithoutSpec
   EXPECT_LE(near_aniso.pixels, near_iso.pixels + near_iso.pixels / 10 + 2)
       << "anisotropic filtering must not add specks where the pattern is resolved";
 }
+
+/// A quad of two triangles, textured with 8x8-texel black and white squares
+/// (64x64 texels, one repeat), tilted away from the camera: level 0 shows flat
+/// squares, every coarser level is grey, so a pixel that reads a wrong level is
+/// a grey speck on a flat square. `blend`: drawn by the transparency technique.
+scene::Scene checker_quad(bool blend) {
+  scene::Scene s;
+  s.source = "checker quad";
+  scene::ImageData img;
+  img.name = "checker";
+  img.width = img.height = 64;
+  img.rgba8.resize(64 * 64 * 4);
+  for (uint32_t y = 0; y < 64; ++y)
+    for (uint32_t x = 0; x < 64; ++x)
+      for (uint32_t c = 0; c < 4; ++c) img.rgba8[(y * 64 + x) * 4 + c] = c == 3 || ((x / 8) + (y / 8)) % 2 ? 255 : 0;
+  s.images.push_back(img);
+  scene::Material m;
+  m.name = "checker";
+  m.base_color_texture.image = 0;
+  m.metallic_factor = 0.0f;
+  m.roughness_factor = 1.0f;
+  m.double_sided = true;
+  if (blend) {
+    m.alpha_mode = scene::AlphaMode::Blend;
+    m.base_color_factor.a = 0.95f;
+  }
+  s.materials.push_back(m);
+  const glm::vec3 c[4] = {{-1, 0, 1}, {1, 0, 1}, {1, 0, -1}, {-1, 0, -1}};
+  const glm::vec2 uv[4] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+  scene::Primitive p;
+  p.index_count = 6;
+  p.vertex_count = 4;
+  for (int i = 0; i < 4; ++i) {
+    scene::Vertex v;
+    v.position = c[i];
+    v.normal = glm::vec3(0, 1, 0);
+    v.uv = uv[i];
+    s.vertices.push_back(v);
+    p.bounds.extend(c[i]);
+  }
+  for (uint32_t i : {0u, 1u, 2u, 0u, 2u, 3u}) s.indices.push_back(i);
+  s.primitives.push_back(p);
+  s.draws.push_back({});
+  s.bounds = p.bounds;
+  return s;
+}
+
+class TechniqueTextureTest : public test::VulkanTest,
+                             public ::testing::WithParamInterface<std::optional<passes::TransparencyTechnique>> {};
+
+// Every path that samples material textures (the G-buffer, and each
+// transparency technique's own fragment shader) reads the level the footprint
+// calls for along the quad's diagonal and edges.
+TEST_P(TechniqueTextureTest, CheckerQuadShowsNoSpecks) {
+  const auto technique = GetParam();
+  renderer::Renderer r(ctx());
+  r.load_scene(checker_quad(technique.has_value()));
+  renderer::FrameSettings settings;
+  settings.width = 320;
+  settings.height = 240;
+  settings.ambient = glm::vec3(0.6f);
+  if (technique) settings.transparency.technique = *technique;
+  const renderer::Frame f = r.render(look_at({0.0f, 1.2f, 2.2f}, {0.0f, 0.0f, -0.2f}, 45.0f, 4.0f / 3.0f), settings);
+  ASSERT_EQ(f.has_transparency, technique.has_value());
+  const Specks sp = specks(f);
+  if (const char* out = std::getenv("SKYGLASS_TEST_PNG_DIR"))
+    io::write_png(std::string(out) + "/checker-" +
+                      (technique ? std::string(passes::technique_name(*technique)) : "gbuffer") + ".png",
+                  f.width, f.height, f.ldr);
+  std::printf("checker quad, %s: %zu specks of %zu geometry pixels\n",
+              technique ? std::string(passes::technique_name(*technique)).c_str() : "g-buffer", sp.pixels, sp.geometry);
+  EXPECT_GT(sp.geometry, 20000u);
+  EXPECT_LT(sp.pixels, 40u);  // the quad's outline and corners
+}
+
+// Mesa llvmpipe 22.x's anisotropic filter scatters noise along texture edges
+// under magnification, where a conforming one matches the isotropic result;
+// default_anisotropy() leaves it off there for that reason. This asserts the
+// defect where it is documented, so a fixed driver shows up.
+TEST_F(TextureFidelityTest, AnisotropicFilteringOfMagnifiedEdges) {
+  renderer::FrameSettings settings;
+  settings.width = 320;
+  settings.height = 240;
+  settings.ambient = glm::vec3(0.6f);
+  const scene::ViewSetup view = look_at({0.0f, 1.2f, 2.2f}, {0.0f, 0.0f, -0.2f}, 45.0f, 4.0f / 3.0f);
+  renderer::Renderer r(ctx());
+  r.load_scene(checker_quad(false), {.max_anisotropy = 1.0f});
+  const Specks iso = specks(r.render(view, settings));
+  r.load_scene(checker_quad(false), {.max_anisotropy = 16.0f});
+  if (r.texture_anisotropy() <= 1.0f) GTEST_SKIP() << "the device has no anisotropic filtering";
+  const Specks aniso = specks(r.render(view, settings));
+  const core::DeviceInfo& d = ctx().info();
+  std::printf("magnified checker (%s): specks isotropic %zu, anisotropic x%.0f %zu\n", d.driver_info.c_str(),
+              iso.pixels, double(r.texture_anisotropy()), aniso.pixels);
+  r.load_scene(checker_quad(false));
+  const bool documented =
+      d.driver_name.find("llvmpipe") != std::string::npos && d.driver_info.find("Mesa 22.") != std::string::npos;
+  if (documented) {
+    EXPECT_GT(aniso.pixels, 5 * iso.pixels + 50);
+    EXPECT_EQ(r.texture_anisotropy(), 1.0f) << "the default must leave the defective filter off";
+  } else {
+    EXPECT_GT(r.texture_anisotropy(), 1.0f) << "elsewhere the default is the device's maximum";
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Paths, TechniqueTextureTest,
+                         ::testing::Values(std::nullopt, passes::TransparencyTechnique::Forward,
+                                           passes::TransparencyTechnique::Wboit,
+                                           passes::TransparencyTechnique::LinkedList,
+                                           passes::TransparencyTechnique::Reference,
+                                           passes::TransparencyTechnique::Inferred),
+                         [](const auto& param) {
+                           if (!param.param) return std::string("GBuffer");
+                           std::string n(passes::technique_name(*param.param));
+                           n.erase(std::remove(n.begin(), n.end(), '-'), n.end());
+                           return n;
+                         });
 
 }  // namespace
 }  // namespace skyglass

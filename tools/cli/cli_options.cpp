@@ -70,7 +70,7 @@ std::string usage() {
          "  skyglass render --scene PATH.gltf|.glb|.json [--view NAME] --width W --height H --out FILE.exr [--png FILE.png]\n"
          "                  [--camera N] [--exposure EV100|auto] [--timings [--frames N] [--camera-step DX,DY,DZ]]\n"
          "                  [--atmosphere on|off] [--frustum-culling on|off] [--gbuffer-variants on|off]\n"
-         "                  [--anisotropy N (1..16, 1 = off; default the device maximum up to 16)]\n"
+         "                  [--anisotropy N (1..16, 1 = off; default the device's: its maximum up to 16, 1 on lavapipe 22)]\n"
          "                  [--sun-elevation DEG --sun-azimuth DEG |\n"
          "                   --time ISO8601 --lat DEG --lon DEG] [--visibility-km X] [--altitude-offset M]\n"
          "                  [--eye X,Y,Z --look-at X,Y,Z [--fov DEG]] [--orders N] [--lut-fp32] [--wavelengths N]\n"

@@ -37,9 +37,9 @@ struct Options {
   bool atmosphere = true;        ///< --atmosphere on|off
   bool frustum_culling = true;   ///< --frustum-culling on|off (off: every opaque draw, to compare)
   bool gbuffer_variants = true;  ///< --gbuffer-variants on|off (off: the general G-buffer shader, to compare)
-  /// --anisotropy N: material-texture anisotropic filtering, 1 = off; default 16
-  /// (clamped to the device's maximum).
-  float anisotropy = 16.0f;
+  /// --anisotropy N: material-texture anisotropic filtering, 1 = off; 0 (unset) =
+  /// the device's default (renderer::default_anisotropy).
+  float anisotropy = 0.0f;
   std::optional<float> sun_elevation_deg;  ///< --sun-elevation DEG
   float sun_azimuth_deg = 180.0f;          ///< --sun-azimuth DEG (clockwise from north = -Z)
   std::string time_iso;                    ///< --time ISO8601 (with --lat/--lon)

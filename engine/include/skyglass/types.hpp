@@ -71,7 +71,9 @@ struct SKYGLASS_API EngineOptions {
   AtmosphereOptions atmosphere;
   /// Anisotropic filtering of material textures: up to this many samples along a
   /// footprint's long axis, 1 = off; clamped to the device's maximum (and 16).
-  float texture_anisotropy = 16.0f;
+  /// 0 = the device's default: its maximum up to 16, but off on Mesa llvmpipe 22
+  /// (lavapipe), whose anisotropic filter adds noise along magnified texture edges.
+  float texture_anisotropy = 0.0f;
   /// The Khronos validation layer with synchronization validation (slow; needs
   /// the vulkan-validationlayers package).
   bool validation = false;
