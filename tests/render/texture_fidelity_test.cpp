@@ -111,28 +111,36 @@ TEST_F(TextureFidelityTest, TexturedModelsShowNoDottedEdges) {
   }
 }
 
-/// A 2 km ground quad with a stripe texture (16 texels black, 16 white across u),
-/// repeated every 2 m, seen from 1.6 m up along the stripes' normal direction:
-/// far away the footprint is long in depth and narrow across, the case
-/// anisotropic filtering exists for.
-scene::Scene striped_ground() {
-  scene::Scene s;
-  s.source = "striped ground";
+/// A 64x64 black-and-white texture: texel (x, y) is white where `white(x, y)`.
+scene::ImageData pattern(const char* name, bool (*white)(uint32_t, uint32_t)) {
   scene::ImageData img;
-  img.name = "stripes";
+  img.name = name;
   img.width = img.height = 64;
   img.rgba8.resize(64 * 64 * 4);
   for (uint32_t y = 0; y < 64; ++y)
     for (uint32_t x = 0; x < 64; ++x)
-      for (uint32_t c = 0; c < 4; ++c) img.rgba8[(y * 64 + x) * 4 + c] = c == 3 || (x / 16) % 2 ? 255 : 0;
+      for (uint32_t c = 0; c < 4; ++c) img.rgba8[(y * 64 + x) * 4 + c] = c == 3 || white(x, y) ? 255 : 0;
+  return img;
+}
+
+/// A square of two triangles at y = 0, 2 `half_m` wide, textured with `img`
+/// repeated `repeats` times along each side.
+scene::Scene textured_square(const scene::ImageData& img, float half_m, float repeats, bool blend) {
+  scene::Scene s;
+  s.source = "textured square (" + img.name + ")";
   s.images.push_back(img);
   scene::Material m;
-  m.name = "stripes";
+  m.name = img.name;
   m.base_color_texture.image = 0;
   m.metallic_factor = 0.0f;
   m.roughness_factor = 1.0f;
+  m.double_sided = true;
+  if (blend) {
+    m.alpha_mode = scene::AlphaMode::Blend;
+    m.base_color_factor.a = 0.95f;
+  }
   s.materials.push_back(m);
-  const float h = 1000.0f, repeats = h;  // one texture repeat per 2 m
+  const float h = half_m;
   const glm::vec3 c[4] = {{-h, 0, h}, {h, 0, h}, {h, 0, -h}, {-h, 0, -h}};
   const glm::vec2 uv[4] = {{0, 0}, {repeats, 0}, {repeats, repeats}, {0, repeats}};
   scene::Primitive p;
@@ -151,6 +159,16 @@ scene::Scene striped_ground() {
   s.draws.push_back({});
   s.bounds = p.bounds;
   return s;
+}
+
+/// A 2 km ground quad with a stripe texture (16 texels black, 16 white across u),
+/// repeated every 2 m, seen from 1.6 m up along the stripes' normal direction:
+/// far away the footprint is long in depth and narrow across, the case
+/// anisotropic filtering exists for.
+scene::Scene striped_ground() {
+  // One texture repeat per 2 m: stripes 0.5 m wide.
+  return textured_square(pattern("stripes", [](uint32_t x, uint32_t) { return (x / 16) % 2 == 1; }), 1000.0f, 1000.0f,
+                         false);
 }
 
 /// Standard deviation of the tonemapped luminance over rows [y0, y1).
@@ -212,45 +230,8 @@ TEST_F(TextureFidelityTest, AnisotropicFilteringSharpensGrazingGroundWithoutSpec
 /// squares, every coarser level is grey, so a pixel that reads a wrong level is
 /// a grey speck on a flat square. `blend`: drawn by the transparency technique.
 scene::Scene checker_quad(bool blend) {
-  scene::Scene s;
-  s.source = "checker quad";
-  scene::ImageData img;
-  img.name = "checker";
-  img.width = img.height = 64;
-  img.rgba8.resize(64 * 64 * 4);
-  for (uint32_t y = 0; y < 64; ++y)
-    for (uint32_t x = 0; x < 64; ++x)
-      for (uint32_t c = 0; c < 4; ++c) img.rgba8[(y * 64 + x) * 4 + c] = c == 3 || ((x / 8) + (y / 8)) % 2 ? 255 : 0;
-  s.images.push_back(img);
-  scene::Material m;
-  m.name = "checker";
-  m.base_color_texture.image = 0;
-  m.metallic_factor = 0.0f;
-  m.roughness_factor = 1.0f;
-  m.double_sided = true;
-  if (blend) {
-    m.alpha_mode = scene::AlphaMode::Blend;
-    m.base_color_factor.a = 0.95f;
-  }
-  s.materials.push_back(m);
-  const glm::vec3 c[4] = {{-1, 0, 1}, {1, 0, 1}, {1, 0, -1}, {-1, 0, -1}};
-  const glm::vec2 uv[4] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
-  scene::Primitive p;
-  p.index_count = 6;
-  p.vertex_count = 4;
-  for (int i = 0; i < 4; ++i) {
-    scene::Vertex v;
-    v.position = c[i];
-    v.normal = glm::vec3(0, 1, 0);
-    v.uv = uv[i];
-    s.vertices.push_back(v);
-    p.bounds.extend(c[i]);
-  }
-  for (uint32_t i : {0u, 1u, 2u, 0u, 2u, 3u}) s.indices.push_back(i);
-  s.primitives.push_back(p);
-  s.draws.push_back({});
-  s.bounds = p.bounds;
-  return s;
+  return textured_square(pattern("checker", [](uint32_t x, uint32_t y) { return ((x / 8) + (y / 8)) % 2 == 1; }), 1.0f,
+                         1.0f, blend);
 }
 
 class TechniqueTextureTest : public test::VulkanTest,
