@@ -16,6 +16,7 @@ skyglass_library(skyglass_core STATIC
   sampler.cpp
   timing.cpp
   transfer.cpp
+  barriers.cpp
   validation.cpp
 )
 target_link_libraries(skyglass_core PUBLIC Vulkan::Vulkan skyglass_shaders)
