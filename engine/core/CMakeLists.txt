@@ -17,6 +17,7 @@ skyglass_library(skyglass_core STATIC
   timing.cpp
   transfer.cpp
   barriers.cpp
+  driver_quirks.cpp
   validation.cpp
 )
 target_link_libraries(skyglass_core PUBLIC Vulkan::Vulkan skyglass_shaders)

@@ -1,6 +1,7 @@
 #include "engine/renderer/gpu_scene.hpp"
 
 #include "engine/core/context.hpp"
+#include "engine/core/driver_quirks.hpp"
 #include "engine/core/transfer.hpp"
 #include "shaders/shared/gpu_types.hpp"
 
@@ -68,10 +69,8 @@ gpu::MaterialData material_data(const scene::Material& m) {
 }  // namespace
 
 float default_anisotropy(const core::Context& ctx) {
-  const core::DeviceInfo& d = ctx.info();
-  const bool llvmpipe_22 =
-      d.driver_name.find("llvmpipe") != std::string::npos && d.driver_info.find("Mesa 22.") != std::string::npos;
-  return llvmpipe_22 ? 1.0f : core::effective_anisotropy(ctx, 16.0f);
+  if (core::driver_quirks(ctx.info()).noisy_anisotropic_magnification) return 1.0f;
+  return core::effective_anisotropy(ctx, 16.0f);
 }
 
 GpuScene::GpuScene(core::Context& ctx, const scene::Scene& scene, const TextureFiltering& requested)

@@ -29,10 +29,9 @@ struct TextureFiltering {
 };
 
 /// The anisotropy material textures get by default on this device: its maximum
-/// up to 16, except where its anisotropic filter is known to be defective:
-/// Mesa llvmpipe 22.x (lavapipe) scatters noise along texture edges under
-/// magnification (docs/raster-fidelity.md), so there it is 1 (off) unless the
-/// caller asks for more.
+/// up to 16, except where its anisotropic filter is known to be defective
+/// (core::DriverQuirks::noisy_anisotropic_magnification): there it is 1 (off)
+/// unless the caller asks for more.
 float default_anisotropy(const core::Context& ctx);
 
 class GpuScene {

@@ -25,6 +25,7 @@
 #include "engine/core/barriers.hpp"
 #include "engine/core/buffer.hpp"
 #include "engine/core/descriptors.hpp"
+#include "engine/core/driver_quirks.hpp"
 #include "engine/core/image.hpp"
 #include "engine/core/pipeline.hpp"
 #include "engine/core/sampler.hpp"
@@ -359,9 +360,7 @@ TEST_F(HelperLaneLodTest, StorageBufferLoadsInHelperLanes) {
   // 2x2 quads that hold helper lanes, widened on llvmpipe to the 8-lane vector
   // (two quads) that shares one level of detail (wrong pixels reach 3.2 px).
   EXPECT_EQ(m.off_edge, 0);
-  const bool documented =
-      info.driver_name.find("llvmpipe") != std::string::npos && info.driver_info.find("Mesa 22.") != std::string::npos;
-  if (documented) {
+  if (core::driver_quirks(info).zero_storage_loads_in_helper_lanes) {
     // docs/raster-fidelity.md: Mesa 22.x llvmpipe loads storage buffers only in
     // covered lanes and gives helper lanes 0. If this starts to fail, the driver
     // was fixed: update the document (the workaround stays correct).

@@ -9,6 +9,7 @@
 // - Anisotropic filtering keeps a stripe pattern visible on a ground plane at a
 //   grazing angle, where isotropic filtering blurs it towards grey, and adds no
 //   specks where the pattern is resolved.
+#include "engine/core/driver_quirks.hpp"
 #include "engine/io/png.hpp"
 #include "engine/renderer/renderer.hpp"
 #include "engine/scene/scene.hpp"
@@ -282,9 +283,7 @@ TEST_F(TextureFidelityTest, AnisotropicFilteringOfMagnifiedEdges) {
   std::printf("magnified checker (%s): specks isotropic %zu, anisotropic x%.0f %zu\n", d.driver_info.c_str(),
               iso.pixels, double(r.texture_anisotropy()), aniso.pixels);
   r.load_scene(checker_quad(false));
-  const bool documented =
-      d.driver_name.find("llvmpipe") != std::string::npos && d.driver_info.find("Mesa 22.") != std::string::npos;
-  if (documented) {
+  if (core::driver_quirks(d).noisy_anisotropic_magnification) {
     EXPECT_GT(aniso.pixels, 5 * iso.pixels + 50);
     EXPECT_EQ(r.texture_anisotropy(), 1.0f) << "the default must leave the defective filter off";
   } else {
