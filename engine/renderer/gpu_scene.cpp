@@ -3,9 +3,11 @@
 #include "engine/core/context.hpp"
 #include "engine/core/driver_quirks.hpp"
 #include "engine/core/transfer.hpp"
+#include "engine/scene/large_triangles.hpp"
 #include "shaders/shared/gpu_types.hpp"
 
 #include <cstring>
+#include <optional>
 #include <stdexcept>
 
 namespace skyglass::renderer {
@@ -79,8 +81,14 @@ GpuScene::GpuScene(core::Context& ctx, const scene::Scene& scene, const TextureF
   if (!(filtering.max_anisotropy > 0.0f)) filtering.max_anisotropy = default_anisotropy(ctx);
   if (scene.vertices.empty() || scene.indices.empty())
     throw std::runtime_error("scene '" + scene.source + "' has no geometry to draw");
-  vertices_ = make_buffer(ctx, bytes_of(scene.vertices), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, "scene.vertices");
-  indices_ = make_buffer(ctx, bytes_of(scene.indices), VK_BUFFER_USAGE_INDEX_BUFFER_BIT, "scene.indices");
+  // Kilometre-sized triangles (ground and terrain tiles) are uploaded split
+  // (engine/scene/large_triangles.hpp); other geometry as it is.
+  const std::optional<scene::SplitGeometry> split = scene::split_large_triangles(scene);
+  const std::vector<scene::Primitive>& primitives = split ? split->primitives : scene.primitives;
+  vertices_ = make_buffer(ctx, bytes_of(split ? split->vertices : scene.vertices), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT,
+                          "scene.vertices");
+  indices_ = make_buffer(ctx, bytes_of(split ? split->indices : scene.indices), VK_BUFFER_USAGE_INDEX_BUFFER_BIT,
+                         "scene.indices");
 
   std::vector<gpu::MaterialData> materials;
   materials.reserve(scene.materials.size());
@@ -107,10 +115,9 @@ GpuScene::GpuScene(core::Context& ctx, const scene::Scene& scene, const TextureF
   samplers_.push_back(std::make_unique<core::Sampler>(
       ctx, VK_FILTER_LINEAR, VK_FILTER_LINEAR, VK_SAMPLER_MIPMAP_MODE_LINEAR, VK_SAMPLER_ADDRESS_MODE_REPEAT,
       VK_SAMPLER_ADDRESS_MODE_REPEAT, VK_SAMPLER_ADDRESS_MODE_REPEAT, VK_LOD_CLAMP_NONE, filtering.max_anisotropy));
-  max_anisotropy_ = samplers_.back()->max_anisotropy();
 
   for (const scene::Draw& draw : scene.draws) {
-    const scene::Primitive& p = scene.primitives.at(draw.primitive);
+    const scene::Primitive& p = primitives.at(draw.primitive);
     const scene::Material& m = scene.materials.at(p.material);
     passes::DrawItem item;
     item.world = draw.world;

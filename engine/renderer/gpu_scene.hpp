@@ -47,7 +47,7 @@ class GpuScene {
   const passes::DrawList& blend_draws() const { return blend_; }
   uint64_t bytes() const { return bytes_; }
   /// The anisotropy trilinear material samplers got on this device (1 = off).
-  float max_anisotropy() const { return max_anisotropy_; }
+  float max_anisotropy() const { return samplers_.back()->max_anisotropy(); }
 
  private:
   core::Image make_texture(const uint8_t* rgba8, uint32_t width, uint32_t height, VkFormat format,
@@ -64,7 +64,6 @@ class GpuScene {
   passes::DrawList opaque_;
   passes::DrawList blend_;
   uint64_t bytes_ = 0;
-  float max_anisotropy_ = 1.0f;
 };
 
 }  // namespace skyglass::renderer

@@ -1,7 +1,5 @@
 #include "engine/renderer/renderer.hpp"
 
-#include "engine/scene/large_triangles.hpp"
-
 #include "engine/renderer/draw_culling.hpp"
 
 #include "engine/atmosphere/gpu_uniforms.hpp"
@@ -81,15 +79,7 @@ void Renderer::set_lut_cache(const passes::atmosphere::LutCacheOptions& options)
 void Renderer::load_scene(const scene::Scene& scene, const TextureFiltering& filtering) {
   gbuffer_draws_.items.clear();  // holds the old scene's image views
   scene_.reset();  // free the old scene's memory before uploading the new one
-  // Kilometre-sized triangles (ground and terrain tiles) are split first
-  // (engine/scene/large_triangles.hpp); other scenes upload as they are.
-  if (scene::has_large_triangles(scene)) {
-    scene::Scene split = scene;
-    scene::split_large_triangles(split);
-    scene_ = std::make_unique<GpuScene>(ctx_, split, filtering);
-  } else {
-    scene_ = std::make_unique<GpuScene>(ctx_, scene, filtering);
-  }
+  scene_ = std::make_unique<GpuScene>(ctx_, scene, filtering);
   scene_bounds_ = scene.bounds;
 }
 

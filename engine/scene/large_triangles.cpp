@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -63,8 +64,10 @@ bool in_range(const Scene& s, const Primitive& p, uint32_t i) {
 
 }  // namespace
 
-bool has_large_triangles(const Scene& s, float max_edge_m) {
-  const std::vector<float> scale = primitive_scales(s);
+namespace {
+
+// has_large_triangles() with the primitives' scales already known.
+bool any_large(const Scene& s, const std::vector<float>& scale, float max_edge_m) {
   for (size_t pi = 0; pi < s.primitives.size(); ++pi) {
     const Primitive& p = s.primitives[pi];
     if (scale[pi] <= 0.0f || p.bounds.empty()) continue;
@@ -81,23 +84,31 @@ bool has_large_triangles(const Scene& s, float max_edge_m) {
   return false;
 }
 
-size_t split_large_triangles(Scene& s, float max_edge_m) {
+}  // namespace
+
+bool has_large_triangles(const Scene& s, float max_edge_m) {
+  return any_large(s, primitive_scales(s), max_edge_m);
+}
+
+std::optional<SplitGeometry> split_large_triangles(const Scene& s, float max_edge_m) {
   if (!(max_edge_m > 0.0f)) throw std::invalid_argument("split_large_triangles: the edge bound must be positive");
-  if (!has_large_triangles(s, max_edge_m)) return 0;
   const std::vector<float> scale = primitive_scales(s);
-  std::vector<Vertex> vertices;
-  std::vector<uint32_t> indices;
+  if (!any_large(s, scale, max_edge_m)) return std::nullopt;
+  SplitGeometry g;
+  std::vector<Vertex>& vertices = g.vertices;
+  std::vector<uint32_t>& indices = g.indices;
   vertices.reserve(s.vertices.size());
   indices.reserve(s.indices.size());
-  size_t split = 0;
+  g.primitives = s.primitives;
   for (size_t pi = 0; pi < s.primitives.size(); ++pi) {
-    Primitive& p = s.primitives[pi];
+    const Primitive& in = s.primitives[pi];
+    Primitive& p = g.primitives[pi];
     const size_t base = vertices.size();
-    const Vertex* src = p.vertex_count ? &s.vertices[size_t(p.vertex_offset)] : nullptr;
-    vertices.insert(vertices.end(), src, src + p.vertex_count);
+    const Vertex* src = in.vertex_count ? &s.vertices[size_t(in.vertex_offset)] : nullptr;
+    vertices.insert(vertices.end(), src, src + in.vertex_count);
     const uint32_t first_index = static_cast<uint32_t>(indices.size());
-    for_each_triangle(s, p, [&](uint32_t a, uint32_t b, uint32_t c) {
-      const bool valid = in_range(s, p, a) && in_range(s, p, b) && in_range(s, p, c);
+    for_each_triangle(s, in, [&](uint32_t a, uint32_t b, uint32_t c) {
+      const bool valid = in_range(s, in, a) && in_range(s, in, b) && in_range(s, in, c);
       const uint32_t n =
           valid && scale[pi] > 0.0f
               ? divisions(longest_edge(src[a].position, src[b].position, src[c].position) * scale[pi], max_edge_m)
@@ -106,12 +117,11 @@ size_t split_large_triangles(Scene& s, float max_edge_m) {
         indices.insert(indices.end(), {a, b, c});
         return;
       }
-      ++split;
+      ++g.triangles_split;
       // Grid point (i, j) = a + i/n (b - a) + j/n (c - a), i + j <= n; row j
       // holds n - j + 1 points. Both triangle kinds keep the winding of (a, b, c).
-      const uint32_t first = static_cast<uint32_t>(vertices.size() - base);
-      std::vector<uint32_t> row_start(n + 2);
-      for (uint32_t j = 0, k = first; j <= n; ++j) {
+      std::vector<uint32_t> row_start(n + 1);
+      for (uint32_t j = 0, k = static_cast<uint32_t>(vertices.size() - base); j <= n; ++j) {
         row_start[j] = k;
         for (uint32_t i = 0; i + j <= n; ++i, ++k)
           vertices.push_back(blend(src[a], src[b], src[c], float(i) / float(n), float(j) / float(n)));
@@ -130,9 +140,7 @@ size_t split_large_triangles(Scene& s, float max_edge_m) {
     p.first_index = first_index;
     p.index_count = static_cast<uint32_t>(indices.size()) - first_index;
   }
-  s.vertices = std::move(vertices);
-  s.indices = std::move(indices);
-  return split;
+  return g;
 }
 
 }  // namespace skyglass::scene

@@ -8,6 +8,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <cmath>
+#include <optional>
 
 namespace skyglass::scene {
 namespace {
@@ -44,6 +45,14 @@ Scene two_primitives(float size, glm::mat4 world = glm::mat4(1.0f)) {
   return s;
 }
 
+/// The scene with its geometry replaced by the split one.
+Scene apply(Scene s, const SplitGeometry& g) {
+  s.vertices = g.vertices;
+  s.indices = g.indices;
+  s.primitives = g.primitives;
+  return s;
+}
+
 struct Stats {
   double area = 0.0, longest = 0.0;
   size_t triangles = 0;
@@ -74,9 +83,12 @@ Stats stats(const Scene& s, uint32_t primitive, float scale = 1.0f) {
 }
 
 TEST(LargeTriangles, SquareOfFortyKilometresIsSplitIntoEdgesBelowTheBound) {
-  Scene s = two_primitives(40000.0f);
-  ASSERT_TRUE(has_large_triangles(s));
-  EXPECT_EQ(split_large_triangles(s, 400.0f), 2u);
+  const Scene before = two_primitives(40000.0f);
+  ASSERT_TRUE(has_large_triangles(before));
+  const std::optional<SplitGeometry> g = split_large_triangles(before, 400.0f);
+  ASSERT_TRUE(g);
+  EXPECT_EQ(g->triangles_split, 2u);
+  const Scene s = apply(before, *g);
   const Stats big = stats(s, 0), small = stats(s, 1);
   EXPECT_LE(big.longest, 400.0);
   EXPECT_EQ(big.triangles, 2u * 256u * 256u);  // diagonal 56.6 km / 400 m -> 256 per side
@@ -88,20 +100,19 @@ TEST(LargeTriangles, SquareOfFortyKilometresIsSplitIntoEdgesBelowTheBound) {
 
 TEST(LargeTriangles, TheBoundIsInWorldUnitsThroughTheDrawTransform) {
   // 100 m in object units, drawn 10x larger: 1 km in the world.
-  Scene s = two_primitives(100.0f, glm::scale(glm::mat4(1.0f), glm::vec3(10.0f)));
-  ASSERT_TRUE(has_large_triangles(s, 400.0f));
-  split_large_triangles(s, 400.0f);
+  const Scene before = two_primitives(100.0f, glm::scale(glm::mat4(1.0f), glm::vec3(10.0f)));
+  ASSERT_TRUE(has_large_triangles(before, 400.0f));
+  const std::optional<SplitGeometry> g = split_large_triangles(before, 400.0f);
+  ASSERT_TRUE(g);
+  const Scene s = apply(before, *g);
   EXPECT_LE(stats(s, 0, 10.0f).longest, 400.0);
   EXPECT_EQ(stats(s, 1).triangles, 1u);
 }
 
 TEST(LargeTriangles, SmallScenesAreLeftAsTheyAre) {
-  Scene s = two_primitives(300.0f);
-  const Scene before = s;
+  const Scene s = two_primitives(300.0f);
   EXPECT_FALSE(has_large_triangles(s, 500.0f));
-  EXPECT_EQ(split_large_triangles(s, 500.0f), 0u);
-  EXPECT_EQ(s.indices, before.indices);
-  EXPECT_EQ(s.vertices.size(), before.vertices.size());
+  EXPECT_FALSE(split_large_triangles(s, 500.0f)) << "nothing to split: the scene's own arrays serve";
   EXPECT_THROW(split_large_triangles(s, 0.0f), std::invalid_argument);
 }
 
