@@ -162,6 +162,20 @@ std::string hex(uint64_t v) {
   return b;
 }
 
+// The file of a stage: its name and a hash of the context key, its passes' cache
+// keys and its tables' descriptions; empty when the graph lacks part of it.
+std::string stage_file_name(uint64_t context_key, const CacheStage& stage, const rg::RenderGraph& graph,
+                            const GraphIndex& index) {
+  if (!index.has_all(stage)) return {};
+  atmo::Hasher h;
+  h.add(context_key);
+  add_string(h, stage.name);
+  for (const std::string& p : stage.passes) add_string(h, p).add(graph.passes()[index.passes.at(p)].cache_key);
+  for (const auto* names : {&stage.tables, &stage.scratch})
+    for (const std::string& n : *names) add_desc(add_string(h, n), graph.resources()[index.resources.at(n)].image);
+  return stage.name + "-" + hex(h.value());
+}
+
 }  // namespace
 
 LutCacheOptions lut_cache_options(const std::optional<std::string>& flag) {
@@ -213,15 +227,7 @@ LutCache::LutCache(core::Context& ctx, const LutCacheOptions& options)
 }
 
 std::string LutCache::entry_name(const CacheStage& stage, const rg::RenderGraph& graph) const {
-  const GraphIndex index(graph);
-  if (!index.has_all(stage)) return {};
-  atmo::Hasher h;
-  h.add(context_key_);
-  add_string(h, stage.name);
-  for (const std::string& p : stage.passes) add_string(h, p).add(graph.passes()[index.passes.at(p)].cache_key);
-  for (const auto* names : {&stage.tables, &stage.scratch})
-    for (const std::string& n : *names) add_desc(add_string(h, n), graph.resources()[index.resources.at(n)].image);
-  return stage.name + "-" + hex(h.value());
+  return stage_file_name(context_key_, stage, graph, GraphIndex(graph));
 }
 
 std::vector<std::string> LutCache::restore(const AtmosphereLuts& luts, const rg::RenderGraph& graph,
@@ -251,7 +257,7 @@ std::vector<std::string> LutCache::restore(const AtmosphereLuts& luts, const rg:
         if (producer != stage_of.end() && producer->second != i && !in_place[producer->second]) upstream = false;
       }
     if (!upstream) continue;
-    const std::string name = entry_name(stage, graph);
+    const std::string name = stage_file_name(context_key_, stage, graph, index);
     if (bad_.count(name)) continue;  // reported once; the stage recomputes and replaces it
     std::optional<std::vector<std::byte>> payload = files_.get(name);
     if (!payload) continue;
@@ -284,7 +290,7 @@ std::vector<std::string> LutCache::store(const AtmosphereLuts& luts, const rg::R
   const GraphIndex index(graph);
   for (const CacheStage& stage : luts.cache_stages(orders)) {
     if (!index.has_all(stage) || !resident(stage, graph, index, pool)) continue;
-    const std::string name = entry_name(stage, graph);
+    const std::string name = stage_file_name(context_key_, stage, graph, index);
     if (!on_disk_.insert(name).second) continue;
     // Another process may have written it since this one looked, or this one
     // never looked (its upstream stage was missing): a file that passes its
