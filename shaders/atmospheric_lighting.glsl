@@ -86,15 +86,12 @@ PixelRay pixel_ray() {
   r.pixel = ivec2(gl_FragCoord.xy);
 #if defined(ATMOSPHERE_LIGHTING_BACKGROUND)
   // The background draw: the depth test passed only where nothing was drawn.
-  float depth = 1.0;
   r.background = true;
 #elif defined(ATMOSPHERE_LIGHTING_SURFACES)
   // The surface draw: the depth test passed only where the G-buffer holds a surface.
-  float depth = texelFetch(gbuffer_depth, r.pixel, 0).r;
   r.background = false;
 #else
-  float depth = texelFetch(gbuffer_depth, r.pixel, 0).r;
-  r.background = depth >= 1.0;
+  r.background = texelFetch(gbuffer_depth, r.pixel, 0).r >= 1.0;
 #endif
   vec2 ndc = (vec2(r.pixel) + 0.5) * camera.viewport.zw * 2.0 - 1.0;
   // The pixel's centre ray from the camera (camera-relative, exact far from the
