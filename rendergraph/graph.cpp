@@ -7,6 +7,8 @@
 #include "rendergraph/compile_internal.hpp"
 #include "rendergraph/graph.hpp"
 
+#include <stdexcept>
+#include <string>
 #include <utility>
 
 namespace skyglass::rg {
@@ -326,6 +328,12 @@ BufferHandle RenderGraph::import_buffer(std::string name, const BufferDesc& desc
   ResourceNode node = buffer_node(std::move(name), Lifetime::Imported, desc, where);
   set_import_states(node, initial, final);
   return BufferHandle{add_resource(std::move(node)), 0};
+}
+
+void RenderGraph::bind_import(uint32_t resource, const void* physical) {
+  if (resource >= resources_.size() || resources_[resource].lifetime != Lifetime::Imported)
+    throw std::logic_error("RenderGraph::bind_import: resource " + std::to_string(resource) + " is not an import");
+  resources_[resource].physical = physical;
 }
 
 }  // namespace skyglass::rg

@@ -74,6 +74,10 @@ struct ResourceNode {
   /// Transients: the pass whose setup called create_*(); k_no_pass for graph-level resources.
   uint32_t created_by = k_no_pass;
   static constexpr uint32_t k_no_pass = std::numeric_limits<uint32_t>::max();
+  /// Imported: the physical object (a core::Image or core::Buffer by `kind`), bound
+  /// by rg::import_image / rg::import_buffer of rendergraph/executor/imports.hpp and
+  /// opaque at this layer; null in a graph declared without a device.
+  const void* physical = nullptr;
 };
 
 /// A declaration problem found during setup (reported by compile() with the others).
@@ -174,6 +178,10 @@ class RenderGraph {
   BufferHandle import_buffer(std::string name, const BufferDesc& desc, ResourceState initial,
                              std::optional<ResourceState> final = std::nullopt,
                              std::source_location where = std::source_location::current());
+
+  /// Binds the imported resource `resource` to its physical object for this graph
+  /// (used by the executor layer's rg::import_*; the object must outlive execution).
+  void bind_import(uint32_t resource, const void* physical);
 
   const std::vector<PassNode>& passes() const { return passes_; }
   const std::vector<ResourceNode>& resources() const { return resources_; }

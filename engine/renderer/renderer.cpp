@@ -8,6 +8,7 @@
 #include "shaders/shared/lighting_types.hpp"
 #include "passes/atmosphere/frame_blocks.hpp"
 #include "passes/transparency/make_transparency.hpp"
+#include "rendergraph/executor/imports.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -159,11 +160,10 @@ void Renderer::declare_frame(rg::RenderGraph& graph, const FrameSettings& frame,
   const glm::uvec2 size = render_size(frame);
   s.width = size.x;
   s.height = size.y;
-  const auto buffer_desc = [](const core::Buffer& b) { return rg::BufferDesc{b.size()}; };
-  const rg::BufferHandle camera = graph.import_buffer("camera", buffer_desc(camera_ubo_), k_host_written);
-  const rg::BufferHandle vertices = graph.import_buffer("scene.vertices", buffer_desc(scene_->vertices()), k_uploaded);
-  const rg::BufferHandle indices = graph.import_buffer("scene.indices", buffer_desc(scene_->indices()), k_uploaded);
-  const rg::BufferHandle materials = graph.import_buffer("scene.materials", buffer_desc(scene_->materials()), k_uploaded);
+  const rg::BufferHandle camera = rg::import_buffer(graph, camera_ubo_, k_host_written);
+  const rg::BufferHandle vertices = rg::import_buffer(graph, scene_->vertices(), k_uploaded);
+  const rg::BufferHandle indices = rg::import_buffer(graph, scene_->indices(), k_uploaded);
+  const rg::BufferHandle materials = rg::import_buffer(graph, scene_->materials(), k_uploaded);
 
   passes::GbufferInputs in{camera, vertices, indices, materials, &gbuffer_draws_, s.width, s.height};
   in.material_variants = s.gbuffer_material_variants;
@@ -171,8 +171,7 @@ void Renderer::declare_frame(rg::RenderGraph& graph, const FrameSettings& frame,
   passes::LightingOutputs lit;
   passes::TransparencyInputs transparent;
   if (s.lighting == LightingMode::Atmosphere) {
-    const rg::BufferHandle atmo_lighting = graph.import_buffer(
-        "atmospheric_lighting", buffer_desc(atmospheric_lighting_ubo_), k_host_written);
+    const rg::BufferHandle atmo_lighting = rg::import_buffer(graph, atmospheric_lighting_ubo_, k_host_written);
     const passes::atmosphere::LutHandles luts = luts_.add(graph);
     passes::atmosphere::FastSkyHandles fast;
     if (fast_sky_) {
@@ -196,7 +195,7 @@ void Renderer::declare_frame(rg::RenderGraph& graph, const FrameSettings& frame,
     transparent.luts = luts;
     transparent.lut_sampler = luts_.sampler().handle();
   } else {
-    const rg::BufferHandle lighting = graph.import_buffer("lighting", buffer_desc(lighting_ubo_), k_host_written);
+    const rg::BufferHandle lighting = rg::import_buffer(graph, lighting_ubo_, k_host_written);
     lit = lighting_.add(graph, gbuffer, camera, lighting, s.width, s.height);
     transparent.lighting = lighting;
   }
@@ -216,7 +215,7 @@ void Renderer::declare_frame(rg::RenderGraph& graph, const FrameSettings& frame,
     lit.radiance = transparency_->add(graph, transparent);
   }
   if (frame.lens_warp) {
-    const rg::BufferHandle map = graph.import_buffer("lens_map", buffer_desc(lens_map_), k_host_written);
+    const rg::BufferHandle map = rg::import_buffer(graph, lens_map_, k_host_written);
     lit = lens_warp_.add(graph, lit, map, s.width, s.height, frame.width, frame.height);
   }
   s.width = frame.width;
@@ -227,10 +226,10 @@ void Renderer::declare_frame(rg::RenderGraph& graph, const FrameSettings& frame,
   const rg::ImageHandle ldr = tonemap_.add(graph, lit.radiance, exposure, scale, s.width, s.height);
 
   const rg::BufferHandle rb_radiance =
-      graph.import_buffer("readback.radiance", buffer_desc(readback_radiance_), k_uploaded, k_host_read);
+      rg::import_buffer(graph, readback_radiance_, k_uploaded, k_host_read);
   const rg::BufferHandle rb_distance =
-      graph.import_buffer("readback.distance", buffer_desc(readback_distance_), k_uploaded, k_host_read);
-  const rg::BufferHandle rb_ldr = graph.import_buffer("readback.ldr", buffer_desc(readback_ldr_), k_uploaded, k_host_read);
+      rg::import_buffer(graph, readback_distance_, k_uploaded, k_host_read);
+  const rg::BufferHandle rb_ldr = rg::import_buffer(graph, readback_ldr_, k_uploaded, k_host_read);
   readback_.add(graph, {{lit.radiance, rb_radiance}, {lit.distance, rb_distance}, {ldr, rb_ldr}});
 }
 
@@ -238,23 +237,6 @@ rg::CompiledGraph Renderer::compile(const rg::RenderGraph& graph) {
   rg::CompileResult result = rg::compile(graph, executor_.compile_context(graph));
   if (!result.ok()) throw std::logic_error("frame graph does not compile:\n" + result.error_text());
   return std::move(*result.graph);
-}
-
-void Renderer::import_resources(const FrameSettings& s) {
-  rg::ResourcePool& pool = executor_.pool();
-  pool.import_buffer("camera", camera_ubo_);
-  pool.import_buffer("lighting", lighting_ubo_);
-  pool.import_buffer("atmospheric_lighting", atmospheric_lighting_ubo_);
-  if (s.lighting == LightingMode::Atmosphere) luts_.import_into(pool);
-  pool.import_buffer("scene.vertices", scene_->vertices());
-  pool.import_buffer("scene.indices", scene_->indices());
-  pool.import_buffer("scene.materials", scene_->materials());
-  pool.import_buffer("readback.radiance", readback_radiance_);
-  pool.import_buffer("readback.distance", readback_distance_);
-  pool.import_buffer("readback.ldr", readback_ldr_);
-  if (transparency_ && !scene_->blend_draws().items.empty()) transparency_->import_into(pool);
-  if (s.lens_warp) pool.import_buffer("lens_map", lens_map_);
-  sky_visibility_.import_into(pool);
 }
 
 namespace {
@@ -369,7 +351,6 @@ Frame Renderer::render(const scene::ViewSetup& view, const FrameSettings& s) {
       frame.lut_stages_restored.insert(frame.lut_stages_restored.end(), restored.begin(), restored.end());
     }
     const rg::CompiledGraph compiled = compile(graph);
-    import_resources(s);
     if (classify_sky_) sky_visibility_.begin_frame();
     frame.stats = executor_.execute(graph, compiled, rg::ExecuteOptions{s.time_each_pass});
     if (cached_luts) {

@@ -167,7 +167,6 @@ class Renderer {
   rg::CompiledGraph compile(const rg::RenderGraph& graph);
   void ensure_readback(uint32_t width, uint32_t height);
   void ensure_transparency(const passes::TransparencySettings& settings);
-  void import_resources(const FrameSettings& settings);
   void ensure_lens_map(const FrameSettings& settings);
   /// Whether this frame's graph proves sky visibility on the GPU (docs/sky-skipping.md).
   bool should_classify_sky(const FrameSettings& settings) const;

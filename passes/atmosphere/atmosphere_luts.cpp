@@ -1,5 +1,7 @@
 #include "passes/atmosphere/atmosphere_luts.hpp"
 
+#include "rendergraph/executor/imports.hpp"
+
 #include "engine/atmosphere/gpu_uniforms.hpp"
 #include "engine/atmosphere/spectrum.hpp"
 #include "engine/core/context.hpp"
@@ -98,7 +100,7 @@ void AtmosphereLuts::add_order_contribution(rg::RenderGraph& graph, const LutHan
 LutHandles AtmosphereLuts::add(rg::RenderGraph& graph, uint32_t orders) const {
   if (orders < 1) throw std::invalid_argument("AtmosphereLuts::add: orders must be >= 1");
   NodeInputs in;
-  in.uniforms = graph.import_buffer(k_uniforms_name, rg::BufferDesc{uniforms_.size()}, k_host_written);
+  in.uniforms = rg::import_buffer(graph, uniforms_, k_host_written);
   in.linear = linear_.handle();
   in.settings = &settings_;
   if (bands_.empty()) return add_precomputation(graph, in, keys_, orders);
@@ -113,8 +115,7 @@ LutHandles AtmosphereLuts::add(rg::RenderGraph& graph, uint32_t orders) const {
   ProjectedTables sum;
   for (size_t b = 0; b < bands_.size(); ++b) {
     NodeInputs band_in = in;
-    band_in.uniforms = graph.import_buffer(band_uniforms_name(b), rg::BufferDesc{band_uniforms_[b]->size()},
-                                           k_host_written);
+    band_in.uniforms = rg::import_buffer(graph, *band_uniforms_[b], k_host_written);
     band_in.prefix = "atmosphere.band" + std::to_string(b);
     const LutHandles band = add_precomputation(graph, band_in, bands_[b].keys, orders);
     sum = projection_.add(graph, in, uint32_t(b), b + 1 == bands_.size(),
@@ -200,9 +201,5 @@ std::vector<CacheStage> AtmosphereLuts::cache_stages(uint32_t orders) const {
   return stages;
 }
 
-void AtmosphereLuts::import_into(rg::ResourcePool& pool) const {
-  pool.import_buffer(k_uniforms_name, uniforms_);
-  for (size_t b = 0; b < bands_.size(); ++b) pool.import_buffer(band_uniforms_name(b), *band_uniforms_[b]);
-}
 
 }  // namespace skyglass::passes::atmosphere

@@ -9,7 +9,6 @@
 //   AtmosphereLuts luts(ctx);
 //   luts.configure(atmosphere::earth(), settings);   // validates, uploads the uniforms
 //   LutHandles h = luts.add(graph);                   // every frame
-//   luts.import_into(executor.pool());                // before executing the frame
 //   ... lighting reads h.transmittance, h.scattering, h.single_mie, h.irradiance, h.uniforms
 #include "engine/atmosphere/atmosphere_parameters.hpp"
 #include "engine/atmosphere/cache_keys.hpp"
@@ -72,8 +71,6 @@ class AtmosphereLuts {
   LutHandles add(rg::RenderGraph& graph) const;
   /// Same, for `orders` orders (adaptive runs add one order at a time).
   LutHandles add(rg::RenderGraph& graph, uint32_t orders) const;
-  /// Registers the imported uniform buffer; call before executing a graph from add().
-  void import_into(rg::ResourcePool& pool) const;
   /// Adaptive orders: declares the measurement of the last order of `h` (h.orders >= 2)
   /// into `result` (OrderContributionNode::k_result_bytes, zeroed by the host).
   void add_order_contribution(rg::RenderGraph& graph, const LutHandles& h, rg::BufferHandle result) const;

@@ -1,5 +1,7 @@
 #include "passes/atmosphere/lut_readback.hpp"
 
+#include "rendergraph/executor/imports.hpp"
+
 #include "engine/core/context.hpp"
 #include "engine/core/image.hpp"
 #include "rendergraph/executor/pass_context.hpp"
@@ -87,8 +89,7 @@ void resolve_adaptive_orders(core::Context& ctx, rg::Executor& executor, Atmosph
     std::memset(result.mapped(), 0, OrderContributionNode::k_result_bytes);
     rg::RenderGraph graph;
     const LutHandles h = luts.add(graph, k);
-    luts.add_order_contribution(graph, h,
-                                graph.import_buffer(name, rg::BufferDesc{result.size()}, k_host_written, k_host_read));
+    luts.add_order_contribution(graph, h, rg::import_buffer(graph, result, k_host_written, k_host_read));
     // Only the single-scattering steps can come from the disk: the orders are being measured.
     if (cache) {
       const std::vector<std::string> restored = cache->restore(luts, graph, executor.pool(), k);
@@ -96,8 +97,6 @@ void resolve_adaptive_orders(core::Context& ctx, rg::Executor& executor, Atmosph
     }
     const rg::CompileResult compiled = rg::compile(graph, executor.compile_context(graph));
     if (!compiled.ok()) throw std::logic_error("adaptive atmosphere graph does not compile:\n" + compiled.error_text());
-    luts.import_into(executor.pool());
-    executor.pool().import_buffer(name, result);
     append(run.stats, executor.execute(graph, *compiled.graph, rg::ExecuteOptions{time_each_pass}));
     const double c = OrderContributionNode::contribution(result.mapped());
     run.order_contributions.push_back(c);
@@ -148,11 +147,12 @@ PrecomputeRun run_frame(core::Context& ctx, rg::Executor& executor, AtmosphereLu
   const uint32_t orders =
       request.orders.value_or(luts.settings().adaptive ? luts.adaptive_orders() : luts.settings().orders);
   const LutHandles h = luts.add(graph, orders);
-  std::vector<std::pair<std::string, std::unique_ptr<core::Buffer>>> buffers;
+  // Host buffers of this graph, imported under their names (alive until it has executed).
+  std::vector<std::unique_ptr<core::Buffer>> buffers;
   const auto make_buffer = [&](const std::string& name, VkDeviceSize size, VkBufferUsageFlags usage,
                                core::MemoryUsage memory) -> core::Buffer& {
-    buffers.emplace_back(name, std::make_unique<core::Buffer>(ctx, size, usage, memory, name));
-    return *buffers.back().second;
+    buffers.push_back(std::make_unique<core::Buffer>(ctx, size, usage, memory, name));
+    return *buffers.back();
   };
 
   core::Buffer* results = nullptr;
@@ -164,9 +164,8 @@ PrecomputeRun run_frame(core::Context& ctx, rg::Executor& executor, AtmosphereLu
     std::memcpy(in.mapped(), request.queries.data(), in_bytes);
     results = &make_buffer("atmosphere.results", in_bytes * SkyQueryNode::k_vec4_per_result,
                            VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, core::MemoryUsage::Readback);
-    const rg::BufferHandle q = graph.import_buffer("atmosphere.queries", rg::BufferDesc{in.size()}, k_host_written);
-    const rg::BufferHandle r =
-        graph.import_buffer("atmosphere.results", rg::BufferDesc{results->size()}, k_untouched, k_host_read);
+    const rg::BufferHandle q = rg::import_buffer(graph, in, k_host_written);
+    const rg::BufferHandle r = rg::import_buffer(graph, *results, k_untouched, k_host_read);
     query_node->add(graph, h, luts.sampler().handle(), q, r, uint32_t(request.queries.size()), request.mode);
   }
 
@@ -185,7 +184,7 @@ PrecomputeRun run_frame(core::Context& ctx, rg::Executor& executor, AtmosphereLu
       core::Buffer& b = make_buffer(buffer_name, VkDeviceSize(desc.width) * desc.height * desc.depth *
                                                      texel_bytes(desc.format),
                                     VK_BUFFER_USAGE_TRANSFER_DST_BIT, core::MemoryUsage::Readback);
-      copies.push_back({image, graph.import_buffer(buffer_name, rg::BufferDesc{b.size()}, k_untouched, k_host_read)});
+      copies.push_back({image, rg::import_buffer(graph, b, k_untouched, k_host_read)});
       tables.push_back({name, image, desc});
     }
     add_readback(graph, copies);
@@ -197,8 +196,6 @@ PrecomputeRun run_frame(core::Context& ctx, rg::Executor& executor, AtmosphereLu
   }
   const rg::CompileResult compiled = rg::compile(graph, executor.compile_context(graph));
   if (!compiled.ok()) throw std::logic_error("atmosphere graph does not compile:\n" + compiled.error_text());
-  luts.import_into(executor.pool());
-  for (const auto& [name, buffer] : buffers) executor.pool().import_buffer(name, *buffer);
 
   run.orders = orders;
   append(run.stats, executor.execute(graph, *compiled.graph, rg::ExecuteOptions{request.time_each_pass}));
@@ -210,7 +207,7 @@ PrecomputeRun run_frame(core::Context& ctx, rg::Executor& executor, AtmosphereLu
   if (request.read_tables) {
     HostLuts host;
     for (size_t i = 0; i < tables.size(); ++i) {
-      const core::Buffer& b = *buffers[buffers.size() - tables.size() + i].second;
+      const core::Buffer& b = *buffers[buffers.size() - tables.size() + i];
       HostTable t{tables[i].desc.width, tables[i].desc.height, tables[i].desc.depth, {}};
       t.rgba = table_floats(b.mapped(), size_t(t.width) * t.height * t.depth, tables[i].desc.format);
       if (i == 1 || i == 2) decode_log_table(t);

@@ -1,5 +1,7 @@
 #include "passes/atmosphere/sky_visibility_node.hpp"
 
+#include "rendergraph/executor/imports.hpp"
+
 #include "engine/core/context.hpp"
 #include "engine/core/image.hpp"
 #include "passes/atmosphere/atmosphere_node.hpp"
@@ -40,8 +42,6 @@ void SkyVisibilityNode::begin_frame() {
   std::memcpy(predicate_.mapped(), &zero, sizeof zero);
 }
 
-void SkyVisibilityNode::import_into(rg::ResourcePool& pool) const { pool.import_buffer(k_predicate_name, predicate_); }
-
 bool SkyVisibilityNode::sky_visible() const {
   uint32_t value = 0;
   std::memcpy(&value, predicate_.mapped(), sizeof value);
@@ -56,7 +56,7 @@ rg::BufferHandle SkyVisibilityNode::add(rg::RenderGraph& graph, rg::ImageHandle 
     uint32_t width = 0, height = 0;
   };
   const rg::BufferHandle predicate =
-      graph.import_buffer(k_predicate_name, rg::BufferDesc{predicate_.size()}, k_host_written, k_host_read);
+      rg::import_buffer(graph, predicate_, k_host_written, k_host_read);
   const Data& data = graph.add_pass<Data>(
       k_pass_name, rg::PassType::Compute,
       [&](rg::PassBuilder& b, Data& d) {

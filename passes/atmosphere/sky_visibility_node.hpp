@@ -24,8 +24,6 @@ class SkyVisibilityNode {
 
   /// Clears the predicate (host write); call before each execution of a graph that holds the node.
   void begin_frame();
-  /// Registers the predicate buffer with the executor's pool (each frame, as every import).
-  void import_into(rg::ResourcePool& pool) const;
   /// Declares the classification of `depth` (the G-buffer's, `width` x `height`);
   /// returns the predicate for PassBuilder::conditional_on(): 1 when a texel is at
   /// the far plane (depth >= 1, the lighting pass's background test), else 0.

@@ -1,5 +1,7 @@
 #include "passes/transparency/inferred_transparency.hpp"
 
+#include "rendergraph/executor/imports.hpp"
+
 #include "engine/core/image.hpp"
 #include "passes/atmosphere/frame_blocks.hpp"
 #include "passes/deferred_lighting_pass.hpp"
@@ -129,7 +131,7 @@ rg::ImageHandle InferredTransparency::add(rg::RenderGraph& graph, const Transpar
   image_bytes_ = uint64_t(lw) * lh * (texel_bytes(GbufferPass::k_depth_format) + 2 * texel_bytes(k_lighting_format));
   for (VkFormat f : k_gbuffer_formats) image_bytes_ += uint64_t(lw) * lh * texel_bytes(f);
   const rg::BufferHandle counters =
-      graph.import_buffer("inferred.counters", {counters_.size()}, k_ready, k_host_read);
+      rg::import_buffer(graph, counters_, k_ready, k_host_read);
 
   struct Clear {
     rg::BufferHandle counters;
@@ -294,9 +296,6 @@ rg::ImageHandle InferredTransparency::add(rg::RenderGraph& graph, const Transpar
   return material.in.radiance;
 }
 
-void InferredTransparency::import_into(rg::ResourcePool& pool) const {
-  pool.import_buffer("inferred.counters", counters_);
-}
 
 bool InferredTransparency::after_frame() {
   uint32_t lanes[INFERRED_COUNTER_COUNT * INFERRED_COUNTER_LANES];

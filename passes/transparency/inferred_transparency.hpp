@@ -32,7 +32,6 @@ class InferredTransparency final : public TransparencyNode {
   InferredTransparency(core::Context& ctx, const TransparencySettings& settings);
 
   rg::ImageHandle add(rg::RenderGraph& graph, const TransparencyInputs& in) override;
-  void import_into(rg::ResourcePool& pool) const override;
   bool after_frame() override;
 
   /// Stipple slot of each draw (by draw index) for a camera position.

@@ -1,5 +1,7 @@
 #include "passes/transparency/list_transparency.hpp"
 
+#include "rendergraph/executor/imports.hpp"
+
 #include "engine/core/context.hpp"
 #include "engine/core/image.hpp"
 #include "engine/core/transfer.hpp"
@@ -25,6 +27,12 @@ constexpr rg::ResourceState k_host_written{VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCE
                                            VK_IMAGE_LAYOUT_UNDEFINED};
 constexpr rg::ResourceState k_host_read{VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT,
                                         VK_IMAGE_LAYOUT_UNDEFINED};
+
+// "list.<what>" or "reference.<what>": the technique's buffers, and the graph
+// resources they are imported as.
+std::string buffer_name(bool reference, const char* what) {
+  return std::string(reference ? "reference." : "list.") + what;
+}
 
 std::vector<core::DescriptorBinding> insert_bindings() {
   constexpr VkShaderStageFlags fs = VK_SHADER_STAGE_FRAGMENT_BIT;
@@ -54,9 +62,9 @@ ListTransparency::ListTransparency(core::Context& ctx, bool reference, const Tra
                        {4, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT}}),
       counters_(ctx, LIST_COUNTER_COUNT * sizeof(uint32_t),
                 VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT, core::MemoryUsage::Readback,
-                "list.counters"),
+                buffer_name(reference, "counters")),
       uniforms_(ctx, sizeof(gpu::ListUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, core::MemoryUsage::Upload,
-                "list.uniforms") {
+                buffer_name(reference, "uniforms")) {
   if (!ctx.has_feature_buffer_device_address())
     throw std::runtime_error("the " + std::string(reference ? "reference" : "linked-list") +
                              " transparency needs the bufferDeviceAddress feature, which device '" +
@@ -84,7 +92,7 @@ void ListTransparency::allocate_pool(uint64_t capacity) {
   pool_ = core::Buffer(ctx_, bytes,
                        VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT |
                            VK_BUFFER_USAGE_TRANSFER_SRC_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
-                       core::MemoryUsage::DeviceLocal, stats_.technique + ".pool");
+                       core::MemoryUsage::DeviceLocal, buffer_name(reference_, "pool"));
   std::vector<uint32_t> guard(k_guard_bytes / sizeof(uint32_t), k_guard_word);
   core::upload_buffer(ctx_, pool_, std::as_bytes(std::span(guard)), capacity * node_bytes());
   pool_capacity_ = capacity;
@@ -102,11 +110,11 @@ void ListTransparency::ensure_buffers(uint32_t width, uint32_t height) {
   if (width != width_ || height != height_) {
     heads_ = core::Buffer(ctx_, VkDeviceSize(width) * height * sizeof(uint32_t),
                           VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
-                          core::MemoryUsage::DeviceLocal, "list.heads");
+                          core::MemoryUsage::DeviceLocal, buffer_name(reference_, "heads"));
     occupied_ = core::Buffer(ctx_, (LIST_OCCUPIED_HEADER_WORDS + VkDeviceSize(width) * height) * sizeof(uint32_t),
                              VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT |
                                  VK_BUFFER_USAGE_TRANSFER_DST_BIT,
-                             core::MemoryUsage::DeviceLocal, "list.occupied");
+                             core::MemoryUsage::DeviceLocal, buffer_name(reference_, "occupied"));
     width_ = width;
     height_ = height;
   }
@@ -119,12 +127,12 @@ void ListTransparency::ensure_buffers(uint32_t width, uint32_t height) {
 
 rg::ImageHandle ListTransparency::add(rg::RenderGraph& graph, const TransparencyInputs& in) {
   ensure_buffers(in.width, in.height);
-  const std::string prefix = reference_ ? "reference" : "list";
-  const rg::BufferHandle heads = graph.import_buffer(prefix + ".heads", {heads_.size()}, k_ready);
-  const rg::BufferHandle counters = graph.import_buffer(prefix + ".counters", {counters_.size()}, k_ready, k_host_read);
-  const rg::BufferHandle uniforms = graph.import_buffer(prefix + ".uniforms", {uniforms_.size()}, k_host_written);
-  const rg::BufferHandle pool = graph.import_buffer(prefix + ".pool", {pool_.size()}, k_ready);
-  const rg::BufferHandle occupied = graph.import_buffer(prefix + ".occupied", {occupied_.size()}, k_ready);
+  const std::string prefix = reference_ ? "reference" : "list";  // the passes' names
+  const rg::BufferHandle heads = rg::import_buffer(graph, heads_, k_ready);
+  const rg::BufferHandle counters = rg::import_buffer(graph, counters_, k_ready, k_host_read);
+  const rg::BufferHandle uniforms = rg::import_buffer(graph, uniforms_, k_host_written);
+  const rg::BufferHandle pool = rg::import_buffer(graph, pool_, k_ready);
+  const rg::BufferHandle occupied = rg::import_buffer(graph, occupied_, k_ready);
 
   struct Clear {
     rg::BufferHandle heads, counters, occupied;
@@ -201,14 +209,6 @@ rg::ImageHandle ListTransparency::add(rg::RenderGraph& graph, const Transparency
   return resolve.radiance;
 }
 
-void ListTransparency::import_into(rg::ResourcePool& pool) const {
-  const std::string prefix = reference_ ? "reference" : "list";
-  pool.import_buffer(prefix + ".heads", heads_);
-  pool.import_buffer(prefix + ".counters", counters_);
-  pool.import_buffer(prefix + ".uniforms", uniforms_);
-  pool.import_buffer(prefix + ".pool", pool_);
-  pool.import_buffer(prefix + ".occupied", occupied_);
-}
 
 bool ListTransparency::after_frame() {
   uint32_t counters[LIST_COUNTER_COUNT];

@@ -28,7 +28,6 @@ class ListTransparency final : public TransparencyNode {
   ListTransparency(core::Context& ctx, bool reference, const TransparencySettings& settings);
 
   rg::ImageHandle add(rg::RenderGraph& graph, const TransparencyInputs& in) override;
-  void import_into(rg::ResourcePool& pool) const override;
   bool after_frame() override;
 
   uint32_t node_bytes() const;

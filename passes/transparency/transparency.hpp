@@ -18,10 +18,6 @@
 #include <string>
 #include <string_view>
 
-namespace skyglass::rg {
-class ResourcePool;
-}
-
 namespace skyglass::passes {
 
 enum class TransparencyTechnique {
@@ -99,8 +95,6 @@ class TransparencyNode {
   virtual ~TransparencyNode() = default;
   /// Adds the technique's passes; returns the composited radiance.
   virtual rg::ImageHandle add(rg::RenderGraph& graph, const TransparencyInputs& in) = 0;
-  /// Hands the technique's own persistent buffers to the executor's pool.
-  virtual void import_into(rg::ResourcePool& pool) const { (void)pool; }
   /// After the frame ran: updates the statistics and resizes what the frame
   /// outgrew. True when the frame must be rendered again (fragments were lost
   /// and a grown pool can hold them).

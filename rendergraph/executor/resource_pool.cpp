@@ -1,5 +1,7 @@
 #include "rendergraph/executor/resource_pool.hpp"
 
+#include "rendergraph/executor/imports.hpp"
+
 #include "engine/core/context.hpp"
 #include "engine/core/formats.hpp"
 #include "engine/core/transfer.hpp"
@@ -132,17 +134,13 @@ void ResourcePool::realize(const RenderGraph& graph, const CompiledGraph& compil
   for (const CompiledResource& r : compiled.resources) {
     const ResourceNode& n = graph.resources()[r.resource];
     if (n.lifetime == Lifetime::Imported) {
-      if (n.kind == ResourceKind::Image) {
-        auto it = imported_images_.find(n.name);
-        if (it == imported_images_.end())
-          throw std::logic_error("imported image '" + n.name + "' was not registered with ResourcePool::import_image");
-        images_[r.resource] = it->second;
-      } else {
-        auto it = imported_buffers_.find(n.name);
-        if (it == imported_buffers_.end())
-          throw std::logic_error("imported buffer '" + n.name + "' was not registered with ResourcePool::import_buffer");
-        buffers_[r.resource] = it->second;
-      }
+      if (!n.physical)
+        throw std::logic_error("imported " + std::string(to_string(n.kind)) + " '" + n.name +
+                               "' has no physical resource: import it with rg::import_" +
+                               (n.kind == ResourceKind::Image ? "image" : "buffer") +
+                               "(graph, object, ...) (rendergraph/executor/imports.hpp)");
+      if (n.kind == ResourceKind::Image) images_[r.resource] = imported_image(n);
+      else buffers_[r.resource] = imported_buffer(n);
     } else if (n.lifetime == Lifetime::Persistent && r.used) {
       Persistent& p = persistent_[n.name];
       const bool fits = p.kind == n.kind &&

@@ -4,7 +4,8 @@
 //   group share one memory range) and reused while the frame's shape is unchanged;
 // - persistent resources live by name until their description changes, and
 //   remember their last state and whether their contents are valid;
-// - imported resources are registered by the caller each frame.
+// - imported resources are those the graph itself is bound to (rg::import_*,
+//   rendergraph/executor/imports.hpp): the pool keeps none of them past a frame.
 #include "engine/core/buffer.hpp"
 #include "engine/core/image.hpp"
 #include "engine/core/memory.hpp"
@@ -29,10 +30,6 @@ class ResourcePool {
   ~ResourcePool();
   ResourcePool(const ResourcePool&) = delete;
   ResourcePool& operator=(const ResourcePool&) = delete;
-
-  /// Registers an externally owned resource for the graph resource called `name`.
-  void import_image(const std::string& name, const core::Image& image) { imported_images_[name] = &image; }
-  void import_buffer(const std::string& name, const core::Buffer& buffer) { imported_buffers_[name] = &buffer; }
 
   /// Makes every used resource of `compiled` physically exist. Persistent
   /// resources whose description changed are recreated (contents invalid).
@@ -98,8 +95,6 @@ class ResourcePool {
   void release_transients();
 
   core::Context& ctx_;
-  std::map<std::string, const core::Image*, std::less<>> imported_images_;
-  std::map<std::string, const core::Buffer*, std::less<>> imported_buffers_;
   std::map<std::string, Persistent, std::less<>> persistent_;
   std::map<std::string, uint64_t, std::less<>> cache_keys_;
 
