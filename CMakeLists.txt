@@ -73,7 +73,7 @@ if(SKYGLASS_BUILD_TESTS)
   set_tests_properties(lut_cache.empty_shared_test_cache PROPERTIES FIXTURES_SETUP skyglass_test_lut_cache)
   set(SKYGLASS_SHARED_LUT_CACHE_PROPERTIES FIXTURES_REQUIRED skyglass_test_lut_cache
       ENVIRONMENT_MODIFICATION "SKYGLASS_LUT_CACHE=set:${SKYGLASS_TEST_LUT_CACHE}")
-  foreach(dir support rendergraph core scene io sun atmosphere render transparency cli scenegen scenes soak api samples bench)
+  foreach(dir support rendergraph renderer core scene io sun atmosphere render transparency cli scenegen scenes soak api samples bench)
     if(EXISTS ${PROJECT_SOURCE_DIR}/tests/${dir}/CMakeLists.txt)
       add_subdirectory(tests/${dir})
     endif()

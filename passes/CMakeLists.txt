@@ -9,7 +9,7 @@ skyglass_library(skyglass_passes STATIC
 )
 target_link_libraries(skyglass_passes PUBLIC skyglass_rendergraph_executor skyglass_core skyglass_scene skyglass_shaders glm::glm)
 
-# Lighting that needs the atmosphere's LUT nodes (passes/atmosphere) sits in its
-# own library so the atmosphere nodes can build on skyglass_passes' helpers.
-skyglass_library(skyglass_lighting_passes STATIC atmospheric_lighting_pass.cpp)
+# Lighting that needs the atmosphere's LUT nodes (passes/atmosphere), and the
+# lighting environment every lighting node reads, sit in their own library so the atmosphere nodes can build on skyglass_passes' helpers.
+skyglass_library(skyglass_lighting_passes STATIC atmospheric_lighting_pass.cpp lighting_environment.cpp)
 target_link_libraries(skyglass_lighting_passes PUBLIC skyglass_passes skyglass_atmosphere_passes)

@@ -8,6 +8,7 @@
 #include "rendergraph/executor/pass_context.hpp"
 
 #include <array>
+#include <stdexcept>
 #include <string>
 
 namespace skyglass::passes {
@@ -69,16 +70,14 @@ AtmosphericLightingPass::AtmosphericLightingPass(core::Context& ctx)
 }
 
 LightingOutputs AtmosphericLightingPass::add(rg::RenderGraph& graph, const GbufferOutputs& gbuffer,
-                                             rg::BufferHandle camera, rg::BufferHandle lighting,
-                                             const atmosphere::LutHandles& luts, VkSampler lut_sampler, uint32_t width,
-                                             uint32_t height, const atmosphere::FastSkyHandles& fast,
-                                             bool split_by_depth) const {
+                                             rg::BufferHandle camera, const LightingEnvironment& environment,
+                                             uint32_t width, uint32_t height, bool split_by_depth) const {
+  if (!environment.atmosphere)
+    throw std::invalid_argument("AtmosphericLightingPass::add: the lighting environment has no atmosphere");
   struct Data {
     GbufferOutputs gbuffer;
-    atmosphere::LutHandles luts;
-    atmosphere::FastSkyHandles fast;
-    rg::BufferHandle camera, lighting;
-    VkSampler lut_sampler = VK_NULL_HANDLE;
+    LightingEnvironment env;
+    rg::BufferHandle camera;
     LightingOutputs out;
     uint32_t width = 0, height = 0;
     bool split = false;
@@ -88,20 +87,11 @@ LightingOutputs AtmosphericLightingPass::add(rg::RenderGraph& graph, const Gbuff
       [&](rg::PassBuilder& b, Data& d) {
         d.width = width;
         d.height = height;
-        d.lut_sampler = lut_sampler;
         d.camera = b.read(camera, rg::Access::UniformBuffer, rg::Stage::Fragment);
-        d.lighting = b.read(lighting, k_atmosphere_frame_block_access, rg::Stage::Fragment);
-        d.luts = luts;
-        d.luts.uniforms = b.read(luts.uniforms, k_atmosphere_frame_block_access, rg::Stage::Fragment);
-        d.luts.transmittance = b.read(luts.transmittance, rg::Access::Sampled, rg::Stage::Fragment);
-        d.luts.scattering = b.read(luts.scattering, rg::Access::Sampled, rg::Stage::Fragment);
-        d.luts.single_mie = b.read(luts.single_mie, rg::Access::Sampled, rg::Stage::Fragment);
-        d.luts.irradiance = b.read(luts.irradiance, rg::Access::Sampled, rg::Stage::Fragment);
-        if (fast.valid()) {
-          d.fast.sky_view = b.read(fast.sky_view, rg::Access::Sampled, rg::Stage::Fragment);
-          d.fast.aerial_inscatter = b.read(fast.aerial_inscatter, rg::Access::Sampled, rg::Stage::Fragment);
-          d.fast.aerial_transmittance = b.read(fast.aerial_transmittance, rg::Access::Sampled, rg::Stage::Fragment);
-        }
+        d.env = environment.read(b,
+                                 LightingInput::Uniforms | LightingInput::Transmittance | LightingInput::Scattering |
+                                     LightingInput::Irradiance | LightingInput::SkyView | LightingInput::AerialFroxels,
+                                 rg::Stage::Fragment);
         d.gbuffer.albedo = b.read(gbuffer.albedo, rg::Access::Sampled, rg::Stage::Fragment);
         d.gbuffer.normal = b.read(gbuffer.normal, rg::Access::Sampled, rg::Stage::Fragment);
         d.gbuffer.material = b.read(gbuffer.material, rg::Access::Sampled, rg::Stage::Fragment);
@@ -121,7 +111,7 @@ LightingOutputs AtmosphericLightingPass::add(rg::RenderGraph& graph, const Gbuff
         VkCommandBuffer cmd = pc.cmd();
         std::array colors{color_attachment(pc.image(d.out.radiance).view(), false),
                           color_attachment(pc.image(d.out.distance).view(), false)};
-        const bool use_fast = d.fast.valid();
+        const bool use_fast = d.env.fast();
         const PathPipelines& path = use_fast ? fast_ : full_;
         if (d.split) {
           VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
@@ -141,21 +131,21 @@ LightingOutputs AtmosphericLightingPass::add(rg::RenderGraph& graph, const Gbuff
         const auto image = [&](rg::ImageHandle h) { return pc.image(h).view(); };
         core::DescriptorWriter writer(use_fast ? fast_layout_ : layout_);
         writer.buffer(0, pc.buffer(d.camera).handle())
-            .buffer(1, pc.buffer(d.lighting).handle())
-            .buffer(2, pc.buffer(d.luts.uniforms).handle())
+            .buffer(1, pc.buffer(d.env.uniforms).handle())
+            .buffer(2, pc.buffer(d.env.luts.uniforms).handle())
             .image(3, image(d.gbuffer.albedo), pc.layout(d.gbuffer.albedo), s)
             .image(4, image(d.gbuffer.normal), pc.layout(d.gbuffer.normal), s)
             .image(5, image(d.gbuffer.material), pc.layout(d.gbuffer.material), s)
             .image(6, image(d.gbuffer.depth), pc.layout(d.gbuffer.depth), s)
             .image(7, image(d.gbuffer.emissive), pc.layout(d.gbuffer.emissive), s)
-            .image(8, image(d.luts.transmittance), pc.layout(d.luts.transmittance), d.lut_sampler)
-            .image(9, image(d.luts.scattering), pc.layout(d.luts.scattering), d.lut_sampler)
-            .image(10, image(d.luts.single_mie), pc.layout(d.luts.single_mie), d.lut_sampler)
-            .image(11, image(d.luts.irradiance), pc.layout(d.luts.irradiance), d.lut_sampler);
+            .image(8, image(d.env.luts.transmittance), pc.layout(d.env.luts.transmittance), d.env.lut_sampler)
+            .image(9, image(d.env.luts.scattering), pc.layout(d.env.luts.scattering), d.env.lut_sampler)
+            .image(10, image(d.env.luts.single_mie), pc.layout(d.env.luts.single_mie), d.env.lut_sampler)
+            .image(11, image(d.env.luts.irradiance), pc.layout(d.env.luts.irradiance), d.env.lut_sampler);
         if (use_fast)
-          writer.image(12, image(d.fast.sky_view), pc.layout(d.fast.sky_view), d.lut_sampler)
-              .image(13, image(d.fast.aerial_inscatter), pc.layout(d.fast.aerial_inscatter), d.lut_sampler)
-              .image(14, image(d.fast.aerial_transmittance), pc.layout(d.fast.aerial_transmittance), d.lut_sampler);
+          writer.image(12, image(d.env.fast_sky.sky_view), pc.layout(d.env.fast_sky.sky_view), d.env.lut_sampler)
+              .image(13, image(d.env.fast_sky.aerial_inscatter), pc.layout(d.env.fast_sky.aerial_inscatter), d.env.lut_sampler)
+              .image(14, image(d.env.fast_sky.aerial_transmittance), pc.layout(d.env.fast_sky.aerial_transmittance), d.env.lut_sampler);
         writer.push(pc.context(), cmd, VK_PIPELINE_BIND_POINT_GRAPHICS);
         vkCmdDraw(cmd, 3, 1, 0, 0);
         if (d.split) {

@@ -14,10 +14,9 @@
 // failed early depth test rejects, never a branch; docs/lighting-cost.md).
 #include "engine/core/pipeline.hpp"
 #include "engine/core/sampler.hpp"
-#include "passes/atmosphere/atmosphere_luts.hpp"
-#include "passes/atmosphere/fast_sky_handles.hpp"
 #include "passes/deferred_lighting_pass.hpp"
 #include "passes/gbuffer_pass.hpp"
+#include "passes/lighting_environment.hpp"
 #include "rendergraph/graph.hpp"
 
 namespace skyglass::passes {
@@ -25,12 +24,11 @@ namespace skyglass::passes {
 class AtmosphericLightingPass {
  public:
   explicit AtmosphericLightingPass(core::Context& ctx);
-  /// `lighting` holds AtmosphericLightingUniforms; `lut_sampler` samples the LUTs
-  /// (linear, clamp to edge). With valid `fast` handles the fast sky path runs.
-  /// `split_by_depth` false draws every pixel with one shader (the same image).
+  /// Lights the G-buffer from `environment` (which must hold the atmosphere); the
+  /// fast sky path runs when it holds the fast-sky tables. `split_by_depth` false
+  /// draws every pixel with one shader (the same image).
   LightingOutputs add(rg::RenderGraph& graph, const GbufferOutputs& gbuffer, rg::BufferHandle camera,
-                      rg::BufferHandle lighting, const atmosphere::LutHandles& luts, VkSampler lut_sampler,
-                      uint32_t width, uint32_t height, const atmosphere::FastSkyHandles& fast = {},
+                      const LightingEnvironment& environment, uint32_t width, uint32_t height,
                       bool split_by_depth = true) const;
 
  private:

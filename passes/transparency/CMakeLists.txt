@@ -8,4 +8,5 @@ skyglass_library(skyglass_transparency_passes STATIC
   inferred_transparency.cpp
   make_transparency.cpp
 )
-target_link_libraries(skyglass_transparency_passes PUBLIC skyglass_passes skyglass_atmosphere_passes)
+target_link_libraries(skyglass_transparency_passes PUBLIC skyglass_passes skyglass_atmosphere_passes
+  skyglass_lighting_passes)

@@ -219,16 +219,11 @@ rg::ImageHandle InferredTransparency::add(rg::RenderGraph& graph, const Transpar
         d.in.width = lw;
         d.in.height = lh;
         d.in.camera = b.read(in.camera, rg::Access::UniformBuffer, rg::Stage::Fragment);
-        d.in.lighting = b.read(in.lighting,
-                               in.atmosphere ? k_atmosphere_frame_block_access : rg::Access::UniformBuffer,
-                               rg::Stage::Fragment);
-        if (in.atmosphere) {
-          d.in.luts.uniforms = b.read(in.luts.uniforms, k_atmosphere_frame_block_access, rg::Stage::Fragment);
-          d.in.luts.transmittance = b.read(in.luts.transmittance, rg::Access::Sampled, rg::Stage::Fragment);
-          d.in.luts.scattering = b.read(in.luts.scattering, rg::Access::Sampled, rg::Stage::Fragment);
-          d.in.luts.single_mie = b.read(in.luts.single_mie, rg::Access::Sampled, rg::Stage::Fragment);
-          d.in.luts.irradiance = b.read(in.luts.irradiance, rg::Access::Sampled, rg::Stage::Fragment);
-        }
+        // The full-path tables: inferred lighting has no fast-path variant.
+        d.in.lighting = in.lighting.read(b,
+                                         LightingInput::Uniforms | LightingInput::Transmittance |
+                                             LightingInput::Scattering | LightingInput::Irradiance,
+                                         rg::Stage::Fragment);
         for (size_t i = 0; i < d.targets.size(); ++i)
           d.targets[i] = b.read(gbuffer.targets[i], rg::Access::Sampled, rg::Stage::Fragment);
         d.depth = b.read(gbuffer.in.depth, rg::Access::Sampled, rg::Stage::Fragment);
@@ -241,21 +236,21 @@ rg::ImageHandle InferredTransparency::add(rg::RenderGraph& graph, const Transpar
         std::array colors{color_attachment(pc.image(d.intercept).view(), false),
                           color_attachment(pc.image(d.slope).view(), false)};
         begin_fullscreen(cmd, colors, d.in.width, d.in.height);
-        const core::PipelineLayout& layout = d.in.atmosphere ? atmosphere_layout_ : plain_layout_;
-        (d.in.atmosphere ? atmosphere_ : plain_).bind(cmd);
+        const core::PipelineLayout& layout = d.in.lighting.atmosphere ? atmosphere_layout_ : plain_layout_;
+        (d.in.lighting.atmosphere ? atmosphere_ : plain_).bind(cmd);
         core::DescriptorWriter writer(layout);
-        writer.buffer(0, pc.buffer(d.in.camera).handle()).buffer(1, pc.buffer(d.in.lighting).handle());
+        writer.buffer(0, pc.buffer(d.in.camera).handle()).buffer(1, pc.buffer(d.in.lighting.uniforms).handle());
         const auto sampled = [&](uint32_t binding, rg::ImageHandle h, VkSampler sampler) {
           writer.image(binding, pc.image(h).view(), pc.layout(h), sampler);
         };
         for (uint32_t i = 0; i < d.targets.size(); ++i) sampled(2 + i, d.targets[i], nearest_.handle());
         sampled(7, d.depth, nearest_.handle());
-        if (d.in.atmosphere) {
-          writer.buffer(8, pc.buffer(d.in.luts.uniforms).handle());
-          sampled(9, d.in.luts.transmittance, d.in.lut_sampler);
-          sampled(10, d.in.luts.scattering, d.in.lut_sampler);
-          sampled(11, d.in.luts.single_mie, d.in.lut_sampler);
-          sampled(12, d.in.luts.irradiance, d.in.lut_sampler);
+        if (d.in.lighting.atmosphere) {
+          writer.buffer(8, pc.buffer(d.in.lighting.luts.uniforms).handle());
+          sampled(9, d.in.lighting.luts.transmittance, d.in.lighting.lut_sampler);
+          sampled(10, d.in.lighting.luts.scattering, d.in.lighting.lut_sampler);
+          sampled(11, d.in.lighting.luts.single_mie, d.in.lighting.lut_sampler);
+          sampled(12, d.in.lighting.luts.irradiance, d.in.lighting.lut_sampler);
         }
         writer.push(pc.context(), cmd, VK_PIPELINE_BIND_POINT_GRAPHICS);
         vkCmdDraw(cmd, 3, 1, 0, 0);

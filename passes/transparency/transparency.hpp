@@ -6,9 +6,8 @@
 // (shaders/transparency/transparent_surface.glsl), so they differ only in how
 // they order and composite. A frame whose scene has no BLEND draw adds no
 // technique at all.
-#include "passes/atmosphere/atmosphere_luts.hpp"
-#include "passes/atmosphere/fast_sky_handles.hpp"
 #include "passes/draw_list.hpp"
+#include "passes/lighting_environment.hpp"
 #include "rendergraph/graph.hpp"
 
 #include <glm/glm.hpp>
@@ -76,13 +75,7 @@ struct TransparencyInputs {
   rg::BufferHandle vertices;   ///< scene::Vertex array
   rg::BufferHandle indices;
   rg::BufferHandle materials;  ///< MaterialData array
-  rg::BufferHandle lighting;   ///< PlainLightingUniforms, or AtmosphericLightingUniforms with `atmosphere`
-  bool atmosphere = false;
-  atmosphere::LutHandles luts;  ///< atmosphere only
-  /// Atmosphere on the fast sky path: aerial perspective from these froxels
-  /// (only aerial_inscatter / aerial_transmittance are read); invalid = full path.
-  atmosphere::FastSkyHandles fast_sky;
-  VkSampler lut_sampler = VK_NULL_HANDLE;
+  LightingEnvironment lighting;
   rg::ImageHandle radiance;  ///< lit opaque HDR, RGBA32F: composited in place
   rg::ImageHandle depth;     ///< opaque depth (D32): transparent fragments behind it are not drawn
   const DrawList* draws = nullptr;  ///< BLEND draws; must outlive the frame's execution

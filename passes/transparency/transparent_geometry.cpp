@@ -67,21 +67,11 @@ TransparencyInputs TransparentGeometry::declare(rg::PassBuilder& b, const Transp
   d.vertices = b.read(in.vertices, rg::Access::VertexBuffer);
   d.indices = b.read(in.indices, rg::Access::IndexBuffer);
   d.materials = b.read(in.materials, rg::Access::StorageBufferRead, rg::Stage::Fragment);
-  d.lighting = b.read(in.lighting, in.atmosphere ? k_atmosphere_frame_block_access : rg::Access::UniformBuffer,
-                      rg::Stage::Fragment);
-  if (in.atmosphere) {
-    d.luts.uniforms = b.read(in.luts.uniforms, k_atmosphere_frame_block_access, rg::Stage::Fragment);
-    d.luts.transmittance = b.read(in.luts.transmittance, rg::Access::Sampled, rg::Stage::Fragment);
-    if (in.fast_sky.valid()) {
-      d.fast_sky.aerial_inscatter = b.read(in.fast_sky.aerial_inscatter, rg::Access::Sampled, rg::Stage::Fragment);
-      d.fast_sky.aerial_transmittance =
-          b.read(in.fast_sky.aerial_transmittance, rg::Access::Sampled, rg::Stage::Fragment);
-    } else {
-      d.luts.scattering = b.read(in.luts.scattering, rg::Access::Sampled, rg::Stage::Fragment);
-      d.luts.single_mie = b.read(in.luts.single_mie, rg::Access::Sampled, rg::Stage::Fragment);
-    }
-    d.luts.irradiance = b.read(in.luts.irradiance, rg::Access::Sampled, rg::Stage::Fragment);
-  }
+  // Aerial perspective: from the froxels on the fast path, else from the scattering tables.
+  const LightingInput aerial = in.lighting.fast() ? LightingInput::AerialFroxels : LightingInput::Scattering;
+  d.lighting = in.lighting.read(
+      b, LightingInput::Uniforms | LightingInput::Transmittance | LightingInput::Irradiance | aerial,
+      rg::Stage::Fragment);
   d.depth = depth_write_ ? b.write(in.depth, rg::Access::DepthAttachmentWrite)
                          : b.read(in.depth, rg::Access::DepthAttachmentRead);
   return d;
@@ -107,9 +97,9 @@ void TransparentGeometry::draw(rg::PassContext& pc, const TransparencyInputs& in
   vkCmdBeginRendering(cmd, &rendering);
   set_viewport(cmd, in.width, in.height);
 
-  const bool fast = in.atmosphere && in.fast_sky.valid();
-  const core::Pipeline& pipeline = !in.atmosphere ? plain_ : fast ? atmosphere_fast_ : atmosphere_;
-  const core::PipelineLayout& layout = in.atmosphere ? atmosphere_layout_ : plain_layout_;
+  const bool fast = in.lighting.fast();
+  const core::Pipeline& pipeline = !in.lighting.atmosphere ? plain_ : fast ? atmosphere_fast_ : atmosphere_;
+  const core::PipelineLayout& layout = in.lighting.atmosphere ? atmosphere_layout_ : plain_layout_;
   pipeline.bind(cmd);
   const VkBuffer vertex_buffer = pc.buffer(in.vertices).handle();
   const VkDeviceSize zero = 0;
@@ -121,19 +111,19 @@ void TransparentGeometry::draw(rg::PassContext& pc, const TransparencyInputs& in
     core::DescriptorWriter writer(layout);
     writer.buffer(0, pc.buffer(in.camera).handle())
         .buffer(1, pc.buffer(in.materials).handle())
-        .buffer(7, pc.buffer(in.lighting).handle());
+        .buffer(7, pc.buffer(in.lighting.uniforms).handle());
     for (uint32_t slot = 0; slot < DrawItem::k_texture_slots; ++slot)
       writer.image(GbufferPass::k_first_texture_binding + slot, item.texture_views[slot],
                    VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, item.texture_samplers[slot]);
-    if (in.atmosphere) {
+    if (in.lighting.atmosphere) {
       const auto lut = [&](uint32_t binding, rg::ImageHandle h) {
-        writer.image(binding, pc.image(h).view(), pc.layout(h), in.lut_sampler);
+        writer.image(binding, pc.image(h).view(), pc.layout(h), in.lighting.lut_sampler);
       };
-      writer.buffer(8, pc.buffer(in.luts.uniforms).handle());
-      lut(9, in.luts.transmittance);
-      lut(10, fast ? in.fast_sky.aerial_inscatter : in.luts.scattering);
-      lut(11, fast ? in.fast_sky.aerial_transmittance : in.luts.single_mie);
-      lut(12, in.luts.irradiance);
+      writer.buffer(8, pc.buffer(in.lighting.luts.uniforms).handle());
+      lut(9, in.lighting.luts.transmittance);
+      lut(10, fast ? in.lighting.fast_sky.aerial_inscatter : in.lighting.luts.scattering);
+      lut(11, fast ? in.lighting.fast_sky.aerial_transmittance : in.lighting.luts.single_mie);
+      lut(12, in.lighting.luts.irradiance);
     }
     if (extra) extra(writer);
     writer.push(pc.context(), cmd, VK_PIPELINE_BIND_POINT_GRAPHICS);

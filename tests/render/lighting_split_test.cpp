@@ -148,14 +148,15 @@ class LightingSplitGraphTest : public test::VulkanTest {
     const auto lut = [&](const char* name, uint32_t depth) {
       return g.persistent_image(name, rg::ImageDesc{8, 8, depth, 1, 1, VK_FORMAT_R32G32B32A32_SFLOAT});
     };
-    passes::atmosphere::LutHandles luts;
-    luts.uniforms = buffer("atmosphere.uniforms");
-    luts.transmittance = lut("transmittance", 1);
-    luts.scattering = lut("scattering", 8);
-    luts.single_mie = lut("single_mie", 8);
-    luts.irradiance = lut("irradiance", 1);
-    const passes::LightingOutputs out =
-        pass_->add(g, gb, buffer("camera"), buffer("lighting"), luts, VK_NULL_HANDLE, 16, 9, {}, split);
+    passes::LightingEnvironment env;
+    env.atmosphere = true;
+    env.uniforms = buffer("lighting");
+    env.luts.uniforms = buffer("atmosphere.uniforms");
+    env.luts.transmittance = lut("transmittance", 1);
+    env.luts.scattering = lut("scattering", 8);
+    env.luts.single_mie = lut("single_mie", 8);
+    env.luts.irradiance = lut("irradiance", 1);
+    const passes::LightingOutputs out = pass_->add(g, gb, buffer("camera"), env, 16, 9, split);
     g.add_pass<NoData>(
         "consumer", rg::PassType::Graphics,
         [&](rg::PassBuilder& b, NoData&) {

@@ -1,0 +1,98 @@
+#pragma once
+// A frame's render graph, composed by stateless functions that hand each other
+// handles through a FrameBlackboard. Each function adds one stage, reads what
+// earlier stages published and publishes what it made:
+//
+//   add_scene_inputs          -> SceneInputs
+//   add_gbuffer               -> passes::GbufferOutputs
+//   add_lighting_environment  -> passes::LightingEnvironment (LUTs, fast-sky tables)
+//   add_opaque_lighting       -> passes::LightingOutputs
+//   add_transparency          -> passes::LightingOutputs (composited)
+//   add_lens_warp             -> passes::LightingOutputs (resampled)
+//   add_exposure_and_tonemap  -> ToneMapped
+//   add_readback
+//
+// The renderer owns the nodes (pipelines) and the resources (uniforms, scene
+// buffers, readback); a FrameContext lends them to one composition. What a
+// frame holds is decided by its FrameShape alone.
+#include "engine/renderer/frame_blackboard.hpp"
+#include "engine/renderer/frame_shape.hpp"
+#include "engine/renderer/gpu_scene.hpp"
+#include "passes/atmosphere/aerial_perspective_node.hpp"
+#include "passes/atmosphere/atmosphere_luts.hpp"
+#include "passes/atmosphere/sky_view_node.hpp"
+#include "passes/atmosphere/sky_visibility_node.hpp"
+#include "passes/atmospheric_lighting_pass.hpp"
+#include "passes/deferred_lighting_pass.hpp"
+#include "passes/exposure_pass.hpp"
+#include "passes/gbuffer_pass.hpp"
+#include "passes/lens_warp_pass.hpp"
+#include "passes/readback_pass.hpp"
+#include "passes/tonemap_pass.hpp"
+#include "passes/transparency/transparency.hpp"
+#include "rendergraph/graph.hpp"
+
+#include <glm/glm.hpp>
+
+namespace skyglass::renderer {
+
+/// The node objects a frame is built from (owned by the renderer).
+struct FrameNodes {
+  const passes::GbufferPass& gbuffer;
+  const passes::DeferredLightingPass& plain_lighting;
+  const passes::AtmosphericLightingPass& atmospheric_lighting;
+  const passes::atmosphere::AtmosphereLuts& luts;
+  const passes::atmosphere::SkyVisibilityNode& sky_visibility;
+  const passes::atmosphere::SkyViewNode& sky_view;
+  const passes::atmosphere::AerialPerspectiveNode& aerial_perspective;
+  passes::TransparencyNode* transparency;  ///< set when FrameShape::transparency
+  const passes::LensWarpPass& lens_warp;
+  const passes::ExposurePass& exposure;
+  const passes::TonemapPass& tonemap;
+  const passes::ReadbackPass& readback;
+};
+
+/// The resources a frame imports (owned by the renderer, alive until it executed).
+struct FrameResources {
+  const core::Buffer& camera;                ///< CameraUniforms
+  const core::Buffer& plain_lighting;        ///< PlainLightingUniforms
+  const core::Buffer& atmospheric_lighting;  ///< AtmosphericLightingUniforms
+  const GpuScene& scene;
+  const passes::DrawList& opaque_draws;  ///< this frame's (frustum-culled) opaque and MASK draws
+  const core::Buffer& lens_map;          ///< read when FrameShape::lens_warp
+  const core::Buffer& readback_radiance;
+  const core::Buffer& readback_distance;
+  const core::Buffer& readback_ldr;
+  glm::vec3 camera_position{0.0f};  ///< world metres
+};
+
+/// One composition's inputs: what the frame holds, and what it is built from.
+struct FrameContext {
+  FrameShape shape;
+  FrameNodes nodes;
+  FrameResources resources;
+};
+
+/// The imported scene and camera buffers.
+struct SceneInputs {
+  rg::BufferHandle camera, vertices, indices, materials;
+};
+
+/// The tonemapped output image.
+struct ToneMapped {
+  rg::ImageHandle ldr;
+};
+
+void add_scene_inputs(rg::RenderGraph& graph, FrameBlackboard& board, const FrameContext& frame);
+void add_gbuffer(rg::RenderGraph& graph, FrameBlackboard& board, const FrameContext& frame);
+void add_lighting_environment(rg::RenderGraph& graph, FrameBlackboard& board, const FrameContext& frame);
+void add_opaque_lighting(rg::RenderGraph& graph, FrameBlackboard& board, const FrameContext& frame);
+void add_transparency(rg::RenderGraph& graph, FrameBlackboard& board, const FrameContext& frame);
+void add_lens_warp(rg::RenderGraph& graph, FrameBlackboard& board, const FrameContext& frame);
+void add_exposure_and_tonemap(rg::RenderGraph& graph, FrameBlackboard& board, const FrameContext& frame);
+void add_readback(rg::RenderGraph& graph, FrameBlackboard& board, const FrameContext& frame);
+
+/// Every stage above, in order: the whole frame.
+void compose_frame(rg::RenderGraph& graph, const FrameContext& frame);
+
+}  // namespace skyglass::renderer
