@@ -14,6 +14,13 @@ Buffer::Buffer(Context& ctx, VkDeviceSize size, VkBufferUsageFlags usage, Memory
                std::string name)
     : ctx_(&ctx), size_(size), usage_(usage), name_(std::move(name)) {
   if (size == 0) throw std::invalid_argument("buffer '" + name_ + "': size must be > 0");
+  if (!ctx.has_device()) {
+    if (memory != MemoryUsage::DeviceLocal) {
+      host_ = std::make_unique<std::byte[]>(size);
+      allocation_.mapped = host_.get();
+    }
+    return;
+  }
   VkBufferCreateInfo info{};
   info.sType = VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO;
   info.size = size;
@@ -45,7 +52,8 @@ Buffer::Buffer(Buffer&& other) noexcept
       size_(std::exchange(other.size_, 0)),
       usage_(other.usage_),
       allocation_(std::exchange(other.allocation_, Allocation{})),
-      name_(std::move(other.name_)) {}
+      name_(std::move(other.name_)),
+      host_(std::move(other.host_)) {}
 
 Buffer& Buffer::operator=(Buffer&& other) noexcept {
   if (this != &other) {
@@ -56,12 +64,18 @@ Buffer& Buffer::operator=(Buffer&& other) noexcept {
     usage_ = other.usage_;
     allocation_ = std::exchange(other.allocation_, Allocation{});
     name_ = std::move(other.name_);
+    host_ = std::move(other.host_);
   }
   return *this;
 }
 
 void Buffer::release() noexcept {
   if (!ctx_) return;
+  if (!ctx_->has_device()) {
+    host_.reset();
+    allocation_ = {};
+    return;
+  }
   if (buffer_) {
     vkDestroyBuffer(ctx_->device(), buffer_, nullptr);
     count_destroyed(ObjectKind::Buffer);
@@ -80,6 +94,7 @@ VkDeviceAddress Buffer::device_address() const {
     throw std::logic_error("buffer '" + name_ +
                            "' has no device address: create it with SHADER_DEVICE_ADDRESS usage on a device "
                            "with bufferDeviceAddress");
+  if (!ctx_->has_device()) return 0;
   VkBufferDeviceAddressInfo info{VK_STRUCTURE_TYPE_BUFFER_DEVICE_ADDRESS_INFO};
   info.buffer = buffer_;
   return vkGetBufferDeviceAddress(ctx_->device(), &info);

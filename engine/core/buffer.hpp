@@ -1,7 +1,11 @@
 #pragma once
 // A VkBuffer with its memory from the context's allocator, destroyed with it.
+// On a NoDevice context it is a description (size, usage, name) with no VkBuffer;
+// Upload and Readback buffers are then backed by host memory, so code that fills
+// them runs unchanged.
 #include <vulkan/vulkan_core.h>
 
+#include <memory>
 #include <string>
 
 #include "engine/core/memory.hpp"
@@ -42,6 +46,7 @@ class Buffer {
   VkBufferUsageFlags usage_ = 0;
   Allocation allocation_;
   std::string name_;
+  std::unique_ptr<std::byte[]> host_;  ///< NoDevice: the memory mapped() points to
 };
 
 }  // namespace skyglass::core

@@ -111,6 +111,40 @@ Context::Context(const ContextOptions& options)
                                             : "on");
 }
 
+EnabledFeatures NoDevice::all_features() {
+  EnabledFeatures f;
+  f.dynamic_rendering = f.synchronization2 = f.maintenance4 = true;
+  f.scalar_block_layout = f.host_query_reset = f.timeline_semaphore = true;
+  f.independent_blend = f.fragment_stores_and_atomics = f.push_descriptor = true;
+  f.shader_float16 = f.buffer_device_address = f.shader_int64 = f.sampler_anisotropy = true;
+  f.storage_image_read_without_format = f.storage_image_write_without_format = true;
+  f.conditional_rendering = true;
+  return f;
+}
+
+Context::Context(const NoDevice& no_device)
+    : validation_(std::make_shared<ValidationMessenger>()), features_(no_device.features) {
+  options_.verbose = false;
+  info_.name = "no device";
+  info_.driver_name = "none";
+  info_.api_version = "1.3.0";
+  // Limits the engine's nodes read while they are built: those of a desktop GPU.
+  VkPhysicalDeviceLimits& l = properties_.limits;
+  l.maxImageDimension1D = l.maxImageDimension2D = 16384;
+  l.maxImageDimension3D = 2048;
+  l.maxImageArrayLayers = 2048;
+  l.maxStorageBufferRange = 1u << 30;
+  l.maxUniformBufferRange = 65536;
+  l.maxPushConstantsSize = 256;
+  l.maxSamplerAnisotropy = 16.0f;
+  l.maxBoundDescriptorSets = 8;
+  l.maxComputeWorkGroupSize[0] = l.maxComputeWorkGroupSize[1] = l.maxComputeWorkGroupSize[2] = 1024;
+  l.maxComputeWorkGroupInvocations = 1024;
+  l.minStorageBufferOffsetAlignment = l.minUniformBufferOffsetAlignment = 64;
+  l.nonCoherentAtomSize = 64;
+  properties_.apiVersion = VK_API_VERSION_1_3;
+}
+
 Context::~Context() {
   if (device_) vkDeviceWaitIdle(device_);
   try {
@@ -408,6 +442,7 @@ void Context::save_pipeline_cache() {
 }
 
 VkCommandBuffer Context::begin_commands() {
+  if (!device_) throw std::logic_error("Context::begin_commands: a NoDevice context records no commands");
   VkCommandBufferAllocateInfo alloc{};
   alloc.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO;
   alloc.commandPool = command_pool_;
@@ -425,6 +460,7 @@ VkCommandBuffer Context::begin_commands() {
 }
 
 double Context::submit_and_wait(VkCommandBuffer cmd) {
+  if (!device_) throw std::logic_error("Context::submit_and_wait: a NoDevice context executes nothing");
   struct FreeOnExit {  // the buffer goes back to the pool on every path, errors included
     Context& ctx;
     VkCommandBuffer cmd;
@@ -449,6 +485,7 @@ double Context::submit_and_wait(VkCommandBuffer cmd) {
 }
 
 double Context::immediate(const std::function<void(VkCommandBuffer)>& record) {
+  if (!device_) return 0.0;  // NoDevice: uploads and one-shot work have nothing to run on
   VkCommandBuffer cmd = begin_commands();
   try {
     record(cmd);

@@ -63,9 +63,25 @@ struct EnabledFeatures {
   bool conditional_rendering = false;
 };
 
+/// Selects the Context without a device: for declaring render graphs on the CPU.
+struct NoDevice {
+  /// The features the declared frames may use (default: every optional one).
+  EnabledFeatures features = all_features();
+  static EnabledFeatures all_features();
+};
+
 class Context {
  public:
   explicit Context(const ContextOptions& options);
+  /// A context with no instance and no device, so that the engine's real frame
+  /// graphs can be declared and compiled in CPU tests (Filament's no-op backend):
+  /// buffers, images, samplers and pipelines are created as descriptions only,
+  /// host-visible buffers are backed by host memory, and one-shot command
+  /// submissions (uploads, mip generation) are skipped. Nothing can execute:
+  /// begin_commands() and submit_and_wait() throw std::logic_error.
+  explicit Context(const NoDevice& no_device);
+  /// False for a NoDevice context: Vulkan objects are then descriptions only.
+  bool has_device() const { return device_ != VK_NULL_HANDLE; }
   ~Context();
   Context(const Context&) = delete;
   Context& operator=(const Context&) = delete;

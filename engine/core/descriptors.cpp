@@ -22,6 +22,7 @@ PipelineLayout::PipelineLayout(Context& ctx, std::string name, std::vector<Descr
     throw std::invalid_argument("pipeline layout '" + name_ + "' needs " + std::to_string(push_constant_bytes) +
                                 " bytes of push constants; the device allows " +
                                 std::to_string(ctx.limits().maxPushConstantsSize));
+  if (!ctx.has_device()) return;  // NoDevice: a description
   std::vector<VkDescriptorSetLayoutBinding> vk_bindings;
   for (const DescriptorBinding& b : bindings_) {
     VkDescriptorSetLayoutBinding vb{};

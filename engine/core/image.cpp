@@ -59,6 +59,7 @@ void validate(Context& ctx, const ImageCreateInfo& info) {
     fail(info, "a " + std::to_string(info.mip_levels) + "-level chain is longer than the full " +
                    std::to_string(full) + "-level chain");
 
+  if (!ctx.has_device()) return;  // NoDevice: every format is taken as supported
   const VkImageCreateInfo vk = to_vk(info);
   VkImageFormatProperties properties;
   const VkResult r = vkGetPhysicalDeviceImageFormatProperties(
@@ -95,6 +96,7 @@ uint32_t full_mip_count(uint32_t width, uint32_t height, uint32_t depth) {
 
 Image::Image(Context& ctx, const ImageCreateInfo& info) : ctx_(&ctx), info_(info) {
   validate(ctx, info_);
+  if (!ctx.has_device()) return;  // NoDevice: a description only
   create_image(ctx);
   try {
     VkMemoryRequirements requirements;
@@ -203,7 +205,7 @@ Image& Image::operator=(Image&& other) noexcept {
 }
 
 void Image::release() noexcept {
-  if (!ctx_) return;
+  if (!ctx_ || !ctx_->has_device()) return;
   if (view_) {
     vkDestroyImageView(ctx_->device(), view_, nullptr);
     count_destroyed(ObjectKind::ImageView);

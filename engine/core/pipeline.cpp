@@ -60,6 +60,11 @@ VkPipelineColorBlendAttachmentState blend_premultiplied_over() {
 
 Pipeline::Pipeline(Context& ctx, const PipelineLayout& layout, const GraphicsPipelineDesc& desc)
     : device_(ctx.device()), bind_point_(VK_PIPELINE_BIND_POINT_GRAPHICS), layout_(&layout) {
+  if (!ctx.has_device()) {  // NoDevice: a description; the shaders must still exist
+    (void)shaders::spirv(desc.vertex_shader);
+    (void)shaders::spirv(desc.fragment_shader);
+    return;
+  }
   ShaderModule vs(device_, desc.vertex_shader);
   ShaderModule fs(device_, desc.fragment_shader);
   std::array stages{stage(VK_SHADER_STAGE_VERTEX_BIT, vs.module), stage(VK_SHADER_STAGE_FRAGMENT_BIT, fs.module)};
@@ -156,6 +161,10 @@ Pipeline::Pipeline(Context& ctx, const PipelineLayout& layout, const GraphicsPip
 
 Pipeline::Pipeline(Context& ctx, const PipelineLayout& layout, const ComputePipelineDesc& desc)
     : device_(ctx.device()), bind_point_(VK_PIPELINE_BIND_POINT_COMPUTE), layout_(&layout) {
+  if (!ctx.has_device()) {  // NoDevice: a description; the shader must still exist
+    (void)shaders::spirv(desc.shader);
+    return;
+  }
   ShaderModule cs(device_, desc.shader);
   VkComputePipelineCreateInfo info{};
   info.sType = VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO;

@@ -37,6 +37,7 @@ Sampler::Sampler(Context& ctx, VkFilter mag, VkFilter min, VkSamplerMipmapMode m
     info.maxAnisotropy = anisotropy;
   }
   max_anisotropy_ = anisotropy;
+  if (!ctx.has_device()) return;  // NoDevice: a description
   vk_check(vkCreateSampler(device_, &info, nullptr, &sampler_), "vkCreateSampler");
   count_created(ObjectKind::Sampler);
 }

@@ -272,7 +272,12 @@ Frame Renderer::render(const scene::ViewSetup& view, const FrameSettings& s) {
 }
 
 std::string Renderer::graph_dot(const FrameSettings& settings) {
-  if (!scene_) throw std::logic_error("Renderer::graph_dot called before load_scene");
+  rg::RenderGraph graph;
+  return first_frame_graph(settings, graph).to_dot(graph);
+}
+
+rg::CompiledGraph Renderer::first_frame_graph(const FrameSettings& settings, rg::RenderGraph& graph) {
+  if (!scene_) throw std::logic_error("Renderer::first_frame_graph called before load_scene");
   ensure_readback(settings.width, settings.height);
   ensure_lens_map(settings);
   if (settings.lighting == LightingMode::Atmosphere) configure_atmosphere(settings);
@@ -284,12 +289,11 @@ std::string Renderer::graph_dot(const FrameSettings& settings) {
   const bool has_blend = !scene_->blend_draws().items.empty();
   const FrameShape shape = frame_shape(settings, fast_sky, classify_sky(settings, fast_sky, first_frame), has_blend);
   if (has_blend) ensure_transparency(settings.transparency);
-  rg::RenderGraph graph;
   compose_frame(graph, frame_context(shape, scene_->opaque_draws(), glm::vec3(0.0f)));
   // Tables on disk count as computed: the dump shows their passes skipped.
   if (lut_cache_ && settings.lighting == LightingMode::Atmosphere)
     lut_cache_->restore(luts_, graph, executor_.pool(), luts_.resolved_orders());
-  return compile(graph).to_dot(graph);
+  return compile(graph);
 }
 
 }  // namespace skyglass::renderer

@@ -79,6 +79,12 @@ class Renderer {
   const passes::TransparencyNode* transparency() const { return transparency_.get(); }
   /// The compiled frame graph for these settings, as Graphviz.
   std::string graph_dot(const FrameSettings& settings);
+  /// Composes into `graph` and compiles the frame graph of a first frame with
+  /// `settings` (every opaque draw, the camera at the world origin, no table
+  /// computed yet unless the disk cache holds it): the graph graph_dot() shows.
+  /// Needs no device: on a core::NoDevice context it gives CPU tests the real
+  /// frame graph of every mode.
+  rg::CompiledGraph first_frame_graph(const FrameSettings& settings, rg::RenderGraph& graph);
   /// The executor's persistent resources and cache keys (for tests and tools).
   const rg::ResourcePool& resources() const { return executor_.pool(); }
 

@@ -1,8 +1,16 @@
-# CPU tests of the renderer's frame-building rules (no device).
+# CPU tests of the renderer's frame building, real frame graphs included: a
+# Renderer on a core::NoDevice context declares and compiles them with no device.
 add_executable(renderer_tests
   frame_blackboard_test.cpp
+  frame_graph_test.cpp
   frame_shape_test.cpp
+  no_device_context_test.cpp
 )
 target_link_libraries(renderer_tests PRIVATE skyglass_renderer GTest::gtest_main)
 skyglass_warnings(renderer_tests)
+target_compile_definitions(renderer_tests PRIVATE SKYGLASS_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")
+find_program(SKYGLASS_DOT_EXECUTABLE dot)
+if(SKYGLASS_DOT_EXECUTABLE)
+  target_compile_definitions(renderer_tests PRIVATE SKYGLASS_DOT_EXECUTABLE="${SKYGLASS_DOT_EXECUTABLE}")
+endif()
 gtest_discover_tests(renderer_tests TEST_PREFIX "renderer." DISCOVERY_TIMEOUT 30)

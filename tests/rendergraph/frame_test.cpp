@@ -1,6 +1,8 @@
-// The engine's real frame shape (declared in rg_test_util.cpp): golden order,
-// barriers and lifetimes derived by hand, invariance to declaration order, and
-// the Graphviz dump.
+// A frame-like graph (declared in rg_test_util.cpp) small enough to derive its
+// order, barriers and lifetimes by hand: golden compiler output, invariance to
+// declaration order, and the Graphviz dump. It is not the engine's frame, and
+// need not follow it: the engine's real frame graphs, every mode, are composed
+// and compiled on the CPU in tests/renderer/frame_graph_test.cpp.
 //
 //   atmosphere.transmittance (cached, compute) -> persistent atmosphere.transmittance
 //   atmosphere.scattering    (cached, compute) -> persistent atmosphere.scattering
@@ -68,7 +70,7 @@ CompileContext second_frame_context(const RenderGraph& g, const CompiledGraph& c
 
 TEST(RgFrame, GoldenOrderCullingAndLifetimes) {
   RenderGraph g;
-  declare_frame(g, 0);
+  declare_frame_like_graph(g, 0);
   const CompiledGraph c = compile_ok(g);
   EXPECT_EQ(order_names(g, c),
             (std::vector<std::string>{"atmosphere.transmittance", "atmosphere.scattering", "gbuffer",
@@ -103,7 +105,7 @@ TEST(RgFrame, GoldenOrderCullingAndLifetimes) {
 
 TEST(RgFrame, GoldenBarriers) {
   RenderGraph g;
-  declare_frame(g, 0);
+  declare_frame_like_graph(g, 0);
   const CompiledGraph c = compile_ok(g);
   expect_barriers(g, c, "atmosphere.transmittance", {{"atmosphere.transmittance", kUndefined, kStorageWritten}});
   expect_barriers(g, c, "atmosphere.scattering",
@@ -153,10 +155,10 @@ TEST(RgFrame, GoldenBarriers) {
 
 TEST(RgFrame, SecondFrameSkipsTheUnchangedAtmosphere) {
   RenderGraph first;
-  declare_frame(first, 0);
+  declare_frame_like_graph(first, 0);
   const CompileContext ctx = second_frame_context(first, compile_ok(first));
   RenderGraph g;
-  declare_frame(g, 0);
+  declare_frame_like_graph(g, 0);
   const CompiledGraph c = compile_ok(g, ctx);
   EXPECT_EQ(order_names(g, c), (std::vector<std::string>{"gbuffer", "lighting", "tonemap", "readback"}));
   EXPECT_EQ(names_of(g, c.skipped_cached),
@@ -172,19 +174,19 @@ TEST(RgFrame, SecondFrameSkipsTheUnchangedAtmosphere) {
 
 TEST(RgFrame, CompiledGraphIsInvariantToDeclarationOrder) {
   RenderGraph reference;
-  declare_frame(reference, 0);
+  declare_frame_like_graph(reference, 0);
   const CompiledGraph ref = compile_ok(reference);
   const std::string expected = canonical(reference, ref);
   const std::string expected_dot = ref.to_dot(reference);
   RenderGraph ref2;
-  declare_frame(ref2, 0);
+  declare_frame_like_graph(ref2, 0);
   const CompileContext ctx = second_frame_context(reference, ref);
   const std::string expected_second = canonical(ref2, compile_ok(ref2, ctx));
 
   std::set<std::vector<std::string>> declaration_orders;
   for (unsigned seed = 1; seed <= 60; ++seed) {
     RenderGraph g;
-    declare_frame(g, seed);
+    declare_frame_like_graph(g, seed);
     std::vector<std::string> declared;
     for (const PassNode& p : g.passes()) declared.push_back(p.name);
     for (const ResourceNode& r : g.resources()) declared.push_back(r.name);
@@ -193,7 +195,7 @@ TEST(RgFrame, CompiledGraphIsInvariantToDeclarationOrder) {
     EXPECT_EQ(canonical(g, c), expected) << "seed " << seed;
     EXPECT_EQ(c.to_dot(g), expected_dot) << "seed " << seed;
     RenderGraph g2;
-    declare_frame(g2, seed);
+    declare_frame_like_graph(g2, seed);
     EXPECT_EQ(canonical(g2, compile_ok(g2, ctx)), expected_second) << "seed " << seed;
   }
   EXPECT_GT(declaration_orders.size(), 20u);  // the seeds really did shuffle the declarations
@@ -201,7 +203,7 @@ TEST(RgFrame, CompiledGraphIsInvariantToDeclarationOrder) {
 
 TEST(RgFrame, DotDumpShowsPassesResourcesAndCulling) {
   RenderGraph g;
-  declare_frame(g, 0);
+  declare_frame_like_graph(g, 0);
   const CompiledGraph c = compile_ok(g);
   const std::string dot = c.to_dot(g);
   EXPECT_EQ(dot.rfind("digraph rendergraph {", 0), 0u);
@@ -215,7 +217,7 @@ TEST(RgFrame, DotDumpShowsPassesResourcesAndCulling) {
   EXPECT_EQ(dot, c.to_dot(g));  // deterministic
 
   RenderGraph g2;
-  declare_frame(g2, 0);
+  declare_frame_like_graph(g2, 0);
   const CompiledGraph c2 = compile_ok(g2, second_frame_context(g, c));
   EXPECT_NE(c2.to_dot(g2).find("\"pass:atmosphere.scattering\" [shape=box, style=dotted"), std::string::npos);
 }
@@ -225,7 +227,7 @@ TEST(RgFrame, DotDumpIsAcceptedByGraphviz) {
   GTEST_SKIP() << "Graphviz dot not found at configure time";
 #else
   RenderGraph g;
-  declare_frame(g, 0);
+  declare_frame_like_graph(g, 0);
   // Quotes and backslashes in names must be escaped.
   add(g, "say \"hi\" \\", PassType::Compute, [&](PassBuilder& b) {
     (void)b.write(b.create_image("odd \"name\"", image2d(4, 4, VK_FORMAT_R8_UNORM)), Access::StorageImageWrite);

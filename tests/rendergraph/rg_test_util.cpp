@@ -50,7 +50,7 @@ std::string canonical(const RenderGraph& g, const CompiledGraph& c) {
   return o.str();
 }
 
-void declare_frame(RenderGraph& g, unsigned seed) {
+void declare_frame_like_graph(RenderGraph& g, unsigned seed) {
   struct Handles {
     ImageHandle transmittance, scattering, depth, albedo, normal, material, hdr, ldr;
     BufferHandle readback;

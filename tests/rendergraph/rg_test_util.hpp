@@ -1,6 +1,6 @@
 #pragma once
 // Helpers shared by the render-graph compiler tests: declaring passes without a
-// Data struct, looking compiled results up by name, and the engine's frame shape.
+// Data struct, looking compiled results up by name, and a frame-like graph.
 #include "rendergraph/compiled_graph.hpp"
 #include "rendergraph/graph.hpp"
 
@@ -84,9 +84,10 @@ std::string canonical(const RenderGraph& g, const CompiledGraph& c);
 inline constexpr ResourceState k_host_read{VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT,
                                            VK_IMAGE_LAYOUT_UNDEFINED};
 
-/// The engine's frame graph shape (see frame_test.cpp). `steps` permutes the
-/// declaration order where the data allows; `seed` 0 is the natural order.
-void declare_frame(RenderGraph& g, unsigned seed);
+/// A frame-like graph whose compiled form frame_test.cpp derives by hand (not the
+/// engine's frame). `seed` permutes the declaration order where the data allows;
+/// 0 is the natural order.
+void declare_frame_like_graph(RenderGraph& g, unsigned seed);
 inline constexpr uint64_t k_transmittance_key = 0x7a11;
 inline constexpr uint64_t k_scattering_key = 0x5ca7;
 
