@@ -8,15 +8,11 @@
 namespace skyglass::atmosphere {
 
 LutSettings LutSettings::fast() {
-  // Sky luminance against a converged integration (400 / 200 segments), 315
-  // queries 10 m up (view zenith 0-100 deg, sun zenith 20-98 deg, azimuth 0-180 deg),
-  // mean / max relative error, 2026-12-14 (docs/atmosphere-luts.md):
-  //   clear air, sun up 1.1e-3 / 4.8e-3, twilight 1.1e-2 / 5.3e-2;
-  //   30 km visibility (the village scene), sun up 1.6e-2 / 0.11, twilight 2.0e-2 / 0.14.
-  // Halving the density grid's r as well (16 x 64) was 0.20 / 0.84 mean / max in
-  // 30 km haze and 0.31 max at clear twilight; 8-12 density directions cost
-  // 0.11-0.15 mean at twilight; so the density grid halves mu only and the
-  // directions stay 16. Precompute 4.7 s at order 4 on lavapipe (2 cores).
+  // Chosen against a converged integration of the sky luminance, in clear air and
+  // in 30 km haze, sun up and at twilight (the errors, the cost and the rejected
+  // alternatives are in docs/atmosphere-luts.md): halving the density grid's r as
+  // well, or fewer density directions, cost several times the error at twilight
+  // and in haze, so the density grid halves mu only and the directions stay 16.
   LutSettings s;
   s.density = {32, 64, 32, 8};
   s.single_segments = 50;

@@ -21,7 +21,7 @@ struct LutSettings {
   ScatteringSize scattering;
   /// Grid the scattering density J is computed on (before it is integrated along
   /// rays). Zero in a field means "same as `scattering`". J is smooth, so a coarser
-  /// grid is the main speed knob (see the note of issue 3 for the measured error).
+  /// grid is the main speed knob (its measured error: docs/atmosphere-luts.md).
   ScatteringSize density{0, 0, 0, 0};
   /// Directions of the density's sphere integral: theta samples (phi gets twice as many).
   uint32_t density_directions = 16;
@@ -29,10 +29,9 @@ struct LutSettings {
   /// crowded towards the ray's lowest point) and multiple scattering (trapezoid).
   /// 300 single: with 100, long ground rays of high viewers with a low sun (the
   /// earth's shadow crosses their last, hazy km) read single Mie up to 3.2 % off
-  /// at texel centres; 200 read 1.1 %, 300 keeps every texel centre within the
-  /// issue's 1 % / 2 % with the sun up (single_scattering_test.cpp). The step's
-  /// cost is linear in it: 2.7 s at 100, 7.7-9.3 s at 300 on lavapipe (2 cores,
-  /// 2026-12-14; docs/RESULTS.md).
+  /// at texel centres; 200 read 1.1 %, 300 keeps every texel centre within 1 % /
+  /// 2 % with the sun up (single_scattering_test.cpp). The step's cost is linear
+  /// in it (measured in docs/RESULTS.md).
   uint32_t single_segments = 300;
   uint32_t multiple_segments = 50;
   /// Scattering orders (1 = single scattering only). Ignored when adaptive.
@@ -51,8 +50,8 @@ struct LutSettings {
   /// (engine/atmosphere/spectrum.hpp). Costs one precomputation per band.
   uint32_t wavelengths = 3;
 
-  /// The documented fast setting (issue 3: a tenth of the reference's order-4 time
-  /// on lavapipe): default table sizes and 4 orders, a density grid of half the r
+  /// The documented fast setting (about a tenth of the reference implementation's
+  /// order-4 time): default table sizes and 4 orders, a density grid of half the r
   /// and mu resolution, half the single- and 30 % fewer multiple-scattering
   /// segments per ray. Its measured cost and error against the defaults are in
   /// docs/atmosphere-luts.md.

@@ -107,7 +107,7 @@ vec3 irradiance_lookup(sampler2D table, float r, float mu_s) {
 // fastest: Mie at the tangent point of a grazing ray falls e-fold per 1.2 km of
 // tangent altitude, the sun's transmittance at the terminator by decades within
 // one mu_s texel, and a linear blend there read up to 22 % off between texels
-// (issue 3). Ground rays are short and near-linear where they matter (the road in
+// (docs/atmosphere-luts.md). Ground rays are short and near-linear where they matter (the road in
 // front of a camera, or below an aircraft, whose view towards the nadir spans
 // one mu texel), and the geometric blend read them up to 2x further off than the
 // linear one. fp16 keeps 11 bits of a logarithm: 0.1 % rounding within e^+-4 of 1
@@ -168,7 +168,7 @@ vec3 ray_scattering_lookup(sampler3D table, uvec4 size, float r, float mu, float
 // ray): log S + h_low / H_M. Mie falls e-fold per 1.2 km of that altitude, and the
 // r texels are uniform in rho, so h ~ rho^2 / 2R: between two r texels a linear
 // blend of log S reads h up to (rho spacing)^2 / 8R = 16 m off, a 1.3 % error of
-// every Mie value (issue 3); the exact h_low of the query removes it. Rayleigh's
+// every Mie value; the exact h_low of the query removes it. Rayleigh's
 // 8 km scale makes the same error 0.2 %, and its table holds the multiple orders
 // too, so it keeps S / s(d). Ground rows (linear, lowest point on the ground) keep
 // it too; the spectral projection removes the offset and restores it per texel.

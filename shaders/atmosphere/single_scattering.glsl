@@ -9,7 +9,7 @@
 // exact where the integrand decays exponentially along the segment. At twilight
 // the sun's transmittance changes by orders of magnitude within one segment, and
 // the former trapezoid rule on the transmittance product (convex in d) over 50
-// uniform segments read 5-50 % high there (issue 3; single_scattering_test.cpp).
+// uniform segments read 5-50 % high there (single_scattering_test.cpp).
 // LutSettings::single_segments segments (default 300, see lut_settings.hpp), half
 // uniform and half crowded towards the ray's lowest point.
 layout(local_size_x = 8, local_size_y = 8, local_size_z = 1) in;

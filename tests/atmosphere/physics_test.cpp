@@ -1,4 +1,4 @@
-// Physics checks of issue 3: phase functions integrate to 1, a uniform sky of
+// Physics checks of the atmosphere: phase functions integrate to 1, a uniform sky of
 // radiance L gives pi L on a horizontal surface with the hemisphere rule of the
 // indirect-irradiance shader, and for the default Earth each scattering order
 // contributes less than the previous one (GPU, small fp32 tables read back).

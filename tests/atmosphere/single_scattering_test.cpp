@@ -127,7 +127,7 @@ TEST_F(AtmosphereSingleScatteringTest, MatchesReferenceAtTexelCentresAndBetween)
   const Summary b = compare(ref, between, [&](size_t i, double* r, double* m) {
     for (int c = 0; c < 3; ++c) r[c] = out.results[5 * i + 1][c], m[c] = out.results[5 * i + 2][c];
   }, "between texels");
-  // What holds today (issue 3 targets: 1 % / 2 % max everywhere; NOT met yet), with
+  // What holds today (the targets, 1 % / 2 % max everywhere, are NOT met yet), with
   // the 1e-3 floor (radiance below 1e-3 of the channel's maximum counts as absolute
   // error). Texel centres: the maxima with the sun up (measured 8.4e-3 / 9.9e-3 for
   // Mie, 5.1e-3 / 8.3e-3 for Rayleigh; with the former 100 segments per ray Mie

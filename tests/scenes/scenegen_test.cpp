@@ -1,5 +1,5 @@
 // skyglass-scenegen: two runs write identical bytes, and each generated
-// scene's views report counts in the ranges issue 7 states (as far as they
+// scene's views report counts in the ranges the scene generator promises (as far as they
 // can be measured without the transparency pass: objects and triangles).
 #include "engine/scene/scene_file.hpp"
 #include "engine/scene/visibility.hpp"
@@ -64,7 +64,7 @@ TEST_F(Scenegen, VillageViewsSpanTheIssueRanges) {
     lo_obj = std::min(lo_obj, c.objects), hi_obj = std::max(hi_obj, c.objects);
     lo_tri = std::min(lo_tri, c.triangles), hi_tri = std::max(hi_tri, c.triangles);
   }
-  // Issue 7: "roughly 25 to 2,000 visible objects and 4k to 90k visible triangles".
+  // Promised: "roughly 25 to 2,000 visible objects and 4k to 90k visible triangles".
   EXPECT_LE(lo_obj, 50u);
   EXPECT_GE(hi_obj, 1500u);
   EXPECT_LE(lo_tri, 6000u);
@@ -87,7 +87,7 @@ TEST_F(Scenegen, TrafficViewsAverageTheIssueCounts) {
     objects += double(c.objects) / 5;
     triangles += double(c.triangles) / 5;
   }
-  // Issue 7: "~600 objects, ~350k triangles in view on average".
+  // Promised: "~600 objects, ~350k triangles in view on average".
   EXPECT_GT(objects, 400);
   EXPECT_LT(objects, 1000);
   EXPECT_GT(triangles, 250000);

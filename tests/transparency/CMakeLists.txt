@@ -1,4 +1,4 @@
-# Transparency techniques (issue 5).
+# Transparency techniques.
 add_executable(transparency_unit_tests pool_sizer_test.cpp frame_blocks_spirv_test.cpp)
 skyglass_warnings(transparency_unit_tests)
 target_link_libraries(transparency_unit_tests PRIVATE skyglass_transparency_passes skyglass_shaders GTest::gtest_main)
