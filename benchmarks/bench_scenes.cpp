@@ -75,12 +75,12 @@ const std::vector<std::string>& sky_paths() {
 
 renderer::FrameSettings with_variant(renderer::FrameSettings s, const std::string& technique,
                                      const std::string& sky_path) {
-  const std::optional<passes::TransparencyTechnique> t = passes::parse_technique(technique);
+  const std::optional<skyglass::Transparency> t = passes::parse_technique(technique);
   if (!t) throw UsageError("unknown technique '" + technique + "'");
   s.transparency.technique = *t;
   if (sky_path != "full" && sky_path != "fast")
     throw UsageError("unknown sky path '" + sky_path + "' (known: full, fast)");
-  s.sky_path = sky_path == "fast" ? renderer::SkyPath::Fast : renderer::SkyPath::Full;
+  s.sky_path = sky_path == "fast" ? skyglass::SkyPath::Fast : skyglass::SkyPath::Full;
   return s;
 }
 

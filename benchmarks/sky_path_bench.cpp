@@ -194,7 +194,7 @@ int main(int argc, char** argv) {
       s.sun_disc = false;  // analytic on both paths; it would swamp the error statistics
       renderer::Frame full, fast, moving;
       const auto full_ms = time_passes(r, view, s, o.frames, false, &full);
-      s.sky_path = renderer::SkyPath::Fast;
+      s.sky_path = skyglass::SkyPath::Fast;
       const auto fast_ms = time_passes(r, view, s, o.frames, false, &fast);
       const auto moving_ms = time_passes(r, view, s, o.frames, true, &moving);
       Error errors[3];

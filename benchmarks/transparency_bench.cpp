@@ -79,7 +79,7 @@ struct Result {
 Result run(renderer::Renderer& r, const scene::ViewSetup& view, renderer::FrameSettings s, uint32_t frames) {
   Result out;
   out.technique = std::string(passes::technique_name(s.transparency.technique));
-  if (s.transparency.technique == passes::TransparencyTechnique::Inferred)
+  if (s.transparency.technique == skyglass::Transparency::Inferred)
     out.technique += " 1/" + std::to_string(s.transparency.inferred_lighting_scale);
   using clock = std::chrono::steady_clock;
   renderer::Frame f;
@@ -129,15 +129,15 @@ int main(int argc, char** argv) {
     s.height = o.height;
     s.lighting = o.atmosphere ? renderer::LightingMode::Atmosphere : renderer::LightingMode::Plain;
     std::vector<Result> results;
-    for (passes::TransparencyTechnique t :
-         {passes::TransparencyTechnique::Reference, passes::TransparencyTechnique::Forward,
-          passes::TransparencyTechnique::Wboit, passes::TransparencyTechnique::LinkedList}) {
+    for (skyglass::Transparency t :
+         {skyglass::Transparency::Reference, skyglass::Transparency::Forward,
+          skyglass::Transparency::Wboit, skyglass::Transparency::LinkedList}) {
       s.transparency.technique = t;
       results.push_back(run(r, view, s, o.frames));
     }
     // Inferred lighting at each lighting resolution (1, 1/2, 1/4 per axis).
     for (uint32_t scale : {1u, 2u, 4u}) {
-      s.transparency.technique = passes::TransparencyTechnique::Inferred;
+      s.transparency.technique = skyglass::Transparency::Inferred;
       s.transparency.inferred_lighting_scale = scale;
       results.push_back(run(r, view, s, o.frames));
     }

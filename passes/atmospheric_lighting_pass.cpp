@@ -35,7 +35,7 @@ core::Pipeline pipeline(core::Context& ctx, const core::PipelineLayout& layout, 
   desc.name = name;
   desc.vertex_shader = "fullscreen.vert";
   desc.fragment_shader = fragment_shader;
-  desc.color_formats = {DeferredLightingPass::k_radiance_format, DeferredLightingPass::k_distance_format};
+  desc.color_formats = {k_radiance_format, k_distance_format};
   if (compare != VK_COMPARE_OP_ALWAYS) {
     desc.depth_test = true;
     desc.depth_write = false;
@@ -69,18 +69,18 @@ AtmosphericLightingPass::AtmosphericLightingPass(core::Context& ctx)
                             "atmospheric_lighting_fast_surfaces.frag", k_surfaces);
 }
 
-LightingOutputs AtmosphericLightingPass::add(rg::RenderGraph& graph, const GbufferOutputs& gbuffer,
+FrameImages AtmosphericLightingPass::add(rg::RenderGraph& graph, const GbufferOutputs& gbuffer,
                                              rg::BufferHandle camera, const LightingEnvironment& environment,
-                                             uint32_t width, uint32_t height, bool split_by_depth) const {
+                                             uint32_t width, uint32_t height, bool split_lighting) const {
   if (!environment.atmosphere)
     throw std::invalid_argument("AtmosphericLightingPass::add: the lighting environment has no atmosphere");
   struct Data {
     GbufferOutputs gbuffer;
     LightingEnvironment env;
     rg::BufferHandle camera;
-    LightingOutputs out;
+    FrameImages out;
     uint32_t width = 0, height = 0;
-    bool split = false;
+    bool split_lighting = false;
   };
   const Data& data = graph.add_pass<Data>(
       "lighting", rg::PassType::Graphics,
@@ -98,13 +98,13 @@ LightingOutputs AtmosphericLightingPass::add(rg::RenderGraph& graph, const Gbuff
         d.gbuffer.depth = b.read(gbuffer.depth, rg::Access::Sampled, rg::Stage::Fragment);
         // Split: the same depth is also the draws' read-only depth attachment; both
         // accesses share DEPTH_READ_ONLY_OPTIMAL, so the compiler merges them.
-        d.split = split_by_depth;
-        if (d.split) b.read(gbuffer.depth, rg::Access::DepthAttachmentRead);
+        d.split_lighting = split_lighting;
+        if (d.split_lighting) b.read(gbuffer.depth, rg::Access::DepthAttachmentRead);
         d.gbuffer.emissive = b.read(gbuffer.emissive, rg::Access::Sampled, rg::Stage::Fragment);
         const auto image = [&](VkFormat f) { return rg::ImageDesc{width, height, 1, 1, 1, f}; };
-        d.out.radiance = b.write(b.create_image("hdr", image(DeferredLightingPass::k_radiance_format)),
+        d.out.radiance = b.write(b.create_image("hdr", image(k_radiance_format)),
                                  rg::Access::ColorAttachmentWrite);
-        d.out.distance = b.write(b.create_image("distance", image(DeferredLightingPass::k_distance_format)),
+        d.out.distance = b.write(b.create_image("distance", image(k_distance_format)),
                                  rg::Access::ColorAttachmentWrite);
       },
       [this](const Data& d, rg::PassContext& pc) {
@@ -113,7 +113,7 @@ LightingOutputs AtmosphericLightingPass::add(rg::RenderGraph& graph, const Gbuff
                           color_attachment(pc.image(d.out.distance).view(), false)};
         const bool use_fast = d.env.fast();
         const PathPipelines& path = use_fast ? fast_ : full_;
-        if (d.split) {
+        if (d.split_lighting) {
           VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
           depth.imageView = pc.image(d.gbuffer.depth).view();
           depth.imageLayout = pc.layout(d.gbuffer.depth);
@@ -126,7 +126,7 @@ LightingOutputs AtmosphericLightingPass::add(rg::RenderGraph& graph, const Gbuff
         } else {
           begin_fullscreen(cmd, colors, d.width, d.height);
         }
-        (d.split ? path.surfaces : path.single).bind(cmd);
+        (d.split_lighting ? path.surfaces : path.single).bind(cmd);
         const VkSampler s = nearest_.handle();
         const auto image = [&](rg::ImageHandle h) { return pc.image(h).view(); };
         core::DescriptorWriter writer(use_fast ? fast_layout_ : layout_);
@@ -148,7 +148,7 @@ LightingOutputs AtmosphericLightingPass::add(rg::RenderGraph& graph, const Gbuff
               .image(14, image(d.env.fast_sky.aerial_transmittance), pc.layout(d.env.fast_sky.aerial_transmittance), d.env.lut_sampler);
         writer.push(pc.context(), cmd, VK_PIPELINE_BIND_POINT_GRAPHICS);
         vkCmdDraw(cmd, 3, 1, 0, 0);
-        if (d.split) {
+        if (d.split_lighting) {
           // Same layout, so the pushed descriptors stay bound.
           path.background.bind(cmd);
           vkCmdDraw(cmd, 3, 1, 0, 0);

@@ -25,11 +25,11 @@ class AtmosphericLightingPass {
  public:
   explicit AtmosphericLightingPass(core::Context& ctx);
   /// Lights the G-buffer from `environment` (which must hold the atmosphere); the
-  /// fast sky path runs when it holds the fast-sky tables. `split_by_depth` false
+  /// fast sky path runs when it holds the fast-sky tables. `split_lighting` false
   /// draws every pixel with one shader (the same image).
-  LightingOutputs add(rg::RenderGraph& graph, const GbufferOutputs& gbuffer, rg::BufferHandle camera,
-                      const LightingEnvironment& environment, uint32_t width, uint32_t height,
-                      bool split_by_depth = true) const;
+  FrameImages add(rg::RenderGraph& graph, const GbufferOutputs& gbuffer, rg::BufferHandle camera,
+                  const LightingEnvironment& environment, uint32_t width, uint32_t height,
+                  bool split_lighting = true) const;
 
  private:
   /// One sky path's pipelines: every pixel in one draw, or background and surfaces apart.

@@ -28,12 +28,12 @@ DeferredLightingPass::DeferredLightingPass(core::Context& ctx)
   pipeline_ = core::Pipeline(ctx, layout_, desc);
 }
 
-LightingOutputs DeferredLightingPass::add(rg::RenderGraph& graph, const GbufferOutputs& gbuffer, rg::BufferHandle camera,
+FrameImages DeferredLightingPass::add(rg::RenderGraph& graph, const GbufferOutputs& gbuffer, rg::BufferHandle camera,
                                           rg::BufferHandle lighting, uint32_t width, uint32_t height) const {
   struct Data {
     GbufferOutputs gbuffer;
     rg::BufferHandle camera, lighting;
-    LightingOutputs out;
+    FrameImages out;
     uint32_t width = 0, height = 0;
   };
   const Data& data = graph.add_pass<Data>(

@@ -6,25 +6,18 @@
 // atmospheric lighting's cost is measured against.
 #include "engine/core/pipeline.hpp"
 #include "engine/core/sampler.hpp"
+#include "passes/frame_images.hpp"
 #include "passes/gbuffer_pass.hpp"
 #include "rendergraph/graph.hpp"
 
 namespace skyglass::passes {
 
-struct LightingOutputs {
-  rg::ImageHandle radiance;
-  rg::ImageHandle distance;
-};
-
 class DeferredLightingPass {
  public:
-  static constexpr VkFormat k_radiance_format = VK_FORMAT_R32G32B32A32_SFLOAT;
-  static constexpr VkFormat k_distance_format = VK_FORMAT_R32_SFLOAT;
-
   explicit DeferredLightingPass(core::Context& ctx);
   /// `lighting` holds PlainLightingUniforms.
-  LightingOutputs add(rg::RenderGraph& graph, const GbufferOutputs& gbuffer, rg::BufferHandle camera,
-                      rg::BufferHandle lighting, uint32_t width, uint32_t height) const;
+  FrameImages add(rg::RenderGraph& graph, const GbufferOutputs& gbuffer, rg::BufferHandle camera,
+                  rg::BufferHandle lighting, uint32_t width, uint32_t height) const;
 
  private:
   core::PipelineLayout layout_;

@@ -27,9 +27,9 @@ rg::BufferHandle ExposurePass::add(rg::RenderGraph& graph, rg::ImageHandle hdr, 
   const Data& data = graph.add_pass<Data>(
       "exposure", rg::PassType::Compute,
       [&](rg::PassBuilder& b, Data& d) {
-        const bool automatic = s.mode == ExposureSettings::Mode::Auto;
+        const bool automatic = s.mode == ExposureMode::Auto;
         d.constants.params = glm::vec4(automatic ? 1.0f : 0.0f, s.value, s.compensation_ev,
-                                       s.mode == ExposureSettings::Mode::Multiplier ? 1.0f : 0.0f);
+                                       s.mode == ExposureMode::Multiplier ? 1.0f : 0.0f);
         d.constants.channel_scale = glm::vec4(s.channel_scale, 0.0f);
         d.hdr = b.read(hdr, rg::Access::Sampled, rg::Stage::Compute);
         d.exposure = b.write(b.create_buffer("exposure", rg::BufferDesc{16}), rg::Access::StorageBufferWrite,

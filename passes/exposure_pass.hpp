@@ -4,6 +4,7 @@
 // Reads: linear HDR radiance (auto only). Writes: a 16-byte storage buffer.
 #include "engine/core/pipeline.hpp"
 #include "engine/core/sampler.hpp"
+#include "engine/include/skyglass/enums.hpp"
 #include "rendergraph/graph.hpp"
 
 #include <glm/glm.hpp>
@@ -11,7 +12,7 @@
 namespace skyglass::passes {
 
 struct ExposureSettings {
-  enum class Mode { Multiplier, Ev100, Auto } mode = Mode::Multiplier;
+  ExposureMode mode = ExposureMode::Multiplier;
   float value = 1.0f;          ///< multiplier or EV100
   float compensation_ev = 0.0f;  ///< auto only
   glm::vec3 channel_scale{1.0f};  ///< lighting units -> photometric linear RGB

@@ -21,7 +21,7 @@ LensWarpPass::LensWarpPass(core::Context& ctx)
   pipeline_ = core::Pipeline(ctx, layout_, core::ComputePipelineDesc{"lens_warp", "lens_warp.comp"});
 }
 
-LightingOutputs LensWarpPass::add(rg::RenderGraph& graph, const LightingOutputs& source, rg::BufferHandle map,
+FrameImages LensWarpPass::add(rg::RenderGraph& graph, const FrameImages& source, rg::BufferHandle map,
                                   uint32_t source_width, uint32_t source_height, uint32_t width,
                                   uint32_t height) const {
   struct Data {
@@ -37,10 +37,10 @@ LightingOutputs LensWarpPass::add(rg::RenderGraph& graph, const LightingOutputs&
         d.source_distance = b.read(source.distance, rg::Access::StorageImageRead, rg::Stage::Compute);
         d.map = b.read(map, rg::Access::StorageBufferRead, rg::Stage::Compute);
         d.radiance = b.write(
-            b.create_image("lens_warp.radiance", {width, height, 1, 1, 1, DeferredLightingPass::k_radiance_format}),
+            b.create_image("lens_warp.radiance", {width, height, 1, 1, 1, k_radiance_format}),
             rg::Access::StorageImageWrite, rg::Stage::Compute);
         d.distance = b.write(
-            b.create_image("lens_warp.distance", {width, height, 1, 1, 1, DeferredLightingPass::k_distance_format}),
+            b.create_image("lens_warp.distance", {width, height, 1, 1, 1, k_distance_format}),
             rg::Access::StorageImageWrite, rg::Stage::Compute);
       },
       [this](const Data& d, rg::PassContext& pc) {
@@ -56,7 +56,7 @@ LightingOutputs LensWarpPass::add(rg::RenderGraph& graph, const LightingOutputs&
         vkCmdPushConstants(cmd, layout_.handle(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(d.sizes), &d.sizes);
         vkCmdDispatch(cmd, (d.sizes.x + 7) / 8, (d.sizes.y + 7) / 8, 1);
       });
-  return LightingOutputs{data.radiance, data.distance};
+  return FrameImages{data.radiance, data.distance};
 }
 
 }  // namespace skyglass::passes

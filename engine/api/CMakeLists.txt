@@ -8,12 +8,12 @@ include(GNUInstallDirs)
 # Request checking and conversions: CPU code that tests/api links directly
 # (the shared library compiles the same files itself: --exclude-libs would hide
 # the public CameraPose::look_at if it came from an archive).
-skyglass_library(skyglass_api_internal STATIC frame_request.cpp half.cpp lens.cpp error.cpp)
+skyglass_library(skyglass_api_internal STATIC frame_request.cpp half.cpp lens.cpp error.cpp names.cpp)
 target_include_directories(skyglass_api_internal PUBLIC ${PROJECT_SOURCE_DIR}/engine/include)
 target_compile_definitions(skyglass_api_internal PUBLIC SKYGLASS_BUILDING_ENGINE)
 target_link_libraries(skyglass_api_internal PUBLIC skyglass_renderer skyglass_sun skyglass_scene)
 
-add_library(skyglass_engine SHARED engine.cpp error.cpp frame_request.cpp half.cpp lens.cpp)
+add_library(skyglass_engine SHARED engine.cpp error.cpp frame_request.cpp half.cpp lens.cpp names.cpp)
 add_library(Skyglass::engine ALIAS skyglass_engine)
 skyglass_warnings(skyglass_engine)
 target_include_directories(skyglass_engine

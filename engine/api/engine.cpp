@@ -30,14 +30,6 @@
 namespace skyglass {
 namespace {
 
-bool env_true(const char* name) {
-  const char* v = std::getenv(name);
-  if (!v) return false;
-  std::string s(v);
-  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-  return s == "1" || s == "true" || s == "on" || s == "yes";
-}
-
 // Runs `f`, turning every exception from the layers below into skyglass::Error.
 template <typename F>
 auto guarded(ErrorCode fallback, const std::string& context, F&& f) -> decltype(f()) {
@@ -113,7 +105,7 @@ void check_options(const EngineOptions& o) {
 EngineOptions EngineOptions::from_environment() {
   EngineOptions o;
   if (const char* d = std::getenv("SKYGLASS_DEVICE")) o.device = d;
-  o.validation = env_true("SKYGLASS_VALIDATION");
+  o.validation = core::env_true("SKYGLASS_VALIDATION");
   o.validation_fatal = o.validation;
   if (const char* c = std::getenv("SKYGLASS_PIPELINE_CACHE")) o.pipeline_cache_path = c;
   o.memory_budget_bytes = guarded(ErrorCode::InvalidOptions, "", [] { return core::memory_budget_from_environment(); });
@@ -213,10 +205,8 @@ struct Engine::Impl {
     FrameStats& s = out.stats;
     s.frame_index = frames++;
     s.frame_ms = f.stats.frame_wall_ms;
-    for (const auto& p : f.stats.passes) {
-      s.passes.push_back(PassTime{p.name, p.wall_ms});
-      if (p.name.rfind("atmosphere.", 0) == 0) s.precompute_ran = true;
-    }
+    for (const auto& p : f.stats.passes) s.passes.push_back(PassTime{p.name, p.wall_ms});
+    s.precompute_ran = f.atmosphere_tables_computed;
     s.culled = f.stats.culled;
     s.skipped = f.stats.skipped;
     s.transient_bytes = f.stats.transient_bytes;

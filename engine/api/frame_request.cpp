@@ -128,11 +128,11 @@ renderer::FrameSettings settings_of(const FrameRequest& r, const EngineOptions& 
   s.luts = o.atmosphere.fast_luts ? atmosphere::LutSettings::fast() : atmosphere::LutSettings{};
   s.altitude_offset_m = o.atmosphere.ground_altitude_m;
   s.sun_disc = o.atmosphere.sun_disc;
-  s.sky_path = o.atmosphere.sky_path == SkyPath::Fast ? renderer::SkyPath::Fast : renderer::SkyPath::Full;
+  s.sky_path = o.atmosphere.sky_path;
   s.fast_sky.sky_view_width = o.atmosphere.sky_view_width;
   s.fast_sky.sky_view_height = o.atmosphere.sky_view_height;
   s.fast_sky.froxels = {o.atmosphere.froxels[0], o.atmosphere.froxels[1], o.atmosphere.froxels[2]};
-  if (s.sky_path == renderer::SkyPath::Fast) {
+  if (s.sky_path == SkyPath::Fast) {
     const auto& f = s.fast_sky;
     if (f.sky_view_width < 2 || f.sky_view_height < 4 || f.sky_view_height % 2 != 0 || f.sky_view_width > 4096 ||
         f.sky_view_height > 4096)
@@ -178,7 +178,6 @@ renderer::FrameSettings settings_of(const FrameRequest& r, const EngineOptions& 
   if (atmosphere && visibility_km > 0.0) s.atmosphere = atmosphere::with_visibility_km(s.atmosphere, visibility_km);
 
   // Exposure: request, scene file, then auto (atmosphere) or x1 (plain).
-  using Mode = passes::ExposureSettings::Mode;
   std::optional<ExposureMode> mode = r.exposure.mode;
   double value = r.exposure.value;
   if (!mode && file && (file->exposure_auto || file->exposure_ev100)) {
@@ -189,29 +188,11 @@ renderer::FrameSettings settings_of(const FrameRequest& r, const EngineOptions& 
   if (!std::isfinite(value) || (*mode == ExposureMode::Multiplier && value <= 0.0))
     invalid("FrameRequest.exposure.value must be finite (and > 0 as a multiplier), not " + std::to_string(value));
   if (!std::isfinite(r.exposure.compensation_ev)) invalid("FrameRequest.exposure.compensation_ev must be finite");
-  s.exposure_mode = *mode == ExposureMode::Auto    ? Mode::Auto
-                    : *mode == ExposureMode::Ev100 ? Mode::Ev100
-                                                   : Mode::Multiplier;
+  s.exposure_mode = *mode;
   s.exposure = float(value);
   s.exposure_compensation_ev = float(r.exposure.compensation_ev);
 
-  switch (o.transparency) {
-    case Transparency::Forward:
-      s.transparency.technique = passes::TransparencyTechnique::Forward;
-      break;
-    case Transparency::Wboit:
-      s.transparency.technique = passes::TransparencyTechnique::Wboit;
-      break;
-    case Transparency::LinkedList:
-      s.transparency.technique = passes::TransparencyTechnique::LinkedList;
-      break;
-    case Transparency::Reference:
-      s.transparency.technique = passes::TransparencyTechnique::Reference;
-      break;
-    case Transparency::Inferred:
-      s.transparency.technique = passes::TransparencyTechnique::Inferred;
-      break;
-  }
+  s.transparency.technique = o.transparency;
   return s;
 }
 

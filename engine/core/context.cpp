@@ -1,5 +1,7 @@
 #include "engine/core/context.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -17,13 +19,6 @@ namespace skyglass::core {
 namespace {
 
 constexpr const char* k_validation_layer = "VK_LAYER_KHRONOS_validation";
-
-bool env_true(const char* name) {
-  const char* v = std::getenv(name);
-  if (!v) return false;
-  const std::string s(v);
-  return s == "1" || s == "true" || s == "TRUE" || s == "on" || s == "ON" || s == "yes";
-}
 
 bool has_layer(const char* name) {
   uint32_t count = 0;
@@ -51,6 +46,14 @@ std::string version_string(uint32_t v) {
 }
 
 }  // namespace
+
+bool env_true(const char* name) {
+  const char* v = std::getenv(name);
+  if (!v) return false;
+  std::string s(v);
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  return s == "1" || s == "true" || s == "on" || s == "yes";
+}
 
 uint64_t memory_budget_from_environment() {
   const char* v = std::getenv("SKYGLASS_MEMORY_BUDGET_MIB");

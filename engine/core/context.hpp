@@ -35,6 +35,9 @@ struct ContextOptions {
   static ContextOptions from_environment();
 };
 
+/// Whether the environment variable `name` is set to 1, true, on or yes (any case).
+bool env_true(const char* name);
+
 /// SKYGLASS_MEMORY_BUDGET_MIB in bytes (0 when unset); std::invalid_argument
 /// for a value that is not a positive number.
 uint64_t memory_budget_from_environment();

@@ -50,21 +50,24 @@ void add_lighting_environment(rg::RenderGraph& graph, FrameBlackboard& board, co
   }
   env.atmosphere = true;
   env.uniforms = rg::import_buffer(graph, frame.resources.atmospheric_lighting, k_host_written);
+  AtmosphereTablePasses tables{uint32_t(graph.passes().size()), 0};
   env.luts = nodes.luts.add(graph);
+  tables.end = uint32_t(graph.passes().size());
+  board.put(tables);
   env.lut_sampler = nodes.luts.sampler().handle();
   if (shape.fast_sky) {
     const SceneInputs& scene = board.get<SceneInputs>();
-    const FastSkySettings& tables = shape.fast_sky_tables;
+    const FastSkySettings& sizes = shape.fast_sky_tables;
     // Only background pixels read the sky view: with the classification in the
     // graph, its dispatch is discarded on the GPU when this frame has none.
     const rg::BufferHandle sky_condition =
         shape.classify_sky ? nodes.sky_visibility.add(graph, board.get<passes::GbufferOutputs>().depth,
                                                       shape.render_size.x, shape.render_size.y)
                            : rg::BufferHandle{};
-    env.fast_sky.sky_view = nodes.sky_view.add(graph, env.luts, env.uniforms, env.lut_sampler, tables.sky_view_width,
-                                               tables.sky_view_height, shape.sky_view_key, sky_condition);
+    env.fast_sky.sky_view = nodes.sky_view.add(graph, env.luts, env.uniforms, env.lut_sampler, sizes.sky_view_width,
+                                               sizes.sky_view_height, shape.sky_view_key, sky_condition);
     const auto volume = nodes.aerial_perspective.add(graph, env.luts, scene.camera, env.uniforms, env.lut_sampler,
-                                                     tables.froxels, shape.aerial_perspective_key);
+                                                     sizes.froxels, shape.aerial_perspective_key);
     env.fast_sky.aerial_inscatter = volume.inscatter;
     env.fast_sky.aerial_transmittance = volume.transmittance;
   }
@@ -88,7 +91,7 @@ void add_transparency(rg::RenderGraph& graph, FrameBlackboard& board, const Fram
   if (!frame.nodes.transparency)
     throw std::logic_error("add_transparency: the frame has BLEND draws but no transparency technique");
   const SceneInputs& scene = board.get<SceneInputs>();
-  passes::LightingOutputs lit = board.get<passes::LightingOutputs>();
+  passes::FrameImages lit = board.get<passes::FrameImages>();
   passes::TransparencyInputs in;
   in.camera = scene.camera;
   in.vertices = scene.vertices;
@@ -109,13 +112,13 @@ void add_lens_warp(rg::RenderGraph& graph, FrameBlackboard& board, const FrameCo
   if (!frame.shape.lens_warp) return;
   const FrameShape& shape = frame.shape;
   const rg::BufferHandle map = rg::import_buffer(graph, frame.resources.lens_map, k_host_written);
-  board.put(frame.nodes.lens_warp.add(graph, board.get<passes::LightingOutputs>(), map, shape.render_size.x,
+  board.put(frame.nodes.lens_warp.add(graph, board.get<passes::FrameImages>(), map, shape.render_size.x,
                                       shape.render_size.y, shape.output_size.x, shape.output_size.y));
 }
 
 void add_exposure_and_tonemap(rg::RenderGraph& graph, FrameBlackboard& board, const FrameContext& frame) {
   const FrameShape& shape = frame.shape;
-  const rg::ImageHandle radiance = board.get<passes::LightingOutputs>().radiance;
+  const rg::ImageHandle radiance = board.get<passes::FrameImages>().radiance;
   const rg::BufferHandle exposure = frame.nodes.exposure.add(graph, radiance, shape.exposure);
   board.put(ToneMapped{frame.nodes.tonemap.add(graph, radiance, exposure, shape.exposure.channel_scale,
                                                shape.output_size.x, shape.output_size.y)});
@@ -123,7 +126,7 @@ void add_exposure_and_tonemap(rg::RenderGraph& graph, FrameBlackboard& board, co
 
 void add_readback(rg::RenderGraph& graph, FrameBlackboard& board, const FrameContext& frame) {
   const FrameResources& r = frame.resources;
-  const passes::LightingOutputs& lit = board.get<passes::LightingOutputs>();
+  const passes::FrameImages& lit = board.get<passes::FrameImages>();
   const rg::BufferHandle radiance = rg::import_buffer(graph, r.readback_radiance, k_uploaded, k_host_read);
   const rg::BufferHandle distance = rg::import_buffer(graph, r.readback_distance, k_uploaded, k_host_read);
   const rg::BufferHandle ldr = rg::import_buffer(graph, r.readback_ldr, k_uploaded, k_host_read);
@@ -131,7 +134,7 @@ void add_readback(rg::RenderGraph& graph, FrameBlackboard& board, const FrameCon
                            {{lit.radiance, radiance}, {lit.distance, distance}, {board.get<ToneMapped>().ldr, ldr}});
 }
 
-void compose_frame(rg::RenderGraph& graph, const FrameContext& frame) {
+FrameBlackboard compose_frame(rg::RenderGraph& graph, const FrameContext& frame) {
   FrameBlackboard board;
   add_scene_inputs(graph, board, frame);
   add_gbuffer(graph, board, frame);
@@ -141,6 +144,7 @@ void compose_frame(rg::RenderGraph& graph, const FrameContext& frame) {
   add_lens_warp(graph, board, frame);
   add_exposure_and_tonemap(graph, board, frame);
   add_readback(graph, board, frame);
+  return board;
 }
 
 }  // namespace skyglass::renderer

@@ -5,10 +5,11 @@
 //
 //   add_scene_inputs          -> SceneInputs
 //   add_gbuffer               -> passes::GbufferOutputs
-//   add_lighting_environment  -> passes::LightingEnvironment (LUTs, fast-sky tables)
-//   add_opaque_lighting       -> passes::LightingOutputs
-//   add_transparency          -> passes::LightingOutputs (composited)
-//   add_lens_warp             -> passes::LightingOutputs (resampled)
+//   add_lighting_environment  -> passes::LightingEnvironment (LUTs, fast-sky tables),
+//                                AtmosphereTablePasses
+//   add_opaque_lighting       -> passes::FrameImages
+//   add_transparency          -> passes::FrameImages (composited)
+//   add_lens_warp             -> passes::FrameImages (resampled)
 //   add_exposure_and_tonemap  -> ToneMapped
 //   add_readback
 //
@@ -83,6 +84,13 @@ struct ToneMapped {
   rg::ImageHandle ldr;
 };
 
+/// The passes of the atmosphere's table precomputation: indices [first, end) of
+/// the graph's passes (empty without the atmosphere).
+struct AtmosphereTablePasses {
+  uint32_t first = 0, end = 0;
+  bool contains(uint32_t pass) const { return pass >= first && pass < end; }
+};
+
 void add_scene_inputs(rg::RenderGraph& graph, FrameBlackboard& board, const FrameContext& frame);
 void add_gbuffer(rg::RenderGraph& graph, FrameBlackboard& board, const FrameContext& frame);
 void add_lighting_environment(rg::RenderGraph& graph, FrameBlackboard& board, const FrameContext& frame);
@@ -92,7 +100,8 @@ void add_lens_warp(rg::RenderGraph& graph, FrameBlackboard& board, const FrameCo
 void add_exposure_and_tonemap(rg::RenderGraph& graph, FrameBlackboard& board, const FrameContext& frame);
 void add_readback(rg::RenderGraph& graph, FrameBlackboard& board, const FrameContext& frame);
 
-/// Every stage above, in order: the whole frame.
-void compose_frame(rg::RenderGraph& graph, const FrameContext& frame);
+/// Every stage above, in order: the whole frame. Returns the blackboard, whose
+/// entries say what the frame holds (e.g. which passes precompute tables).
+FrameBlackboard compose_frame(rg::RenderGraph& graph, const FrameContext& frame);
 
 }  // namespace skyglass::renderer

@@ -4,6 +4,7 @@
 // check a claim (the image stays the same with them off).
 #include "engine/atmosphere/atmosphere_parameters.hpp"
 #include "engine/atmosphere/lut_settings.hpp"
+#include "engine/include/skyglass/enums.hpp"
 #include "passes/exposure_pass.hpp"
 #include "passes/transparency/transparency.hpp"
 
@@ -19,12 +20,6 @@ namespace skyglass::renderer {
 enum class LightingMode {
   Plain,       ///< one sun + constant ambient, black background: the cost baseline
   Atmosphere,  ///< Bruneton precomputed scattering: sky, sun, aerial perspective
-};
-
-/// How the atmosphere mode evaluates sky and aerial perspective (docs/fast-sky-path.md).
-enum class SkyPath {
-  Full,  ///< the 4D Bruneton tables per pixel (reference quality)
-  Fast,  ///< per-frame sky-view LUT + aerial-perspective froxels (Hillaire 2020); full above the atmosphere
 };
 
 /// Sizes of the fast sky path's per-frame tables.
@@ -47,7 +42,7 @@ struct FrameSettings {
   uint32_t height = 720;
   LightingMode lighting = LightingMode::Plain;
   /// Exposure: a raw multiplier (plain mode's default), a manual EV100, or auto.
-  passes::ExposureSettings::Mode exposure_mode = passes::ExposureSettings::Mode::Multiplier;
+  ExposureMode exposure_mode = ExposureMode::Multiplier;
   float exposure = 1.0f;  ///< multiplier, or EV100
   float exposure_compensation_ev = 0.0f;
   glm::vec3 sun_direction = glm::normalize(glm::vec3(0.4f, 0.8f, 0.45f));  ///< towards the sun, world (+Y up)
@@ -71,7 +66,7 @@ struct FrameSettings {
   /// kind's shader code (on lavapipe a branch runs both of its sides). false: one
   /// draw for every pixel, the reference the split is tested against (the same
   /// image; docs/lighting-cost.md).
-  bool split_lighting_by_depth = true;
+  bool split_lighting = true;
   bool time_each_pass = false;  ///< exact per-pass wall-clock times (one submit per pass)
   /// Leave out of the G-buffer the opaque draws whose world bounds lie outside
   /// the view frustum (the image is the same: they cover no pixel). Off only to

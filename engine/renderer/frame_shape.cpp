@@ -38,7 +38,7 @@ FrameShape frame_shape(const FrameSettings& s, bool fast_sky, bool classify, boo
   shape.classify_sky = shape.fast_sky && classify;
   shape.transparency = has_blend_draws;
   shape.lens_warp = s.lens_warp.has_value();
-  shape.split_lighting = s.split_lighting_by_depth;
+  shape.split_lighting = s.split_lighting;
   shape.material_variants = s.gbuffer_material_variants;
   shape.fast_sky_tables = s.fast_sky;
   shape.sky_view_key = sky_view_key;

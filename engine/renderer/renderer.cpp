@@ -8,7 +8,7 @@
 #include "shaders/shared/gpu_types.hpp"
 #include "shaders/shared/lighting_types.hpp"
 #include "passes/atmosphere/frame_blocks.hpp"
-#include "passes/transparency/make_transparency.hpp"
+#include "passes/transparency/technique_registry.hpp"
 #include "rendergraph/executor/imports.hpp"
 
 #include <algorithm>
@@ -236,7 +236,7 @@ Frame Renderer::render(const scene::ViewSetup& view, const FrameSettings& s) {
   // into the grown pool (same inputs, so the same image with every fragment).
   for (uint32_t attempt = 0;; ++attempt) {
     rg::RenderGraph graph;
-    compose_frame(graph, context);
+    const FrameBlackboard board = compose_frame(graph, context);
     const bool cached_luts = lut_cache_ && s.lighting == LightingMode::Atmosphere;
     if (cached_luts) {
       const std::vector<std::string> restored =
@@ -246,6 +246,8 @@ Frame Renderer::render(const scene::ViewSetup& view, const FrameSettings& s) {
     const rg::CompiledGraph compiled = compile(graph);
     if (shape.classify_sky) sky_visibility_.begin_frame();
     frame.stats = executor_.execute(graph, compiled, rg::ExecuteOptions{s.time_each_pass});
+    if (const AtmosphereTablePasses* tables = board.find<AtmosphereTablePasses>())
+      for (const rg::CompiledPass& p : compiled.order) frame.atmosphere_tables_computed |= tables->contains(p.pass);
     if (cached_luts) {
       const std::vector<std::string> stored = lut_cache_->store(luts_, graph, executor_.pool(), luts_.resolved_orders());
       frame.lut_stages_stored.insert(frame.lut_stages_stored.end(), stored.begin(), stored.end());

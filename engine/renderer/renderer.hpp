@@ -57,6 +57,9 @@ struct Frame {
   /// Atmosphere tables this frame took from the disk cache instead of computing
   /// them, and those it computed and wrote there (cache stage names).
   std::vector<std::string> lut_stages_restored, lut_stages_stored;
+  /// A pass of the atmosphere's table precomputation ran in this frame (the tables
+  /// were new: changed parameters, and not on disk).
+  bool atmosphere_tables_computed = false;
   uint32_t opaque_draws = 0;        ///< OPAQUE + MASK draws of the scene
   uint32_t opaque_draws_drawn = 0;  ///< of those, the ones the G-buffer drew (inside the frustum)
 };

@@ -1,5 +1,7 @@
 #include "passes/atmosphere/lut_readback.hpp"
 
+#include "engine/core/formats.hpp"
+
 #include "rendergraph/executor/imports.hpp"
 
 #include "engine/core/context.hpp"
@@ -60,8 +62,6 @@ void add_readback(rg::RenderGraph& graph, const std::vector<Copy>& copies) {
         }
       });
 }
-
-uint32_t texel_bytes(VkFormat f) { return f == VK_FORMAT_R16G16B16A16_SFLOAT ? 8u : 16u; }
 
 // Appends one frame's statistics to a run's (adaptive runs execute several frames).
 void append(rg::FrameStats& total, const rg::FrameStats& frame) {
@@ -182,7 +182,7 @@ PrecomputeRun run_frame(core::Context& ctx, rg::Executor& executor, AtmosphereLu
       const rg::ImageDesc& desc = graph.resources()[image.index].image;
       const std::string buffer_name = std::string("atmosphere.readback.") + name;
       core::Buffer& b = make_buffer(buffer_name, VkDeviceSize(desc.width) * desc.height * desc.depth *
-                                                     texel_bytes(desc.format),
+                                                     core::format_texel_size(desc.format),
                                     VK_BUFFER_USAGE_TRANSFER_DST_BIT, core::MemoryUsage::Readback);
       copies.push_back({image, rg::import_buffer(graph, b, k_untouched, k_host_read)});
       tables.push_back({name, image, desc});

@@ -21,10 +21,10 @@ std::vector<uint32_t> back_to_front_order(const DrawList& draws, const glm::vec3
 ForwardTransparency::ForwardTransparency(core::Context& ctx)
     : geometry_(ctx, TransparentGeometryDesc{"transparency.forward",
                                              "transparent_forward",
-                                             {DeferredLightingPass::k_radiance_format},
+                                             {k_radiance_format},
                                              {core::blend_premultiplied_over()},
                                              {}}) {
-  stats_.technique = "forward";
+  stats_.technique = technique_name(Transparency::Forward);
 }
 
 rg::ImageHandle ForwardTransparency::add(rg::RenderGraph& graph, const TransparencyInputs& in) {

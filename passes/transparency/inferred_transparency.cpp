@@ -1,8 +1,8 @@
 #include "passes/transparency/inferred_transparency.hpp"
 
-#include "rendergraph/executor/imports.hpp"
-
+#include "engine/core/formats.hpp"
 #include "engine/core/image.hpp"
+#include "rendergraph/executor/imports.hpp"
 #include "passes/atmosphere/frame_blocks.hpp"
 #include "passes/deferred_lighting_pass.hpp"
 #include "passes/gbuffer_pass.hpp"
@@ -33,15 +33,6 @@ constexpr std::array<VkFormat, 5> k_gbuffer_formats{InferredTransparency::k_albe
 constexpr std::array<const char*, 5> k_gbuffer_names{"inferred.albedo", "inferred.normal", "inferred.material",
                                                      "inferred.emissive", "inferred.dsf"};
 constexpr uint32_t k_dsf = 4;
-
-uint32_t texel_bytes(VkFormat f) {
-  switch (f) {
-    case VK_FORMAT_R32G32B32A32_SFLOAT: return 16;
-    case VK_FORMAT_R16G16B16A16_SFLOAT:
-    case VK_FORMAT_R32G32_UINT: return 8;
-    default: return 4;  // RGBA8, D32
-  }
-}
 
 std::vector<core::DescriptorBinding> material_bindings() {
   constexpr uint32_t first = TransparentGeometry::k_first_extra_binding;
@@ -98,7 +89,7 @@ InferredTransparency::InferredTransparency(core::Context& ctx, const Transparenc
                                             true}),
       material_(ctx, TransparentGeometryDesc{"transparency.inferred.material",
                                              "inferred_material",
-                                             {DeferredLightingPass::k_radiance_format},
+                                             {k_radiance_format},
                                              {core::blend_premultiplied_over()},
                                              material_bindings()}),
       depth_layout_(ctx, "transparency.inferred.depth", {{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, k_fragment}},
@@ -115,7 +106,7 @@ InferredTransparency::InferredTransparency(core::Context& ctx, const Transparenc
       counters_(ctx, INFERRED_COUNTER_COUNT * INFERRED_COUNTER_LANES * sizeof(uint32_t),
                 VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT, core::MemoryUsage::Readback,
                 "inferred.counters") {
-  stats_.technique = "inferred";
+  stats_.technique = technique_name(Transparency::Inferred);
 }
 
 std::vector<uint32_t> InferredTransparency::stipple_slots(const DrawList& draws, const glm::vec3& camera_position) {
@@ -128,8 +119,8 @@ std::vector<uint32_t> InferredTransparency::stipple_slots(const DrawList& draws,
 rg::ImageHandle InferredTransparency::add(rg::RenderGraph& graph, const TransparencyInputs& in) {
   const uint32_t lw = lighting_size(in.width), lh = lighting_size(in.height);
   const auto image = [&](VkFormat f) { return rg::ImageDesc{lw, lh, 1, 1, 1, f}; };
-  image_bytes_ = uint64_t(lw) * lh * (texel_bytes(GbufferPass::k_depth_format) + 2 * texel_bytes(k_lighting_format));
-  for (VkFormat f : k_gbuffer_formats) image_bytes_ += uint64_t(lw) * lh * texel_bytes(f);
+  image_bytes_ = uint64_t(lw) * lh * (core::format_texel_size(GbufferPass::k_depth_format) + 2 * core::format_texel_size(k_lighting_format));
+  for (VkFormat f : k_gbuffer_formats) image_bytes_ += uint64_t(lw) * lh * core::format_texel_size(f);
   const rg::BufferHandle counters =
       rg::import_buffer(graph, counters_, k_ready, k_host_read);
 

@@ -81,7 +81,7 @@ ListTransparency::ListTransparency(core::Context& ctx, bool reference, const Tra
   desc.shader = reference ? "transparent_reference_resolve.comp"
                           : "transparent_list_resolve_k" + std::to_string(settings.list_depth) + ".comp";
   resolve_ = core::Pipeline(ctx, resolve_layout_, desc);
-  stats_.technique = reference ? "reference" : "linked-list";
+  stats_.technique = technique_name(reference ? Transparency::Reference : Transparency::LinkedList);
 }
 
 uint32_t ListTransparency::node_bytes() const { return reference_ ? LIST_NODE_FP32_BYTES : LIST_NODE_BYTES; }

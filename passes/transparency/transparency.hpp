@@ -7,6 +7,7 @@
 // they order and composite. A frame whose scene has no BLEND draw adds no
 // technique at all.
 #include "passes/draw_list.hpp"
+#include "engine/include/skyglass/enums.hpp"
 #include "passes/lighting_environment.hpp"
 #include "rendergraph/graph.hpp"
 
@@ -19,21 +20,16 @@
 
 namespace skyglass::passes {
 
-enum class TransparencyTechnique {
-  Forward,     ///< objects sorted back to front, blended "over" (per-object sorting errors)
-  Wboit,       ///< weighted blended OIT (McGuire & Bavoil 2013), fp32 accumulation
-  LinkedList,  ///< per-pixel linked lists, K nearest sorted, lossless pool growth
-  Reference,   ///< exact oracle: unbounded fp32 lists, full sort
-  Inferred,    ///< inferred lighting (Kircher & Lawrance 2009): stippled G-buffer, DSF material pass
-};
 
+/// The technique enum is skyglass::Transparency (engine/include/skyglass/enums.hpp);
+/// names come from the registration table (technique_registry.hpp).
 /// "forward", "wboit", "linked-list", "reference", "inferred".
-std::string_view technique_name(TransparencyTechnique t);
+std::string_view technique_name(Transparency t);
 /// The technique named `name`; nullopt for an unknown name.
-std::optional<TransparencyTechnique> parse_technique(std::string_view name);
+std::optional<Transparency> parse_technique(std::string_view name);
 
 struct TransparencySettings {
-  TransparencyTechnique technique = TransparencyTechnique::LinkedList;
+  Transparency technique = Transparency::LinkedList;
   /// Linked list: entries sorted per walk of a pixel's list (a register array of K).
   uint32_t list_depth = 16;
   /// Linked list: walks per pixel. Lists of up to list_depth * list_rounds fragments

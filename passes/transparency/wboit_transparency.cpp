@@ -45,10 +45,10 @@ WboitTransparency::WboitTransparency(core::Context& ctx)
   desc.name = "transparency.wboit.composite";
   desc.vertex_shader = "fullscreen.vert";
   desc.fragment_shader = "transparent_wboit_composite.frag";
-  desc.color_formats = {DeferredLightingPass::k_radiance_format};
+  desc.color_formats = {k_radiance_format};
   desc.blend = {blend_under_transmittance()};
   composite_ = core::Pipeline(ctx, composite_layout_, desc);
-  stats_.technique = "wboit";
+  stats_.technique = technique_name(Transparency::Wboit);
 }
 
 rg::ImageHandle WboitTransparency::add(rg::RenderGraph& graph, const TransparencyInputs& in) {

@@ -20,6 +20,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <iostream>
 #include <mutex>
 #include <string>
@@ -87,18 +88,9 @@ Args parse(int argc, char** argv) {
           usage("unknown --lens " + l);
       } else if (k == "--transparency") {
         const std::string t = value();
-        if (t == "forward")
-          a.transparency = skyglass::Transparency::Forward;
-        else if (t == "wboit")
-          a.transparency = skyglass::Transparency::Wboit;
-        else if (t == "linked-list")
-          a.transparency = skyglass::Transparency::LinkedList;
-        else if (t == "reference")
-          a.transparency = skyglass::Transparency::Reference;
-        else if (t == "inferred")
-          a.transparency = skyglass::Transparency::Inferred;
-        else
-          usage("unknown --transparency " + t);
+        const std::optional<skyglass::Transparency> technique = skyglass::transparency_from_name(t);
+        if (!technique) usage("unknown --transparency " + t);
+        a.transparency = *technique;
       } else
         usage("unknown argument " + k);
     } catch (const std::logic_error&) {

@@ -47,7 +47,7 @@ size_t find_view(const ViewerScene& s, const std::string& name) {
 
 renderer::FrameSettings base_settings(const ViewerScene& s, const std::string& technique, bool atmosphere,
                                       bool fast_luts, uint32_t width, uint32_t height) {
-  const std::optional<passes::TransparencyTechnique> t = passes::parse_technique(technique);
+  const std::optional<skyglass::Transparency> t = passes::parse_technique(technique);
   if (!t) throw std::runtime_error("technique '" + technique + "' is not available in this build");
   EngineOptions options;
   options.width = width;

@@ -22,6 +22,17 @@ glm::dvec2 project(const scene::ViewSetup& v, const glm::dvec3& p, uint32_t w, u
   return {(ndc.x + 1.0) * 0.5 * w - 0.5, (ndc.y + 1.0) * 0.5 * h - 0.5};
 }
 
+TEST(ApiRequest, TransparencyNamesRoundTripThroughThePublicApi) {
+  for (Transparency t : {Transparency::Forward, Transparency::Wboit, Transparency::LinkedList, Transparency::Reference,
+                         Transparency::Inferred}) {
+    const std::optional<Transparency> parsed = transparency_from_name(transparency_name(t));
+    ASSERT_TRUE(parsed.has_value()) << transparency_name(t);
+    EXPECT_EQ(*parsed, t);
+  }
+  EXPECT_STREQ(transparency_name(Transparency::LinkedList), "linked-list");
+  EXPECT_FALSE(transparency_from_name("linked_list").has_value());
+}
+
 TEST(ApiRequest, IntrinsicsProjectLikeOpenCv) {
   FrameRequest r;
   r.pose = CameraPose::look_at({1.0, 2.0, 3.0}, {1.0, 2.0, -10.0});  // looks down -Z
@@ -129,13 +140,13 @@ TEST(ApiRequest, SolarTimeAtNoonPutsTheSunHighInTheSouth) {
 TEST(ApiRequest, SkyPathAndTableSizesReachTheRenderer) {
   FrameRequest r;
   EngineOptions o;
-  EXPECT_EQ(api::settings_of(r, o, nullptr).sky_path, renderer::SkyPath::Full);  // the default
+  EXPECT_EQ(api::settings_of(r, o, nullptr).sky_path, skyglass::SkyPath::Full);  // the default
   o.atmosphere.sky_path = SkyPath::Fast;
   o.atmosphere.sky_view_width = 96;
   o.atmosphere.sky_view_height = 54;
   o.atmosphere.froxels = {16, 16, 24};
   const renderer::FrameSettings s = api::settings_of(r, o, nullptr);
-  EXPECT_EQ(s.sky_path, renderer::SkyPath::Fast);
+  EXPECT_EQ(s.sky_path, skyglass::SkyPath::Fast);
   EXPECT_EQ(s.fast_sky.sky_view_width, 96u);
   EXPECT_EQ(s.fast_sky.sky_view_height, 54u);
   EXPECT_EQ(s.fast_sky.froxels, glm::uvec3(16, 16, 24));

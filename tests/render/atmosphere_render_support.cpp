@@ -12,7 +12,7 @@ renderer::FrameSettings atmosphere_settings(uint32_t w, uint32_t h, bool fp32) {
   s.height = h;
   s.lighting = renderer::LightingMode::Atmosphere;
   s.luts = small_lut_settings(2, fp32);
-  s.exposure_mode = passes::ExposureSettings::Mode::Ev100;
+  s.exposure_mode = skyglass::ExposureMode::Ev100;
   s.exposure = 12.0f;
   return s;
 }

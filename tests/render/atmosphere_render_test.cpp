@@ -26,7 +26,7 @@ class AtmosphereRenderTest : public test::VulkanTest {};
 // The lighting issue's extremes matrix on one sky path: cameras from 1 cm to
 // orbit, looking up, along the horizon and down, the sun from noon to
 // astronomical twilight, three hazes, for each of `table_formats` (fp32 scattering or not).
-void expect_extremes_finite_and_non_negative(core::Context& ctx, renderer::SkyPath path,
+void expect_extremes_finite_and_non_negative(core::Context& ctx, skyglass::SkyPath path,
                                              std::initializer_list<bool> table_formats) {
   const scene::Scene s = test::outdoor_scene(20000.0f, {{50.0f, 20.0f, 10.0f, glm::vec3(0.5f)}});
   renderer::Renderer r(ctx);
@@ -53,21 +53,21 @@ void expect_extremes_finite_and_non_negative(core::Context& ctx, renderer::SkyPa
           }
     }
   std::printf("extremes (lighting, %s sky path): %zu configurations (%zu on the fast path), %zu non-finite or negative values\n",
-              path == renderer::SkyPath::Fast ? "fast" : "full", configurations, fast_frames, bad_values);
+              path == skyglass::SkyPath::Fast ? "fast" : "full", configurations, fast_frames, bad_values);
   EXPECT_GE(configurations, 200u);
   EXPECT_EQ(bad_values, 0u);
   // The fast path serves every camera inside the atmosphere (4 of the 6 altitudes), the full one none.
-  EXPECT_EQ(fast_frames, path == renderer::SkyPath::Fast ? configurations * 4 / 6 : 0u);
+  EXPECT_EQ(fast_frames, path == skyglass::SkyPath::Fast ? configurations * 4 / 6 : 0u);
 }
 
 TEST_F(AtmosphereRenderTest, ExtremesMatrixIsFiniteAndNonNegative) {
-  expect_extremes_finite_and_non_negative(ctx(), renderer::SkyPath::Full, {false, true});
+  expect_extremes_finite_and_non_negative(ctx(), skyglass::SkyPath::Full, {false, true});
 }
 
 // The fast path's own tables are fp32 whatever the precomputed ones are; it runs
 // on fp16 scattering tables (the format with less headroom) to keep the suite short.
 TEST_F(AtmosphereRenderTest, FastSkyExtremesMatrixIsFiniteAndNonNegative) {
-  expect_extremes_finite_and_non_negative(ctx(), renderer::SkyPath::Fast, {false});
+  expect_extremes_finite_and_non_negative(ctx(), skyglass::SkyPath::Fast, {false});
 }
 
 TEST_F(AtmosphereRenderTest, SkyColourFollowsTheSun) {

@@ -121,7 +121,7 @@ TEST_F(FastSkyTest, MatchesTheFullPathAndConvergesAsTheTablesGrow) {
     ASSERT_FALSE(full.fast_sky);
     PathError errors[3];
     for (int i = 0; i < 3; ++i) {
-      s.sky_path = renderer::SkyPath::Fast;
+      s.sky_path = skyglass::SkyPath::Fast;
       s.fast_sky = scaled_sizes(factors[i]);
       const renderer::Frame fast = render(v, s);
       ASSERT_TRUE(fast.fast_sky) << v.name;
@@ -151,7 +151,7 @@ bool skipped(const renderer::Frame& f, const std::string& name) {
 TEST_F(FastSkyTest, TablesRebuildOnlyWhenCameraOrSunChange) {
   const FixedView& v = k_views[0];
   renderer::FrameSettings s = settings_for(v);
-  s.sky_path = renderer::SkyPath::Fast;
+  s.sky_path = skyglass::SkyPath::Fast;
   const renderer::Frame first = render(v, s);
   EXPECT_TRUE(ran(first, "fast_sky.sky_view"));
   EXPECT_TRUE(ran(first, "fast_sky.aerial_perspective"));
@@ -185,7 +185,7 @@ TEST_F(FastSkyTest, AboveTheAtmosphereTheFullPathServesTheFrame) {
   const FixedView orbit{"orbit", {0, 200000.0f, 0}, -60.0f, 0.0f, 30.0f, 0.0f};
   renderer::FrameSettings s = settings_for(orbit);
   const renderer::Frame full = render(orbit, s);
-  s.sky_path = renderer::SkyPath::Fast;
+  s.sky_path = skyglass::SkyPath::Fast;
   const renderer::Frame fast = render(orbit, s);
   EXPECT_FALSE(fast.fast_sky);
   EXPECT_FALSE(ran(fast, "fast_sky.sky_view"));
@@ -200,15 +200,15 @@ TEST_F(FastSkyTest, AboveTheAtmosphereTheFullPathServesTheFrame) {
 // perspective on the fast path (transparent_surface.glsl's fast variant).
 TEST_F(FastSkyTest, EveryTransparencyTechniqueTakesTheFastPath) {
   const FixedView& v = k_views[0];
-  for (passes::TransparencyTechnique t :
-       {passes::TransparencyTechnique::Forward, passes::TransparencyTechnique::Wboit,
-        passes::TransparencyTechnique::LinkedList, passes::TransparencyTechnique::Reference}) {
+  for (skyglass::Transparency t :
+       {skyglass::Transparency::Forward, skyglass::Transparency::Wboit,
+        skyglass::Transparency::LinkedList, skyglass::Transparency::Reference}) {
     renderer::FrameSettings s = settings_for(v);
     s.width = 64;
     s.height = 36;
     s.transparency.technique = t;
     const renderer::Frame full = render(v, s);
-    s.sky_path = renderer::SkyPath::Fast;
+    s.sky_path = skyglass::SkyPath::Fast;
     const renderer::Frame fast = render(v, s);
     ASSERT_TRUE(fast.has_transparency);
     const PathError e = compare(full, fast);
@@ -219,7 +219,7 @@ TEST_F(FastSkyTest, EveryTransparencyTechniqueTakesTheFastPath) {
 
 TEST_F(FastSkyTest, BadTableSizesAreRejectedWithAMessage) {
   renderer::FrameSettings s = settings_for(k_views[0]);
-  s.sky_path = renderer::SkyPath::Fast;
+  s.sky_path = skyglass::SkyPath::Fast;
   s.fast_sky.sky_view_height = 107;
   EXPECT_THROW(render(k_views[0], s), std::invalid_argument);
   s.fast_sky = {};

@@ -34,7 +34,7 @@ renderer::Frame render_golden_view(core::Context& ctx, float sun_elevation) {
   s.height = k_height;
   s.lighting = renderer::LightingMode::Atmosphere;
   s.luts = test::small_lut_settings(2);
-  s.exposure_mode = passes::ExposureSettings::Mode::Ev100;
+  s.exposure_mode = skyglass::ExposureMode::Ev100;
   s.exposure = 12.0f;
   s.sun_direction = sun::sun_direction(sun_elevation, 330.0);
   scene::Camera cam;

@@ -2,7 +2,7 @@
 // (passes/atmospheric_lighting_pass.cpp, docs/lighting-cost.md): the G-buffer depth
 // is the draws' read-only depth attachment, the background draw shades the pixels
 // where nothing was drawn and the surface draw the others. Checked against the one
-// draw that shades every pixel (FrameSettings::split_lighting_by_depth = false) on
+// draw that shades every pixel (FrameSettings::split_lighting = false) on
 // frames with no background, with only background and with both (sky, the planet's
 // ground beyond the scene, near and far surfaces), on both sky paths: the images
 // must be bit-identical. And through the compiler: the pass declares the depth
@@ -45,7 +45,7 @@ size_t background_pixels(const renderer::Frame& f) {
   return size_t(std::count_if(f.distance.begin(), f.distance.end(), [](float d) { return std::isinf(d); }));
 }
 
-class LightingSplitTest : public test::VulkanTest, public ::testing::WithParamInterface<renderer::SkyPath> {
+class LightingSplitTest : public test::VulkanTest, public ::testing::WithParamInterface<skyglass::SkyPath> {
  protected:
   void SetUp() override {
     test::VulkanTest::SetUp();
@@ -62,7 +62,7 @@ class LightingSplitTest : public test::VulkanTest, public ::testing::WithParamIn
   }
   renderer::Frame render(const Shot& s, bool split) {
     renderer::FrameSettings settings = settings_;
-    settings.split_lighting_by_depth = split;
+    settings.split_lighting = split;
     return renderer_->render(look(s.eye, s.pitch, 0.0f, 70.0f, 16.0f / 9.0f), settings);
   }
 
@@ -75,7 +75,7 @@ TEST_P(LightingSplitTest, TwoDrawsGiveTheImageOfOne) {
     SCOPED_TRACE(s.name);
     const renderer::Frame one = render(s, false);
     const renderer::Frame two = render(s, true);
-    EXPECT_EQ(two.fast_sky, GetParam() == renderer::SkyPath::Fast);
+    EXPECT_EQ(two.fast_sky, GetParam() == skyglass::SkyPath::Fast);
     const size_t background = background_pixels(two);
     const size_t pixels = size_t(two.width) * two.height;
     switch (s.kind) {
@@ -120,8 +120,8 @@ TEST_P(LightingSplitTest, TheMixedShotShowsSkyAndFarGround) {
 }
 
 INSTANTIATE_TEST_SUITE_P(SkyPaths, LightingSplitTest,
-                         ::testing::Values(renderer::SkyPath::Full, renderer::SkyPath::Fast),
-                         [](const auto& param) { return param.param == renderer::SkyPath::Full ? "Full" : "Fast"; });
+                         ::testing::Values(skyglass::SkyPath::Full, skyglass::SkyPath::Fast),
+                         [](const auto& param) { return param.param == skyglass::SkyPath::Full ? "Full" : "Fast"; });
 
 // The pass's declaration through the compiler, with the G-buffer faked by a pass that
 // writes its targets and a consumer that keeps the lighting from being culled.
@@ -156,7 +156,7 @@ class LightingSplitGraphTest : public test::VulkanTest {
     env.luts.scattering = lut("scattering", 8);
     env.luts.single_mie = lut("single_mie", 8);
     env.luts.irradiance = lut("irradiance", 1);
-    const passes::LightingOutputs out = pass_->add(g, gb, buffer("camera"), env, 16, 9, split);
+    const passes::FrameImages out = pass_->add(g, gb, buffer("camera"), env, 16, 9, split);
     g.add_pass<NoData>(
         "consumer", rg::PassType::Graphics,
         [&](rg::PassBuilder& b, NoData&) {

@@ -75,7 +75,7 @@ class SkySkippingTest : public test::VulkanTest {
     skipping_->load_scene(shed_scene());
     forced_->load_scene(shed_scene());
     settings_ = test::atmosphere_settings(64, 36);
-    settings_.sky_path = renderer::SkyPath::Fast;
+    settings_.sky_path = skyglass::SkyPath::Fast;
   }
   void TearDown() override {
     skipping_.reset();
@@ -231,7 +231,7 @@ TEST_F(SkySkippingTest, AFrameTooLargeForTheProofIncludesTheSkyViewOutright) {
 // pass (none, no work), and without the atmosphere there is no sky at all.
 TEST_F(SkySkippingTest, FullPathAndPlainModeHaveNoSkyNodes) {
   renderer::FrameSettings full = settings_;
-  full.sky_path = renderer::SkyPath::Full;
+  full.sky_path = skyglass::SkyPath::Full;
   for (const Shot& s : {k_inside, k_outside}) {
     const renderer::Frame f = skipping_->render(view(s), full);
     EXPECT_FALSE(f.sky_classified);

@@ -236,7 +236,7 @@ scene::Scene checker_quad(bool blend) {
 }
 
 class TechniqueTextureTest : public test::VulkanTest,
-                             public ::testing::WithParamInterface<std::optional<passes::TransparencyTechnique>> {};
+                             public ::testing::WithParamInterface<std::optional<skyglass::Transparency>> {};
 
 // Every path that samples material textures (the G-buffer, and each
 // transparency technique's own fragment shader) reads the level the footprint
@@ -292,11 +292,11 @@ TEST_F(TextureFidelityTest, AnisotropicFilteringOfMagnifiedEdges) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Paths, TechniqueTextureTest,
-                         ::testing::Values(std::nullopt, passes::TransparencyTechnique::Forward,
-                                           passes::TransparencyTechnique::Wboit,
-                                           passes::TransparencyTechnique::LinkedList,
-                                           passes::TransparencyTechnique::Reference,
-                                           passes::TransparencyTechnique::Inferred),
+                         ::testing::Values(std::nullopt, skyglass::Transparency::Forward,
+                                           skyglass::Transparency::Wboit,
+                                           skyglass::Transparency::LinkedList,
+                                           skyglass::Transparency::Reference,
+                                           skyglass::Transparency::Inferred),
                          [](const auto& param) {
                            if (!param.param) return std::string("GBuffer");
                            std::string n(passes::technique_name(*param.param));

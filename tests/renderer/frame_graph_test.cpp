@@ -33,23 +33,23 @@ struct Lighting {
 constexpr Lighting k_lightings[] = {{"plain", LightingMode::Plain, SkyPath::Full},
                                     {"atmosphere-full", LightingMode::Atmosphere, SkyPath::Full},
                                     {"atmosphere-fast", LightingMode::Atmosphere, SkyPath::Fast}};
-constexpr passes::TransparencyTechnique k_techniques[] = {
-    passes::TransparencyTechnique::Forward, passes::TransparencyTechnique::Wboit,
-    passes::TransparencyTechnique::LinkedList, passes::TransparencyTechnique::Reference,
-    passes::TransparencyTechnique::Inferred};
+constexpr skyglass::Transparency k_techniques[] = {
+    skyglass::Transparency::Forward, skyglass::Transparency::Wboit,
+    skyglass::Transparency::LinkedList, skyglass::Transparency::Reference,
+    skyglass::Transparency::Inferred};
 
 // The passes each technique adds; the last one writes the composited radiance.
-std::vector<std::string> technique_passes(passes::TransparencyTechnique t) {
+std::vector<std::string> technique_passes(skyglass::Transparency t) {
   switch (t) {
-    case passes::TransparencyTechnique::Forward:
+    case skyglass::Transparency::Forward:
       return {"transparency.forward"};
-    case passes::TransparencyTechnique::Wboit:
+    case skyglass::Transparency::Wboit:
       return {"transparency.wboit.accumulate", "transparency.wboit.composite"};
-    case passes::TransparencyTechnique::LinkedList:
+    case skyglass::Transparency::LinkedList:
       return {"list.clear", "list.insert", "list.resolve"};
-    case passes::TransparencyTechnique::Reference:
+    case skyglass::Transparency::Reference:
       return {"reference.clear", "reference.insert", "reference.resolve"};
-    case passes::TransparencyTechnique::Inferred:
+    case skyglass::Transparency::Inferred:
       return {"transparency.inferred.depth", "transparency.inferred.gbuffer", "transparency.inferred.lighting",
               "transparency.inferred.material"};
   }
@@ -86,7 +86,7 @@ class FrameGraphTest : public ::testing::Test {
     context_.reset();
   }
 
-  static FrameSettings settings(const Lighting& l, passes::TransparencyTechnique t, bool lens_warp) {
+  static FrameSettings settings(const Lighting& l, skyglass::Transparency t, bool lens_warp) {
     FrameSettings s;
     s.width = 320;
     s.height = 180;
@@ -116,7 +116,7 @@ std::unique_ptr<Renderer> FrameGraphTest::transparent_, FrameGraphTest::opaque_;
 TEST_F(FrameGraphTest, EveryModeComposesCompilesAndRunsItsStagesInOrder) {
   int modes = 0;
   for (const Lighting& l : k_lightings)
-    for (passes::TransparencyTechnique t : k_techniques)
+    for (skyglass::Transparency t : k_techniques)
       for (bool warp : {false, true}) {
         SCOPED_TRACE(std::string(l.name) + " " + std::string(passes::technique_name(t)) + (warp ? " lens-warp" : ""));
         const Compiled c = compile(*transparent_, settings(l, t, warp));
@@ -153,7 +153,7 @@ TEST_F(FrameGraphTest, EveryModeComposesCompilesAndRunsItsStagesInOrder) {
           EXPECT_LT(c.position("fast_sky.aerial_perspective"), lighting);
         }
         // Every technique but the listed ones adds nothing.
-        for (passes::TransparencyTechnique other : k_techniques) {
+        for (skyglass::Transparency other : k_techniques) {
           if (other == t) continue;
           EXPECT_FALSE(c.runs(technique_passes(other).front())) << technique_passes(other).front();
         }
@@ -164,7 +164,7 @@ TEST_F(FrameGraphTest, EveryModeComposesCompilesAndRunsItsStagesInOrder) {
 TEST_F(FrameGraphTest, AnOpaqueSceneHasNoTransparencyPass) {
   for (const Lighting& l : k_lightings) {
     SCOPED_TRACE(l.name);
-    const Compiled c = compile(*opaque_, settings(l, passes::TransparencyTechnique::LinkedList, false));
+    const Compiled c = compile(*opaque_, settings(l, skyglass::Transparency::LinkedList, false));
     EXPECT_FALSE(c.any_runs_with_prefix("transparency."));
     EXPECT_FALSE(c.any_runs_with_prefix("list."));
     EXPECT_TRUE(c.runs("lighting"));
@@ -173,14 +173,14 @@ TEST_F(FrameGraphTest, AnOpaqueSceneHasNoTransparencyPass) {
 
 TEST_F(FrameGraphTest, TheFastPathProvesSkyVisibilityBeforeTheSkyView) {
   // 320x180 is well under the proof's pixel budget, and NoDevice has conditional rendering.
-  const Compiled c = compile(*opaque_, settings(k_lightings[2], passes::TransparencyTechnique::Forward, false));
+  const Compiled c = compile(*opaque_, settings(k_lightings[2], skyglass::Transparency::Forward, false));
   ASSERT_TRUE(c.runs("sky_visibility"));
   EXPECT_LT(c.position("gbuffer"), c.position("sky_visibility"));
   EXPECT_LT(c.position("sky_visibility"), c.position("fast_sky.sky_view"));
   const rg::RenderGraph& g = *c.graph;
   EXPECT_TRUE(g.passes()[g.find_pass("fast_sky.sky_view")].conditional());
   EXPECT_FALSE(g.passes()[g.find_pass("lighting")].conditional());
-  FrameSettings forced = settings(k_lightings[2], passes::TransparencyTechnique::Forward, false);
+  FrameSettings forced = settings(k_lightings[2], skyglass::Transparency::Forward, false);
   forced.skip_hidden_sky = false;
   EXPECT_FALSE(compile(*opaque_, forced).runs("sky_visibility"));
 }
@@ -189,7 +189,7 @@ TEST_F(FrameGraphTest, TheFastPathProvesSkyVisibilityBeforeTheSkyView) {
 // tested and sampled read-only by the split lighting, and the readback copies
 // the lit radiance after the last write to it.
 TEST_F(FrameGraphTest, TheLightingReadsTheGbufferDepthReadOnly) {
-  const Compiled c = compile(*opaque_, settings(k_lightings[1], passes::TransparencyTechnique::Forward, false));
+  const Compiled c = compile(*opaque_, settings(k_lightings[1], skyglass::Transparency::Forward, false));
   const rg::RenderGraph& g = *c.graph;
   const uint32_t depth = g.find_resource("gbuffer.depth");
   const uint32_t lighting = g.find_pass("lighting");
@@ -207,7 +207,7 @@ TEST_F(FrameGraphTest, TheLightingReadsTheGbufferDepthReadOnly) {
 }
 
 TEST_F(FrameGraphTest, TheDotDumpNamesEveryPassAndIsAcceptedByGraphviz) {
-  const std::string dot = transparent_->graph_dot(settings(k_lightings[2], passes::TransparencyTechnique::Wboit, true));
+  const std::string dot = transparent_->graph_dot(settings(k_lightings[2], skyglass::Transparency::Wboit, true));
   for (const char* pass : {"gbuffer", "lighting", "transparency.wboit.composite", "lens_warp", "readback"})
     EXPECT_NE(dot.find(std::string("\"pass:") + pass + "\""), std::string::npos) << pass;
 #ifdef SKYGLASS_DOT_EXECUTABLE

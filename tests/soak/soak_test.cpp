@@ -57,7 +57,7 @@ void soak(core::Context& ctx, const char* label, double max_rss_growth_mib) {
   settings.width = 96;
   settings.height = 64;
   settings.lighting = renderer::LightingMode::Atmosphere;
-  settings.exposure_mode = passes::ExposureSettings::Mode::Auto;
+  settings.exposure_mode = skyglass::ExposureMode::Auto;
 
   scene::Scene scene;
   double rss_warm = 0.0;

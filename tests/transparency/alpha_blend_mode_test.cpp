@@ -17,7 +17,7 @@ namespace {
 
 class AlphaBlendMode : public VulkanTest {};
 
-ShotOptions options(passes::TransparencyTechnique t) {
+ShotOptions options(skyglass::Transparency t) {
   ShotOptions o;
   o.width = 1200;  // the check marks under the boxes are small
   o.height = 360;
@@ -38,11 +38,11 @@ TEST_F(AlphaBlendMode, EveryTechniqueBlendsTheBlendBoxAndShowsNoRed) {
   const scene::Scene s = scene::load_gltf(path);
   ASSERT_TRUE(s.has_blend_materials());
 
-  const ModelShot reference = shoot(ctx(), s, options(passes::TransparencyTechnique::Reference));
-  for (passes::TransparencyTechnique t : {passes::TransparencyTechnique::Forward, passes::TransparencyTechnique::Wboit,
-                                          passes::TransparencyTechnique::LinkedList,
-                                          passes::TransparencyTechnique::Reference,
-                                          passes::TransparencyTechnique::Inferred}) {
+  const ModelShot reference = shoot(ctx(), s, options(skyglass::Transparency::Reference));
+  for (skyglass::Transparency t : {skyglass::Transparency::Forward, skyglass::Transparency::Wboit,
+                                          skyglass::Transparency::LinkedList,
+                                          skyglass::Transparency::Reference,
+                                          skyglass::Transparency::Inferred}) {
     const ModelShot shot = shoot(ctx(), s, options(t));
     const ColourCounts c = count_colours(shot);
     EXPECT_EQ(c.red, 0u) << passes::technique_name(t);
@@ -54,7 +54,7 @@ TEST_F(AlphaBlendMode, EveryTechniqueBlendsTheBlendBoxAndShowsNoRed) {
     // precision (inferred too: its material pass applies the full-resolution
     // base colour, and its lighting varies little over the boxes).
     EXPECT_LT(difference, 0.05) << passes::technique_name(t);
-    if (t == passes::TransparencyTechnique::Inferred) {
+    if (t == skyglass::Transparency::Inferred) {
       EXPECT_EQ(shot.frame.transparency.lost, 0u);  // one layer: every surface keeps its slot
       EXPECT_GT(shot.frame.transparency.fragments, 0u);
     }
@@ -64,7 +64,7 @@ TEST_F(AlphaBlendMode, EveryTechniqueBlendsTheBlendBoxAndShowsNoRed) {
   scene::Scene opaque = s;
   for (scene::Material& m : opaque.materials)
     if (m.alpha_mode == scene::AlphaMode::Blend) m.alpha_mode = scene::AlphaMode::Opaque;
-  EXPECT_GT(count_colours(shoot(ctx(), opaque, options(passes::TransparencyTechnique::LinkedList))).red, 0u);
+  EXPECT_GT(count_colours(shoot(ctx(), opaque, options(skyglass::Transparency::LinkedList))).red, 0u);
 }
 
 }  // namespace

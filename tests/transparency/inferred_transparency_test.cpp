@@ -20,14 +20,14 @@
 namespace skyglass::test {
 namespace {
 
-using passes::TransparencyTechnique;
+using skyglass::Transparency;
 
 // Relative error to the fp64 composite of the layers that are kept (docs/transparency.md):
 // fp32 lighting buffer and normalized DSF weights.
 constexpr double k_kept_layers_bound = 1e-4;
 
 renderer::FrameSettings inferred_settings(uint32_t scale) {
-  renderer::FrameSettings s = plain_settings(TransparencyTechnique::Inferred);
+  renderer::FrameSettings s = plain_settings(Transparency::Inferred);
   s.transparency.inferred_lighting_scale = scale;
   return s;
 }
@@ -116,11 +116,11 @@ TEST_F(InferredLighting, LitLayersStayWithinTheDocumentedBoundOfTheReference) {
   const std::vector<Layer> layers = test_layers(3, 0.5f);
   renderer::Renderer r(ctx());
   r.load_scene(scene::layer_stack(layers, {2, 0, 1}, true));
-  renderer::FrameSettings s = plain_settings(TransparencyTechnique::Reference);
+  renderer::FrameSettings s = plain_settings(Transparency::Reference);
   s.sun_direction = glm::normalize(glm::vec3(0.3f, 0.6f, 0.7f));
   const renderer::Frame reference = r.render(stack_view(k_width, k_height), s);
   for (uint32_t scale : {1u, 2u, 4u}) {
-    s.transparency.technique = TransparencyTechnique::Inferred;
+    s.transparency.technique = Transparency::Inferred;
     s.transparency.inferred_lighting_scale = scale;
     const renderer::Frame f = r.render(stack_view(k_width, k_height), s);
     double sq = 0.0, ref_sq = 0.0, worst = 0.0;
@@ -149,7 +149,7 @@ TEST_F(InferredLighting, LitLayersStayWithinTheDocumentedBoundOfTheReference) {
 
 TEST_F(InferredLighting, ALightingScaleOtherThan124IsRejected) {
   passes::TransparencySettings s;
-  s.technique = TransparencyTechnique::Inferred;
+  s.technique = Transparency::Inferred;
   s.inferred_lighting_scale = 3;
   EXPECT_THROW(passes::InferredTransparency(ctx(), s), std::invalid_argument);
 }

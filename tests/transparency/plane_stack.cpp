@@ -48,7 +48,7 @@ std::vector<Layer> nearest_layers(std::vector<Layer> layers, size_t kept) {
   return layers;
 }
 
-renderer::FrameSettings plain_settings(passes::TransparencyTechnique t) {
+renderer::FrameSettings plain_settings(skyglass::Transparency t) {
   renderer::FrameSettings s;
   s.width = k_width;
   s.height = k_height;

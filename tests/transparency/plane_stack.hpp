@@ -35,7 +35,7 @@ std::vector<Layer> nearest_layers(std::vector<Layer> layers, size_t kept);
 constexpr uint32_t k_width = 48, k_height = 32;
 
 /// k_width x k_height, plain lighting (radiance = composite, no exposure), technique `t`.
-renderer::FrameSettings plain_settings(passes::TransparencyTechnique t);
+renderer::FrameSettings plain_settings(skyglass::Transparency t);
 
 /// 0..n-1 shuffled by `seed`.
 std::vector<uint32_t> shuffled(uint32_t n, uint32_t seed);

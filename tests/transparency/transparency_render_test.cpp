@@ -17,20 +17,20 @@
 namespace skyglass::test {
 namespace {
 
-using passes::TransparencyTechnique;
+using skyglass::Transparency;
 
 class TransparencyRender : public VulkanTest {};
 
 // The matrix: N in {1, 2, 4, 8, 16, 64} x alpha in {0.05, 0.5, 0.95},
 // saturated and HDR colours, shuffled draw order. Returns the worst error.
-double worst_stack_error(renderer::Renderer& r, TransparencyTechnique technique) {
+double worst_stack_error(renderer::Renderer& r, Transparency technique) {
   double worst = 0.0;
   for (uint32_t n : {1u, 2u, 4u, 8u, 16u, 64u})
     for (float alpha : {0.05f, 0.5f, 0.95f}) {
       const StackResult res = render_stack(r, test_layers(n, alpha), shuffled(n, n * 7 + 1), plain_settings(technique));
       EXPECT_EQ(res.frame.transparency.lost, 0u) << "N " << n;
       worst = std::max(worst, res.error);
-      if (technique == TransparencyTechnique::LinkedList || technique == TransparencyTechnique::Reference) {
+      if (technique == Transparency::LinkedList || technique == Transparency::Reference) {
         EXPECT_LE(res.error, 1e-3) << passes::technique_name(technique) << " N " << n << " alpha " << alpha;
       }
     }
@@ -38,7 +38,7 @@ double worst_stack_error(renderer::Renderer& r, TransparencyTechnique technique)
 }
 
 TEST_F(TransparencyRender, LinkedListAndReferenceMatchTheCpuCompositeWithin1e3) {
-  for (TransparencyTechnique t : {TransparencyTechnique::LinkedList, TransparencyTechnique::Reference}) {
+  for (Transparency t : {Transparency::LinkedList, Transparency::Reference}) {
     renderer::Renderer r(ctx());
     const double worst = worst_stack_error(r, t);
     std::printf("%s: worst relative error over the plane stacks %.3g\n", passes::technique_name(t).data(), worst);
@@ -50,9 +50,9 @@ TEST_F(TransparencyRender, LinkedListAndReferenceMatchTheCpuCompositeWithin1e3) 
 // worst case (many alpha 0.95 layers of different colours) is large.
 TEST_F(TransparencyRender, ForwardAndWboitErrorsStayBelowTheirDocumentedBounds) {
   renderer::Renderer forward(ctx());
-  const double forward_error = worst_stack_error(forward, TransparencyTechnique::Forward);
+  const double forward_error = worst_stack_error(forward, Transparency::Forward);
   renderer::Renderer wboit(ctx());
-  const double wboit_error = worst_stack_error(wboit, TransparencyTechnique::Wboit);
+  const double wboit_error = worst_stack_error(wboit, Transparency::Wboit);
   std::printf("forward worst relative error %.3g, wboit %.3g\n", forward_error, wboit_error);
   EXPECT_LE(forward_error, 1e-5);
   // WBOIT's worst plane stack: an HDR (1e4) layer behind opaque-ish (alpha 0.95)
@@ -66,7 +66,7 @@ TEST_F(TransparencyRender, LinkedListIsBitIdenticalOverDrawOrdersAndRuns) {
   std::vector<Layer> layers = test_layers(16, 0.5f);
   for (size_t i = 0; i < layers.size(); i += 4) layers[i + 1].distance_m = layers[i].distance_m;  // coplanar pairs
   renderer::Renderer r(ctx());
-  const renderer::FrameSettings s = plain_settings(TransparencyTechnique::LinkedList);
+  const renderer::FrameSettings s = plain_settings(Transparency::LinkedList);
   const std::vector<float> first = render_stack(r, layers, shuffled(16, 1), s).frame.radiance;
   for (uint32_t seed = 2; seed <= 16; ++seed) {
     const std::vector<float> other = render_stack(r, layers, shuffled(16, seed), s).frame.radiance;
@@ -81,7 +81,7 @@ TEST_F(TransparencyRender, LinkedListIsBitIdenticalOverDrawOrdersAndRuns) {
 // A pool of 1 node per pixel under 16 layers: the frame re-renders into a grown
 // pool, matches the CPU composite and loses nothing; no node lands past the pool.
 TEST_F(TransparencyRender, OverflowRerendersIntoAGrownPoolWithoutLosingFragments) {
-  for (TransparencyTechnique t : {TransparencyTechnique::LinkedList, TransparencyTechnique::Reference}) {
+  for (Transparency t : {Transparency::LinkedList, Transparency::Reference}) {
     renderer::FrameSettings s = plain_settings(t);
     s.transparency.initial_nodes_per_pixel = 1.0f;
     renderer::Renderer r(ctx());
@@ -100,7 +100,7 @@ TEST_F(TransparencyRender, OverflowRerendersIntoAGrownPoolWithoutLosingFragments
 // When the budget cannot hold the fragments, the shortfall is counted exactly
 // and nothing is written past the pool.
 TEST_F(TransparencyRender, ABudgetTooSmallReportsTheLostFragmentsAndStaysInBounds) {
-  renderer::FrameSettings s = plain_settings(TransparencyTechnique::LinkedList);
+  renderer::FrameSettings s = plain_settings(Transparency::LinkedList);
   s.transparency.initial_nodes_per_pixel = 1.0f;
   const uint64_t capacity = uint64_t(k_width) * k_height * 2;
   s.transparency.pool_budget_bytes = capacity * 16;
@@ -118,7 +118,7 @@ TEST_F(TransparencyRender, ABudgetTooSmallReportsTheLostFragmentsAndStaysInBound
 // Past K x R fragments the farthest merge into one tail layer: counted, equal
 // to the documented merge computed on the CPU, and independent of the draw order.
 TEST_F(TransparencyRender, FragmentsBeyondTheSortLimitMergeCountedAndDeterministic) {
-  renderer::FrameSettings s = plain_settings(TransparencyTechnique::LinkedList);
+  renderer::FrameSettings s = plain_settings(Transparency::LinkedList);
   s.transparency.list_depth = 8;
   s.transparency.list_rounds = 1;
   renderer::Renderer r(ctx());
@@ -135,15 +135,15 @@ TEST_F(TransparencyRender, FragmentsBeyondTheSortLimitMergeCountedAndDeterminist
 }
 
 TEST_F(TransparencyRender, AlphaZeroAndOneAreExactInEveryTechnique) {
-  for (TransparencyTechnique t : {TransparencyTechnique::Forward, TransparencyTechnique::Wboit,
-                                  TransparencyTechnique::LinkedList, TransparencyTechnique::Reference}) {
+  for (Transparency t : {Transparency::Forward, Transparency::Wboit,
+                                  Transparency::LinkedList, Transparency::Reference}) {
     renderer::Renderer r(ctx());
     // alpha 0 in front of alpha 1: only the back layer shows, in every technique...
     std::vector<Layer> layers{{1.0, glm::vec3(5, 0, 0), 0.0f}, {2.0, glm::vec3(0.25f, 2.0f, 1e3f), 1.0f}};
     EXPECT_LE(render_stack(r, layers, {1, 0}, plain_settings(t)).error, 1e-3) << passes::technique_name(t);
     // ...and with a layer behind the alpha 1 one, in the sorted techniques (WBOIT averages it in).
     layers.push_back({3.0, glm::vec3(0, 0, 7), 0.5f});
-    if (t != TransparencyTechnique::Wboit) {
+    if (t != Transparency::Wboit) {
       EXPECT_LE(render_stack(r, layers, {2, 0, 1}, plain_settings(t)).error, 1e-3) << passes::technique_name(t);
     }
   }
@@ -151,7 +151,7 @@ TEST_F(TransparencyRender, AlphaZeroAndOneAreExactInEveryTechnique) {
 
 TEST_F(TransparencyRender, ASceneWithoutBlendDrawsHasNoTransparencyPass) {
   renderer::Renderer r(ctx());
-  const renderer::FrameSettings s = plain_settings(TransparencyTechnique::LinkedList);
+  const renderer::FrameSettings s = plain_settings(Transparency::LinkedList);
   std::vector<Layer> layers{{2.0, glm::vec3(1), 0.5f}};
   scene::Scene opaque = plane_stack(layers, {0});
   opaque.materials[0].alpha_mode = scene::AlphaMode::Opaque;
@@ -179,7 +179,7 @@ TEST_F(TransparencyRender, UnlitMaterialsShowTheirBaseColourTimesVertexColourExa
     // Only the centre: a quad larger than the view still leaves no background.
     renderer::Renderer r(ctx());
     r.load_scene(s);
-    renderer::FrameSettings settings = plain_settings(TransparencyTechnique::Reference);
+    renderer::FrameSettings settings = plain_settings(Transparency::Reference);
     const renderer::Frame f = r.render(stack_view(k_width, k_height), settings);
     const glm::vec3 expected = glm::vec3(0.3f, 1.7f, 1234.5f) * glm::vec3(0.5f, 2.0f, 0.1f);
     const size_t centre = (size_t(k_height / 2) * k_width + k_width / 2) * 4;
@@ -190,7 +190,7 @@ TEST_F(TransparencyRender, UnlitMaterialsShowTheirBaseColourTimesVertexColourExa
   for (scene::Vertex& v : empty.vertices) v.position.z = 5.0f;  // behind the camera
   renderer::Renderer r(ctx());
   r.load_scene(empty);
-  const renderer::Frame f = r.render(stack_view(k_width, k_height), plain_settings(TransparencyTechnique::Reference));
+  const renderer::Frame f = r.render(stack_view(k_width, k_height), plain_settings(Transparency::Reference));
   for (size_t p = 0; p < size_t(k_width) * k_height; ++p)
     for (int c = 0; c < 3; ++c) ASSERT_EQ(f.radiance[4 * p + c], 0.0f);
 }
@@ -203,9 +203,9 @@ TEST_F(TransparencyRender, ATransparentFragmentIsLitLikeAnOpaquePixel) {
     s.materials[0].unlit = false;
     s.materials[0].metallic_factor = 0.0f;
     s.materials[0].roughness_factor = 0.6f;
-    renderer::FrameSettings settings = plain_settings(TransparencyTechnique::Reference);
+    renderer::FrameSettings settings = plain_settings(Transparency::Reference);
     settings.lighting = lighting;
-    settings.exposure_mode = passes::ExposureSettings::Mode::Multiplier;
+    settings.exposure_mode = skyglass::ExposureMode::Multiplier;
     settings.sun_direction = glm::normalize(glm::vec3(0.3f, 0.6f, 0.7f));
     renderer::Renderer r(ctx());  // one per lighting mode: the atmosphere's tables are computed once
     s.materials[0].alpha_mode = scene::AlphaMode::Opaque;
@@ -213,7 +213,7 @@ TEST_F(TransparencyRender, ATransparentFragmentIsLitLikeAnOpaquePixel) {
     const renderer::Frame opaque = r.render(stack_view(k_width, k_height), settings);
     s.materials[0].alpha_mode = scene::AlphaMode::Blend;
     r.load_scene(s);
-    for (TransparencyTechnique technique : {TransparencyTechnique::Reference, TransparencyTechnique::Inferred}) {
+    for (Transparency technique : {Transparency::Reference, Transparency::Inferred}) {
       settings.transparency.technique = technique;
       const renderer::Frame blend = r.render(stack_view(k_width, k_height), settings);
       ASSERT_TRUE(blend.has_transparency);
@@ -226,7 +226,7 @@ TEST_F(TransparencyRender, ATransparentFragmentIsLitLikeAnOpaquePixel) {
       // The G-buffer quantizes the normal to fp16; the transparent path keeps fp32.
       // Inferred lights a neighbouring G-buffer texel of its slot, up to 1 pixel
       // away (measured 2.4e-3; bound in docs/transparency.md).
-      const double bound = technique == TransparencyTechnique::Inferred ? 5e-3 : 2e-3;
+      const double bound = technique == Transparency::Inferred ? 5e-3 : 2e-3;
       std::printf("%s, %s lighting: worst relative difference to the opaque pixel %.3g\n",
                   passes::technique_name(technique).data(),
                   lighting == renderer::LightingMode::Plain ? "plain" : "atmosphere", worst);

@@ -1,6 +1,6 @@
 #include "tools/cli/cli_options.hpp"
 
-#include "passes/transparency/transparency.hpp"
+#include "passes/transparency/technique_registry.hpp"
 
 #include <algorithm>
 #include <charconv>
@@ -74,7 +74,9 @@ std::string usage() {
          "                  [--sun-elevation DEG --sun-azimuth DEG |\n"
          "                   --time ISO8601 --lat DEG --lon DEG] [--visibility-km X] [--altitude-offset M]\n"
          "                  [--eye X,Y,Z --look-at X,Y,Z [--fov DEG]] [--orders N] [--lut-fp32] [--wavelengths N]\n"
-         "                  [--transparency forward|wboit|linked-list|reference|inferred] [--list-depth K]\n"
+         "                  [--transparency " +
+         passes::technique_names("|") +
+         "] [--list-depth K]\n"
          "                  [--inferred-lighting-scale 1|2|4]\n"
          "                  [--sky-path full|fast [--sky-view-size W,H] [--froxels X,Y,Z] [--sky-skipping on|off]]\n"
          "                  [--lighting-draws split|single]\n"
@@ -179,8 +181,8 @@ Options parse_options(const std::vector<std::string>& args) {
     else if (flag == "--transparency") {
       o.transparency = value();
       if (!passes::parse_technique(o.transparency))
-        throw UsageError("--transparency expects forward, wboit, linked-list, reference or inferred, got '" + o.transparency +
-                         "'");
+        throw UsageError("--transparency expects one of " + passes::technique_names(", ") + ", got '" +
+                         o.transparency + "'");
     }
     else if (flag == "--sky-path") {
       o.sky_path = value();

@@ -95,9 +95,9 @@ void apply_scene_file(const scene::SceneFile& f, const cli::Options& o, renderer
   }
   if (!o.exposure_ev100 && !o.auto_exposure) {
     if (f.exposure_auto) {
-      s.exposure_mode = passes::ExposureSettings::Mode::Auto;
+      s.exposure_mode = skyglass::ExposureMode::Auto;
     } else if (f.exposure_ev100) {
-      s.exposure_mode = passes::ExposureSettings::Mode::Ev100;
+      s.exposure_mode = skyglass::ExposureMode::Ev100;
       s.exposure = static_cast<float>(*f.exposure_ev100);
     }
   }
@@ -143,9 +143,9 @@ renderer::FrameSettings frame_settings(const cli::Options& o) {
   s.frustum_culling = o.frustum_culling;
   s.gbuffer_material_variants = o.gbuffer_variants;
   if (o.auto_exposure || (o.atmosphere && !o.exposure_ev100)) {
-    s.exposure_mode = passes::ExposureSettings::Mode::Auto;
+    s.exposure_mode = skyglass::ExposureMode::Auto;
   } else if (o.exposure_ev100) {
-    s.exposure_mode = passes::ExposureSettings::Mode::Ev100;
+    s.exposure_mode = skyglass::ExposureMode::Ev100;
     s.exposure = *o.exposure_ev100;
   }
   if (!o.time_iso.empty()) {
@@ -165,13 +165,13 @@ renderer::FrameSettings frame_settings(const cli::Options& o) {
   s.transparency.technique = *passes::parse_technique(o.transparency);
   s.transparency.list_depth = o.list_depth;
   s.transparency.inferred_lighting_scale = o.inferred_lighting_scale;
-  s.sky_path = o.sky_path == "fast" ? renderer::SkyPath::Fast : renderer::SkyPath::Full;
+  s.sky_path = o.sky_path == "fast" ? skyglass::SkyPath::Fast : skyglass::SkyPath::Full;
   if (o.sky_view_size) {
     s.fast_sky.sky_view_width = (*o.sky_view_size)[0];
     s.fast_sky.sky_view_height = (*o.sky_view_size)[1];
   }
   s.skip_hidden_sky = o.sky_skipping;
-  s.split_lighting_by_depth = o.split_lighting;
+  s.split_lighting = o.split_lighting;
   if (o.froxels) s.fast_sky.froxels = {(*o.froxels)[0], (*o.froxels)[1], (*o.froxels)[2]};
   return s;
 }

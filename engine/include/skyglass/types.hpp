@@ -10,6 +10,7 @@
 //  * Images are row-major, top row first, RGBA interleaved.
 //  * Pixel coordinates follow OpenCV: pixel (0, 0)'s centre is at (0, 0), u to
 //    the right, v down; the image spans [-0.5, width - 0.5] x [-0.5, height - 0.5].
+#include "skyglass/enums.hpp"
 #include "skyglass/export.hpp"
 
 #include <array>
@@ -24,20 +25,11 @@ using Vec3 = std::array<double, 3>;
 /// A unit quaternion (w, x, y, z).
 using Quat = std::array<double, 4>;
 
-enum class Transparency {
-  Forward,     ///< objects sorted back to front, blended over (per-object sorting errors)
-  Wboit,       ///< weighted blended order-independent transparency (approximate, fast)
-  LinkedList,  ///< per-pixel linked lists, exact for up to 64 layers per pixel
-  Reference,   ///< exact oracle (unbounded lists, full sort): for tests, slow
-  Inferred,    ///< inferred lighting (Kircher & Lawrance 2009): up to 3 layers per pixel, the rest dropped and counted
-};
-
-/// How the atmosphere evaluates the sky and aerial perspective.
-enum class SkyPath {
-  Full,  ///< the precomputed 4D tables per pixel (reference quality)
-  Fast,  ///< per-frame sky-view LUT + aerial-perspective froxels (docs/fast-sky-path.md);
-         ///< the full path while the camera is above the top of the atmosphere
-};
+/// The name of a transparency technique ("forward", "wboit", "linked-list",
+/// "reference", "inferred"), as the CLI and the frame statistics spell it.
+SKYGLASS_API const char* transparency_name(Transparency technique) noexcept;
+/// The technique called `name`; nullopt when none is.
+SKYGLASS_API std::optional<Transparency> transparency_from_name(const std::string& name);
 
 /// Atmosphere (Bruneton precomputed scattering) or a plain sun + ambient light.
 struct AtmosphereOptions {
@@ -162,12 +154,6 @@ struct SolarTime {
   /// World -Z points this many degrees clockwise from true north (0: -Z is north,
   /// +X east).
   double north_offset_deg = 0.0;
-};
-
-enum class ExposureMode {
-  Auto,        ///< from the frame's average log luminance
-  Ev100,       ///< manual exposure value at ISO 100
-  Multiplier,  ///< radiance times `exposure` (plain lighting's default: 1)
 };
 
 struct Exposure {
