@@ -23,8 +23,16 @@ std::filesystem::path reserve_temp(const std::filesystem::path& path) {
   thread_local std::mt19937 rng{std::random_device{}()};
   const std::filesystem::path dir = path.parent_path();
   for (int attempt = 0; attempt < 16; ++attempt) {
-    const std::string name = "." + path.filename().string() + ".tmp-" + std::to_string(::getpid()) + "-" +
-                             std::to_string(counter++) + "-" + std::to_string(rng() % 100000u);
+    // Appended piece by piece: GCC 12 at -O3 (Release) reports a false -Wrestrict in
+    // the inlined `"." + std::string` (operator+ of a literal and a temporary).
+    std::string name = ".";
+    name += path.filename().string();
+    name += ".tmp-";
+    name += std::to_string(::getpid());
+    name += '-';
+    name += std::to_string(counter++);
+    name += '-';
+    name += std::to_string(rng() % 100000u);
     const std::filesystem::path tmp = dir / name;
     const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
     if (fd >= 0) {
