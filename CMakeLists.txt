@@ -15,6 +15,8 @@ option(SKYGLASS_BUILD_TESTS "Build the GoogleTest suite" ON)
 # static layers below it, so every object must be position independent.
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
+# Off for consumers; tools/build.sh and CI turn it on (cmake/SkyglassWarnings.cmake).
+option(SKYGLASS_WERROR "Treat warnings in Skyglass's own code as errors" OFF)
 option(SKYGLASS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 # The libFuzzer targets in tests/fuzz (clang only; see tools/run-fuzz.sh).
 option(SKYGLASS_FUZZ "Build the libFuzzer targets (clang, with ASan + UBSan)" OFF)

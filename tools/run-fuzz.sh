@@ -9,6 +9,6 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds="${SKYGLASS_FUZZ_SECONDS:-60}"
 CC=clang-14 CXX=clang++-14 cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DSKYGLASS_FUZZ=ON -DSKYGLASS_BUILD_TESTS=OFF -DSKYGLASS_FUZZ_SECONDS="$seconds" >/dev/null
+  -DSKYGLASS_FUZZ=ON -DSKYGLASS_BUILD_TESTS=OFF -DSKYGLASS_WERROR=ON -DSKYGLASS_FUZZ_SECONDS="$seconds" >/dev/null
 cmake --build build-fuzz -j"$(nproc)" --target fuzz_gltf fuzz_scene_file
 ctest --test-dir build-fuzz -L fuzz --output-on-failure -j2 --timeout "$((seconds + 120))"

@@ -15,7 +15,8 @@ cd "$(dirname "$0")/.."
 export XDG_RUNTIME_DIR="${XDG_RUNTIME_DIR:-/tmp/skyglass-runtime}"
 export MESA_SHADER_CACHE_DIR="${MESA_SHADER_CACHE_DIR:-$HOME/.cache/skyglass-mesa}"
 mkdir -p "$XDG_RUNTIME_DIR" "$MESA_SHADER_CACHE_DIR"
-cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSKYGLASS_SANITIZE=ON >/dev/null
+cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSKYGLASS_SANITIZE=ON \
+  -DSKYGLASS_WERROR=ON >/dev/null
 cmake --build build-asan -j"$(nproc)" --target \
   scene_tests scene_file_tests rendergraph_tests sun_tests io_tests core_tests render_tests
 common="halt_on_error=1:abort_on_error=0:print_summary=1"
