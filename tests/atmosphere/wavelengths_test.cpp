@@ -39,9 +39,13 @@ TEST_F(AtmosphereWavelengthsTest, SingleScatteringIsTheProjectedCpuReference) {
   struct Q {
     double r, mu, mu_s, nu;
   };
+  // A constant count, not qs.size(), sizes the vectors below: with qs.size()
+  // GCC 12 at -O3 sees a possible zero-length vector and reports a false
+  // -Warray-bounds on its zero fill.
+  constexpr size_t k_queries = 300;
   std::vector<Q> qs;
   const double bottom = p.bottom_radius_m / 1000.0;
-  for (int i = 0; i < 300; ++i) {
+  for (size_t i = 0; i < k_queries; ++i) {
     Q q;
     q.r = bottom + 0.01 + 30.0 * std::pow(u(rng), 2.0);
     q.mu = 2 * u(rng) - 1;
@@ -54,7 +58,7 @@ TEST_F(AtmosphereWavelengthsTest, SingleScatteringIsTheProjectedCpuReference) {
   }
   const pa::PrecomputeRun out = run(p, s, request);
 
-  std::vector<double> want_r(qs.size() * 3), want_m(qs.size() * 3);
+  std::vector<double> want_r(k_queries * 3), want_m(k_queries * 3);
   double max_r[3] = {0, 0, 0}, max_m[3] = {0, 0, 0};
   for (size_t i = 0; i < qs.size(); ++i) {
     for (size_t b = 0; b < bands.size(); ++b) {

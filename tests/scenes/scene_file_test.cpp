@@ -158,10 +158,17 @@ TEST_F(SceneFileTest, CyclicPrefabsAndHugeCountsAreRefused) {
   expect_error(d, {"$.instance_sets[0].count: 100000000 is too large; at most 100000"});
   // Nested prefabs that multiply: 10 levels of x10 = 10^10 objects.
   d = valid();
+  // Appended, not "p" + std::to_string(level): GCC 12 at -O3 reports a false
+  // -Wrestrict in that inlined operator+.
+  const auto prefab = [](int level) {
+    std::string name = "p";
+    name += std::to_string(level);
+    return name;
+  };
   for (int i = 0; i < 10; ++i) {
     json parts = json::array();
-    for (int k = 0; k < 10; ++k) parts.push_back(i == 0 ? json{{"model", "box"}} : json{{"prefab", "p" + std::to_string(i - 1)}});
-    d["prefabs"]["p" + std::to_string(i)] = parts;
+    for (int k = 0; k < 10; ++k) parts.push_back(i == 0 ? json{{"model", "box"}} : json{{"prefab", prefab(i - 1)}});
+    d["prefabs"][prefab(i)] = parts;
   }
   d["instances"] = {{{"prefab", "p9"}}};
   expect_error(d, {"expands to more than 1000000 objects"});
