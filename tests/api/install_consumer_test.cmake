@@ -15,6 +15,18 @@ foreach(f include/skyglass/engine.hpp lib/cmake/Skyglass/SkyglassConfig.cmake)
     message(FATAL_ERROR "install is missing ${f}")
   endif()
 endforeach()
+# Skyglass's warning flags (and -Werror with SKYGLASS_WERROR=ON) are PRIVATE:
+# the exported target must not pass them on to the consumer's own code.
+file(GLOB exports ${WORK_DIR}/prefix/lib/cmake/Skyglass/SkyglassTargets*.cmake)
+if(NOT exports)
+  message(FATAL_ERROR "install is missing lib/cmake/Skyglass/SkyglassTargets*.cmake")
+endif()
+foreach(f ${exports})
+  file(STRINGS ${f} flags REGEX "INTERFACE_COMPILE_OPTIONS|-Werror")
+  if(flags)
+    message(FATAL_ERROR "${f} passes compile options to consumers: ${flags}")
+  endif()
+endforeach()
 # The consumer sees only the prefix: no source tree, no build tree.
 run(${CMAKE_COMMAND} -S ${SOURCE_DIR}/tests/api/consumer -B ${WORK_DIR}/build -G Ninja
     -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH=${WORK_DIR}/prefix)
