@@ -19,3 +19,6 @@ grep -h "^extremes" build/Testing/Temporary/LastTest.log || { echo "no extremes 
 bash tools/run-fuzz.sh
 # The CPU suites, the Vulkan core suite and four box renders under ASan + UBSan (build-asan/).
 bash tools/run-sanitizers.sh
+# The Release build (-O3, warnings as errors) and a find_package(Skyglass) consumer
+# built against its install in Release, run on lavapipe (build-release/).
+bash tools/build-release.sh
