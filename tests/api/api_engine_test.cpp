@@ -25,6 +25,19 @@ const std::filesystem::path k_assets = SKYGLASS_ASSET_DIR;
 const std::filesystem::path k_example = k_assets / "scenes/example.json";  // has a BLEND truck
 const std::filesystem::path k_box = k_assets / "gltf/Box/glTF-Binary/Box.glb";
 
+// fp16 bits to float, exactly (every half is a float). The test's own decoder:
+// clang before 15 has no _Float16 on x86-64.
+float half_to_float(uint16_t h) {
+  const uint32_t sign = uint32_t(h & 0x8000u) << 16;
+  const uint32_t exponent = (h >> 10) & 0x1fu;
+  const uint32_t mantissa = h & 0x3ffu;
+  if (exponent == 0x1fu) return std::bit_cast<float>(sign | 0x7f800000u | (mantissa << 13));  // Inf, NaN
+  // Subnormal or zero: mantissa * 2^-24; normal: (1024 + mantissa) * 2^(exponent - 25).
+  const float magnitude =
+      exponent == 0 ? std::ldexp(float(mantissa), -24) : std::ldexp(float(mantissa | 0x400u), int(exponent) - 25);
+  return sign != 0 ? -magnitude : magnitude;
+}
+
 EngineOptions small_options(bool atmosphere = true) {
   EngineOptions o = EngineOptions::from_environment();
   o.width = 64;
@@ -174,7 +187,7 @@ TEST(ApiEngine, OutputsAreConsistent) {
   for (size_t i = 0; i < f.rgba32f.size(); ++i) {
     const float v = f.rgba32f[i];
     const uint16_t h = f.rgba16f[i];
-    const float back = float(std::bit_cast<_Float16>(h));
+    const float back = half_to_float(h);
     ASSERT_LE(std::abs(back - v), std::abs(v) * 1e-3f + 1e-7f) << i;
   }
   ASSERT_EQ(f.distance_m.size(), size_t(64) * 36);

@@ -145,6 +145,9 @@ TEST(ApiRequest, SkyPathAndTableSizesReachTheRenderer) {
 }
 
 TEST(ApiHalf, MatchesTheCompilersConversion) {
+#ifndef __FLT16_MAX__
+  GTEST_SKIP() << "this compiler has no _Float16 (clang before 15 on x86-64) to compare with";
+#else
   // Every fp32 bit pattern with a 16-bit stride through the range, plus edge cases.
   size_t checked = 0;
   for (uint64_t bits = 0; bits <= 0xffffffffull; bits += 0x10001ull) {
@@ -163,6 +166,7 @@ TEST(ApiHalf, MatchesTheCompilersConversion) {
   for (const float f : {0.0f, -0.0f, 1.0f, 65504.0f, 65519.99f, 65520.0f, 6.0e-8f, 2.98e-8f, 5.96e-8f,
                         std::numeric_limits<float>::infinity()})
     EXPECT_EQ(api::float_to_half(f), std::bit_cast<uint16_t>(static_cast<_Float16>(f))) << f;
+#endif
 }
 
 }  // namespace
