@@ -52,13 +52,8 @@ glm::vec3 sun_of_time(const SolarTime& t) {
 
 glm::vec3 sun_of_scene(const scene::SunSpec& sun) {
   if (sun.direction) return *sun.direction;
-  const int offset_min = static_cast<int>(std::lround(sun.utc_offset_hours * 60.0));
-  char zone[16];
-  std::snprintf(zone, sizeof zone, "%c%02d:%02d", offset_min < 0 ? '-' : '+', std::abs(offset_min) / 60,
-                std::abs(offset_min) % 60);
-  const sun::SolarPosition p = sun::solar_position(sun::parse_iso8601(sun.date + "T" + sun.time + zone),
-                                                   sun::Observer{sun.latitude_deg, sun.longitude_deg});
-  return sun::sun_direction(p.apparent_elevation_deg, p.azimuth_deg);
+  return sun::sun_direction_at_local_time(sun.date, sun.time, sun.utc_offset_hours,
+                                          sun::Observer{sun.latitude_deg, sun.longitude_deg});
 }
 
 }  // namespace

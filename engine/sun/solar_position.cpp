@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <numbers>
 
 namespace skyglass::sun {
@@ -161,6 +162,16 @@ SolarPosition solar_position(const UtcTime& time, const Observer& obs) {
 glm::vec3 sun_direction(double elevation_deg, double azimuth_deg) {
   const double el = rad(elevation_deg), az = rad(azimuth_deg);
   return glm::vec3(float(std::sin(az) * std::cos(el)), float(std::sin(el)), float(-std::cos(az) * std::cos(el)));
+}
+
+glm::vec3 sun_direction_at_local_time(const std::string& date, const std::string& time, double utc_offset_hours,
+                                      const Observer& observer) {
+  const int offset_min = static_cast<int>(std::lround(utc_offset_hours * 60.0));
+  char zone[16];
+  std::snprintf(zone, sizeof zone, "%c%02d:%02d", offset_min < 0 ? '-' : '+', std::abs(offset_min) / 60,
+                std::abs(offset_min) % 60);
+  const SolarPosition p = solar_position(parse_iso8601(date + "T" + time + zone), observer);
+  return sun_direction(p.apparent_elevation_deg, p.azimuth_deg);
 }
 
 }  // namespace skyglass::sun

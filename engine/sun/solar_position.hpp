@@ -45,4 +45,10 @@ SolarPosition solar_position(const UtcTime& time, const Observer& observer);
 /// east = +X (glTF's right-handed frame seen from above with north at the top).
 glm::vec3 sun_direction(double elevation_deg, double azimuth_deg);
 
+/// The direction towards the sun (apparent elevation, as sun_direction()) at a
+/// local date ("YYYY-MM-DD") and time ("HH:MM" or "HH:MM:SS") `utc_offset_hours`
+/// ahead of UTC, seen from `observer`. std::invalid_argument for a bad date or time.
+glm::vec3 sun_direction_at_local_time(const std::string& date, const std::string& time, double utc_offset_hours,
+                                      const Observer& observer);
+
 }  // namespace skyglass::sun

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 
 namespace skyglass::sun {
 namespace {
@@ -69,6 +70,24 @@ TEST(SolarPosition, DirectionFollowsTheDocumentedAxes) {
   const glm::vec3 east = sun_direction(0.0, 90.0);
   EXPECT_NEAR(east.x, 1.0f, 1e-6f);
   EXPECT_NEAR(glm::length(sun_direction(23.0, 211.0)), 1.0f, 1e-6f);
+}
+
+TEST(SolarPosition, LocalTimeIsTheIsoTimeWithItsUtcOffset) {
+  const Observer munich{48.14, 11.58};
+  const auto expect_same = [&](double offset_h, const char* zone) {
+    const SolarPosition p = solar_position(parse_iso8601(std::string("2024-06-21T10:30") + zone), munich);
+    const glm::vec3 want = sun_direction(p.apparent_elevation_deg, p.azimuth_deg);
+    const glm::vec3 got = sun_direction_at_local_time("2024-06-21", "10:30", offset_h, munich);
+    EXPECT_LT(glm::length(got - want), 1e-6f) << zone;
+  };
+  expect_same(2.0, "+02:00");
+  expect_same(-3.5, "-03:30");
+  expect_same(0.0, "+00:00");
+  // The same instant in two zones is the same sun.
+  const glm::vec3 utc = sun_direction_at_local_time("2024-06-21", "08:30", 0.0, munich);
+  const glm::vec3 cest = sun_direction_at_local_time("2024-06-21", "10:30", 2.0, munich);
+  EXPECT_LT(glm::length(utc - cest), 1e-6f);
+  EXPECT_THROW(sun_direction_at_local_time("2024-06-31", "10:30", 2.0, munich), std::invalid_argument);
 }
 
 }  // namespace

@@ -84,13 +84,8 @@ void apply_scene_file(const scene::SceneFile& f, const cli::Options& o, renderer
     if (f.sun.direction) {
       s.sun_direction = *f.sun.direction;
     } else if (f.sun.has_date_time()) {
-      const int offset_min = static_cast<int>(std::lround(f.sun.utc_offset_hours * 60.0));
-      char zone[16];
-      std::snprintf(zone, sizeof zone, "%c%02d:%02d", offset_min < 0 ? '-' : '+', std::abs(offset_min) / 60,
-                    std::abs(offset_min) % 60);
-      const sun::SolarPosition p = sun::solar_position(sun::parse_iso8601(f.sun.date + "T" + f.sun.time + zone),
-                                                       sun::Observer{f.sun.latitude_deg, f.sun.longitude_deg});
-      s.sun_direction = sun::sun_direction(p.apparent_elevation_deg, p.azimuth_deg);
+      s.sun_direction = sun::sun_direction_at_local_time(f.sun.date, f.sun.time, f.sun.utc_offset_hours,
+                                                         sun::Observer{f.sun.latitude_deg, f.sun.longitude_deg});
     }
   }
   if (!o.exposure_ev100 && !o.auto_exposure) {
