@@ -4,7 +4,7 @@
 #include "rendergraph/compiled_graph.hpp"
 #include "rendergraph/graph.hpp"
 
-#include <source_location>
+#include "rendergraph/source_location.hpp"
 #include <string>
 #include <string_view>
 #include <vector>
@@ -12,9 +12,9 @@
 namespace skyglass::rg::detail {
 
 /// "file:line", with the repository root stripped from the file name.
-std::string location(std::source_location where);
+std::string location(SourceLocation where);
 /// "text (file:line)", with the repository root stripped from the file name.
-std::string located(std::string_view text, std::source_location where);
+std::string located(std::string_view text, SourceLocation where);
 /// 'name' in single quotes, for messages.
 std::string quoted(std::string_view name);
 
@@ -45,7 +45,7 @@ struct Work {
   CompiledGraph out;
 
   void error(CompileErrorKind kind, std::string_view pass, std::string_view resource,
-             std::string_view access, std::string_view text, std::source_location where);
+             std::string_view access, std::string_view text, SourceLocation where);
 };
 
 // Stages, in the order compile() runs them (each in its own file).

@@ -88,7 +88,7 @@ void report_cycle(Work& w, std::vector<bool>& left) {
   for (uint32_t c : cycle) chain += quoted(passes[c].name) + " -> ";
   chain += quoted(passes[cycle.front()].name);
   // Point at a run_after() on the cycle if there is one: that is the edge to remove.
-  std::source_location where = passes[cycle.front()].where;
+  SourceLocation where = passes[cycle.front()].where;
   bool found = false;
   for (size_t i = 0; i < cycle.size() && !found; ++i) {
     const uint32_t to = cycle[(i + 1) % cycle.size()];

@@ -67,7 +67,7 @@ void validate_accesses(Work& w) {
     }
     for (size_t i = 0; i < pass.run_after.size(); ++i) {
       const uint32_t target = w.graph.find_pass(pass.run_after[i]);
-      const std::source_location where =
+      const SourceLocation where =
           i < pass.run_after_where.size() ? pass.run_after_where[i] : pass.where;
       if (target == ImageHandle::k_invalid) {
         w.error(CompileErrorKind::UnknownPass, pass.name, "", "",

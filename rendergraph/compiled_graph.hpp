@@ -7,7 +7,7 @@
 #include <functional>
 #include <map>
 #include <optional>
-#include <source_location>
+#include "rendergraph/source_location.hpp"
 #include <string>
 #include <vector>
 
@@ -71,7 +71,7 @@ struct CompileError {
   std::string pass;
   std::string resource;
   std::string access;
-  std::source_location where;
+  SourceLocation where;
   std::string message;  ///< full sentence, names pass, resource, access and file:line
 };
 

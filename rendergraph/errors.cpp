@@ -73,12 +73,12 @@ std::string quoted(std::string_view name) {
   return s;
 }
 
-std::string location(std::source_location where) {
+std::string location(SourceLocation where) {
   // Strip the repository root (everything before "rendergraph/errors.cpp" in this
   // file's own path) so messages read "passes/lighting_pass.cpp:42".
   std::string_view file = where.file_name();
   constexpr std::string_view self = "rendergraph/errors.cpp";
-  const std::string_view this_file = std::source_location::current().file_name();
+  const std::string_view this_file = SourceLocation::current().file_name();
   if (this_file.size() >= self.size() && this_file.ends_with(self)) {
     const std::string_view root = this_file.substr(0, this_file.size() - self.size());
     if (!root.empty() && file.starts_with(root)) file.remove_prefix(root.size());
@@ -89,7 +89,7 @@ std::string location(std::source_location where) {
   return s;
 }
 
-std::string located(std::string_view text, std::source_location where) {
+std::string located(std::string_view text, SourceLocation where) {
   std::string s(text);
   s += " (";
   s += location(where);
@@ -98,7 +98,7 @@ std::string located(std::string_view text, std::source_location where) {
 }
 
 void Work::error(CompileErrorKind kind, std::string_view pass, std::string_view resource,
-                 std::string_view access, std::string_view text, std::source_location where) {
+                 std::string_view access, std::string_view text, SourceLocation where) {
   errors.push_back(CompileError{kind, std::string(pass), std::string(resource), std::string(access),
                                 where, located(text, where)});
 }

@@ -35,14 +35,14 @@ uint32_t RenderGraph::find_pass(std::string_view name) const {
 }
 
 void RenderGraph::add_error(CompileErrorKind kind, std::string pass, std::string resource,
-                            std::string access, std::string text, std::source_location where) {
+                            std::string access, std::string text, SourceLocation where) {
   std::string message = detail::located(text, where);
   declaration_errors_.push_back(DeclarationError{std::move(pass), std::move(resource),
                                                  std::move(message), where, kind,
                                                  std::move(access)});
 }
 
-uint32_t RenderGraph::begin_pass(std::string name, PassType type, std::source_location where) {
+uint32_t RenderGraph::begin_pass(std::string name, PassType type, SourceLocation where) {
   const uint32_t existing = find_pass(name);
   if (existing != ImageHandle::k_invalid) {
     add_error(CompileErrorKind::DuplicateName, name, "", "",
@@ -89,7 +89,7 @@ uint32_t RenderGraph::add_resource(ResourceNode node) {
 
 uint32_t RenderGraph::record_access(uint32_t pass, ResourceKind kind, uint32_t index,
                                     uint32_t version, Access access, Stage stages, bool write,
-                                    std::source_location where) {
+                                    SourceLocation where) {
   const PassNode& p = passes_[pass];
   const std::string prefix = "pass " + quoted(p.name) + ": ";
   const std::string verb = write ? "writes " : "reads ";
@@ -165,7 +165,7 @@ uint32_t RenderGraph::record_access(uint32_t pass, ResourceKind kind, uint32_t i
 }
 
 ImageHandle PassBuilder::create_image(std::string name, const ImageDesc& desc,
-                                      std::source_location where) {
+                                      SourceLocation where) {
   ResourceNode node;
   node.name = std::move(name);
   node.kind = ResourceKind::Image;
@@ -176,7 +176,7 @@ ImageHandle PassBuilder::create_image(std::string name, const ImageDesc& desc,
 }
 
 BufferHandle PassBuilder::create_buffer(std::string name, const BufferDesc& desc,
-                                        std::source_location where) {
+                                        SourceLocation where) {
   ResourceNode node;
   node.name = std::move(name);
   node.kind = ResourceKind::Buffer;
@@ -187,13 +187,13 @@ BufferHandle PassBuilder::create_buffer(std::string name, const BufferDesc& desc
 }
 
 ImageHandle PassBuilder::read(ImageHandle h, Access access, Stage stages,
-                              std::source_location where) {
+                              SourceLocation where) {
   graph_.record_access(pass_, ResourceKind::Image, h.index, h.version, access, stages, false, where);
   return h;
 }
 
 BufferHandle PassBuilder::read(BufferHandle h, Access access, Stage stages,
-                               std::source_location where) {
+                               SourceLocation where) {
   if (access == Access::ConditionalRenderingRead) {
     const PassNode& p = graph_.passes_[pass_];
     graph_.add_error(CompileErrorKind::IncompatibleUsage, p.name, "", to_string(access),
@@ -208,14 +208,14 @@ BufferHandle PassBuilder::read(BufferHandle h, Access access, Stage stages,
 }
 
 ImageHandle PassBuilder::write(ImageHandle h, Access access, Stage stages,
-                               std::source_location where) {
+                               SourceLocation where) {
   const uint32_t v =
       graph_.record_access(pass_, ResourceKind::Image, h.index, h.version, access, stages, true, where);
   return ImageHandle{h.index, v};
 }
 
 BufferHandle PassBuilder::write(BufferHandle h, Access access, Stage stages,
-                                std::source_location where) {
+                                SourceLocation where) {
   const uint32_t v =
       graph_.record_access(pass_, ResourceKind::Buffer, h.index, h.version, access, stages, true, where);
   return BufferHandle{h.index, v};
@@ -228,12 +228,12 @@ void PassBuilder::set_cache_key(uint64_t key) {
   graph_.passes_[pass_].cache_key = key;
 }
 
-void PassBuilder::run_after(std::string pass_name, std::source_location where) {
+void PassBuilder::run_after(std::string pass_name, SourceLocation where) {
   graph_.passes_[pass_].run_after.push_back(std::move(pass_name));
   graph_.passes_[pass_].run_after_where.push_back(where);
 }
 
-void PassBuilder::conditional_on(BufferHandle predicate, uint64_t offset, std::source_location where) {
+void PassBuilder::conditional_on(BufferHandle predicate, uint64_t offset, SourceLocation where) {
   PassNode& p = graph_.passes_[pass_];
   const std::string acc = to_string(Access::ConditionalRenderingRead);
   const auto fail = [&](const std::string& resource, const std::string& why) {
@@ -274,7 +274,7 @@ void PassBuilder::conditional_on(BufferHandle predicate, uint64_t offset, std::s
 namespace {
 
 // Graph-level resources differ only in kind, lifetime, description and states.
-ResourceNode graph_resource(std::string name, Lifetime lifetime, std::source_location where) {
+ResourceNode graph_resource(std::string name, Lifetime lifetime, SourceLocation where) {
   ResourceNode node;
   node.name = std::move(name);
   node.lifetime = lifetime;
@@ -288,14 +288,14 @@ void set_import_states(ResourceNode& node, ResourceState initial, std::optional<
   node.final_state = final.value_or(ResourceState{});
 }
 
-ResourceNode image_node(std::string name, Lifetime lifetime, const ImageDesc& desc, std::source_location where) {
+ResourceNode image_node(std::string name, Lifetime lifetime, const ImageDesc& desc, SourceLocation where) {
   ResourceNode node = graph_resource(std::move(name), lifetime, where);
   node.kind = ResourceKind::Image;
   node.image = desc;
   return node;
 }
 
-ResourceNode buffer_node(std::string name, Lifetime lifetime, const BufferDesc& desc, std::source_location where) {
+ResourceNode buffer_node(std::string name, Lifetime lifetime, const BufferDesc& desc, SourceLocation where) {
   ResourceNode node = graph_resource(std::move(name), lifetime, where);
   node.kind = ResourceKind::Buffer;
   node.buffer = desc;
@@ -305,18 +305,18 @@ ResourceNode buffer_node(std::string name, Lifetime lifetime, const BufferDesc& 
 }  // namespace
 
 ImageHandle RenderGraph::persistent_image(std::string name, const ImageDesc& desc,
-                                          std::source_location where) {
+                                          SourceLocation where) {
   return ImageHandle{add_resource(image_node(std::move(name), Lifetime::Persistent, desc, where)), 0};
 }
 
 BufferHandle RenderGraph::persistent_buffer(std::string name, const BufferDesc& desc,
-                                            std::source_location where) {
+                                            SourceLocation where) {
   return BufferHandle{add_resource(buffer_node(std::move(name), Lifetime::Persistent, desc, where)), 0};
 }
 
 ImageHandle RenderGraph::import_image(std::string name, const ImageDesc& desc, ResourceState initial,
                                       std::optional<ResourceState> final,
-                                      std::source_location where) {
+                                      SourceLocation where) {
   ResourceNode node = image_node(std::move(name), Lifetime::Imported, desc, where);
   set_import_states(node, initial, final);
   return ImageHandle{add_resource(std::move(node)), 0};
@@ -324,7 +324,7 @@ ImageHandle RenderGraph::import_image(std::string name, const ImageDesc& desc, R
 
 BufferHandle RenderGraph::import_buffer(std::string name, const BufferDesc& desc,
                                         ResourceState initial, std::optional<ResourceState> final,
-                                        std::source_location where) {
+                                        SourceLocation where) {
   ResourceNode node = buffer_node(std::move(name), Lifetime::Imported, desc, where);
   set_import_states(node, initial, final);
   return BufferHandle{add_resource(std::move(node)), 0};

@@ -12,7 +12,7 @@
 #include <limits>
 #include <memory>
 #include <optional>
-#include <source_location>
+#include "rendergraph/source_location.hpp"
 #include <string>
 #include <string_view>
 #include <vector>
@@ -33,7 +33,7 @@ struct AccessRecord {
   Access access = Access::Sampled;
   Stage stages = Stage::None; ///< shader stages for shader accesses
   bool write = false;
-  std::source_location where;
+  SourceLocation where;
 };
 
 /// Declaration-time state of one pass (owned by the graph).
@@ -42,7 +42,7 @@ struct PassNode {
   PassType type = PassType::Graphics;
   std::vector<AccessRecord> accesses;
   std::vector<std::string> run_after;  ///< explicit ordering edges (by pass name)
-  std::vector<std::source_location> run_after_where;  ///< where each run_after() was declared (same index)
+  std::vector<SourceLocation> run_after_where;  ///< where each run_after() was declared (same index)
   bool side_effect = false;            ///< never culled (e.g. writes to host memory)
   bool cached = false;                 ///< runs only when cache_key changes
   uint64_t cache_key = 0;
@@ -53,7 +53,7 @@ struct PassNode {
   uint64_t condition_offset = 0;
   static constexpr uint32_t k_no_condition = std::numeric_limits<uint32_t>::max();
   bool conditional() const { return condition != k_no_condition; }
-  std::source_location where;
+  SourceLocation where;
   std::function<void(PassContext&)> execute;  ///< type-erased execute with its Data bound
 };
 
@@ -68,7 +68,7 @@ struct ResourceNode {
   ResourceState initial_state;   ///< imported: state on entry; persistent: set by the compile context
   ResourceState final_state;     ///< imported only: state the graph must leave it in (layout UNDEFINED = keep last)
   bool has_final_state = false;
-  std::source_location where;
+  SourceLocation where;
   /// producers[v - 1] is the pass that wrote version v (one entry per write).
   std::vector<uint32_t> producers;
   /// Transients: the pass whose setup called create_*(); k_no_pass for graph-level resources.
@@ -85,7 +85,7 @@ struct DeclarationError {
   std::string pass;
   std::string resource;
   std::string message;  ///< full sentence, ends with "(file:line)"
-  std::source_location where;
+  SourceLocation where;
   CompileErrorKind kind = CompileErrorKind::IncompatibleUsage;
   std::string access;   ///< to_string(Access) of the offending access, or empty
 };
@@ -95,21 +95,21 @@ class PassBuilder {
  public:
   /// A transient image that lives only in this frame; its first access must be a write.
   ImageHandle create_image(std::string name, const ImageDesc& desc,
-                           std::source_location where = std::source_location::current());
+                           SourceLocation where = SourceLocation::current());
   BufferHandle create_buffer(std::string name, const BufferDesc& desc,
-                             std::source_location where = std::source_location::current());
+                             SourceLocation where = SourceLocation::current());
 
   /// Declares a read; returns the same handle (reads do not make versions).
   ImageHandle read(ImageHandle h, Access access, Stage stages = Stage::None,
-                   std::source_location where = std::source_location::current());
+                   SourceLocation where = SourceLocation::current());
   BufferHandle read(BufferHandle h, Access access, Stage stages = Stage::None,
-                    std::source_location where = std::source_location::current());
+                    SourceLocation where = SourceLocation::current());
 
   /// Declares a write; the returned handle is the new version, the old one goes stale.
   [[nodiscard]] ImageHandle write(ImageHandle h, Access access, Stage stages = Stage::None,
-                                  std::source_location where = std::source_location::current());
+                                  SourceLocation where = SourceLocation::current());
   [[nodiscard]] BufferHandle write(BufferHandle h, Access access, Stage stages = Stage::None,
-                                   std::source_location where = std::source_location::current());
+                                   SourceLocation where = SourceLocation::current());
 
   /// The pass must run even if nothing in the graph consumes its outputs.
   void set_side_effect();
@@ -118,7 +118,7 @@ class PassBuilder {
   void set_cache_key(uint64_t key);
   /// Explicit ordering edge for work the resources do not express.
   void run_after(std::string pass_name,
-                 std::source_location where = std::source_location::current());
+                 SourceLocation where = SourceLocation::current());
   /// Makes the pass conditional (VK_EXT_conditional_rendering): the executor
   /// records it between vkCmdBegin/EndConditionalRenderingEXT on `predicate`, so
   /// its draws, dispatches and attachment clears are discarded on the GPU when the
@@ -132,7 +132,7 @@ class PassBuilder {
   /// (rg::Executor::execute says how). The device must have the extension: check
   /// before declaring one (a graph without conditions is always correct).
   void conditional_on(BufferHandle predicate, uint64_t offset = 0,
-                      std::source_location where = std::source_location::current());
+                      SourceLocation where = SourceLocation::current());
 
  private:
   friend class RenderGraph;
@@ -152,7 +152,7 @@ class RenderGraph {
   /// Returns the pass data so that later passes can use the handles it declared.
   template <class Data, class Setup, class Execute>
   const Data& add_pass(std::string name, PassType type, Setup&& setup, Execute&& execute,
-                       std::source_location where = std::source_location::current()) {
+                       SourceLocation where = SourceLocation::current()) {
     auto data = std::make_shared<Data>();
     const uint32_t index = begin_pass(std::move(name), type, where);
     PassBuilder builder(*this, index);
@@ -166,18 +166,18 @@ class RenderGraph {
   /// A resource that lives across frames (LUTs). Its contents and state are
   /// tracked by the executor and passed back through the compile context.
   ImageHandle persistent_image(std::string name, const ImageDesc& desc,
-                               std::source_location where = std::source_location::current());
+                               SourceLocation where = SourceLocation::current());
   BufferHandle persistent_buffer(std::string name, const BufferDesc& desc,
-                                 std::source_location where = std::source_location::current());
+                                 SourceLocation where = SourceLocation::current());
 
   /// A resource owned outside the graph, in `initial` state on entry. If `final`
   /// is given, the compiler emits a last barrier that leaves it in that state.
   ImageHandle import_image(std::string name, const ImageDesc& desc, ResourceState initial,
                            std::optional<ResourceState> final = std::nullopt,
-                           std::source_location where = std::source_location::current());
+                           SourceLocation where = SourceLocation::current());
   BufferHandle import_buffer(std::string name, const BufferDesc& desc, ResourceState initial,
                              std::optional<ResourceState> final = std::nullopt,
-                             std::source_location where = std::source_location::current());
+                             SourceLocation where = SourceLocation::current());
 
   /// Binds the imported resource `resource` to its physical object for this graph
   /// (used by the executor layer's rg::import_*; the object must outlive execution).
@@ -193,14 +193,14 @@ class RenderGraph {
 
  private:
   friend class PassBuilder;
-  uint32_t begin_pass(std::string name, PassType type, std::source_location where);
+  uint32_t begin_pass(std::string name, PassType type, SourceLocation where);
   uint32_t add_resource(ResourceNode node);
   /// Validates and records one access of `pass`; returns the version the returned
   /// handle carries (the new one for a successful write).
   uint32_t record_access(uint32_t pass, ResourceKind kind, uint32_t index, uint32_t version,
-                         Access access, Stage stages, bool write, std::source_location where);
+                         Access access, Stage stages, bool write, SourceLocation where);
   void add_error(CompileErrorKind kind, std::string pass, std::string resource,
-                 std::string access, std::string text, std::source_location where);
+                 std::string access, std::string text, SourceLocation where);
 
   std::vector<PassNode> passes_;
   std::vector<ResourceNode> resources_;

@@ -9,18 +9,18 @@
 #include "rendergraph/graph.hpp"
 
 #include <optional>
-#include <source_location>
+#include "rendergraph/source_location.hpp"
 
 namespace skyglass::rg {
 
 /// Imports `buffer` in `initial` state; `final` as in RenderGraph::import_buffer.
 BufferHandle import_buffer(RenderGraph& graph, const core::Buffer& buffer, ResourceState initial,
                            std::optional<ResourceState> final = std::nullopt,
-                           std::source_location where = std::source_location::current());
+                           SourceLocation where = SourceLocation::current());
 /// Imports `image` (all its mips and layers) in `initial` state.
 ImageHandle import_image(RenderGraph& graph, const core::Image& image, ResourceState initial,
                          std::optional<ResourceState> final = std::nullopt,
-                         std::source_location where = std::source_location::current());
+                         SourceLocation where = SourceLocation::current());
 
 /// The physical object bound to an imported resource of an executable graph
 /// (null in a graph declared without a device, e.g. for a CPU test).
