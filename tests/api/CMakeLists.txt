@@ -25,4 +25,7 @@ add_test(NAME api.embed_rig_smoke COMMAND ${CMAKE_COMMAND}
   -DSCENEGEN=$<TARGET_FILE:skyglass-scenegen> -DRIG=$<TARGET_FILE:skyglass_embed_rig>
   -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/embed-rig-work
   -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_rig_smoke_test.cmake)
-set_tests_properties(api.embed_rig_smoke PROPERTIES ENVIRONMENT "SKYGLASS_VALIDATION=1" ${SKYGLASS_SHARED_LUT_CACHE_PROPERTIES} TIMEOUT 600)
+# No LUT cache: the test asserts that frame 0 precomputes the tables, which a
+# shared cache filled by an earlier test (api.install_and_consume renders with the
+# same atmosphere) would skip, depending on the order ctest runs them in.
+set_tests_properties(api.embed_rig_smoke PROPERTIES ENVIRONMENT "SKYGLASS_VALIDATION=1;SKYGLASS_LUT_CACHE=off" TIMEOUT 600)
