@@ -1,50 +1,145 @@
-# GLSL -> SPIR-V at build time. Each shader becomes a C header (glslangValidator
-# --vn) embedded in the skyglass_shaders library, so binaries need no shader
-# files at run time. --depfile makes an edit of an included .glsl rebuild every
-# shader that includes it; a compile error fails the build with file and line.
-function(skyglass_compile_shaders target)
-  set(generated_headers)
-  set(registry_entries "")
-  set(registry_includes "")
+# GLSL -> SPIR-V at build time. shaders/CMakeLists.txt declares every embedded
+# shader once:
+#   skyglass_shader(<source>...)                       a file compiled as it is
+#   skyglass_shader_variant(NAME <name> SOURCE <source> DEFINES <NAME[=VALUE]>...)
+#                                                      one compilation of a source with
+#                                                      glslangValidator -D<define> each
+# and skyglass_compile_shaders(<target>) compiles them. Each variant becomes a C
+# header (glslangValidator --vn) embedded in the target, so binaries need no
+# shader files at run time, and a generated header, shaders/shader_ids.hpp, gives
+# each one a constant of enum skyglass::shaders::ShaderId, so C++ names a variant
+# by a symbol the compiler checks instead of by a string it builds. --depfile
+# makes an edit of an included .glsl rebuild every shader that includes it; a
+# compile error fails the build with file and line.
+
+# A variant: `name` is what C++ and the registry call it (e.g.
+# atmosphere_single_scattering_fp16.comp); the stage comes from the source's
+# extension, so the name must end with the same one.
+function(skyglass_shader_variant)
+  cmake_parse_arguments(PARSE_ARGV 0 arg "" "NAME;SOURCE" "DEFINES")
+  if(arg_UNPARSED_ARGUMENTS OR NOT arg_NAME OR NOT arg_SOURCE)
+    message(FATAL_ERROR "skyglass_shader_variant(NAME <name> SOURCE <source> [DEFINES ...]), "
+                        "got '${ARGV}'")
+  endif()
+  get_filename_component(abs ${arg_SOURCE} ABSOLUTE)
+  if(NOT EXISTS ${abs})
+    message(FATAL_ERROR "shader variant '${arg_NAME}': no source file '${abs}'")
+  endif()
+  get_filename_component(source_ext ${arg_SOURCE} LAST_EXT)
+  get_filename_component(name_ext ${arg_NAME} LAST_EXT)
+  if(NOT source_ext STREQUAL name_ext)
+    message(FATAL_ERROR "shader variant '${arg_NAME}': the name must end in '${source_ext}' like its "
+                        "source ${arg_SOURCE} (glslangValidator takes the stage from the extension)")
+  endif()
+  string(MAKE_C_IDENTIFIER "${arg_NAME}" id)
+  get_property(ids GLOBAL PROPERTY SKYGLASS_SHADER_IDS)
+  if(id IN_LIST ids)
+    message(FATAL_ERROR "two shaders are named '${arg_NAME}' (or the same C identifier '${id}')")
+  endif()
+  set_property(GLOBAL APPEND PROPERTY SKYGLASS_SHADER_IDS ${id})
+  set_property(GLOBAL PROPERTY SKYGLASS_SHADER_NAME_${id} ${arg_NAME})
+  set_property(GLOBAL PROPERTY SKYGLASS_SHADER_SOURCE_${id} ${abs})
+  set_property(GLOBAL PROPERTY SKYGLASS_SHADER_DEFINES_${id} ${arg_DEFINES})
+endfunction()
+
+# Files compiled as they are, each named by its file name.
+function(skyglass_shader)
   foreach(src IN LISTS ARGN)
-    get_filename_component(abs ${src} ABSOLUTE)
     get_filename_component(name ${src} NAME)
-    string(MAKE_C_IDENTIFIER "spv_${name}" var)
+    skyglass_shader_variant(NAME ${name} SOURCE ${src})
+  endforeach()
+endfunction()
+
+function(skyglass_compile_shaders target)
+  get_property(ids GLOBAL PROPERTY SKYGLASS_SHADER_IDS)
+  set(generated_headers)
+  set(spirv_includes "")
+  set(spirv_entries "")
+  set(id_entries "")
+  set(name_entries "")
+  list(LENGTH ids count)
+  foreach(id IN LISTS ids)
+    get_property(name GLOBAL PROPERTY SKYGLASS_SHADER_NAME_${id})
+    get_property(abs GLOBAL PROPERTY SKYGLASS_SHADER_SOURCE_${id})
+    get_property(defines GLOBAL PROPERTY SKYGLASS_SHADER_DEFINES_${id})
+    set(var spv_${id})
     set(out_h ${CMAKE_CURRENT_BINARY_DIR}/spirv/${name}.h)
     set(dep ${CMAKE_CURRENT_BINARY_DIR}/spirv/${name}.d)
+    list(TRANSFORM defines PREPEND "-D" OUTPUT_VARIABLE define_args)
+    # DEPENDS, not MAIN_DEPENDENCY: a source may be the input of several variants.
     add_custom_command(
       OUTPUT ${out_h}
       COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_CURRENT_BINARY_DIR}/spirv
-      COMMAND ${GLSLANG_VALIDATOR} --target-env vulkan1.3 -g -I${PROJECT_SOURCE_DIR}/shaders
+      COMMAND ${GLSLANG_VALIDATOR} --target-env vulkan1.3 -g -I${PROJECT_SOURCE_DIR}/shaders ${define_args}
               --vn ${var} --depfile ${dep} -o ${out_h} ${abs}
-      MAIN_DEPENDENCY ${abs}
+      DEPENDS ${abs}
       DEPFILE ${dep}
       COMMENT "GLSL ${name}"
       VERBATIM)
     list(APPEND generated_headers ${out_h})
-    string(APPEND registry_includes "#include \"spirv/${name}.h\"\n")
-    string(APPEND registry_entries "    {\"${name}\", {${var}, sizeof(${var}) / sizeof(${var}[0])}},\n")
+    if(defines)
+      list(JOIN defines " " define_list)
+      set(define_comment "  // ${define_list}")
+    else()
+      set(define_comment "")
+    endif()
+    string(APPEND spirv_includes "#include \"spirv/${name}.h\"\n")
+    string(APPEND spirv_entries "    {${var}, sizeof(${var}) / sizeof(${var}[0])},\n")
+    string(APPEND id_entries "  ${id},${define_comment}\n")
+    string(APPEND name_entries "    \"${name}\",\n")
   endforeach()
+
+  set(ids_hpp ${CMAKE_CURRENT_BINARY_DIR}/include/shaders/shader_ids.hpp)
+  file(CONFIGURE OUTPUT ${ids_hpp} CONTENT
+"#pragma once
+// Generated by cmake/SkyglassShaders.cmake from shaders/CMakeLists.txt: one id
+// per embedded shader variant, named after the variant's file name ('.' -> '_'),
+// with the defines it was compiled with.
+#include <cstddef>
+#include <cstdint>
+
+namespace skyglass::shaders {
+
+enum class ShaderId : uint16_t {
+${id_entries}};
+
+inline constexpr size_t k_shader_count = ${count};
+
+/// File names of the variants, indexed by ShaderId.
+inline constexpr const char* k_shader_names[k_shader_count] = {
+${name_entries}};
+
+/// The file name a variant is embedded under, e.g. \"gbuffer.vert\".
+constexpr const char* name(ShaderId id) { return k_shader_names[size_t(id)]; }
+
+}  // namespace skyglass::shaders
+")
+
   set(registry_cpp ${CMAKE_CURRENT_BINARY_DIR}/shader_registry.cpp)
   file(CONFIGURE OUTPUT ${registry_cpp} CONTENT
-"// Generated by SkyglassShaders.cmake: every shader's SPIR-V, by file name.
+"// Generated by cmake/SkyglassShaders.cmake: every shader variant's SPIR-V, by id.
 #include \"shaders/shader_registry.hpp\"
-#include <map>
 #include <stdexcept>
 #include <string>
-${registry_includes}
+${spirv_includes}
 namespace skyglass::shaders {
+namespace {
+const std::span<const uint32_t> k_spirv[k_shader_count] = {
+${spirv_entries}};
+}  // namespace
+
+std::span<const uint32_t> spirv(ShaderId id) { return k_spirv[size_t(id)]; }
+
 std::span<const uint32_t> spirv(std::string_view name) {
-  static const std::map<std::string, std::span<const uint32_t>, std::less<>> table = {
-${registry_entries}  };
-  auto it = table.find(name);
-  if (it == table.end())
-    throw std::runtime_error(\"no embedded shader named '\" + std::string(name) +
-                             \"': add it to shaders/CMakeLists.txt\");
-  return it->second;
+  for (size_t i = 0; i < k_shader_count; ++i)
+    if (name == k_shader_names[i]) return k_spirv[i];
+  throw std::runtime_error(\"no embedded shader named '\" + std::string(name) +
+                           \"': add it to shaders/CMakeLists.txt\");
 }
 }  // namespace skyglass::shaders
 ")
-  add_library(${target} STATIC ${registry_cpp} ${generated_headers})
-  target_include_directories(${target} PUBLIC ${PROJECT_SOURCE_DIR} PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
+  add_library(${target} STATIC ${registry_cpp} ${generated_headers} ${ids_hpp})
+  target_include_directories(${target}
+    PUBLIC ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/include
+    PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 endfunction()

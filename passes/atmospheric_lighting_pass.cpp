@@ -6,6 +6,7 @@
 #include "passes/atmosphere/frame_blocks.hpp"
 #include "passes/render_target.hpp"
 #include "rendergraph/executor/pass_context.hpp"
+#include "shaders/shader_ids.hpp"
 
 #include <array>
 #include <stdexcept>
@@ -13,6 +14,8 @@
 
 namespace skyglass::passes {
 namespace {
+
+using shaders::ShaderId;
 
 // 0 camera, 1..2 the atmosphere frame blocks, 3..7 G-buffer, 8..11 LUTs; the fast
 // path adds 12 sky view, 13..14 froxels.
@@ -30,11 +33,11 @@ std::vector<core::DescriptorBinding> bindings(bool fast) {
 // the shaders' `depth >= 1`), GREATER everywhere else, so every pixel is shaded by
 // exactly one of the two draws.
 core::Pipeline pipeline(core::Context& ctx, const core::PipelineLayout& layout, const std::string& name,
-                        const std::string& fragment_shader, VkCompareOp compare) {
+                        ShaderId fragment_shader, VkCompareOp compare) {
   core::GraphicsPipelineDesc desc;
   desc.name = name;
-  desc.vertex_shader = "fullscreen.vert";
-  desc.fragment_shader = fragment_shader;
+  desc.vertex_shader = shaders::name(ShaderId::fullscreen_vert);
+  desc.fragment_shader = shaders::name(fragment_shader);
   desc.color_formats = {DeferredLightingPass::k_radiance_format, DeferredLightingPass::k_distance_format};
   if (compare != VK_COMPARE_OP_ALWAYS) {
     desc.depth_test = true;
@@ -52,21 +55,22 @@ AtmosphericLightingPass::AtmosphericLightingPass(core::Context& ctx)
       fast_layout_(ctx, "atmospheric_lighting.fast", bindings(true)),
       nearest_(nearest_clamp_sampler(ctx)) {
   constexpr VkCompareOp k_background = VK_COMPARE_OP_LESS_OR_EQUAL, k_surfaces = VK_COMPARE_OP_GREATER;
-  full_.single = pipeline(ctx, layout_, "atmospheric_lighting", "atmospheric_lighting_full.frag", VK_COMPARE_OP_ALWAYS);
+  full_.single =
+      pipeline(ctx, layout_, "atmospheric_lighting", ShaderId::atmospheric_lighting_full_frag, VK_COMPARE_OP_ALWAYS);
   // The full path's background draw runs the one-draw shader: with the surface side
   // folded away, 12 of 57,600 horizon pixels of the village changed by up to 1 %
   // (the near-horizon table lookups amplify last-bit differences of the ray), and
   // that side is cheap next to the eight 3D samples a background pixel still reads.
   full_.background =
-      pipeline(ctx, layout_, "atmospheric_lighting.background", "atmospheric_lighting_full.frag", k_background);
-  full_.surfaces =
-      pipeline(ctx, layout_, "atmospheric_lighting.surfaces", "atmospheric_lighting_full_surfaces.frag", k_surfaces);
-  fast_.single =
-      pipeline(ctx, fast_layout_, "atmospheric_lighting.fast", "atmospheric_lighting_fast.frag", VK_COMPARE_OP_ALWAYS);
+      pipeline(ctx, layout_, "atmospheric_lighting.background", ShaderId::atmospheric_lighting_full_frag, k_background);
+  full_.surfaces = pipeline(ctx, layout_, "atmospheric_lighting.surfaces",
+                            ShaderId::atmospheric_lighting_full_surfaces_frag, k_surfaces);
+  fast_.single = pipeline(ctx, fast_layout_, "atmospheric_lighting.fast", ShaderId::atmospheric_lighting_fast_frag,
+                          VK_COMPARE_OP_ALWAYS);
   fast_.background = pipeline(ctx, fast_layout_, "atmospheric_lighting.fast.background",
-                              "atmospheric_lighting_fast_background.frag", k_background);
+                              ShaderId::atmospheric_lighting_fast_background_frag, k_background);
   fast_.surfaces = pipeline(ctx, fast_layout_, "atmospheric_lighting.fast.surfaces",
-                            "atmospheric_lighting_fast_surfaces.frag", k_surfaces);
+                            ShaderId::atmospheric_lighting_fast_surfaces_frag, k_surfaces);
 }
 
 LightingOutputs AtmosphericLightingPass::add(rg::RenderGraph& graph, const GbufferOutputs& gbuffer,

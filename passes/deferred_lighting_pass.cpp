@@ -5,6 +5,7 @@
 #include "engine/core/image.hpp"
 #include "passes/render_target.hpp"
 #include "rendergraph/executor/pass_context.hpp"
+#include "shaders/shader_ids.hpp"
 
 #include <array>
 
@@ -22,8 +23,8 @@ DeferredLightingPass::DeferredLightingPass(core::Context& ctx)
       nearest_(nearest_clamp_sampler(ctx)) {
   core::GraphicsPipelineDesc desc;
   desc.name = "deferred_lighting";
-  desc.vertex_shader = "fullscreen.vert";
-  desc.fragment_shader = "deferred_lighting.frag";
+  desc.vertex_shader = shaders::name(shaders::ShaderId::fullscreen_vert);
+  desc.fragment_shader = shaders::name(shaders::ShaderId::deferred_lighting_frag);
   desc.color_formats = {k_radiance_format, k_distance_format};
   pipeline_ = core::Pipeline(ctx, layout_, desc);
 }

@@ -5,6 +5,7 @@
 #include "engine/core/image.hpp"
 #include "passes/render_target.hpp"
 #include "rendergraph/executor/pass_context.hpp"
+#include "shaders/shader_ids.hpp"
 #include "shaders/shared/gpu_types.hpp"
 
 namespace skyglass::passes {
@@ -15,7 +16,8 @@ ExposurePass::ExposurePass(core::Context& ctx)
                {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT}},
               sizeof(gpu::ExposureConstants), VK_SHADER_STAGE_COMPUTE_BIT),
       nearest_(nearest_clamp_sampler(ctx)) {
-  pipeline_ = core::Pipeline(ctx, layout_, core::ComputePipelineDesc{"exposure", "exposure.comp"});
+  pipeline_ = core::Pipeline(ctx, layout_,
+                             core::ComputePipelineDesc{"exposure", shaders::name(shaders::ShaderId::exposure_comp)});
 }
 
 rg::BufferHandle ExposurePass::add(rg::RenderGraph& graph, rg::ImageHandle hdr, const ExposureSettings& s) const {

@@ -8,6 +8,7 @@
 #include "passes/render_target.hpp"
 #include "passes/scene_vertex_input.hpp"
 #include "rendergraph/executor/pass_context.hpp"
+#include "shaders/shader_ids.hpp"
 #include "shaders/shared/gpu_types.hpp"
 
 #include <array>
@@ -38,7 +39,7 @@ const core::Pipeline& GbufferPass::pipeline(const GbufferVariant& variant) const
   core::GraphicsPipelineDesc desc;
   desc.name = "gbuffer.variant" + std::to_string(variant.key());
   set_scene_vertex_input(desc);
-  desc.fragment_shader = "gbuffer.frag";
+  desc.fragment_shader = shaders::name(shaders::ShaderId::gbuffer_frag);
   desc.fragment_constants = variant.constants();
 
   desc.depth_test = true;

@@ -5,6 +5,7 @@
 #include "engine/core/descriptors.hpp"
 #include "engine/core/image.hpp"
 #include "rendergraph/executor/pass_context.hpp"
+#include "shaders/shader_ids.hpp"
 
 #include <glm/glm.hpp>
 
@@ -18,7 +19,8 @@ LensWarpPass::LensWarpPass(core::Context& ctx)
                {3, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT},
                {4, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT}},
               sizeof(glm::uvec4), VK_SHADER_STAGE_COMPUTE_BIT) {
-  pipeline_ = core::Pipeline(ctx, layout_, core::ComputePipelineDesc{"lens_warp", "lens_warp.comp"});
+  pipeline_ = core::Pipeline(ctx, layout_,
+                             core::ComputePipelineDesc{"lens_warp", shaders::name(shaders::ShaderId::lens_warp_comp)});
 }
 
 LightingOutputs LensWarpPass::add(rg::RenderGraph& graph, const LightingOutputs& source, rg::BufferHandle map,

@@ -5,6 +5,7 @@
 #include "engine/core/image.hpp"
 #include "passes/render_target.hpp"
 #include "rendergraph/executor/pass_context.hpp"
+#include "shaders/shader_ids.hpp"
 #include "shaders/shared/gpu_types.hpp"
 
 namespace skyglass::passes {
@@ -17,8 +18,8 @@ TonemapPass::TonemapPass(core::Context& ctx)
       nearest_(nearest_clamp_sampler(ctx)) {
   core::GraphicsPipelineDesc desc;
   desc.name = "tonemap";
-  desc.vertex_shader = "fullscreen.vert";
-  desc.fragment_shader = "tonemap.frag";
+  desc.vertex_shader = shaders::name(shaders::ShaderId::fullscreen_vert);
+  desc.fragment_shader = shaders::name(shaders::ShaderId::tonemap_frag);
   desc.color_formats = {k_output_format};
   pipeline_ = core::Pipeline(ctx, layout_, desc);
 }

@@ -1,5 +1,7 @@
 # Every shader of the engine, compiled to SPIR-V and embedded (cmake/SkyglassShaders.cmake).
-skyglass_compile_shaders(skyglass_shaders
+# A variant is one source compiled with -D defines; C++ names it by its id in the
+# generated shaders/shader_ids.hpp (ShaderId::<name with '.' as '_'>).
+skyglass_shader(
   fullscreen.vert
   gbuffer.vert
   gbuffer.frag
@@ -7,64 +9,127 @@ skyglass_compile_shaders(skyglass_shaders
   tonemap.frag
   exposure.comp
   lens_warp.comp
-  atmospheric_lighting_full.frag
-  atmospheric_lighting_fast.frag
-  # The same lighting as two draws split by the depth test (the full path's background
-  # draw runs atmospheric_lighting_full.frag; passes/atmospheric_lighting_pass.cpp).
-  atmospheric_lighting_full_surfaces.frag
-  atmospheric_lighting_fast_background.frag
-  atmospheric_lighting_fast_surfaces.frag
-  # Atmosphere (issue 3): precomputation nodes and the query used by `skyglass sky` and the tests.
+)
+
+# Deferred atmospheric lighting, full and fast sky path. The pass draws either once
+# or twice, split by the depth test against the G-buffer depth: BACKGROUND for the
+# pixels at depth 1 (LESS_OR_EQUAL against a fragment depth of 1), SURFACES for the
+# others (GREATER); the full path's background draw runs the one-draw variant
+# (passes/atmospheric_lighting_pass.cpp).
+skyglass_shader_variant(NAME atmospheric_lighting_full.frag SOURCE atmospheric_lighting.frag)
+skyglass_shader_variant(NAME atmospheric_lighting_fast.frag SOURCE atmospheric_lighting.frag
+                        DEFINES ATMOSPHERE_FAST_SKY)
+skyglass_shader_variant(NAME atmospheric_lighting_full_surfaces.frag SOURCE atmospheric_lighting.frag
+                        DEFINES ATMOSPHERE_LIGHTING_SURFACES)
+skyglass_shader_variant(NAME atmospheric_lighting_fast_background.frag SOURCE atmospheric_lighting.frag
+                        DEFINES ATMOSPHERE_FAST_SKY ATMOSPHERE_LIGHTING_BACKGROUND)
+skyglass_shader_variant(NAME atmospheric_lighting_fast_surfaces.frag SOURCE atmospheric_lighting.frag
+                        DEFINES ATMOSPHERE_FAST_SKY ATMOSPHERE_LIGHTING_SURFACES)
+
+# Atmosphere (issue 3): precomputation nodes and the query used by `skyglass sky` and the tests.
+# The scattering tables are fp16 or fp32 (LutSettings::fp32_scattering): storage
+# images name their format in the shader, so each table writer has one variant per format.
+skyglass_shader(
   atmosphere/atmosphere_transmittance.comp
   atmosphere/atmosphere_direct_irradiance.comp
-  atmosphere/atmosphere_single_scattering_fp16.comp
-  atmosphere/atmosphere_single_scattering_fp32.comp
+)
+skyglass_shader_variant(NAME atmosphere_single_scattering_fp16.comp
+                        SOURCE atmosphere/atmosphere_single_scattering.comp DEFINES TABLE_FORMAT=rgba16f)
+skyglass_shader_variant(NAME atmosphere_single_scattering_fp32.comp
+                        SOURCE atmosphere/atmosphere_single_scattering.comp DEFINES TABLE_FORMAT=rgba32f)
+skyglass_shader(
   atmosphere/atmosphere_scattering_density.comp
   atmosphere/atmosphere_indirect_irradiance.comp
-  atmosphere/atmosphere_multiple_scattering_fp16.comp
-  atmosphere/atmosphere_multiple_scattering_fp32.comp
+)
+skyglass_shader_variant(NAME atmosphere_multiple_scattering_fp16.comp
+                        SOURCE atmosphere/atmosphere_multiple_scattering.comp DEFINES TABLE_FORMAT=rgba16f)
+skyglass_shader_variant(NAME atmosphere_multiple_scattering_fp32.comp
+                        SOURCE atmosphere/atmosphere_multiple_scattering.comp DEFINES TABLE_FORMAT=rgba32f)
+skyglass_shader(
   atmosphere/atmosphere_query.comp
   atmosphere/atmosphere_order_contribution.comp
-  # More than three wavelengths: each band's tables projected onto the channels.
-  atmosphere/atmosphere_spectral_projection_accumulate_fp16.comp
-  atmosphere/atmosphere_spectral_projection_accumulate_fp32.comp
-  atmosphere/atmosphere_spectral_projection_finish_fp16.comp
-  atmosphere/atmosphere_spectral_projection_finish_fp32.comp
+)
+# More than three wavelengths: each band's tables projected onto the channels; the
+# accumulate step adds partial sums, the last band's FINISH step writes the tables.
+skyglass_shader_variant(NAME atmosphere_spectral_projection_accumulate_fp16.comp
+                        SOURCE atmosphere/atmosphere_spectral_projection.comp DEFINES TABLE_FORMAT=rgba16f)
+skyglass_shader_variant(NAME atmosphere_spectral_projection_accumulate_fp32.comp
+                        SOURCE atmosphere/atmosphere_spectral_projection.comp DEFINES TABLE_FORMAT=rgba32f)
+skyglass_shader_variant(NAME atmosphere_spectral_projection_finish_fp16.comp
+                        SOURCE atmosphere/atmosphere_spectral_projection.comp DEFINES TABLE_FORMAT=rgba16f FINISH)
+skyglass_shader_variant(NAME atmosphere_spectral_projection_finish_fp32.comp
+                        SOURCE atmosphere/atmosphere_spectral_projection.comp DEFINES TABLE_FORMAT=rgba32f FINISH)
+skyglass_shader(
   atmosphere/atmosphere_spectral_projection_irradiance.comp
   # Fast sky path (issue 10): per-frame sky-view LUT and aerial-perspective froxels.
   atmosphere/atmosphere_sky_view.comp
   atmosphere/atmosphere_aerial_perspective.comp
   # Sky skipping: does any pixel show the background (docs/sky-skipping.md).
   atmosphere/atmosphere_sky_visibility.comp
-  # Transparency (issue 5): one geometry shader per technique and lighting mode, and the resolves.
-  transparency/transparent_forward_plain.frag
-  transparency/transparent_forward_atmosphere.frag
-  transparency/transparent_forward_atmosphere_fast.frag
-  transparency/transparent_wboit_accumulate_plain.frag
-  transparency/transparent_wboit_accumulate_atmosphere.frag
-  transparency/transparent_wboit_accumulate_atmosphere_fast.frag
-  transparency/transparent_wboit_composite.frag
-  transparency/transparent_list_insert_plain.frag
-  transparency/transparent_list_insert_atmosphere.frag
-  transparency/transparent_list_insert_atmosphere_fast.frag
-  transparency/transparent_list_resolve_k8.comp
-  transparency/transparent_list_resolve_k16.comp
-  transparency/transparent_list_resolve_k32.comp
-  transparency/transparent_reference_insert_plain.frag
-  transparency/transparent_reference_insert_atmosphere.frag
-  transparency/transparent_reference_insert_atmosphere_fast.frag
-  transparency/transparent_reference_resolve.comp
-  # Inferred lighting (issue 6): stippled G-buffer, lighting, DSF material pass.
-  transparency/inferred_depth.frag
-  transparency/inferred_gbuffer_plain.frag
-  transparency/inferred_gbuffer_atmosphere.frag
-  transparency/inferred_lighting_plain.frag
-  transparency/inferred_lighting_atmosphere.frag
-  transparency/inferred_material_plain.frag
-  transparency/inferred_material_atmosphere.frag
-  transparency/inferred_gbuffer_atmosphere_fast.frag
-  transparency/inferred_material_atmosphere_fast.frag
-  # Driver probe of the texture level of detail in helper lanes (tests/core/helper_lane_lod_test.cpp).
+)
+
+# Transparency (issue 5): one geometry shader per technique and lighting mode
+# (_plain, _atmosphere, _atmosphere_fast: passes/transparency/transparent_geometry.hpp),
+# and the resolves.
+skyglass_shader_variant(NAME transparent_forward_plain.frag SOURCE transparency/transparent_forward.frag)
+skyglass_shader_variant(NAME transparent_forward_atmosphere.frag SOURCE transparency/transparent_forward.frag
+                        DEFINES TRANSPARENCY_ATMOSPHERE)
+skyglass_shader_variant(NAME transparent_forward_atmosphere_fast.frag SOURCE transparency/transparent_forward.frag
+                        DEFINES TRANSPARENCY_ATMOSPHERE ATMOSPHERE_FAST_SKY)
+skyglass_shader_variant(NAME transparent_wboit_accumulate_plain.frag
+                        SOURCE transparency/transparent_wboit_accumulate.frag)
+skyglass_shader_variant(NAME transparent_wboit_accumulate_atmosphere.frag
+                        SOURCE transparency/transparent_wboit_accumulate.frag DEFINES TRANSPARENCY_ATMOSPHERE)
+skyglass_shader_variant(NAME transparent_wboit_accumulate_atmosphere_fast.frag
+                        SOURCE transparency/transparent_wboit_accumulate.frag
+                        DEFINES TRANSPARENCY_ATMOSPHERE ATMOSPHERE_FAST_SKY)
+skyglass_shader(transparency/transparent_wboit_composite.frag)
+skyglass_shader_variant(NAME transparent_list_insert_plain.frag SOURCE transparency/transparent_list_insert.frag)
+skyglass_shader_variant(NAME transparent_list_insert_atmosphere.frag SOURCE transparency/transparent_list_insert.frag
+                        DEFINES TRANSPARENCY_ATMOSPHERE)
+skyglass_shader_variant(NAME transparent_list_insert_atmosphere_fast.frag
+                        SOURCE transparency/transparent_list_insert.frag
+                        DEFINES TRANSPARENCY_ATMOSPHERE ATMOSPHERE_FAST_SKY)
+# The linked-list resolve sorts K = LIST_DEPTH entries per walk (TransparencySettings::list_depth).
+skyglass_shader_variant(NAME transparent_list_resolve_k8.comp SOURCE transparency/transparent_list_resolve.comp
+                        DEFINES LIST_DEPTH=8)
+skyglass_shader_variant(NAME transparent_list_resolve_k16.comp SOURCE transparency/transparent_list_resolve.comp
+                        DEFINES LIST_DEPTH=16)
+skyglass_shader_variant(NAME transparent_list_resolve_k32.comp SOURCE transparency/transparent_list_resolve.comp
+                        DEFINES LIST_DEPTH=32)
+# The reference technique inserts into the same lists with 32-byte fp32 nodes.
+skyglass_shader_variant(NAME transparent_reference_insert_plain.frag SOURCE transparency/transparent_list_insert.frag
+                        DEFINES LIST_NODES_FP32)
+skyglass_shader_variant(NAME transparent_reference_insert_atmosphere.frag
+                        SOURCE transparency/transparent_list_insert.frag
+                        DEFINES TRANSPARENCY_ATMOSPHERE LIST_NODES_FP32)
+skyglass_shader_variant(NAME transparent_reference_insert_atmosphere_fast.frag
+                        SOURCE transparency/transparent_list_insert.frag
+                        DEFINES TRANSPARENCY_ATMOSPHERE ATMOSPHERE_FAST_SKY LIST_NODES_FP32)
+skyglass_shader(transparency/transparent_reference_resolve.comp)
+
+# Inferred lighting (issue 6): stippled G-buffer, lighting, DSF material pass. On the
+# fast sky path the G-buffer and material passes bind the froxels but do not fog:
+# the lighting pass applies aerial perspective with the full tables.
+skyglass_shader(transparency/inferred_depth.frag)
+skyglass_shader_variant(NAME inferred_gbuffer_plain.frag SOURCE transparency/inferred_gbuffer.frag)
+skyglass_shader_variant(NAME inferred_gbuffer_atmosphere.frag SOURCE transparency/inferred_gbuffer.frag
+                        DEFINES TRANSPARENCY_ATMOSPHERE)
+skyglass_shader_variant(NAME inferred_lighting_plain.frag SOURCE transparency/inferred_lighting.frag)
+skyglass_shader_variant(NAME inferred_lighting_atmosphere.frag SOURCE transparency/inferred_lighting.frag
+                        DEFINES TRANSPARENCY_ATMOSPHERE)
+skyglass_shader_variant(NAME inferred_material_plain.frag SOURCE transparency/inferred_material.frag)
+skyglass_shader_variant(NAME inferred_material_atmosphere.frag SOURCE transparency/inferred_material.frag
+                        DEFINES TRANSPARENCY_ATMOSPHERE)
+skyglass_shader_variant(NAME inferred_gbuffer_atmosphere_fast.frag SOURCE transparency/inferred_gbuffer.frag
+                        DEFINES TRANSPARENCY_ATMOSPHERE ATMOSPHERE_FAST_SKY)
+skyglass_shader_variant(NAME inferred_material_atmosphere_fast.frag SOURCE transparency/inferred_material.frag
+                        DEFINES TRANSPARENCY_ATMOSPHERE ATMOSPHERE_FAST_SKY)
+
+# Driver probe of the texture level of detail in helper lanes (tests/core/helper_lane_lod_test.cpp).
+skyglass_shader(
   ${PROJECT_SOURCE_DIR}/tests/core/shaders/mip_level_probe.vert
   ${PROJECT_SOURCE_DIR}/tests/core/shaders/mip_level_probe.frag
 )
+
+skyglass_compile_shaders(skyglass_shaders)

@@ -4,6 +4,7 @@
 #include "engine/core/image.hpp"
 #include "passes/atmosphere/fast_sky_table_inputs.hpp"
 #include "rendergraph/executor/pass_context.hpp"
+#include "shaders/shader_ids.hpp"
 
 #include <stdexcept>
 #include <string>
@@ -15,7 +16,8 @@ AerialPerspectiveNode::AerialPerspectiveNode(core::Context& ctx)
                                     {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE,
                                      VK_DESCRIPTOR_TYPE_STORAGE_IMAGE})),
       pipeline_(ctx, layout_,
-                core::ComputePipelineDesc{"fast_sky.aerial_perspective", "atmosphere_aerial_perspective.comp"}) {}
+                core::ComputePipelineDesc{"fast_sky.aerial_perspective",
+                                          shaders::name(shaders::ShaderId::atmosphere_aerial_perspective_comp)}) {}
 
 AerialPerspectiveNode::Volume AerialPerspectiveNode::add(rg::RenderGraph& graph, const LutHandles& luts,
                                                          rg::BufferHandle camera, rg::BufferHandle lighting,

@@ -3,6 +3,7 @@
 #include "engine/core/buffer.hpp"
 #include "engine/core/image.hpp"
 #include "rendergraph/executor/pass_context.hpp"
+#include "shaders/shader_ids.hpp"
 
 namespace skyglass::passes::atmosphere {
 
@@ -10,7 +11,8 @@ DirectIrradianceNode::DirectIrradianceNode(core::Context& ctx)
     : layout_(make_layout(ctx, "atmosphere.direct_irradiance",
                           {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE})),
       pipeline_(ctx, layout_,
-                core::ComputePipelineDesc{"atmosphere.direct_irradiance", "atmosphere_direct_irradiance.comp"}) {}
+                core::ComputePipelineDesc{"atmosphere.direct_irradiance",
+                                          shaders::name(shaders::ShaderId::atmosphere_direct_irradiance_comp)}) {}
 
 rg::ImageHandle DirectIrradianceNode::add(rg::RenderGraph& graph, const NodeInputs& in, rg::ImageHandle transmittance,
                                           uint64_t cache_key) const {

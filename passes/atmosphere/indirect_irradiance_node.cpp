@@ -3,6 +3,7 @@
 #include "engine/core/buffer.hpp"
 #include "engine/core/image.hpp"
 #include "rendergraph/executor/pass_context.hpp"
+#include "shaders/shader_ids.hpp"
 
 namespace skyglass::passes::atmosphere {
 
@@ -12,7 +13,8 @@ IndirectIrradianceNode::IndirectIrradianceNode(core::Context& ctx)
                            VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE,
                            VK_DESCRIPTOR_TYPE_STORAGE_IMAGE})),
       pipeline_(ctx, layout_,
-                core::ComputePipelineDesc{"atmosphere.indirect_irradiance", "atmosphere_indirect_irradiance.comp"}) {}
+                core::ComputePipelineDesc{"atmosphere.indirect_irradiance",
+                                          shaders::name(shaders::ShaderId::atmosphere_indirect_irradiance_comp)}) {}
 
 IndirectIrradiance IndirectIrradianceNode::add(rg::RenderGraph& graph, const NodeInputs& in,
                                                const IndirectInputs& inputs, uint64_t cache_key) const {

@@ -24,20 +24,20 @@ constexpr VkImageUsageFlags k_table_usage = VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAG
 constexpr VkImageLayout k_restored_layout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
 
 // Shaders whose SPIR-V makes the tables' bytes (the precomputation and the projection).
-constexpr const char* k_precompute_shaders[] = {
-    "atmosphere_transmittance.comp",
-    "atmosphere_direct_irradiance.comp",
-    "atmosphere_single_scattering_fp16.comp",
-    "atmosphere_single_scattering_fp32.comp",
-    "atmosphere_scattering_density.comp",
-    "atmosphere_indirect_irradiance.comp",
-    "atmosphere_multiple_scattering_fp16.comp",
-    "atmosphere_multiple_scattering_fp32.comp",
-    "atmosphere_spectral_projection_accumulate_fp16.comp",
-    "atmosphere_spectral_projection_accumulate_fp32.comp",
-    "atmosphere_spectral_projection_finish_fp16.comp",
-    "atmosphere_spectral_projection_finish_fp32.comp",
-    "atmosphere_spectral_projection_irradiance.comp",
+constexpr shaders::ShaderId k_precompute_shaders[] = {
+    shaders::ShaderId::atmosphere_transmittance_comp,
+    shaders::ShaderId::atmosphere_direct_irradiance_comp,
+    shaders::ShaderId::atmosphere_single_scattering_fp16_comp,
+    shaders::ShaderId::atmosphere_single_scattering_fp32_comp,
+    shaders::ShaderId::atmosphere_scattering_density_comp,
+    shaders::ShaderId::atmosphere_indirect_irradiance_comp,
+    shaders::ShaderId::atmosphere_multiple_scattering_fp16_comp,
+    shaders::ShaderId::atmosphere_multiple_scattering_fp32_comp,
+    shaders::ShaderId::atmosphere_spectral_projection_accumulate_fp16_comp,
+    shaders::ShaderId::atmosphere_spectral_projection_accumulate_fp32_comp,
+    shaders::ShaderId::atmosphere_spectral_projection_finish_fp16_comp,
+    shaders::ShaderId::atmosphere_spectral_projection_finish_fp32_comp,
+    shaders::ShaderId::atmosphere_spectral_projection_irradiance_comp,
 };
 
 atmo::Hasher& add_string(atmo::Hasher& h, const std::string& s) {
@@ -218,7 +218,7 @@ LutCache::LutCache(core::Context& ctx, const LutCacheOptions& options)
   add_string(h, info.driver_info);
   h.add(uint64_t(p.vendorID)).add(uint64_t(p.deviceID)).add(uint64_t(p.driverVersion));
   for (uint8_t b : p.pipelineCacheUUID) h.add(uint64_t(b));
-  for (const char* shader : k_precompute_shaders) {
+  for (shaders::ShaderId shader : k_precompute_shaders) {
     const std::span<const uint32_t> words = shaders::spirv(shader);
     h.add(uint64_t(words.size()));
     for (uint32_t w : words) h.add(uint64_t(w));

@@ -3,6 +3,7 @@
 #include "engine/core/buffer.hpp"
 #include "engine/core/image.hpp"
 #include "rendergraph/executor/pass_context.hpp"
+#include "shaders/shader_ids.hpp"
 
 #include <algorithm>
 #include <cstring>
@@ -14,7 +15,8 @@ OrderContributionNode::OrderContributionNode(core::Context& ctx)
                           {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
                            VK_DESCRIPTOR_TYPE_STORAGE_BUFFER})),
       pipeline_(ctx, layout_,
-                core::ComputePipelineDesc{"atmosphere.order_contribution", "atmosphere_order_contribution.comp"}) {}
+                core::ComputePipelineDesc{"atmosphere.order_contribution",
+                                          shaders::name(shaders::ShaderId::atmosphere_order_contribution_comp)}) {}
 
 void OrderContributionNode::add(rg::RenderGraph& graph, const NodeInputs& in, uint32_t order, rg::ImageHandle delta,
                                 rg::ImageHandle scattering, rg::BufferHandle result) const {

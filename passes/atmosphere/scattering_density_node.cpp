@@ -3,6 +3,7 @@
 #include "engine/core/buffer.hpp"
 #include "engine/core/image.hpp"
 #include "rendergraph/executor/pass_context.hpp"
+#include "shaders/shader_ids.hpp"
 
 namespace skyglass::passes::atmosphere {
 
@@ -12,7 +13,8 @@ ScatteringDensityNode::ScatteringDensityNode(core::Context& ctx)
                            VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
                            VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE})),
       pipeline_(ctx, layout_,
-                core::ComputePipelineDesc{"atmosphere.scattering_density", "atmosphere_scattering_density.comp"}) {}
+                core::ComputePipelineDesc{"atmosphere.scattering_density",
+                                          shaders::name(shaders::ShaderId::atmosphere_scattering_density_comp)}) {}
 
 rg::ImageHandle ScatteringDensityNode::add(rg::RenderGraph& graph, const NodeInputs& in, const DensityInputs& inputs,
                                            uint64_t cache_key) const {

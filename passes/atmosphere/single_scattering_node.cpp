@@ -3,6 +3,7 @@
 #include "engine/core/buffer.hpp"
 #include "engine/core/image.hpp"
 #include "rendergraph/executor/pass_context.hpp"
+#include "shaders/shader_ids.hpp"
 
 namespace skyglass::passes::atmosphere {
 
@@ -10,8 +11,12 @@ SingleScatteringNode::SingleScatteringNode(core::Context& ctx)
     : layout_(make_layout(ctx, "atmosphere.single_scattering",
                           {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE,
                            VK_DESCRIPTOR_TYPE_STORAGE_IMAGE})),
-      fp16_(ctx, layout_, core::ComputePipelineDesc{"atmosphere.single_scattering.fp16", "atmosphere_single_scattering_fp16.comp"}),
-      fp32_(ctx, layout_, core::ComputePipelineDesc{"atmosphere.single_scattering.fp32", "atmosphere_single_scattering_fp32.comp"}) {}
+      fp16_(ctx, layout_,
+            core::ComputePipelineDesc{"atmosphere.single_scattering.fp16",
+                                      shaders::name(shaders::ShaderId::atmosphere_single_scattering_fp16_comp)}),
+      fp32_(ctx, layout_,
+            core::ComputePipelineDesc{"atmosphere.single_scattering.fp32",
+                                      shaders::name(shaders::ShaderId::atmosphere_single_scattering_fp32_comp)}) {}
 
 SingleScattering SingleScatteringNode::add(rg::RenderGraph& graph, const NodeInputs& in,
                                            rg::ImageHandle transmittance, uint64_t cache_key) const {

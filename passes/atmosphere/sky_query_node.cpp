@@ -3,6 +3,7 @@
 #include "engine/core/buffer.hpp"
 #include "engine/core/image.hpp"
 #include "rendergraph/executor/pass_context.hpp"
+#include "shaders/shader_ids.hpp"
 
 namespace skyglass::passes::atmosphere {
 
@@ -12,7 +13,9 @@ SkyQueryNode::SkyQueryNode(core::Context& ctx)
                            VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
                            VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
                           sizeof(gpu::AtmosphereQueryConstants))),
-      pipeline_(ctx, layout_, core::ComputePipelineDesc{"atmosphere.query", "atmosphere_query.comp"}) {}
+      pipeline_(
+          ctx, layout_,
+          core::ComputePipelineDesc{"atmosphere.query", shaders::name(shaders::ShaderId::atmosphere_query_comp)}) {}
 
 void SkyQueryNode::add(rg::RenderGraph& graph, const LutHandles& luts, VkSampler linear, rg::BufferHandle queries,
                        rg::BufferHandle results, uint32_t count, QueryMode mode) const {

@@ -4,6 +4,7 @@
 #include "engine/core/image.hpp"
 #include "passes/atmosphere/fast_sky_table_inputs.hpp"
 #include "rendergraph/executor/pass_context.hpp"
+#include "shaders/shader_ids.hpp"
 
 #include <stdexcept>
 
@@ -11,7 +12,9 @@ namespace skyglass::passes::atmosphere {
 
 SkyViewNode::SkyViewNode(core::Context& ctx)
     : layout_(fast_sky_table_layout(ctx, "fast_sky.sky_view", true, {VK_DESCRIPTOR_TYPE_STORAGE_IMAGE})),
-      pipeline_(ctx, layout_, core::ComputePipelineDesc{"fast_sky.sky_view", "atmosphere_sky_view.comp"}) {}
+      pipeline_(
+          ctx, layout_,
+          core::ComputePipelineDesc{"fast_sky.sky_view", shaders::name(shaders::ShaderId::atmosphere_sky_view_comp)}) {}
 
 rg::ImageHandle SkyViewNode::add(rg::RenderGraph& graph, const LutHandles& luts, rg::BufferHandle lighting,
                                  VkSampler linear, uint32_t width, uint32_t height, uint64_t cache_key,

@@ -6,6 +6,7 @@
 #include "engine/core/image.hpp"
 #include "passes/atmosphere/atmosphere_node.hpp"
 #include "rendergraph/executor/pass_context.hpp"
+#include "shaders/shader_ids.hpp"
 
 #include <cstring>
 
@@ -27,15 +28,19 @@ SkyVisibilityNode::SkyVisibilityNode(core::Context& ctx)
               {{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_COMPUTE_BIT},
                {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT}},
               0, VK_SHADER_STAGE_COMPUTE_BIT),
-      pipeline_(ctx, layout_, core::ComputePipelineDesc{k_pass_name, "atmosphere_sky_visibility.comp"}),
+      pipeline_(
+          ctx, layout_,
+          core::ComputePipelineDesc{k_pass_name, shaders::name(shaders::ShaderId::atmosphere_sky_visibility_comp)}),
       nearest_(ctx, VK_FILTER_NEAREST, VK_FILTER_NEAREST, VK_SAMPLER_MIPMAP_MODE_NEAREST,
                VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE, VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE,
                VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE, 0.0f),
       // Host-visible: cleared and read by the host, with no copy pass around it.
-      predicate_(ctx, sizeof(uint32_t),
-                 VK_BUFFER_USAGE_STORAGE_BUFFER_BIT |
-                     (ctx.features().conditional_rendering ? VkBufferUsageFlags(VK_BUFFER_USAGE_CONDITIONAL_RENDERING_BIT_EXT) : 0u),
-                 core::MemoryUsage::Readback, k_predicate_name) {}
+      predicate_(
+          ctx, sizeof(uint32_t),
+          VK_BUFFER_USAGE_STORAGE_BUFFER_BIT |
+              (ctx.features().conditional_rendering ? VkBufferUsageFlags(VK_BUFFER_USAGE_CONDITIONAL_RENDERING_BIT_EXT)
+                                                    : 0u),
+          core::MemoryUsage::Readback, k_predicate_name) {}
 
 void SkyVisibilityNode::begin_frame() {
   const uint32_t zero = 0;

@@ -3,6 +3,7 @@
 #include "engine/core/buffer.hpp"
 #include "engine/core/image.hpp"
 #include "rendergraph/executor/pass_context.hpp"
+#include "shaders/shader_ids.hpp"
 
 #include <glm/glm.hpp>
 
@@ -13,7 +14,7 @@
 namespace skyglass::passes::atmosphere {
 namespace {
 
-// Push constants of spectral_projection.glsl and its irradiance twin.
+// Push constants of atmosphere_spectral_projection.comp and its irradiance twin.
 struct ProjectionConstants {
   glm::uvec4 size;  // 4D table size (r, mu, mu_s, nu), or (width, height, 0, 0)
   glm::vec4 weights[3];
@@ -30,9 +31,10 @@ ProjectionConstants constants(const glm::uvec4& size, const std::array<atmo::Rgb
   return c;
 }
 
-core::ComputePipelineDesc desc(const char* step, const char* format) {
-  return {std::string("atmosphere.spectral_projection.") + step + "." + format,
-          std::string("atmosphere_spectral_projection_") + step + "_" + format + ".comp"};
+using shaders::ShaderId;
+
+core::ComputePipelineDesc desc(const char* step, const char* format, ShaderId shader) {
+  return {std::string("atmosphere.spectral_projection.") + step + "." + format, shaders::name(shader)};
 }
 
 std::vector<VkDescriptorType> storage_images(size_t n) {
@@ -48,13 +50,17 @@ SpectralProjectionNode::SpectralProjectionNode(core::Context& ctx)
                                  sizeof(ProjectionConstants))),
       irradiance_layout_(make_layout(ctx, "atmosphere.spectral_projection.irradiance", storage_images(2),
                                      sizeof(ProjectionConstants))),
-      accumulate_fp16_(ctx, accumulate_layout_, desc("accumulate", "fp16")),
-      accumulate_fp32_(ctx, accumulate_layout_, desc("accumulate", "fp32")),
-      finish_fp16_(ctx, finish_layout_, desc("finish", "fp16")),
-      finish_fp32_(ctx, finish_layout_, desc("finish", "fp32")),
+      accumulate_fp16_(ctx, accumulate_layout_,
+                       desc("accumulate", "fp16", ShaderId::atmosphere_spectral_projection_accumulate_fp16_comp)),
+      accumulate_fp32_(ctx, accumulate_layout_,
+                       desc("accumulate", "fp32", ShaderId::atmosphere_spectral_projection_accumulate_fp32_comp)),
+      finish_fp16_(ctx, finish_layout_,
+                   desc("finish", "fp16", ShaderId::atmosphere_spectral_projection_finish_fp16_comp)),
+      finish_fp32_(ctx, finish_layout_,
+                   desc("finish", "fp32", ShaderId::atmosphere_spectral_projection_finish_fp32_comp)),
       irradiance_(ctx, irradiance_layout_,
                   core::ComputePipelineDesc{"atmosphere.spectral_projection.irradiance",
-                                            "atmosphere_spectral_projection_irradiance.comp"}) {}
+                                            shaders::name(ShaderId::atmosphere_spectral_projection_irradiance_comp)}) {}
 
 ProjectedTables SpectralProjectionNode::add(rg::RenderGraph& graph, const NodeInputs& in, uint32_t band, bool last,
                                             const BandTables& tables, const ProjectedTables& sum,

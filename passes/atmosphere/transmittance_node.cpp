@@ -3,12 +3,15 @@
 #include "engine/core/buffer.hpp"
 #include "engine/core/image.hpp"
 #include "rendergraph/executor/pass_context.hpp"
+#include "shaders/shader_ids.hpp"
 
 namespace skyglass::passes::atmosphere {
 
 TransmittanceNode::TransmittanceNode(core::Context& ctx)
     : layout_(make_layout(ctx, "atmosphere.transmittance", {VK_DESCRIPTOR_TYPE_STORAGE_IMAGE})),
-      pipeline_(ctx, layout_, core::ComputePipelineDesc{"atmosphere.transmittance", "atmosphere_transmittance.comp"}) {}
+      pipeline_(ctx, layout_,
+                core::ComputePipelineDesc{"atmosphere.transmittance",
+                                          shaders::name(shaders::ShaderId::atmosphere_transmittance_comp)}) {}
 
 rg::ImageHandle TransmittanceNode::add(rg::RenderGraph& graph, const NodeInputs& in, uint64_t cache_key) const {
   struct Data {

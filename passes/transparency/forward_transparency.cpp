@@ -4,6 +4,7 @@
 #include "passes/deferred_lighting_pass.hpp"
 #include "passes/render_target.hpp"
 #include "rendergraph/executor/pass_context.hpp"
+#include "shaders/shader_ids.hpp"
 
 #include <algorithm>
 #include <array>
@@ -20,7 +21,9 @@ std::vector<uint32_t> back_to_front_order(const DrawList& draws, const glm::vec3
 
 ForwardTransparency::ForwardTransparency(core::Context& ctx)
     : geometry_(ctx, TransparentGeometryDesc{"transparency.forward",
-                                             "transparent_forward",
+                                             {shaders::ShaderId::transparent_forward_plain_frag,
+                                              shaders::ShaderId::transparent_forward_atmosphere_frag,
+                                              shaders::ShaderId::transparent_forward_atmosphere_fast_frag},
                                              {DeferredLightingPass::k_radiance_format},
                                              {core::blend_premultiplied_over()},
                                              {}}) {

@@ -10,6 +10,7 @@
 #include "passes/transparency/forward_transparency.hpp"
 #include "rendergraph/executor/pass_context.hpp"
 #include "rendergraph/executor/resource_pool.hpp"
+#include "shaders/shader_ids.hpp"
 #include "shaders/shared/transparency_types.hpp"
 
 #include <array>
@@ -20,12 +21,14 @@
 namespace skyglass::passes {
 namespace {
 
+using shaders::ShaderId;
+
 constexpr VkShaderStageFlags k_fragment = VK_SHADER_STAGE_FRAGMENT_BIT;
 constexpr rg::ResourceState k_ready{VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE, VK_IMAGE_LAYOUT_UNDEFINED};
 constexpr rg::ResourceState k_host_read{VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT,
                                         VK_IMAGE_LAYOUT_UNDEFINED};
 
-// The G-buffer targets, in the order of inferred_gbuffer.glsl's outputs.
+// The G-buffer targets, in the order of inferred_gbuffer.frag's outputs.
 constexpr std::array<VkFormat, 5> k_gbuffer_formats{InferredTransparency::k_albedo_format,
                                                      GbufferPass::k_normal_format, GbufferPass::k_material_format,
                                                      GbufferPass::k_emissive_format,
@@ -64,11 +67,11 @@ std::vector<core::DescriptorBinding> lighting_bindings(bool atmosphere) {
 }
 
 core::Pipeline fullscreen_pipeline(core::Context& ctx, const core::PipelineLayout& layout, const std::string& name,
-                                   const std::string& shader, std::vector<VkFormat> colors, bool writes_depth) {
+                                   ShaderId shader, std::vector<VkFormat> colors, bool writes_depth) {
   core::GraphicsPipelineDesc desc;
   desc.name = name;
-  desc.vertex_shader = "fullscreen.vert";
-  desc.fragment_shader = shader;
+  desc.vertex_shader = shaders::name(ShaderId::fullscreen_vert);
+  desc.fragment_shader = shaders::name(shader);
   desc.color_formats = std::move(colors);
   if (writes_depth) {
     desc.depth_test = true;  // depth writes need the test enabled; ALWAYS passes
@@ -91,13 +94,17 @@ uint32_t checked_scale(uint32_t scale) {
 InferredTransparency::InferredTransparency(core::Context& ctx, const TransparencySettings& settings)
     : scale_(checked_scale(settings.inferred_lighting_scale)),
       gbuffer_(ctx, TransparentGeometryDesc{"transparency.inferred.gbuffer",
-                                            "inferred_gbuffer",
+                                            {ShaderId::inferred_gbuffer_plain_frag,
+                                             ShaderId::inferred_gbuffer_atmosphere_frag,
+                                             ShaderId::inferred_gbuffer_atmosphere_fast_frag},
                                             {k_gbuffer_formats.begin(), k_gbuffer_formats.end()},
                                             {},
                                             {},
                                             true}),
       material_(ctx, TransparentGeometryDesc{"transparency.inferred.material",
-                                             "inferred_material",
+                                             {ShaderId::inferred_material_plain_frag,
+                                              ShaderId::inferred_material_atmosphere_frag,
+                                              ShaderId::inferred_material_atmosphere_fast_frag},
                                              {DeferredLightingPass::k_radiance_format},
                                              {core::blend_premultiplied_over()},
                                              material_bindings()}),
@@ -105,12 +112,14 @@ InferredTransparency::InferredTransparency(core::Context& ctx, const Transparenc
                     sizeof(glm::uvec4), k_fragment),
       plain_layout_(ctx, "transparency.inferred.lighting.plain", lighting_bindings(false)),
       atmosphere_layout_(ctx, "transparency.inferred.lighting.atmosphere", lighting_bindings(true)),
-      depth_(fullscreen_pipeline(ctx, depth_layout_, "transparency.inferred.depth", "inferred_depth.frag", {}, true)),
+      depth_(fullscreen_pipeline(ctx, depth_layout_, "transparency.inferred.depth", ShaderId::inferred_depth_frag, {},
+                                 true)),
       plain_(fullscreen_pipeline(ctx, plain_layout_, "transparency.inferred.lighting.plain",
-                                 "inferred_lighting_plain.frag", {k_lighting_format, k_lighting_format}, false)),
+                                 ShaderId::inferred_lighting_plain_frag, {k_lighting_format, k_lighting_format},
+                                 false)),
       atmosphere_(fullscreen_pipeline(ctx, atmosphere_layout_, "transparency.inferred.lighting.atmosphere",
-                                      "inferred_lighting_atmosphere.frag", {k_lighting_format, k_lighting_format},
-                                      false)),
+                                      ShaderId::inferred_lighting_atmosphere_frag,
+                                      {k_lighting_format, k_lighting_format}, false)),
       nearest_(nearest_clamp_sampler(ctx)),
       counters_(ctx, INFERRED_COUNTER_COUNT * INFERRED_COUNTER_LANES * sizeof(uint32_t),
                 VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT, core::MemoryUsage::Readback,

@@ -5,7 +5,7 @@
 //   inferred.gbuffer   BLEND draws into a lighting-resolution G-buffer, each draw
 //                      in one of 3 stipple slots (one texel of every 2x2 quad)
 //   inferred.lighting  per G-buffer texel, the fogged radiance as intercept + albedo x
-//                      slope (the shared lighting functions, inferred_lighting.glsl)
+//                      slope (the shared lighting functions, inferred_lighting.frag)
 //   inferred.material  BLEND draws again at output resolution, back to front, each
 //                      fragment's intercept and slope reconstructed from its slot's
 //                      texels by discontinuity-sensitive filtering and applied to its

@@ -7,6 +7,7 @@
 #include "engine/core/transfer.hpp"
 #include "rendergraph/executor/pass_context.hpp"
 #include "rendergraph/executor/resource_pool.hpp"
+#include "shaders/shader_ids.hpp"
 #include "shaders/shared/transparency_types.hpp"
 
 #include <algorithm>
@@ -34,6 +35,30 @@ std::string buffer_name(bool reference, const char* what) {
   return std::string(reference ? "reference." : "list.") + what;
 }
 
+using shaders::ShaderId;
+
+TransparentShaders insert_shaders(bool reference) {
+  if (reference)
+    return {ShaderId::transparent_reference_insert_plain_frag, ShaderId::transparent_reference_insert_atmosphere_frag,
+            ShaderId::transparent_reference_insert_atmosphere_fast_frag};
+  return {ShaderId::transparent_list_insert_plain_frag, ShaderId::transparent_list_insert_atmosphere_frag,
+          ShaderId::transparent_list_insert_atmosphere_fast_frag};
+}
+
+// The resolve variant that sorts K = list_depth entries per walk.
+ShaderId resolve_shader(bool reference, uint32_t list_depth) {
+  if (reference) return ShaderId::transparent_reference_resolve_comp;
+  switch (list_depth) {
+    case 8:
+      return ShaderId::transparent_list_resolve_k8_comp;
+    case 16:
+      return ShaderId::transparent_list_resolve_k16_comp;
+    case 32:
+      return ShaderId::transparent_list_resolve_k32_comp;
+  }
+  throw std::invalid_argument("linked-list depth K must be 8, 16 or 32, got " + std::to_string(list_depth));
+}
+
 std::vector<core::DescriptorBinding> insert_bindings() {
   constexpr VkShaderStageFlags fs = VK_SHADER_STAGE_FRAGMENT_BIT;
   constexpr uint32_t first = TransparentGeometry::k_first_extra_binding;
@@ -50,7 +75,7 @@ ListTransparency::ListTransparency(core::Context& ctx, bool reference, const Tra
       reference_(reference),
       settings_(settings),
       geometry_(ctx, TransparentGeometryDesc{reference ? "transparency.reference" : "transparency.linked_list",
-                                             reference ? "transparent_reference_insert" : "transparent_list_insert",
+                                             insert_shaders(reference),
                                              {},
                                              {},
                                              insert_bindings()}),
@@ -78,8 +103,7 @@ ListTransparency::ListTransparency(core::Context& ctx, bool reference, const Tra
   // compute invocations walk the same lists correctly.
   core::ComputePipelineDesc desc;
   desc.name = reference ? "transparency.reference.resolve" : "transparency.linked_list.resolve";
-  desc.shader = reference ? "transparent_reference_resolve.comp"
-                          : "transparent_list_resolve_k" + std::to_string(settings.list_depth) + ".comp";
+  desc.shader = shaders::name(resolve_shader(reference, settings.list_depth));
   resolve_ = core::Pipeline(ctx, resolve_layout_, desc);
   stats_.technique = reference ? "reference" : "linked-list";
 }

@@ -34,11 +34,11 @@ std::vector<core::DescriptorBinding> bindings(bool atmosphere, const std::vector
 }
 
 core::Pipeline make_pipeline(core::Context& ctx, const core::PipelineLayout& layout, const TransparentGeometryDesc& d,
-                             const char* variant) {
+                             const char* variant, shaders::ShaderId fragment_shader) {
   core::GraphicsPipelineDesc desc;
   desc.name = d.name + "." + variant;
   set_scene_vertex_input(desc);
-  desc.fragment_shader = d.shader_base + "_" + variant + ".frag";
+  desc.fragment_shader = shaders::name(fragment_shader);
   desc.depth_test = true;
   desc.depth_write = d.depth_write;
   // Strictly in front of the opaque surface, as the G-buffer's own LESS test.
@@ -57,9 +57,10 @@ TransparentGeometry::TransparentGeometry(core::Context& ctx, const TransparentGe
                     VK_SHADER_STAGE_VERTEX_BIT | k_fragment),
       atmosphere_layout_(ctx, desc.name + ".atmosphere", bindings(true, desc.extra_bindings),
                          sizeof(gpu::DrawConstants), VK_SHADER_STAGE_VERTEX_BIT | k_fragment),
-      plain_(make_pipeline(ctx, plain_layout_, desc, "plain")),
-      atmosphere_(make_pipeline(ctx, atmosphere_layout_, desc, "atmosphere")),
-      atmosphere_fast_(make_pipeline(ctx, atmosphere_layout_, desc, "atmosphere_fast")) {}
+      plain_(make_pipeline(ctx, plain_layout_, desc, "plain", desc.fragment_shaders.plain)),
+      atmosphere_(make_pipeline(ctx, atmosphere_layout_, desc, "atmosphere", desc.fragment_shaders.atmosphere)),
+      atmosphere_fast_(
+          make_pipeline(ctx, atmosphere_layout_, desc, "atmosphere_fast", desc.fragment_shaders.atmosphere_fast)) {}
 
 TransparencyInputs TransparentGeometry::declare(rg::PassBuilder& b, const TransparencyInputs& in) const {
   TransparencyInputs d = in;

@@ -5,6 +5,7 @@
 // in their fragment shader's output, attachments and blending.
 #include "engine/core/pipeline.hpp"
 #include "passes/transparency/transparency.hpp"
+#include "shaders/shader_ids.hpp"
 
 #include <functional>
 #include <span>
@@ -18,10 +19,15 @@ class PassContext;
 
 namespace skyglass::passes {
 
+/// A technique's fragment shader per lighting mode and sky path: the _plain,
+/// _atmosphere and _atmosphere_fast variants of one source (shaders/CMakeLists.txt).
+struct TransparentShaders {
+  shaders::ShaderId plain, atmosphere, atmosphere_fast;
+};
+
 struct TransparentGeometryDesc {
   std::string name;  ///< pipeline names: name + ".plain" / ".atmosphere" / ".atmosphere_fast"
-  /// fragment shaders shader_base + "_plain.frag" / "_atmosphere.frag" / "_atmosphere_fast.frag"
-  std::string shader_base;
+  TransparentShaders fragment_shaders;
   std::vector<VkFormat> color_formats;
   std::vector<VkPipelineColorBlendAttachmentState> blend;
   /// The technique's own bindings, from binding 13 on (fragment stage).

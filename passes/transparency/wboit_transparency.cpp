@@ -5,6 +5,7 @@
 #include "passes/render_target.hpp"
 #include "passes/transparency/composite_blend.hpp"
 #include "rendergraph/executor/pass_context.hpp"
+#include "shaders/shader_ids.hpp"
 
 #include <array>
 
@@ -33,7 +34,9 @@ VkPipelineColorBlendAttachmentState multiply_by_one_minus_source() {
 
 WboitTransparency::WboitTransparency(core::Context& ctx)
     : geometry_(ctx, TransparentGeometryDesc{"transparency.wboit",
-                                             "transparent_wboit_accumulate",
+                                             {shaders::ShaderId::transparent_wboit_accumulate_plain_frag,
+                                              shaders::ShaderId::transparent_wboit_accumulate_atmosphere_frag,
+                                              shaders::ShaderId::transparent_wboit_accumulate_atmosphere_fast_frag},
                                              {k_accumulation_format, k_revealage_format},
                                              {additive(), multiply_by_one_minus_source()},
                                              {}}),
@@ -43,8 +46,8 @@ WboitTransparency::WboitTransparency(core::Context& ctx)
       nearest_(nearest_clamp_sampler(ctx)) {
   core::GraphicsPipelineDesc desc;
   desc.name = "transparency.wboit.composite";
-  desc.vertex_shader = "fullscreen.vert";
-  desc.fragment_shader = "transparent_wboit_composite.frag";
+  desc.vertex_shader = shaders::name(shaders::ShaderId::fullscreen_vert);
+  desc.fragment_shader = shaders::name(shaders::ShaderId::transparent_wboit_composite_frag);
   desc.color_formats = {DeferredLightingPass::k_radiance_format};
   desc.blend = {blend_under_transmittance()};
   composite_ = core::Pipeline(ctx, composite_layout_, desc);

@@ -1,5 +1,5 @@
 #version 460
-// The irradiance counterpart of spectral_projection.glsl: adds one band's sky
+// The irradiance counterpart of atmosphere_spectral_projection.comp: adds one band's sky
 // irradiance table (RGBA32F, linear), projected onto the channels, to the output
 // (which holds the partial sums, negative ones included, until the last band
 // clamps it: flags.y).

@@ -1,4 +1,4 @@
-// Reading the linked lists the insert pass built (transparent_list_insert.glsl).
+// Reading the linked lists the insert pass built (transparent_list_insert.frag).
 // Bindings of the resolve passes (compute, set 0): 0 ListUniforms, 1 heads, 2 counters,
 // 3 the lit opaque radiance (rgba32f storage image), composited in place, 4 the
 // occupied pixels the insert pass listed: the dispatch covers those only (on a

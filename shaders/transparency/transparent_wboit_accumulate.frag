@@ -1,6 +1,8 @@
+#version 460
 // WBOIT accumulation (McGuire & Bavoil 2013): attachment 0 sums w * (alpha c, alpha)
 // (blend ONE, ONE), attachment 1 multiplies the revealage by (1 - alpha)
 // (blend ZERO, ONE_MINUS_SRC_COLOR on a buffer cleared to 1).
+#extension GL_GOOGLE_include_directive : require
 #include "transparency/transparent_surface.glsl"
 #include "transparency/wboit_weight.glsl"
 

@@ -1,6 +1,7 @@
-// Body of atmosphere_single_scattering_fp16/_fp32.comp: the includer defines TABLE_FORMAT
-// (rgba16f or rgba32f), since storage images need their format in the shader
-// (lavapipe lacks shaderStorageImage{Read,Write}WithoutFormat).
+#version 460
+// Compiled twice (shaders/CMakeLists.txt): TABLE_FORMAT is rgba16f or rgba32f,
+// since storage images need their format in the shader (lavapipe lacks
+// shaderStorageImage{Read,Write}WithoutFormat).
 // Single scattering S1(r, mu, mu_s, nu) for Rayleigh and Mie, without the phase
 // functions (the renderer applies them, so the tables stay smooth in nu).
 // Reads the transmittance table; writes the two single-scattering tables.
@@ -12,6 +13,7 @@
 // uniform segments read 5-50 % high there (issue 3; single_scattering_test.cpp).
 // LutSettings::single_segments segments (default 300, see lut_settings.hpp), half
 // uniform and half crowded towards the ray's lowest point.
+#extension GL_GOOGLE_include_directive : require
 layout(local_size_x = 8, local_size_y = 8, local_size_z = 1) in;
 #include "atmosphere/atmosphere_common.glsl"
 #include "atmosphere/ray_nodes.glsl"  // node spacing (0.25 uniform at 50 segments hurt twilight Rayleigh)

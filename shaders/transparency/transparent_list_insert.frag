@@ -1,3 +1,4 @@
+#version 460
 // Linked-list (A-buffer) insertion, Yang et al. 2010: every visible transparent
 // fragment takes a node from a global counter and pushes itself onto its
 // pixel's list with an atomic exchange of the head. Nothing is drawn; the
@@ -5,6 +6,7 @@
 // writes nothing (the pool is never overrun) but is still counted, so the host
 // sees the shortfall and re-renders into a larger pool.
 // LIST_NODES_FP32 selects the reference technique's 32-byte fp32 nodes.
+#extension GL_GOOGLE_include_directive : require
 #extension GL_EXT_buffer_reference : require
 #extension GL_EXT_buffer_reference_uvec2 : require
 #include "transparency/transparent_surface.glsl"

@@ -1,7 +1,8 @@
+#version 460
 // Inferred lighting, material pass (output resolution): the BLEND draws again,
 // sorted back to front by object and blended "over" the lit opaque image. Each
 // fragment evaluates its material at full resolution (coverage, base colour,
-// normal group), radiance = intercept + base colour * slope (inferred_lighting.glsl),
+// normal group), radiance = intercept + base colour * slope (inferred_lighting.frag),
 // and reconstructs that lighting from the texels of its own stipple slot by
 // discontinuity-sensitive filtering: the 2x2 nearest slot texels, bilinear
 // weights times an id match (object and normal group) times a depth
@@ -10,6 +11,7 @@
 // A fragment whose surface holds no texel of its slot in that window (another
 // surface of the same slot was nearer: a 4th layer, or two layers of one slot)
 // is dropped and counted as lost; nothing is read outside the buffers.
+#extension GL_GOOGLE_include_directive : require
 #include "transparency/transparent_surface.glsl"
 #include "transparency/inferred_dsf.glsl"
 

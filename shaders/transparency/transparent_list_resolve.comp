@@ -1,5 +1,5 @@
-// Linked-list resolve, shared by the K = 8 / 16 / 32 variants
-// (transparent_list_resolve_k*.frag define LIST_DEPTH before including this).
+#version 460
+// Linked-list resolve, compiled with LIST_DEPTH = K = 8, 16 and 32 (shaders/CMakeLists.txt).
 // Sorts each pixel's fragments in K registers and composites them front to
 // back, then composites the result over the lit opaque image (dst = C + T * dst).
 // Walks: one walk of the list keeps the K nearest fragments not yet composited
@@ -24,7 +24,7 @@
 #include "transparency/list_nodes.glsl"
 
 #ifndef LIST_DEPTH
-#error define LIST_DEPTH (8, 16 or 32) before including transparent_list_resolve.glsl
+#error compile with -DLIST_DEPTH=8, 16 or 32 (shaders/CMakeLists.txt)
 #endif
 
 // Above every real entry: distance bits 0xffffffff are a NaN, never a distance.

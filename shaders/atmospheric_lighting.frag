@@ -1,3 +1,4 @@
+#version 460
 // Deferred atmospheric lighting, the seed paper's equation 1 per pixel:
 //   L = (L_direct + L_reflected) * T(camera, point) + L_inscattered(camera, point)
 // L_direct: the sun through the atmosphere's transmittance (sun disc fraction
@@ -6,17 +7,18 @@
 // sun disc; rays that hit the planet beyond the scene see its ground (albedo of
 // the atmosphere parameters). Output is spectral radiance (W m^-2 sr^-1 nm^-1 at
 // 680/550/440 nm) and the distance to the camera in metres.
-// The body of atmospheric_lighting_full.frag and atmospheric_lighting_fast.frag:
-// with ATMOSPHERE_FAST_SKY defined (the fast sky path, docs/fast-sky-path.md)
-// background pixels read the per-frame sky-view LUT and surfaces the froxel
-// volume instead of evaluating the 4D tables per pixel.
+// Compiled as five variants (shaders/CMakeLists.txt). With ATMOSPHERE_FAST_SKY
+// defined (the fast sky path, docs/fast-sky-path.md) background pixels read the
+// per-frame sky-view LUT and surfaces the froxel volume instead of evaluating the
+// 4D tables per pixel.
 // The pass draws twice, with the G-buffer depth bound read-only as the depth
-// attachment: the depth test picks each draw's pixels, so in
-// atmospheric_lighting_*_surfaces.frag and atmospheric_lighting_fast_background.frag
+// attachment: the depth test picks each draw's pixels, so with
+// ATMOSPHERE_LIGHTING_SURFACES or ATMOSPHERE_LIGHTING_BACKGROUND defined
 // `background` is a compile-time constant and the other kind's code folds away (the
 // full path's background draw runs this whole body: see the pass). On lavapipe a
 // failed early depth test is the only thing that skips a group of pixels; a branch
 // runs both of its sides (docs/lighting-cost.md).
+#extension GL_GOOGLE_include_directive : require
 #include "shared/gpu_types.h"
 #include "shared/lighting_types.h"
 #include "common/brdf.glsl"

@@ -1,9 +1,11 @@
+#version 460
 // Inferred lighting, G-buffer pass (lighting resolution): each transparent
 // draw writes its material into the texels of its stipple slot only (one texel
 // of every 2x2 quad, DrawConstants.material.z = slot), with depth test and
 // write against the downsampled opaque depth, so per slot the nearest surface
 // keeps the texel. The DSF target holds what the material pass matches texels
 // by: the distance and (draw + 1, normal group).
+#extension GL_GOOGLE_include_directive : require
 #include "transparency/transparent_surface.glsl"
 #include "transparency/inferred_dsf.glsl"
 

@@ -1,11 +1,13 @@
-// Body of atmosphere_spectral_projection_{accumulate,finish}_{fp16,fp32}.comp (the
-// includer defines TABLE_FORMAT, and FINISH for the last band): adds one band's
+#version 460
+// Compiled four times (shaders/CMakeLists.txt): TABLE_FORMAT rgba16f or rgba32f,
+// with FINISH for the last band or without it (partial sums only). Adds one band's
 // scattering and single-Mie tables, projected onto the renderer's three channels,
 // to a running sum (LutSettings::wavelengths > 3; engine/atmosphere/spectrum.hpp).
 // The sum is linear RGBA32F, since the projection has negative weights and a
 // partial sum may go below zero (the blue bands' share of the red channel); the
 // last band writes the output tables instead, clamped at zero and encoded (sky-ray
 // rows as logarithms, lookups.glsl).
+#extension GL_GOOGLE_include_directive : require
 layout(local_size_x = 8, local_size_y = 8, local_size_z = 1) in;
 #include "shared/atmosphere_types.h"
 layout(std140, set = 0, binding = 0) uniform AtmosphereBlock { AtmosphereUniforms atmosphere; };

@@ -1,12 +1,14 @@
-// Body of atmosphere_multiple_scattering_fp16/_fp32.comp: the includer defines TABLE_FORMAT
-// (rgba16f or rgba32f), since storage images need their format in the shader
-// (lavapipe lacks shaderStorageImage{Read,Write}WithoutFormat).
+#version 460
+// Compiled twice (shaders/CMakeLists.txt): TABLE_FORMAT is rgba16f or rgba32f,
+// since storage images need their format in the shader (lavapipe lacks
+// shaderStorageImage{Read,Write}WithoutFormat).
 // Multiple scattering of order k: the density J_k integrated along each ray
 // (log-linear rule over LutSettings::multiple_segments segments, default 50, crowded
 // towards the ray's lowest point, attenuated by the transmittance from the ray's origin). Writes the order's delta (with phase, the input of order k+1)
 // and adds delta / rayleigh_phase(nu) to the scattering table; order 2 starts
 // the table from single Rayleigh, so that a skipped single-scattering node never
 // leaves a stale sum behind.
+#extension GL_GOOGLE_include_directive : require
 layout(local_size_x = 8, local_size_y = 8, local_size_z = 1) in;
 #include "atmosphere/atmosphere_common.glsl"
 #include "atmosphere/ray_nodes.glsl"

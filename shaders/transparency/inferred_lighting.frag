@@ -1,3 +1,4 @@
+#version 460
 // Inferred lighting, lighting pass (lighting resolution, full-screen): every
 // G-buffer texel a transparent surface wrote gets its fogged radiance as an
 // affine function of the albedo, L(a) = intercept + a * slope per channel, so
@@ -9,6 +10,7 @@
 // slope, exact where the BRDF is affine in the albedo (metallic 0 or 1) and
 // exact at a itself for any metallic. Unlit: intercept S, slope T (the colour
 // is the radiance). Empty texels get 0.
+#extension GL_GOOGLE_include_directive : require
 #include "shared/gpu_types.h"
 #include "shared/lighting_types.h"
 #include "common/brdf.glsl"

@@ -1,5 +1,0 @@
-#version 460
-// list_insert, atmosphere lighting variant (the body is transparency/transparent_list_insert.glsl).
-#extension GL_GOOGLE_include_directive : require
-#define TRANSPARENCY_ATMOSPHERE
-#include "transparency/transparent_list_insert.glsl"

@@ -1,6 +1,0 @@
-#version 460
-// reference_insert, atmosphere lighting variant (the body is transparency/transparent_list_insert.glsl).
-#extension GL_GOOGLE_include_directive : require
-#define TRANSPARENCY_ATMOSPHERE
-#define LIST_NODES_FP32
-#include "transparency/transparent_list_insert.glsl"

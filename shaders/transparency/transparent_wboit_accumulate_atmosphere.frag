@@ -1,5 +1,0 @@
-#version 460
-// wboit_accumulate, atmosphere lighting variant (the body is transparency/transparent_wboit_accumulate.glsl).
-#extension GL_GOOGLE_include_directive : require
-#define TRANSPARENCY_ATMOSPHERE
-#include "transparency/transparent_wboit_accumulate.glsl"
