@@ -7,6 +7,7 @@
 #include "passes/render_target.hpp"
 #include "rendergraph/executor/pass_context.hpp"
 #include "shaders/shader_ids.hpp"
+#include "shaders/shared/bindings.hpp"
 
 #include <array>
 #include <stdexcept>
@@ -17,13 +18,29 @@ namespace {
 
 using shaders::ShaderId;
 
-// 0 camera, 1..2 the atmosphere frame blocks, 3..7 G-buffer, 8..11 LUTs; the fast
-// path adds 12 sky view, 13..14 froxels.
+// ATMOSPHERIC_LIGHTING_BINDING_* (shaders/shared/bindings.h): camera, the atmosphere
+// frame blocks, G-buffer, LUTs; the fast path adds the sky view and the froxels.
 std::vector<core::DescriptorBinding> bindings(bool fast) {
-  std::vector<core::DescriptorBinding> b{{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_FRAGMENT_BIT}};
-  for (uint32_t i = 1; i < 3; ++i) b.push_back({i, k_atmosphere_frame_block_descriptor, VK_SHADER_STAGE_FRAGMENT_BIT});
-  for (uint32_t i = 3; i < (fast ? 15u : 12u); ++i)
-    b.push_back({i, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT});
+  constexpr VkShaderStageFlags fs = VK_SHADER_STAGE_FRAGMENT_BIT;
+  constexpr VkDescriptorType sampled = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+  std::vector<core::DescriptorBinding> b{
+      {ATMOSPHERIC_LIGHTING_BINDING_CAMERA, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, fs},
+      {ATMOSPHERIC_LIGHTING_BINDING_LIGHTING, k_atmosphere_frame_block_descriptor, fs},
+      {ATMOSPHERIC_LIGHTING_BINDING_ATMOSPHERE, k_atmosphere_frame_block_descriptor, fs},
+      {ATMOSPHERIC_LIGHTING_BINDING_ALBEDO, sampled, fs},
+      {ATMOSPHERIC_LIGHTING_BINDING_NORMAL, sampled, fs},
+      {ATMOSPHERIC_LIGHTING_BINDING_MATERIAL, sampled, fs},
+      {ATMOSPHERIC_LIGHTING_BINDING_DEPTH, sampled, fs},
+      {ATMOSPHERIC_LIGHTING_BINDING_EMISSIVE, sampled, fs},
+      {ATMOSPHERIC_LIGHTING_BINDING_TRANSMITTANCE, sampled, fs},
+      {ATMOSPHERIC_LIGHTING_BINDING_SCATTERING, sampled, fs},
+      {ATMOSPHERIC_LIGHTING_BINDING_SINGLE_MIE, sampled, fs},
+      {ATMOSPHERIC_LIGHTING_BINDING_IRRADIANCE, sampled, fs}};
+  if (fast) {
+    b.push_back({ATMOSPHERIC_LIGHTING_BINDING_SKY_VIEW, sampled, fs});
+    b.push_back({ATMOSPHERIC_LIGHTING_BINDING_AERIAL_INSCATTER, sampled, fs});
+    b.push_back({ATMOSPHERIC_LIGHTING_BINDING_AERIAL_TRANSMITTANCE, sampled, fs});
+  }
   return b;
 }
 
@@ -132,24 +149,28 @@ LightingOutputs AtmosphericLightingPass::add(rg::RenderGraph& graph, const Gbuff
         }
         (d.split ? path.surfaces : path.single).bind(cmd);
         const VkSampler s = nearest_.handle();
-        const auto image = [&](rg::ImageHandle h) { return pc.image(h).view(); };
         core::DescriptorWriter writer(use_fast ? fast_layout_ : layout_);
-        writer.buffer(0, pc.buffer(d.camera).handle())
-            .buffer(1, pc.buffer(d.env.uniforms).handle())
-            .buffer(2, pc.buffer(d.env.luts.uniforms).handle())
-            .image(3, image(d.gbuffer.albedo), pc.layout(d.gbuffer.albedo), s)
-            .image(4, image(d.gbuffer.normal), pc.layout(d.gbuffer.normal), s)
-            .image(5, image(d.gbuffer.material), pc.layout(d.gbuffer.material), s)
-            .image(6, image(d.gbuffer.depth), pc.layout(d.gbuffer.depth), s)
-            .image(7, image(d.gbuffer.emissive), pc.layout(d.gbuffer.emissive), s)
-            .image(8, image(d.env.luts.transmittance), pc.layout(d.env.luts.transmittance), d.env.lut_sampler)
-            .image(9, image(d.env.luts.scattering), pc.layout(d.env.luts.scattering), d.env.lut_sampler)
-            .image(10, image(d.env.luts.single_mie), pc.layout(d.env.luts.single_mie), d.env.lut_sampler)
-            .image(11, image(d.env.luts.irradiance), pc.layout(d.env.luts.irradiance), d.env.lut_sampler);
-        if (use_fast)
-          writer.image(12, image(d.env.fast_sky.sky_view), pc.layout(d.env.fast_sky.sky_view), d.env.lut_sampler)
-              .image(13, image(d.env.fast_sky.aerial_inscatter), pc.layout(d.env.fast_sky.aerial_inscatter), d.env.lut_sampler)
-              .image(14, image(d.env.fast_sky.aerial_transmittance), pc.layout(d.env.fast_sky.aerial_transmittance), d.env.lut_sampler);
+        const auto image = [&](uint32_t binding, rg::ImageHandle h, VkSampler sampler) {
+          writer.image(binding, pc.image(h).view(), pc.layout(h), sampler);
+        };
+        writer.buffer(ATMOSPHERIC_LIGHTING_BINDING_CAMERA, pc.buffer(d.camera).handle())
+            .buffer(ATMOSPHERIC_LIGHTING_BINDING_LIGHTING, pc.buffer(d.env.uniforms).handle())
+            .buffer(ATMOSPHERIC_LIGHTING_BINDING_ATMOSPHERE, pc.buffer(d.env.luts.uniforms).handle());
+        image(ATMOSPHERIC_LIGHTING_BINDING_ALBEDO, d.gbuffer.albedo, s);
+        image(ATMOSPHERIC_LIGHTING_BINDING_NORMAL, d.gbuffer.normal, s);
+        image(ATMOSPHERIC_LIGHTING_BINDING_MATERIAL, d.gbuffer.material, s);
+        image(ATMOSPHERIC_LIGHTING_BINDING_DEPTH, d.gbuffer.depth, s);
+        image(ATMOSPHERIC_LIGHTING_BINDING_EMISSIVE, d.gbuffer.emissive, s);
+        image(ATMOSPHERIC_LIGHTING_BINDING_TRANSMITTANCE, d.env.luts.transmittance, d.env.lut_sampler);
+        image(ATMOSPHERIC_LIGHTING_BINDING_SCATTERING, d.env.luts.scattering, d.env.lut_sampler);
+        image(ATMOSPHERIC_LIGHTING_BINDING_SINGLE_MIE, d.env.luts.single_mie, d.env.lut_sampler);
+        image(ATMOSPHERIC_LIGHTING_BINDING_IRRADIANCE, d.env.luts.irradiance, d.env.lut_sampler);
+        if (use_fast) {
+          image(ATMOSPHERIC_LIGHTING_BINDING_SKY_VIEW, d.env.fast_sky.sky_view, d.env.lut_sampler);
+          image(ATMOSPHERIC_LIGHTING_BINDING_AERIAL_INSCATTER, d.env.fast_sky.aerial_inscatter, d.env.lut_sampler);
+          image(ATMOSPHERIC_LIGHTING_BINDING_AERIAL_TRANSMITTANCE, d.env.fast_sky.aerial_transmittance,
+                d.env.lut_sampler);
+        }
         writer.push(pc.context(), cmd, VK_PIPELINE_BIND_POINT_GRAPHICS);
         vkCmdDraw(cmd, 3, 1, 0, 0);
         if (d.split) {

@@ -6,20 +6,27 @@
 #include "passes/render_target.hpp"
 #include "rendergraph/executor/pass_context.hpp"
 #include "shaders/shader_ids.hpp"
+#include "shaders/shared/bindings.hpp"
 
 #include <array>
 
 namespace skyglass::passes {
+namespace {
+
+constexpr VkShaderStageFlags k_fragment = VK_SHADER_STAGE_FRAGMENT_BIT;
+constexpr VkDescriptorType k_sampled = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+
+}  // namespace
 
 DeferredLightingPass::DeferredLightingPass(core::Context& ctx)
     : layout_(ctx, "deferred_lighting",
-              {{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_FRAGMENT_BIT},
-               {1, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_FRAGMENT_BIT},
-               {2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
-               {3, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
-               {4, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
-               {5, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
-               {6, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT}}),
+              {{DEFERRED_LIGHTING_BINDING_CAMERA, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, k_fragment},
+               {DEFERRED_LIGHTING_BINDING_LIGHTING, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, k_fragment},
+               {DEFERRED_LIGHTING_BINDING_ALBEDO, k_sampled, k_fragment},
+               {DEFERRED_LIGHTING_BINDING_NORMAL, k_sampled, k_fragment},
+               {DEFERRED_LIGHTING_BINDING_MATERIAL, k_sampled, k_fragment},
+               {DEFERRED_LIGHTING_BINDING_DEPTH, k_sampled, k_fragment},
+               {DEFERRED_LIGHTING_BINDING_EMISSIVE, k_sampled, k_fragment}}),
       nearest_(nearest_clamp_sampler(ctx)) {
   core::GraphicsPipelineDesc desc;
   desc.name = "deferred_lighting";
@@ -61,13 +68,15 @@ LightingOutputs DeferredLightingPass::add(rg::RenderGraph& graph, const GbufferO
         pipeline_.bind(cmd);
         const VkSampler s = nearest_.handle();
         core::DescriptorWriter(layout_)
-            .buffer(0, pc.buffer(d.camera).handle())
-            .buffer(1, pc.buffer(d.lighting).handle())
-            .image(2, pc.image(d.gbuffer.albedo).view(), pc.layout(d.gbuffer.albedo), s)
-            .image(3, pc.image(d.gbuffer.normal).view(), pc.layout(d.gbuffer.normal), s)
-            .image(4, pc.image(d.gbuffer.material).view(), pc.layout(d.gbuffer.material), s)
-            .image(5, pc.image(d.gbuffer.depth).view(), pc.layout(d.gbuffer.depth), s)
-            .image(6, pc.image(d.gbuffer.emissive).view(), pc.layout(d.gbuffer.emissive), s)
+            .buffer(DEFERRED_LIGHTING_BINDING_CAMERA, pc.buffer(d.camera).handle())
+            .buffer(DEFERRED_LIGHTING_BINDING_LIGHTING, pc.buffer(d.lighting).handle())
+            .image(DEFERRED_LIGHTING_BINDING_ALBEDO, pc.image(d.gbuffer.albedo).view(), pc.layout(d.gbuffer.albedo), s)
+            .image(DEFERRED_LIGHTING_BINDING_NORMAL, pc.image(d.gbuffer.normal).view(), pc.layout(d.gbuffer.normal), s)
+            .image(DEFERRED_LIGHTING_BINDING_MATERIAL, pc.image(d.gbuffer.material).view(),
+                   pc.layout(d.gbuffer.material), s)
+            .image(DEFERRED_LIGHTING_BINDING_DEPTH, pc.image(d.gbuffer.depth).view(), pc.layout(d.gbuffer.depth), s)
+            .image(DEFERRED_LIGHTING_BINDING_EMISSIVE, pc.image(d.gbuffer.emissive).view(),
+                   pc.layout(d.gbuffer.emissive), s)
             .push(pc.context(), cmd, VK_PIPELINE_BIND_POINT_GRAPHICS);
         vkCmdDraw(cmd, 3, 1, 0, 0);
         vkCmdEndRendering(cmd);

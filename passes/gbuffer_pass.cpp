@@ -20,15 +20,21 @@ namespace skyglass::passes {
 GbufferPass::GbufferPass(core::Context& ctx)
     : ctx_(ctx),
       layout_(ctx, "gbuffer",
-              {{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_VERTEX_BIT},
+              {{SCENE_BINDING_CAMERA, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_VERTEX_BIT},
                // Materials: the vertex stage applies each slot's UV transform (common/material_uv.glsl).
-               {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT},
+               {SCENE_BINDING_MATERIALS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
+                VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT},
                // One sampler per material texture slot (MATERIAL_SLOT_*), in slot order.
-               {2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
-               {3, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
-               {4, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
-               {5, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
-               {6, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT}},
+               {k_first_texture_binding + MATERIAL_SLOT_BASE_COLOR, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
+                VK_SHADER_STAGE_FRAGMENT_BIT},
+               {k_first_texture_binding + MATERIAL_SLOT_METALLIC_ROUGHNESS, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
+                VK_SHADER_STAGE_FRAGMENT_BIT},
+               {k_first_texture_binding + MATERIAL_SLOT_NORMAL, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
+                VK_SHADER_STAGE_FRAGMENT_BIT},
+               {k_first_texture_binding + MATERIAL_SLOT_OCCLUSION, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
+                VK_SHADER_STAGE_FRAGMENT_BIT},
+               {k_first_texture_binding + MATERIAL_SLOT_EMISSIVE, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
+                VK_SHADER_STAGE_FRAGMENT_BIT}},
               sizeof(gpu::DrawConstants), VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT) {
   pipeline(GbufferVariant{});  // the general variant: a bad shader fails at construction, not mid-frame
 }
@@ -121,7 +127,7 @@ GbufferOutputs GbufferPass::add(rg::RenderGraph& graph, const GbufferInputs& in)
           if (!pushed || pushed->texture_views != item.texture_views ||
               pushed->texture_samplers != item.texture_samplers) {
             core::DescriptorWriter writer(layout_);
-            writer.buffer(0, camera).buffer(1, materials);
+            writer.buffer(SCENE_BINDING_CAMERA, camera).buffer(SCENE_BINDING_MATERIALS, materials);
             for (uint32_t slot = 0; slot < DrawItem::k_texture_slots; ++slot)
               writer.image(k_first_texture_binding + slot, item.texture_views[slot],
                            VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, item.texture_samplers[slot]);

@@ -10,6 +10,7 @@
 #include "passes/draw_list.hpp"
 #include "passes/gbuffer_variant.hpp"
 #include "rendergraph/graph.hpp"
+#include "shaders/shared/bindings.hpp"
 
 #include <map>
 
@@ -45,7 +46,7 @@ class GbufferPass {
   // fp32: an unlit material's colour is its output radiance and must come out exactly.
   static constexpr VkFormat k_emissive_format = VK_FORMAT_R32G32B32A32_SFLOAT;
   /// Binding of MATERIAL_SLOT_BASE_COLOR; the other slots follow in order.
-  static constexpr uint32_t k_first_texture_binding = 2;
+  static constexpr uint32_t k_first_texture_binding = SCENE_BINDING_TEXTURES;
 
   explicit GbufferPass(core::Context& ctx);
   GbufferOutputs add(rg::RenderGraph& graph, const GbufferInputs& in) const;

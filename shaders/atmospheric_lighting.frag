@@ -19,27 +19,28 @@
 // failed early depth test is the only thing that skips a group of pixels; a branch
 // runs both of its sides (docs/lighting-cost.md).
 #extension GL_GOOGLE_include_directive : require
+#include "shared/bindings.h"
 #include "shared/gpu_types.h"
 #include "shared/lighting_types.h"
 #include "common/brdf.glsl"
 
-layout(set = 0, binding = 0) uniform Camera { CameraUniforms camera; };
-#define ATMOSPHERE_LIGHTING_BINDING 1
-#define ATMOSPHERE_UNIFORMS_BINDING 2
+layout(set = 0, binding = ATMOSPHERIC_LIGHTING_BINDING_CAMERA) uniform Camera { CameraUniforms camera; };
+#define ATMOSPHERE_LIGHTING_BINDING ATMOSPHERIC_LIGHTING_BINDING_LIGHTING
+#define ATMOSPHERE_UNIFORMS_BINDING ATMOSPHERIC_LIGHTING_BINDING_ATMOSPHERE
 #include "atmosphere/frame_blocks.glsl"
-layout(set = 0, binding = 3) uniform sampler2D gbuffer_albedo;
-layout(set = 0, binding = 4) uniform sampler2D gbuffer_normal;
-layout(set = 0, binding = 5) uniform sampler2D gbuffer_material;
-layout(set = 0, binding = 6) uniform sampler2D gbuffer_depth;
-layout(set = 0, binding = 7) uniform sampler2D gbuffer_emissive;
-layout(set = 0, binding = 8) uniform sampler2D transmittance_lut;
-layout(set = 0, binding = 9) uniform sampler3D scattering_lut;
-layout(set = 0, binding = 10) uniform sampler3D single_mie_lut;
-layout(set = 0, binding = 11) uniform sampler2D irradiance_lut;
+layout(set = 0, binding = ATMOSPHERIC_LIGHTING_BINDING_ALBEDO) uniform sampler2D gbuffer_albedo;
+layout(set = 0, binding = ATMOSPHERIC_LIGHTING_BINDING_NORMAL) uniform sampler2D gbuffer_normal;
+layout(set = 0, binding = ATMOSPHERIC_LIGHTING_BINDING_MATERIAL) uniform sampler2D gbuffer_material;
+layout(set = 0, binding = ATMOSPHERIC_LIGHTING_BINDING_DEPTH) uniform sampler2D gbuffer_depth;
+layout(set = 0, binding = ATMOSPHERIC_LIGHTING_BINDING_EMISSIVE) uniform sampler2D gbuffer_emissive;
+layout(set = 0, binding = ATMOSPHERIC_LIGHTING_BINDING_TRANSMITTANCE) uniform sampler2D transmittance_lut;
+layout(set = 0, binding = ATMOSPHERIC_LIGHTING_BINDING_SCATTERING) uniform sampler3D scattering_lut;
+layout(set = 0, binding = ATMOSPHERIC_LIGHTING_BINDING_SINGLE_MIE) uniform sampler3D single_mie_lut;
+layout(set = 0, binding = ATMOSPHERIC_LIGHTING_BINDING_IRRADIANCE) uniform sampler2D irradiance_lut;
 #ifdef ATMOSPHERE_FAST_SKY
-layout(set = 0, binding = 12) uniform sampler2D sky_view_lut;
-layout(set = 0, binding = 13) uniform sampler3D aerial_inscatter_lut;
-layout(set = 0, binding = 14) uniform sampler3D aerial_transmittance_lut;
+layout(set = 0, binding = ATMOSPHERIC_LIGHTING_BINDING_SKY_VIEW) uniform sampler2D sky_view_lut;
+layout(set = 0, binding = ATMOSPHERIC_LIGHTING_BINDING_AERIAL_INSCATTER) uniform sampler3D aerial_inscatter_lut;
+layout(set = 0, binding = ATMOSPHERIC_LIGHTING_BINDING_AERIAL_TRANSMITTANCE) uniform sampler3D aerial_transmittance_lut;
 #endif
 
 #include "atmosphere/functions.glsl"

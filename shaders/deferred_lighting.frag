@@ -3,17 +3,18 @@
 // baseline mode that the atmospheric lighting's cost is measured against.
 // Reads the G-buffer and depth; writes linear HDR radiance and the view distance.
 #extension GL_GOOGLE_include_directive : require
+#include "shared/bindings.h"
 #include "shared/gpu_types.h"
 #include "common/brdf.glsl"
 #include "common/plain_lighting.glsl"
 
-layout(set = 0, binding = 0) uniform Camera { CameraUniforms camera; };
-layout(set = 0, binding = 1) uniform Lighting { PlainLightingUniforms lighting; };
-layout(set = 0, binding = 2) uniform sampler2D gbuffer_albedo;
-layout(set = 0, binding = 3) uniform sampler2D gbuffer_normal;
-layout(set = 0, binding = 4) uniform sampler2D gbuffer_material;
-layout(set = 0, binding = 5) uniform sampler2D gbuffer_depth;
-layout(set = 0, binding = 6) uniform sampler2D gbuffer_emissive;
+layout(set = 0, binding = DEFERRED_LIGHTING_BINDING_CAMERA) uniform Camera { CameraUniforms camera; };
+layout(set = 0, binding = DEFERRED_LIGHTING_BINDING_LIGHTING) uniform Lighting { PlainLightingUniforms lighting; };
+layout(set = 0, binding = DEFERRED_LIGHTING_BINDING_ALBEDO) uniform sampler2D gbuffer_albedo;
+layout(set = 0, binding = DEFERRED_LIGHTING_BINDING_NORMAL) uniform sampler2D gbuffer_normal;
+layout(set = 0, binding = DEFERRED_LIGHTING_BINDING_MATERIAL) uniform sampler2D gbuffer_material;
+layout(set = 0, binding = DEFERRED_LIGHTING_BINDING_DEPTH) uniform sampler2D gbuffer_depth;
+layout(set = 0, binding = DEFERRED_LIGHTING_BINDING_EMISSIVE) uniform sampler2D gbuffer_emissive;
 
 layout(location = 0) in vec2 in_uv;
 layout(location = 0) out vec4 out_radiance;  // RGBA32F linear

@@ -4,15 +4,15 @@
 // normal map, occlusion, emissive, unlit) and the MASK cutoff into the
 // G-buffer targets.
 #extension GL_GOOGLE_include_directive : require
+#include "shared/bindings.h"
 #include "shared/gpu_types.h"
 
-layout(set = 0, binding = 1) readonly buffer Materials { MaterialData materials[]; };
-// One binding per MATERIAL_SLOT_* (2 + slot).
-layout(set = 0, binding = 2) uniform sampler2D base_color_texture;
-layout(set = 0, binding = 3) uniform sampler2D metallic_roughness_texture;
-layout(set = 0, binding = 4) uniform sampler2D normal_texture;
-layout(set = 0, binding = 5) uniform sampler2D occlusion_texture;
-layout(set = 0, binding = 6) uniform sampler2D emissive_texture;
+layout(set = 0, binding = SCENE_BINDING_MATERIALS) readonly buffer Materials { MaterialData materials[]; };
+layout(set = 0, binding = SCENE_BINDING_TEXTURES + MATERIAL_SLOT_BASE_COLOR) uniform sampler2D base_color_texture;
+layout(set = 0, binding = SCENE_BINDING_TEXTURES + MATERIAL_SLOT_METALLIC_ROUGHNESS) uniform sampler2D metallic_roughness_texture;
+layout(set = 0, binding = SCENE_BINDING_TEXTURES + MATERIAL_SLOT_NORMAL) uniform sampler2D normal_texture;
+layout(set = 0, binding = SCENE_BINDING_TEXTURES + MATERIAL_SLOT_OCCLUSION) uniform sampler2D occlusion_texture;
+layout(set = 0, binding = SCENE_BINDING_TEXTURES + MATERIAL_SLOT_EMISSIVE) uniform sampler2D emissive_texture;
 layout(push_constant) uniform Push { DrawConstants draw; };
 
 // The pipeline's variant (passes/gbuffer_variant.hpp). The defaults are the

@@ -7,11 +7,12 @@
 // are computed here, so the fragment stage's mip selection depends on
 // varyings only (common/material_uv.glsl says why).
 #extension GL_GOOGLE_include_directive : require
+#include "shared/bindings.h"
 #include "shared/gpu_types.h"
 #include "common/material_uv.glsl"
 
-layout(set = 0, binding = 0) uniform Camera { CameraUniforms camera; };
-layout(set = 0, binding = 1) readonly buffer Materials { MaterialData materials[]; };
+layout(set = 0, binding = SCENE_BINDING_CAMERA) uniform Camera { CameraUniforms camera; };
+layout(set = 0, binding = SCENE_BINDING_MATERIALS) readonly buffer Materials { MaterialData materials[]; };
 layout(push_constant) uniform Push { DrawConstants draw; };
 
 layout(location = 0) in vec3 in_position;

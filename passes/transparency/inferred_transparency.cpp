@@ -11,6 +11,7 @@
 #include "rendergraph/executor/pass_context.hpp"
 #include "rendergraph/executor/resource_pool.hpp"
 #include "shaders/shader_ids.hpp"
+#include "shaders/shared/bindings.hpp"
 #include "shaders/shared/transparency_types.hpp"
 
 #include <array>
@@ -46,22 +47,32 @@ uint32_t texel_bytes(VkFormat f) {
   }
 }
 
+// The lighting pass's binding of each G-buffer target, in k_gbuffer_formats' order.
+constexpr std::array<uint32_t, 5> k_gbuffer_bindings{INFERRED_LIGHTING_BINDING_ALBEDO, INFERRED_LIGHTING_BINDING_NORMAL,
+                                                     INFERRED_LIGHTING_BINDING_MATERIAL,
+                                                     INFERRED_LIGHTING_BINDING_EMISSIVE, INFERRED_LIGHTING_BINDING_DSF};
+
 std::vector<core::DescriptorBinding> material_bindings() {
-  constexpr uint32_t first = TransparentGeometry::k_first_extra_binding;
-  return {{first, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, k_fragment},
-          {first + 1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, k_fragment},
-          {first + 2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, k_fragment},
-          {first + 3, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, k_fragment}};
+  return {{INFERRED_MATERIAL_BINDING_INTERCEPT, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, k_fragment},
+          {INFERRED_MATERIAL_BINDING_SLOPE, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, k_fragment},
+          {INFERRED_MATERIAL_BINDING_DSF, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, k_fragment},
+          {INFERRED_MATERIAL_BINDING_COUNTERS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, k_fragment}};
 }
 
 std::vector<core::DescriptorBinding> lighting_bindings(bool atmosphere) {
+  constexpr VkDescriptorType sampled = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
   std::vector<core::DescriptorBinding> b{
-      {0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, k_fragment},
-      {1, atmosphere ? k_atmosphere_frame_block_descriptor : VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, k_fragment}};
-  for (uint32_t i = 2; i <= 7; ++i) b.push_back({i, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, k_fragment});
+      {INFERRED_LIGHTING_BINDING_CAMERA, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, k_fragment},
+      {INFERRED_LIGHTING_BINDING_LIGHTING,
+       atmosphere ? k_atmosphere_frame_block_descriptor : VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, k_fragment}};
+  for (uint32_t binding : k_gbuffer_bindings) b.push_back({binding, sampled, k_fragment});
+  b.push_back({INFERRED_LIGHTING_BINDING_DEPTH, sampled, k_fragment});
   if (atmosphere) {
-    b.push_back({8, k_atmosphere_frame_block_descriptor, k_fragment});
-    for (uint32_t i = 9; i <= 12; ++i) b.push_back({i, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, k_fragment});
+    b.push_back({INFERRED_LIGHTING_BINDING_ATMOSPHERE, k_atmosphere_frame_block_descriptor, k_fragment});
+    b.push_back({INFERRED_LIGHTING_BINDING_TRANSMITTANCE, sampled, k_fragment});
+    b.push_back({INFERRED_LIGHTING_BINDING_SCATTERING, sampled, k_fragment});
+    b.push_back({INFERRED_LIGHTING_BINDING_SINGLE_MIE, sampled, k_fragment});
+    b.push_back({INFERRED_LIGHTING_BINDING_IRRADIANCE, sampled, k_fragment});
   }
   return b;
 }
@@ -248,18 +259,19 @@ rg::ImageHandle InferredTransparency::add(rg::RenderGraph& graph, const Transpar
         const core::PipelineLayout& layout = d.in.lighting.atmosphere ? atmosphere_layout_ : plain_layout_;
         (d.in.lighting.atmosphere ? atmosphere_ : plain_).bind(cmd);
         core::DescriptorWriter writer(layout);
-        writer.buffer(0, pc.buffer(d.in.camera).handle()).buffer(1, pc.buffer(d.in.lighting.uniforms).handle());
+        writer.buffer(INFERRED_LIGHTING_BINDING_CAMERA, pc.buffer(d.in.camera).handle())
+            .buffer(INFERRED_LIGHTING_BINDING_LIGHTING, pc.buffer(d.in.lighting.uniforms).handle());
         const auto sampled = [&](uint32_t binding, rg::ImageHandle h, VkSampler sampler) {
           writer.image(binding, pc.image(h).view(), pc.layout(h), sampler);
         };
-        for (uint32_t i = 0; i < d.targets.size(); ++i) sampled(2 + i, d.targets[i], nearest_.handle());
-        sampled(7, d.depth, nearest_.handle());
+        for (uint32_t i = 0; i < d.targets.size(); ++i) sampled(k_gbuffer_bindings[i], d.targets[i], nearest_.handle());
+        sampled(INFERRED_LIGHTING_BINDING_DEPTH, d.depth, nearest_.handle());
         if (d.in.lighting.atmosphere) {
-          writer.buffer(8, pc.buffer(d.in.lighting.luts.uniforms).handle());
-          sampled(9, d.in.lighting.luts.transmittance, d.in.lighting.lut_sampler);
-          sampled(10, d.in.lighting.luts.scattering, d.in.lighting.lut_sampler);
-          sampled(11, d.in.lighting.luts.single_mie, d.in.lighting.lut_sampler);
-          sampled(12, d.in.lighting.luts.irradiance, d.in.lighting.lut_sampler);
+          writer.buffer(INFERRED_LIGHTING_BINDING_ATMOSPHERE, pc.buffer(d.in.lighting.luts.uniforms).handle());
+          sampled(INFERRED_LIGHTING_BINDING_TRANSMITTANCE, d.in.lighting.luts.transmittance, d.in.lighting.lut_sampler);
+          sampled(INFERRED_LIGHTING_BINDING_SCATTERING, d.in.lighting.luts.scattering, d.in.lighting.lut_sampler);
+          sampled(INFERRED_LIGHTING_BINDING_SINGLE_MIE, d.in.lighting.luts.single_mie, d.in.lighting.lut_sampler);
+          sampled(INFERRED_LIGHTING_BINDING_IRRADIANCE, d.in.lighting.luts.irradiance, d.in.lighting.lut_sampler);
         }
         writer.push(pc.context(), cmd, VK_PIPELINE_BIND_POINT_GRAPHICS);
         vkCmdDraw(cmd, 3, 1, 0, 0);
@@ -285,15 +297,16 @@ rg::ImageHandle InferredTransparency::add(rg::RenderGraph& graph, const Transpar
         d.counters = b.write(clear.counters, rg::Access::StorageBufferWrite, rg::Stage::Fragment);
       },
       [this](const Material& d, rg::PassContext& pc) {
-        constexpr uint32_t first = TransparentGeometry::k_first_extra_binding;
         std::array colors{blend_attachment(pc.image(d.in.radiance).view())};
         material_.draw(
             pc, d.in, colors, d.order,
             [&](core::DescriptorWriter& w) {
-              w.image(first, pc.image(d.intercept).view(), pc.layout(d.intercept), nearest_.handle())
-                  .image(first + 1, pc.image(d.slope).view(), pc.layout(d.slope), nearest_.handle())
-                  .image(first + 2, pc.image(d.dsf).view(), pc.layout(d.dsf), nearest_.handle())
-                  .buffer(first + 3, pc.buffer(d.counters).handle());
+              w.image(INFERRED_MATERIAL_BINDING_INTERCEPT, pc.image(d.intercept).view(), pc.layout(d.intercept),
+                      nearest_.handle())
+                  .image(INFERRED_MATERIAL_BINDING_SLOPE, pc.image(d.slope).view(), pc.layout(d.slope),
+                         nearest_.handle())
+                  .image(INFERRED_MATERIAL_BINDING_DSF, pc.image(d.dsf).view(), pc.layout(d.dsf), nearest_.handle())
+                  .buffer(INFERRED_MATERIAL_BINDING_COUNTERS, pc.buffer(d.counters).handle());
             },
             d.slots);
       });

@@ -8,6 +8,7 @@
 #include "rendergraph/executor/pass_context.hpp"
 #include "rendergraph/executor/resource_pool.hpp"
 #include "shaders/shader_ids.hpp"
+#include "shaders/shared/bindings.hpp"
 #include "shaders/shared/transparency_types.hpp"
 
 #include <algorithm>
@@ -61,11 +62,10 @@ ShaderId resolve_shader(bool reference, uint32_t list_depth) {
 
 std::vector<core::DescriptorBinding> insert_bindings() {
   constexpr VkShaderStageFlags fs = VK_SHADER_STAGE_FRAGMENT_BIT;
-  constexpr uint32_t first = TransparentGeometry::k_first_extra_binding;
-  return {{first, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, fs},
-          {first + 1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, fs},
-          {first + 2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, fs},
-          {first + 3, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, fs}};
+  return {{LIST_INSERT_BINDING_UNIFORMS, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, fs},
+          {LIST_INSERT_BINDING_HEADS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, fs},
+          {LIST_INSERT_BINDING_COUNTERS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, fs},
+          {LIST_INSERT_BINDING_OCCUPIED, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, fs}};
 }
 
 }  // namespace
@@ -193,12 +193,11 @@ rg::ImageHandle ListTransparency::add(rg::RenderGraph& graph, const Transparency
         d.occupied = b.write(clear.occupied, rg::Access::StorageBufferWrite, rg::Stage::Fragment);
       },
       [this](const Insert& d, rg::PassContext& pc) {
-        constexpr uint32_t first = TransparentGeometry::k_first_extra_binding;
         geometry_.draw(pc, d.in, {}, d.order, [&](core::DescriptorWriter& w) {
-          w.buffer(first, pc.buffer(d.uniforms).handle())
-              .buffer(first + 1, pc.buffer(d.heads).handle())
-              .buffer(first + 2, pc.buffer(d.counters).handle())
-              .buffer(first + 3, pc.buffer(d.occupied).handle());
+          w.buffer(LIST_INSERT_BINDING_UNIFORMS, pc.buffer(d.uniforms).handle())
+              .buffer(LIST_INSERT_BINDING_HEADS, pc.buffer(d.heads).handle())
+              .buffer(LIST_INSERT_BINDING_COUNTERS, pc.buffer(d.counters).handle())
+              .buffer(LIST_INSERT_BINDING_OCCUPIED, pc.buffer(d.occupied).handle());
         });
       });
 

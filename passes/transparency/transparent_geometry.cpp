@@ -19,15 +19,24 @@ namespace {
 constexpr VkShaderStageFlags k_fragment = VK_SHADER_STAGE_FRAGMENT_BIT;
 
 std::vector<core::DescriptorBinding> bindings(bool atmosphere, const std::vector<core::DescriptorBinding>& extra) {
+  constexpr VkDescriptorType sampled = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
   std::vector<core::DescriptorBinding> b{
-      {0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_VERTEX_BIT | k_fragment},
-      {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_VERTEX_BIT | k_fragment}};  // UV transforms in the vertex stage
+      {SCENE_BINDING_CAMERA, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_VERTEX_BIT | k_fragment},
+      // UV transforms in the vertex stage
+      {SCENE_BINDING_MATERIALS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_VERTEX_BIT | k_fragment}};
   for (uint32_t slot = 0; slot < DrawItem::k_texture_slots; ++slot)
-    b.push_back({GbufferPass::k_first_texture_binding + slot, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, k_fragment});
-  b.push_back({7, atmosphere ? k_atmosphere_frame_block_descriptor : VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, k_fragment});
+    b.push_back({SCENE_BINDING_TEXTURES + slot, sampled, k_fragment});
+  b.push_back({TRANSPARENT_BINDING_LIGHTING,
+               atmosphere ? k_atmosphere_frame_block_descriptor : VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, k_fragment});
   if (atmosphere) {
-    b.push_back({8, k_atmosphere_frame_block_descriptor, k_fragment});
-    for (uint32_t i = 9; i <= 12; ++i) b.push_back({i, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, k_fragment});
+    // The fast sky path binds the froxels at the scattering tables' bindings.
+    static_assert(TRANSPARENT_BINDING_AERIAL_INSCATTER == TRANSPARENT_BINDING_SCATTERING &&
+                  TRANSPARENT_BINDING_AERIAL_TRANSMITTANCE == TRANSPARENT_BINDING_SINGLE_MIE);
+    b.push_back({TRANSPARENT_BINDING_ATMOSPHERE, k_atmosphere_frame_block_descriptor, k_fragment});
+    b.push_back({TRANSPARENT_BINDING_TRANSMITTANCE, sampled, k_fragment});
+    b.push_back({TRANSPARENT_BINDING_SCATTERING, sampled, k_fragment});
+    b.push_back({TRANSPARENT_BINDING_SINGLE_MIE, sampled, k_fragment});
+    b.push_back({TRANSPARENT_BINDING_IRRADIANCE, sampled, k_fragment});
   }
   b.insert(b.end(), extra.begin(), extra.end());
   return b;
@@ -110,21 +119,26 @@ void TransparentGeometry::draw(rg::PassContext& pc, const TransparencyInputs& in
   for (const uint32_t index : order) {
     const DrawItem& item = in.draws->items.at(index);
     core::DescriptorWriter writer(layout);
-    writer.buffer(0, pc.buffer(in.camera).handle())
-        .buffer(1, pc.buffer(in.materials).handle())
-        .buffer(7, pc.buffer(in.lighting.uniforms).handle());
+    writer.buffer(SCENE_BINDING_CAMERA, pc.buffer(in.camera).handle())
+        .buffer(SCENE_BINDING_MATERIALS, pc.buffer(in.materials).handle())
+        .buffer(TRANSPARENT_BINDING_LIGHTING, pc.buffer(in.lighting.uniforms).handle());
     for (uint32_t slot = 0; slot < DrawItem::k_texture_slots; ++slot)
-      writer.image(GbufferPass::k_first_texture_binding + slot, item.texture_views[slot],
-                   VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, item.texture_samplers[slot]);
+      writer.image(SCENE_BINDING_TEXTURES + slot, item.texture_views[slot], VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+                   item.texture_samplers[slot]);
     if (in.lighting.atmosphere) {
       const auto lut = [&](uint32_t binding, rg::ImageHandle h) {
         writer.image(binding, pc.image(h).view(), pc.layout(h), in.lighting.lut_sampler);
       };
-      writer.buffer(8, pc.buffer(in.lighting.luts.uniforms).handle());
-      lut(9, in.lighting.luts.transmittance);
-      lut(10, fast ? in.lighting.fast_sky.aerial_inscatter : in.lighting.luts.scattering);
-      lut(11, fast ? in.lighting.fast_sky.aerial_transmittance : in.lighting.luts.single_mie);
-      lut(12, in.lighting.luts.irradiance);
+      writer.buffer(TRANSPARENT_BINDING_ATMOSPHERE, pc.buffer(in.lighting.luts.uniforms).handle());
+      lut(TRANSPARENT_BINDING_TRANSMITTANCE, in.lighting.luts.transmittance);
+      if (fast) {
+        lut(TRANSPARENT_BINDING_AERIAL_INSCATTER, in.lighting.fast_sky.aerial_inscatter);
+        lut(TRANSPARENT_BINDING_AERIAL_TRANSMITTANCE, in.lighting.fast_sky.aerial_transmittance);
+      } else {
+        lut(TRANSPARENT_BINDING_SCATTERING, in.lighting.luts.scattering);
+        lut(TRANSPARENT_BINDING_SINGLE_MIE, in.lighting.luts.single_mie);
+      }
+      lut(TRANSPARENT_BINDING_IRRADIANCE, in.lighting.luts.irradiance);
     }
     if (extra) extra(writer);
     writer.push(pc.context(), cmd, VK_PIPELINE_BIND_POINT_GRAPHICS);

@@ -6,6 +6,7 @@
 #include "engine/core/pipeline.hpp"
 #include "passes/transparency/transparency.hpp"
 #include "shaders/shader_ids.hpp"
+#include "shaders/shared/bindings.hpp"
 
 #include <functional>
 #include <span>
@@ -30,7 +31,7 @@ struct TransparentGeometryDesc {
   TransparentShaders fragment_shaders;
   std::vector<VkFormat> color_formats;
   std::vector<VkPipelineColorBlendAttachmentState> blend;
-  /// The technique's own bindings, from binding 13 on (fragment stage).
+  /// The technique's own bindings, from TRANSPARENT_BINDING_FIRST_EXTRA on (fragment stage).
   std::vector<core::DescriptorBinding> extra_bindings;
   /// Test and write the depth attachment (a technique's own depth); false: test
   /// only, against the opaque depth.
@@ -39,8 +40,6 @@ struct TransparentGeometryDesc {
 
 class TransparentGeometry {
  public:
-  static constexpr uint32_t k_first_extra_binding = 13;
-
   TransparentGeometry(core::Context& ctx, const TransparentGeometryDesc& desc);
 
   /// Declares every read of the draws (scene buffers, lighting, LUTs) and
@@ -59,7 +58,8 @@ class TransparentGeometry {
  private:
   bool depth_write_ = false;
   core::PipelineLayout plain_layout_, atmosphere_layout_;
-  // The fast sky path shares the atmosphere layout: froxels take bindings 10 and 11.
+  // The fast sky path shares the atmosphere layout: the froxels take the scattering
+  // tables' bindings (TRANSPARENT_BINDING_AERIAL_*).
   core::Pipeline plain_, atmosphere_, atmosphere_fast_;
 };
 

@@ -6,7 +6,7 @@
 #ifndef SKYGLASS_TRANSPARENCY_TYPES_H
 #define SKYGLASS_TRANSPARENCY_TYPES_H
 
-// Uniforms of the list passes (binding 13 of the insert pass, 0 of the resolve).
+// Uniforms of the list passes (binding LIST_INSERT_BINDING_UNIFORMS of the insert pass, 0 of the resolve).
 struct ListUniforms {
   uvec4 pool;    // xy: node pool device address (lo, hi); z: capacity in nodes; w: image width
   uvec4 params;  // x: image height; y: K entries sorted per walk; z: 1 = fp32 nodes; w: R walks before the tail merge

@@ -11,31 +11,32 @@
 // exact at a itself for any metallic. Unlit: intercept S, slope T (the colour
 // is the radiance). Empty texels get 0.
 #extension GL_GOOGLE_include_directive : require
+#include "shared/bindings.h"
 #include "shared/gpu_types.h"
 #include "shared/lighting_types.h"
 #include "common/brdf.glsl"
 
-layout(set = 0, binding = 0) uniform Camera { CameraUniforms camera; };
-layout(set = 0, binding = 2) uniform sampler2D gbuffer_albedo;
-layout(set = 0, binding = 3) uniform sampler2D gbuffer_normal;
-layout(set = 0, binding = 4) uniform sampler2D gbuffer_material;
-layout(set = 0, binding = 5) uniform sampler2D gbuffer_emissive;
-layout(set = 0, binding = 6) uniform usampler2D gbuffer_dsf;
-layout(set = 0, binding = 7) uniform sampler2D gbuffer_depth;
+layout(set = 0, binding = INFERRED_LIGHTING_BINDING_CAMERA) uniform Camera { CameraUniforms camera; };
+layout(set = 0, binding = INFERRED_LIGHTING_BINDING_ALBEDO) uniform sampler2D gbuffer_albedo;
+layout(set = 0, binding = INFERRED_LIGHTING_BINDING_NORMAL) uniform sampler2D gbuffer_normal;
+layout(set = 0, binding = INFERRED_LIGHTING_BINDING_MATERIAL) uniform sampler2D gbuffer_material;
+layout(set = 0, binding = INFERRED_LIGHTING_BINDING_EMISSIVE) uniform sampler2D gbuffer_emissive;
+layout(set = 0, binding = INFERRED_LIGHTING_BINDING_DSF) uniform usampler2D gbuffer_dsf;
+layout(set = 0, binding = INFERRED_LIGHTING_BINDING_DEPTH) uniform sampler2D gbuffer_depth;
 
 #ifdef TRANSPARENCY_ATMOSPHERE
-#define ATMOSPHERE_LIGHTING_BINDING 1
-#define ATMOSPHERE_UNIFORMS_BINDING 8
+#define ATMOSPHERE_LIGHTING_BINDING INFERRED_LIGHTING_BINDING_LIGHTING
+#define ATMOSPHERE_UNIFORMS_BINDING INFERRED_LIGHTING_BINDING_ATMOSPHERE
 #include "atmosphere/frame_blocks.glsl"
-layout(set = 0, binding = 9) uniform sampler2D transmittance_lut;
-layout(set = 0, binding = 10) uniform sampler3D scattering_lut;
-layout(set = 0, binding = 11) uniform sampler3D single_mie_lut;
-layout(set = 0, binding = 12) uniform sampler2D irradiance_lut;
+layout(set = 0, binding = INFERRED_LIGHTING_BINDING_TRANSMITTANCE) uniform sampler2D transmittance_lut;
+layout(set = 0, binding = INFERRED_LIGHTING_BINDING_SCATTERING) uniform sampler3D scattering_lut;
+layout(set = 0, binding = INFERRED_LIGHTING_BINDING_SINGLE_MIE) uniform sampler3D single_mie_lut;
+layout(set = 0, binding = INFERRED_LIGHTING_BINDING_IRRADIANCE) uniform sampler2D irradiance_lut;
 #include "atmosphere/functions.glsl"
 #include "atmosphere/surface_lighting.glsl"
 #else
 #include "common/plain_lighting.glsl"
-layout(set = 0, binding = 1) uniform Lighting { PlainLightingUniforms lighting; };
+layout(set = 0, binding = INFERRED_LIGHTING_BINDING_LIGHTING) uniform Lighting { PlainLightingUniforms lighting; };
 #endif
 
 #include "transparency/surface_radiance.glsl"

@@ -17,10 +17,12 @@
 
 layout(early_fragment_tests) in;  // the counters must see only visible fragments
 
-layout(set = 0, binding = 13) uniform sampler2D light_intercept;  // fogged radiance at albedo 0
-layout(set = 0, binding = 14) uniform sampler2D light_slope;      // its change per unit albedo
-layout(set = 0, binding = 15) uniform usampler2D dsf_buffer;      // floatBitsToUint(distance), id
-layout(set = 0, binding = 16) buffer Counters { uint counters[INFERRED_COUNTER_COUNT * INFERRED_COUNTER_LANES]; };
+layout(set = 0, binding = INFERRED_MATERIAL_BINDING_INTERCEPT) uniform sampler2D light_intercept;  // fogged radiance at albedo 0
+layout(set = 0, binding = INFERRED_MATERIAL_BINDING_SLOPE) uniform sampler2D light_slope;  // its change per unit albedo
+layout(set = 0, binding = INFERRED_MATERIAL_BINDING_DSF) uniform usampler2D dsf_buffer;  // floatBitsToUint(distance), id
+layout(set = 0, binding = INFERRED_MATERIAL_BINDING_COUNTERS) buffer Counters {
+  uint counters[INFERRED_COUNTER_COUNT * INFERRED_COUNTER_LANES];
+};
 
 void count(uint counter) {
   uvec2 p = uvec2(gl_FragCoord.xy);

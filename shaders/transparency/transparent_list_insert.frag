@@ -15,11 +15,11 @@
 
 layout(early_fragment_tests) in;
 
-layout(std140, set = 0, binding = 13) uniform ListBlock { ListUniforms list; };
-layout(std430, set = 0, binding = 14) buffer Heads { uint heads[]; };
-layout(std430, set = 0, binding = 15) buffer Counters { uint counters[]; };
+layout(std140, set = 0, binding = LIST_INSERT_BINDING_UNIFORMS) uniform ListBlock { ListUniforms list; };
+layout(std430, set = 0, binding = LIST_INSERT_BINDING_HEADS) buffer Heads { uint heads[]; };
+layout(std430, set = 0, binding = LIST_INSERT_BINDING_COUNTERS) buffer Counters { uint counters[]; };
 // The pixels with at least one node (transparency_types.h).
-layout(std430, set = 0, binding = 16) buffer Occupied {
+layout(std430, set = 0, binding = LIST_INSERT_BINDING_OCCUPIED) buffer Occupied {
   uvec4 occupied_header;  // x workgroups of the resolve dispatch, y = z = 1, w pixels
   uint occupied_pixels[];
 };

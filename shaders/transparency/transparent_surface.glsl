@@ -8,47 +8,45 @@
 //
 // Define TRANSPARENCY_ATMOSPHERE for the atmosphere variant, and also
 // ATMOSPHERE_FAST_SKY for its fast sky path (aerial perspective from the froxel
-// volume, atmosphere/aerial_perspective.glsl). Bindings (set 0):
-//   0 CameraUniforms (vertex + fragment)   1 MaterialData[]   2..6 material textures
-//   7 PlainLightingUniforms (uniform) or AtmosphericLightingUniforms (storage, atmosphere/frame_blocks.glsl)
-//   8 AtmosphereUniforms (storage), 9 transmittance, 10 scattering, 11 single Mie, 12 irradiance (atmosphere only;
-//     the fast sky path binds the froxels' in-scatter at 10 and transmittance at 11 instead)
-//   13 and up: the technique's own.
+// volume, atmosphere/aerial_perspective.glsl). Bindings (set 0): SCENE_BINDING_*
+// and TRANSPARENT_BINDING_* (shared/bindings.h); the technique's own from
+// TRANSPARENT_BINDING_FIRST_EXTRA on.
 #ifndef SKYGLASS_TRANSPARENT_SURFACE_GLSL
 #define SKYGLASS_TRANSPARENT_SURFACE_GLSL
 
 #extension GL_GOOGLE_include_directive : require
+#include "shared/bindings.h"
 #include "shared/gpu_types.h"
 #include "shared/lighting_types.h"
 #include "common/brdf.glsl"
 
-layout(set = 0, binding = 0) uniform Camera { CameraUniforms camera; };
-layout(set = 0, binding = 1) readonly buffer Materials { MaterialData materials[]; };
-layout(set = 0, binding = 2) uniform sampler2D base_color_texture;
-layout(set = 0, binding = 3) uniform sampler2D metallic_roughness_texture;
-layout(set = 0, binding = 4) uniform sampler2D normal_texture;
-layout(set = 0, binding = 5) uniform sampler2D occlusion_texture;
-layout(set = 0, binding = 6) uniform sampler2D emissive_texture;
+layout(set = 0, binding = SCENE_BINDING_CAMERA) uniform Camera { CameraUniforms camera; };
+layout(set = 0, binding = SCENE_BINDING_MATERIALS) readonly buffer Materials { MaterialData materials[]; };
+layout(set = 0, binding = SCENE_BINDING_TEXTURES + MATERIAL_SLOT_BASE_COLOR) uniform sampler2D base_color_texture;
+layout(set = 0, binding = SCENE_BINDING_TEXTURES + MATERIAL_SLOT_METALLIC_ROUGHNESS) uniform sampler2D metallic_roughness_texture;
+layout(set = 0, binding = SCENE_BINDING_TEXTURES + MATERIAL_SLOT_NORMAL) uniform sampler2D normal_texture;
+layout(set = 0, binding = SCENE_BINDING_TEXTURES + MATERIAL_SLOT_OCCLUSION) uniform sampler2D occlusion_texture;
+layout(set = 0, binding = SCENE_BINDING_TEXTURES + MATERIAL_SLOT_EMISSIVE) uniform sampler2D emissive_texture;
 layout(push_constant) uniform Push { DrawConstants draw; };
 
 #ifdef TRANSPARENCY_ATMOSPHERE
-#define ATMOSPHERE_LIGHTING_BINDING 7
-#define ATMOSPHERE_UNIFORMS_BINDING 8
+#define ATMOSPHERE_LIGHTING_BINDING TRANSPARENT_BINDING_LIGHTING
+#define ATMOSPHERE_UNIFORMS_BINDING TRANSPARENT_BINDING_ATMOSPHERE
 #include "atmosphere/frame_blocks.glsl"
-layout(set = 0, binding = 9) uniform sampler2D transmittance_lut;
+layout(set = 0, binding = TRANSPARENT_BINDING_TRANSMITTANCE) uniform sampler2D transmittance_lut;
 #ifdef ATMOSPHERE_FAST_SKY
-layout(set = 0, binding = 10) uniform sampler3D aerial_inscatter_lut;
-layout(set = 0, binding = 11) uniform sampler3D aerial_transmittance_lut;
+layout(set = 0, binding = TRANSPARENT_BINDING_AERIAL_INSCATTER) uniform sampler3D aerial_inscatter_lut;
+layout(set = 0, binding = TRANSPARENT_BINDING_AERIAL_TRANSMITTANCE) uniform sampler3D aerial_transmittance_lut;
 #else
-layout(set = 0, binding = 10) uniform sampler3D scattering_lut;
-layout(set = 0, binding = 11) uniform sampler3D single_mie_lut;
+layout(set = 0, binding = TRANSPARENT_BINDING_SCATTERING) uniform sampler3D scattering_lut;
+layout(set = 0, binding = TRANSPARENT_BINDING_SINGLE_MIE) uniform sampler3D single_mie_lut;
 #endif
-layout(set = 0, binding = 12) uniform sampler2D irradiance_lut;
+layout(set = 0, binding = TRANSPARENT_BINDING_IRRADIANCE) uniform sampler2D irradiance_lut;
 #include "atmosphere/functions.glsl"
 #include "atmosphere/surface_lighting.glsl"
 #else
 #include "common/plain_lighting.glsl"
-layout(set = 0, binding = 7) uniform Lighting { PlainLightingUniforms lighting; };
+layout(set = 0, binding = TRANSPARENT_BINDING_LIGHTING) uniform Lighting { PlainLightingUniforms lighting; };
 #endif
 
 #include "common/material.glsl"
