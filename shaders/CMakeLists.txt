@@ -26,7 +26,7 @@ skyglass_shader_variant(NAME atmospheric_lighting_fast_background.frag SOURCE at
 skyglass_shader_variant(NAME atmospheric_lighting_fast_surfaces.frag SOURCE atmospheric_lighting.frag
                         DEFINES ATMOSPHERE_FAST_SKY ATMOSPHERE_LIGHTING_SURFACES)
 
-# Atmosphere (issue 3): precomputation nodes and the query used by `skyglass sky` and the tests.
+# Atmosphere: precomputation nodes and the query used by `skyglass sky` and the tests.
 # The scattering tables are fp16 or fp32 (LutSettings::fp32_scattering): storage
 # images name their format in the shader, so each table writer has one variant per format.
 skyglass_shader(
@@ -61,14 +61,14 @@ skyglass_shader_variant(NAME atmosphere_spectral_projection_finish_fp32.comp
                         SOURCE atmosphere/atmosphere_spectral_projection.comp DEFINES TABLE_FORMAT=rgba32f FINISH)
 skyglass_shader(
   atmosphere/atmosphere_spectral_projection_irradiance.comp
-  # Fast sky path (issue 10): per-frame sky-view LUT and aerial-perspective froxels.
+  # Fast sky path: per-frame sky-view LUT and aerial-perspective froxels.
   atmosphere/atmosphere_sky_view.comp
   atmosphere/atmosphere_aerial_perspective.comp
   # Sky skipping: does any pixel show the background (docs/sky-skipping.md).
   atmosphere/atmosphere_sky_visibility.comp
 )
 
-# Transparency (issue 5): one geometry shader per technique and lighting mode
+# Transparency: one geometry shader per technique and lighting mode
 # (_plain, _atmosphere, _atmosphere_fast: passes/transparency/transparent_geometry.hpp),
 # and the resolves.
 skyglass_shader_variant(NAME transparent_forward_plain.frag SOURCE transparency/transparent_forward.frag)
@@ -108,7 +108,7 @@ skyglass_shader_variant(NAME transparent_reference_insert_atmosphere_fast.frag
                         DEFINES TRANSPARENCY_ATMOSPHERE ATMOSPHERE_FAST_SKY LIST_NODES_FP32)
 skyglass_shader(transparency/transparent_reference_resolve.comp)
 
-# Inferred lighting (issue 6): stippled G-buffer, lighting, DSF material pass. On the
+# Inferred lighting: stippled G-buffer, lighting, DSF material pass. On the
 # fast sky path the G-buffer and material passes bind the froxels but do not fog:
 # the lighting pass applies aerial perspective with the full tables.
 skyglass_shader(transparency/inferred_depth.frag)
