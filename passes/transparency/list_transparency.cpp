@@ -7,6 +7,8 @@
 #include "engine/core/transfer.hpp"
 #include "rendergraph/executor/pass_context.hpp"
 #include "rendergraph/executor/resource_pool.hpp"
+#include "shaders/shader_ids.hpp"
+#include "shaders/shared/bindings.hpp"
 #include "shaders/shared/transparency_types.hpp"
 
 #include <algorithm>
@@ -34,13 +36,36 @@ std::string buffer_name(bool reference, const char* what) {
   return std::string(reference ? "reference." : "list.") + what;
 }
 
+using shaders::ShaderId;
+
+TransparentShaders insert_shaders(bool reference) {
+  if (reference)
+    return {ShaderId::transparent_reference_insert_plain_frag, ShaderId::transparent_reference_insert_atmosphere_frag,
+            ShaderId::transparent_reference_insert_atmosphere_fast_frag};
+  return {ShaderId::transparent_list_insert_plain_frag, ShaderId::transparent_list_insert_atmosphere_frag,
+          ShaderId::transparent_list_insert_atmosphere_fast_frag};
+}
+
+// The resolve variant that sorts K = list_depth entries per walk.
+ShaderId resolve_shader(bool reference, uint32_t list_depth) {
+  if (reference) return ShaderId::transparent_reference_resolve_comp;
+  switch (list_depth) {
+    case 8:
+      return ShaderId::transparent_list_resolve_k8_comp;
+    case 16:
+      return ShaderId::transparent_list_resolve_k16_comp;
+    case 32:
+      return ShaderId::transparent_list_resolve_k32_comp;
+  }
+  throw std::invalid_argument("linked-list depth K must be 8, 16 or 32, got " + std::to_string(list_depth));
+}
+
 std::vector<core::DescriptorBinding> insert_bindings() {
   constexpr VkShaderStageFlags fs = VK_SHADER_STAGE_FRAGMENT_BIT;
-  constexpr uint32_t first = TransparentGeometry::k_first_extra_binding;
-  return {{first, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, fs},
-          {first + 1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, fs},
-          {first + 2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, fs},
-          {first + 3, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, fs}};
+  return {{LIST_INSERT_BINDING_UNIFORMS, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, fs},
+          {LIST_INSERT_BINDING_HEADS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, fs},
+          {LIST_INSERT_BINDING_COUNTERS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, fs},
+          {LIST_INSERT_BINDING_OCCUPIED, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, fs}};
 }
 
 }  // namespace
@@ -50,7 +75,7 @@ ListTransparency::ListTransparency(core::Context& ctx, bool reference, const Tra
       reference_(reference),
       settings_(settings),
       geometry_(ctx, TransparentGeometryDesc{reference ? "transparency.reference" : "transparency.linked_list",
-                                             reference ? "transparent_reference_insert" : "transparent_list_insert",
+                                             insert_shaders(reference),
                                              {},
                                              {},
                                              insert_bindings()}),
@@ -78,8 +103,7 @@ ListTransparency::ListTransparency(core::Context& ctx, bool reference, const Tra
   // compute invocations walk the same lists correctly.
   core::ComputePipelineDesc desc;
   desc.name = reference ? "transparency.reference.resolve" : "transparency.linked_list.resolve";
-  desc.shader = reference ? "transparent_reference_resolve.comp"
-                          : "transparent_list_resolve_k" + std::to_string(settings.list_depth) + ".comp";
+  desc.shader = shaders::name(resolve_shader(reference, settings.list_depth));
   resolve_ = core::Pipeline(ctx, resolve_layout_, desc);
   stats_.technique = technique_name(reference ? Transparency::Reference : Transparency::LinkedList);
 }
@@ -169,12 +193,11 @@ rg::ImageHandle ListTransparency::add(rg::RenderGraph& graph, const Transparency
         d.occupied = b.write(clear.occupied, rg::Access::StorageBufferWrite, rg::Stage::Fragment);
       },
       [this](const Insert& d, rg::PassContext& pc) {
-        constexpr uint32_t first = TransparentGeometry::k_first_extra_binding;
         geometry_.draw(pc, d.in, {}, d.order, [&](core::DescriptorWriter& w) {
-          w.buffer(first, pc.buffer(d.uniforms).handle())
-              .buffer(first + 1, pc.buffer(d.heads).handle())
-              .buffer(first + 2, pc.buffer(d.counters).handle())
-              .buffer(first + 3, pc.buffer(d.occupied).handle());
+          w.buffer(LIST_INSERT_BINDING_UNIFORMS, pc.buffer(d.uniforms).handle())
+              .buffer(LIST_INSERT_BINDING_HEADS, pc.buffer(d.heads).handle())
+              .buffer(LIST_INSERT_BINDING_COUNTERS, pc.buffer(d.counters).handle())
+              .buffer(LIST_INSERT_BINDING_OCCUPIED, pc.buffer(d.occupied).handle());
         });
       });
 

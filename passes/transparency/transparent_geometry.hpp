@@ -5,6 +5,8 @@
 // in their fragment shader's output, attachments and blending.
 #include "engine/core/pipeline.hpp"
 #include "passes/transparency/transparency.hpp"
+#include "shaders/shader_ids.hpp"
+#include "shaders/shared/bindings.hpp"
 
 #include <functional>
 #include <span>
@@ -18,13 +20,18 @@ class PassContext;
 
 namespace skyglass::passes {
 
+/// A technique's fragment shader per lighting mode and sky path: the _plain,
+/// _atmosphere and _atmosphere_fast variants of one source (shaders/CMakeLists.txt).
+struct TransparentShaders {
+  shaders::ShaderId plain, atmosphere, atmosphere_fast;
+};
+
 struct TransparentGeometryDesc {
   std::string name;  ///< pipeline names: name + ".plain" / ".atmosphere" / ".atmosphere_fast"
-  /// fragment shaders shader_base + "_plain.frag" / "_atmosphere.frag" / "_atmosphere_fast.frag"
-  std::string shader_base;
+  TransparentShaders fragment_shaders;
   std::vector<VkFormat> color_formats;
   std::vector<VkPipelineColorBlendAttachmentState> blend;
-  /// The technique's own bindings, from binding 13 on (fragment stage).
+  /// The technique's own bindings, from TRANSPARENT_BINDING_FIRST_EXTRA on (fragment stage).
   std::vector<core::DescriptorBinding> extra_bindings;
   /// Test and write the depth attachment (a technique's own depth); false: test
   /// only, against the opaque depth.
@@ -33,8 +40,6 @@ struct TransparentGeometryDesc {
 
 class TransparentGeometry {
  public:
-  static constexpr uint32_t k_first_extra_binding = 13;
-
   TransparentGeometry(core::Context& ctx, const TransparentGeometryDesc& desc);
 
   /// Declares every read of the draws (scene buffers, lighting, LUTs) and
@@ -53,7 +58,8 @@ class TransparentGeometry {
  private:
   bool depth_write_ = false;
   core::PipelineLayout plain_layout_, atmosphere_layout_;
-  // The fast sky path shares the atmosphere layout: froxels take bindings 10 and 11.
+  // The fast sky path shares the atmosphere layout: the froxels take the scattering
+  // tables' bindings (TRANSPARENT_BINDING_AERIAL_*).
   core::Pipeline plain_, atmosphere_, atmosphere_fast_;
 };
 

@@ -1,3 +1,4 @@
+#version 460
 // Linked-list (A-buffer) insertion, Yang et al. 2010: every visible transparent
 // fragment takes a node from a global counter and pushes itself onto its
 // pixel's list with an atomic exchange of the head. Nothing is drawn; the
@@ -5,6 +6,7 @@
 // writes nothing (the pool is never overrun) but is still counted, so the host
 // sees the shortfall and re-renders into a larger pool.
 // LIST_NODES_FP32 selects the reference technique's 32-byte fp32 nodes.
+#extension GL_GOOGLE_include_directive : require
 #extension GL_EXT_buffer_reference : require
 #extension GL_EXT_buffer_reference_uvec2 : require
 #include "transparency/transparent_surface.glsl"
@@ -13,11 +15,11 @@
 
 layout(early_fragment_tests) in;
 
-layout(std140, set = 0, binding = 13) uniform ListBlock { ListUniforms list; };
-layout(std430, set = 0, binding = 14) buffer Heads { uint heads[]; };
-layout(std430, set = 0, binding = 15) buffer Counters { uint counters[]; };
+layout(std140, set = 0, binding = LIST_INSERT_BINDING_UNIFORMS) uniform ListBlock { ListUniforms list; };
+layout(std430, set = 0, binding = LIST_INSERT_BINDING_HEADS) buffer Heads { uint heads[]; };
+layout(std430, set = 0, binding = LIST_INSERT_BINDING_COUNTERS) buffer Counters { uint counters[]; };
 // The pixels with at least one node (transparency_types.h).
-layout(std430, set = 0, binding = 16) buffer Occupied {
+layout(std430, set = 0, binding = LIST_INSERT_BINDING_OCCUPIED) buffer Occupied {
   uvec4 occupied_header;  // x workgroups of the resolve dispatch, y = z = 1, w pixels
   uint occupied_pixels[];
 };
