@@ -22,3 +22,5 @@ bash tools/run-sanitizers.sh
 # The Release build (-O3, warnings as errors) and a find_package(Skyglass) consumer
 # built against its install in Release, run on lavapipe (build-release/).
 bash tools/build-release.sh
+# The whole tree with clang 14 in Release, warnings as errors (build-clang/).
+bash tools/build-clang.sh
