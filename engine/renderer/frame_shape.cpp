@@ -28,14 +28,14 @@ glm::vec3 channel_scale(const FrameSettings& s) {
   return glm::vec3(float(sun_luminance / e[0]), float(sun_luminance / e[1]), float(sun_luminance / e[2]));
 }
 
-FrameShape frame_shape(const FrameSettings& s, bool fast_sky, bool classify, bool has_blend_draws,
+FrameShape frame_shape(const FrameSettings& s, bool fast_sky, const SkyClassificationFacts& sky, bool has_blend_draws,
                        uint64_t sky_view_key, uint64_t aerial_perspective_key) {
   FrameShape shape;
   shape.render_size = render_size(s);
   shape.output_size = glm::uvec2(s.width, s.height);
   shape.lighting = s.lighting;
   shape.fast_sky = s.lighting == LightingMode::Atmosphere && fast_sky;
-  shape.classify_sky = shape.fast_sky && classify;
+  shape.classify_sky = classify_sky(s, shape.fast_sky, sky);
   shape.transparency = has_blend_draws;
   shape.lens_warp = s.lens_warp.has_value();
   shape.split_lighting = s.split_lighting;

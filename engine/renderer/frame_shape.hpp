@@ -48,9 +48,9 @@ glm::vec3 channel_scale(const FrameSettings& settings);
 glm::uvec2 render_size(const FrameSettings& settings);
 
 /// The frame shape for `settings`: `fast_sky` (the fast path applies to this
-/// camera), `classify`, `has_blend_draws` and the fast tables' keys are the facts
-/// of the moment.
-FrameShape frame_shape(const FrameSettings& settings, bool fast_sky, bool classify, bool has_blend_draws,
-                       uint64_t sky_view_key = 0, uint64_t aerial_perspective_key = 0);
+/// camera), `sky` (what decides the classification, by classify_sky()),
+/// `has_blend_draws` and the fast tables' keys are the facts of the moment.
+FrameShape frame_shape(const FrameSettings& settings, bool fast_sky, const SkyClassificationFacts& sky,
+                       bool has_blend_draws, uint64_t sky_view_key = 0, uint64_t aerial_perspective_key = 0);
 
 }  // namespace skyglass::renderer

@@ -211,14 +211,15 @@ Frame Renderer::render(const scene::ViewSetup& view, const FrameSettings& s) {
     std::memcpy(atmospheric_lighting_ubo_.mapped(), &atmo, sizeof(atmo));
   }
 
-  passes::DrawList opaque_draws;
-  if (s.frustum_culling) cull_to_frustum(scene_->opaque_draws(), view, opaque_draws);
-  else opaque_draws = scene_->opaque_draws();
+  // Culled: the draws inside the frustum; unculled: the scene's own list, not a copy.
+  passes::DrawList culled_draws;
+  if (s.frustum_culling) cull_to_frustum(scene_->opaque_draws(), view, culled_draws);
+  const passes::DrawList& opaque_draws = s.frustum_culling ? culled_draws : scene_->opaque_draws();
   const SkyClassificationFacts sky_facts{
       ctx_.features().conditional_rendering, previous_frame_saw_sky_,
       executor_.pool().cache_key(passes::atmosphere::SkyViewNode::k_pass_name) != sky_view_key};
   const bool has_blend = !scene_->blend_draws().items.empty();
-  const FrameShape shape = frame_shape(s, fast_sky, classify_sky(s, fast_sky, sky_facts), has_blend, sky_view_key,
+  const FrameShape shape = frame_shape(s, fast_sky, sky_facts, has_blend, sky_view_key,
                                        aerial_perspective_key);
   Frame frame;
   frame.sky_classified = shape.classify_sky;
@@ -289,7 +290,7 @@ rg::CompiledGraph Renderer::first_frame_graph(const FrameSettings& settings, rg:
   const bool fast_sky = settings.lighting == LightingMode::Atmosphere && settings.sky_path == SkyPath::Fast;
   const SkyClassificationFacts first_frame{ctx_.features().conditional_rendering, false, true};
   const bool has_blend = !scene_->blend_draws().items.empty();
-  const FrameShape shape = frame_shape(settings, fast_sky, classify_sky(settings, fast_sky, first_frame), has_blend);
+  const FrameShape shape = frame_shape(settings, fast_sky, first_frame, has_blend);
   if (has_blend) ensure_transparency(settings.transparency);
   compose_frame(graph, frame_context(shape, scene_->opaque_draws(), glm::vec3(0.0f)));
   // Tables on disk count as computed: the dump shows their passes skipped.

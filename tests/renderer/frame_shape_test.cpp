@@ -58,10 +58,10 @@ TEST(FrameShapeSky, ALensWarpCountsThePixelsOfItsSourceView) {
 TEST(FrameShape, TheFastPathAndItsClassificationNeedTheAtmosphere) {
   FrameSettings plain = fast_sky_settings(640, 360);
   plain.lighting = LightingMode::Plain;
-  const FrameShape shape = frame_shape(plain, true, true, false);
+  const FrameShape shape = frame_shape(plain, true, k_first_frame, false);
   EXPECT_FALSE(shape.fast_sky);
   EXPECT_FALSE(shape.classify_sky);
-  const FrameShape atmosphere = frame_shape(fast_sky_settings(640, 360), true, true, true, 11, 12);
+  const FrameShape atmosphere = frame_shape(fast_sky_settings(640, 360), true, k_first_frame, true, 11, 12);
   EXPECT_TRUE(atmosphere.fast_sky);
   EXPECT_TRUE(atmosphere.classify_sky);
   EXPECT_TRUE(atmosphere.transparency);
@@ -80,7 +80,7 @@ TEST(FrameShape, TheChannelScaleTurnsTheSunIntoGreyOfItsLuminance) {
   const atmosphere::Rgb k = atmosphere::radiance_to_luminance();
   const double luminance = e[0] * k[0] + e[1] * k[1] + e[2] * k[2];
   for (int c = 0; c < 3; ++c) EXPECT_NEAR(double(scale[c]) * e[c], luminance, 1e-4 * luminance) << "channel " << c;
-  EXPECT_EQ(frame_shape(s, false, false, false).exposure.channel_scale, scale);
+  EXPECT_EQ(frame_shape(s, false, SkyClassificationFacts{}, false).exposure.channel_scale, scale);
 }
 
 }  // namespace
