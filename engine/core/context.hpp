@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -121,7 +122,11 @@ class Context {
   void cmd_begin_conditional_rendering(VkCommandBuffer cmd, VkBuffer predicate, VkDeviceSize offset) const;
   void cmd_end_conditional_rendering(VkCommandBuffer cmd) const;
 
-  MemoryAllocator& memory() { return *memory_; }
+  /// The device memory allocator; std::logic_error on a NoDevice context, which has none.
+  MemoryAllocator& memory() {
+    if (!memory_) throw std::logic_error("Context::memory: a NoDevice context allocates no device memory");
+    return *memory_;
+  }
   /// Always valid; counts stay 0 when validation is off.
   ValidationMessenger& validation() { return *validation_; }
   /// The messenger outlives the Context when held: lets tests read the messages that

@@ -133,8 +133,8 @@ void upload_image(Context& ctx, const Image& dst, std::span<const std::byte> lev
   const uint32_t mips = dst.mip_levels();
   const bool blit = generate_mips && mips > 1;
   VkFilter filter = VK_FILTER_LINEAR;
-  if (blit && ctx.has_device()) {  // NoDevice: nothing is uploaded (Context::immediate)
-    require_usage(dst, VK_IMAGE_USAGE_TRANSFER_SRC_BIT, "to generate mips");
+  if (blit) require_usage(dst, VK_IMAGE_USAGE_TRANSFER_SRC_BIT, "to generate mips");
+  if (blit && ctx.has_device()) {  // NoDevice has no format properties (and uploads nothing)
     VkFormatProperties fp;
     vkGetPhysicalDeviceFormatProperties(ctx.physical_device(), dst.format(), &fp);
     constexpr VkFormatFeatureFlags blit_bits =

@@ -58,6 +58,7 @@ TEST(NoDeviceContext, OneShotWorkIsSkippedAndSubmissionsAreRefused) {
   EXPECT_EQ(ctx.immediate([&](VkCommandBuffer) { recorded = true; }), 0.0);
   EXPECT_FALSE(recorded);
   EXPECT_THROW(ctx.begin_commands(), std::logic_error);
+  EXPECT_THROW(ctx.memory(), std::logic_error);
 }
 
 }  // namespace
