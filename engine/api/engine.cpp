@@ -87,17 +87,31 @@ core::ContextOptions context_options(const EngineOptions& o) {
   return c;
 }
 
-void check_options(const EngineOptions& o) {
-  constexpr uint32_t k_max_size = 16384;
-  if (o.width == 0 || o.height == 0 || o.width > k_max_size || o.height > k_max_size)
-    throw Error(ErrorCode::InvalidOptions, "EngineOptions width and height must be in [1, 16384] pixels, not " +
-                                               std::to_string(o.width) + "x" + std::to_string(o.height));
-  if (!(std::isfinite(o.atmosphere.ground_altitude_m) && o.atmosphere.ground_altitude_m >= 0.0 &&
-        o.atmosphere.ground_altitude_m < 100000.0))
-    throw Error(ErrorCode::InvalidOptions, "EngineOptions.atmosphere.ground_altitude_m must be in [0, 100 km)");
-  if (!(std::isfinite(o.atmosphere.visibility_km) && o.atmosphere.visibility_km >= 0.0))
-    throw Error(ErrorCode::InvalidOptions,
-                "EngineOptions.atmosphere.visibility_km must be >= 0 (0 = clear atmosphere)");
+// The options that pick and set up the device: fixed for an Engine's life.
+// Returns the name of the first that differs between `a` and `b`, or null.
+const char* device_option_changed(const EngineOptions& a, const EngineOptions& b) {
+  if (a.device != b.device) return "device";
+  if (a.validation != b.validation) return "validation";
+  if (a.validation_fatal != b.validation_fatal) return "validation_fatal";
+  if (a.pipeline_cache_path != b.pipeline_cache_path) return "pipeline_cache_path";
+  if (a.memory_budget_bytes != b.memory_budget_bytes) return "memory_budget_bytes";
+  return nullptr;
+}
+
+// The scene file's views, the glTF cameras, else one framing of the bounds.
+std::vector<SceneView> views_of(const scene::SceneFile& f, float aspect) {
+  std::vector<SceneView> out;
+  const auto add = [&](std::string name, SceneView::Source source, const scene::Camera& c) {
+    out.push_back(SceneView{std::move(name), source, api::pose_of(c.world), c.yfov, c.znear, c.zfar});
+  };
+  for (const scene::NamedView& v : f.views) add(v.name, SceneView::Source::SceneFile, v.camera);
+  for (size_t i = 0; i < f.scene.cameras.size(); ++i) {
+    const scene::Camera& c = f.scene.cameras[i];
+    add(c.name.empty() ? "camera " + std::to_string(i) : c.name, SceneView::Source::GltfCamera, c);
+  }
+  if (out.empty())
+    add("overview", SceneView::Source::Framing, scene::frame_bounds(f.scene.bounds, 0.8f, aspect));
+  return out;
 }
 
 }  // namespace
@@ -117,8 +131,7 @@ EngineOptions EngineOptions::from_environment() {
 }
 
 struct Engine::Impl {
-  explicit Impl(const EngineOptions& o) : options(o) {
-    check_options(o);
+  explicit Impl(const EngineOptions& o) : options(o), config(api::config_of(o)) {
     guarded(ErrorCode::Device, "cannot start Skyglass: ", [&] {
       context = std::make_unique<core::Context>(context_options(o));
       renderer = std::make_unique<renderer::Renderer>(*context);
@@ -143,13 +156,33 @@ struct Engine::Impl {
 
   bool on_worker() const { return std::this_thread::get_id() == worker_id.load(); }
 
-  void load(const std::filesystem::path& path) {
+  void set_options(const EngineOptions& o) {
+    if (on_worker())
+      throw Error(ErrorCode::InvalidRequest, "set_options() cannot be called from a render_async callback");
+    if (const char* field = device_option_changed(options, o))
+      throw Error(ErrorCode::InvalidOptions, std::string("EngineOptions.") + field +
+                                                 " cannot change on a running Engine: create a new Engine for it");
+    renderer::RenderConfig next = api::config_of(o);  // throws before anything changes
+    wait_idle();
+    std::lock_guard lock(render_mutex);
+    if (o.lut_cache_dir != options.lut_cache_dir || o.lut_cache_max_bytes != options.lut_cache_max_bytes)
+      guarded(ErrorCode::InvalidOptions, "EngineOptions.lut_cache_dir: ",
+              [&] { renderer->set_lut_cache({o.lut_cache_dir, o.lut_cache_max_bytes}); });
+    if (o.width != options.width || o.height != options.height) {
+      cached_warp.reset();  // made for the old size
+    }
+    options = o;
+    config = std::move(next);
+  }
+
+  void load(const std::filesystem::path& path, const LoadOptions& load_options) {
     if (on_worker())
       throw Error(ErrorCode::InvalidRequest, "load_scene() cannot be called from a render_async callback");
     wait_idle();
     // Parse first: a bad file throws here and leaves the loaded scene alone.
     auto file = std::make_unique<scene::SceneFile>(
         guarded(ErrorCode::InvalidScene, path.string() + ": ", [&] { return read_scene(path); }));
+    if (load_options.opaque_only) *file = scene::without_blend_draws(std::move(*file));
     std::lock_guard lock(render_mutex);
     guarded(ErrorCode::Device, "cannot upload " + path.string() + ": ", [&] {
       try {
@@ -166,7 +199,7 @@ struct Engine::Impl {
     const auto start = std::chrono::steady_clock::now();
     std::lock_guard lock(render_mutex);
     if (!scene_file) throw Error(ErrorCode::InvalidRequest, "render() before a scene loaded: call load_scene() first");
-    renderer::FrameSettings settings = api::settings_of(request, options, scene_file.get());
+    renderer::FrameSettings settings(config, api::inputs_of(request, options, scene_file.get()));
     scene::ViewSetup view;
     if (request.distortion && request.distortion->model != LensModel::Pinhole) {
       // A distorted camera: render the wide pinhole view the warp needs, then
@@ -205,8 +238,13 @@ struct Engine::Impl {
     FrameStats& s = out.stats;
     s.frame_index = frames++;
     s.frame_ms = f.stats.frame_wall_ms;
-    for (const auto& p : f.stats.passes) s.passes.push_back(PassTime{p.name, p.wall_ms});
+    for (const auto& p : f.stats.passes) s.passes.push_back(PassTime{p.name, p.wall_ms, p.cpu_ms, p.record_cpu_ms});
     s.precompute_ran = f.atmosphere_tables_computed;
+    s.lut_tables_from_cache = f.lut_stages_restored;
+    s.lut_tables_stored = f.lut_stages_stored;
+    s.fast_sky = f.fast_sky;
+    s.opaque_draws = f.opaque_draws;
+    s.opaque_draws_drawn = f.opaque_draws_drawn;
     s.culled = f.stats.culled;
     s.skipped = f.stats.skipped;
     s.transient_bytes = f.stats.transient_bytes;
@@ -217,10 +255,40 @@ struct Engine::Impl {
       s.transparency = f.transparency.technique;
       s.transparent_fragments = f.transparency.fragments;
       s.transparent_fragments_lost = f.transparency.lost;
+      s.transparent_fragments_merged = f.transparency.merged;
+      s.transparent_fragments_borrowed = f.transparency.borrowed;
+      s.fragment_pool_nodes = f.transparency.capacity_nodes;
+      s.fragment_pool_bytes = f.transparency.pool_bytes;
+      s.fragment_pool_occupancy = f.transparency.occupancy;
+      s.transparency_bytes = f.transparency.memory_bytes;
       s.renders = f.transparency.renders;
     }
     s.total_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     return out;
+  }
+
+  std::string graph_dot(const FrameRequest& request) {
+    std::lock_guard lock(render_mutex);
+    if (!scene_file) throw Error(ErrorCode::InvalidRequest, "graph_dot() before a scene loaded: call load_scene() first");
+    renderer::FrameSettings settings(config, api::inputs_of(request, options, scene_file.get()));
+    if (request.distortion && request.distortion->model != LensModel::Pinhole) {
+      if (!request.intrinsics)
+        throw Error(ErrorCode::InvalidRequest,
+                    "FrameRequest.distortion needs FrameRequest.intrinsics (fx, fy, cx, cy)");
+      const api::LensWarp& warp = lens_warp(*request.intrinsics, *request.distortion);
+      settings.lens_warp = renderer::FrameSettings::LensWarp{warp.source_width, warp.source_height, warp.map};
+    }
+    return guarded(ErrorCode::Internal, "graph_dot: ", [&] { return renderer->graph_dot(settings); });
+  }
+
+  VisibleCounts visible_counts(const FrameRequest& request) const {
+    std::lock_guard lock(render_mutex);
+    if (!scene_file)
+      throw Error(ErrorCode::InvalidRequest, "visible_counts() before a scene loaded: call load_scene() first");
+    const scene::ViewCounts c =
+        scene::count_visible(scene_file->scene, scene_file->objects, api::view_of(request, options.width, options.height));
+    return VisibleCounts{c.objects, scene_file->objects.size(), c.draws, scene_file->scene.draws.size(),
+                         c.triangles, c.vertices, c.blend_draws, c.blend_triangles};
   }
 
   const api::LensWarp& lens_warp(const Intrinsics& k, const Distortion& d) {
@@ -293,6 +361,7 @@ struct Engine::Impl {
   };
 
   EngineOptions options;
+  renderer::RenderConfig config;  // of `options`, checked
   std::unique_ptr<core::Context> context;
   std::unique_ptr<renderer::Renderer> renderer;
   std::unique_ptr<scene::SceneFile> scene_file;  // null: no scene loaded
@@ -313,8 +382,20 @@ struct Engine::Impl {
 Engine::Engine(const EngineOptions& options) : impl_(std::make_unique<Impl>(options)) {}
 Engine::~Engine() = default;
 
-void Engine::load_scene(const std::filesystem::path& path) {
-  impl_->load(path);
+void Engine::load_scene(const std::filesystem::path& path, const LoadOptions& load) {
+  impl_->load(path, load);
+}
+
+void Engine::set_options(const EngineOptions& options) {
+  impl_->set_options(options);
+}
+
+VisibleCounts Engine::visible_counts(const FrameRequest& request) const {
+  return impl_->visible_counts(request);
+}
+
+std::string Engine::graph_dot(const FrameRequest& request) {
+  return impl_->graph_dot(request);
 }
 
 bool Engine::has_scene() const {
@@ -324,11 +405,8 @@ bool Engine::has_scene() const {
 
 std::vector<SceneView> Engine::views() const {
   std::lock_guard lock(impl_->render_mutex);
-  std::vector<SceneView> out;
-  if (!impl_->scene_file) return out;
-  for (const scene::NamedView& v : impl_->scene_file->views)
-    out.push_back(SceneView{v.name, api::pose_of(v.camera.world), v.camera.yfov, v.camera.znear, v.camera.zfar});
-  return out;
+  if (!impl_->scene_file) return {};
+  return views_of(*impl_->scene_file, float(impl_->options.width) / float(impl_->options.height));
 }
 
 Frame Engine::render(const FrameRequest& request) {

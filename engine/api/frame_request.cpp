@@ -114,27 +114,84 @@ scene::ViewSetup view_of(const FrameRequest& r, uint32_t width, uint32_t height)
   return v;
 }
 
-renderer::FrameSettings settings_of(const FrameRequest& r, const EngineOptions& o, const scene::SceneFile* file) {
-  renderer::FrameSettings s;
-  s.width = o.width;
-  s.height = o.height;
-  const bool atmosphere = o.atmosphere.enabled;
-  s.lighting = atmosphere ? renderer::LightingMode::Atmosphere : renderer::LightingMode::Plain;
-  s.luts = o.atmosphere.fast_luts ? atmosphere::LutSettings::fast() : atmosphere::LutSettings{};
-  s.altitude_offset_m = o.atmosphere.ground_altitude_m;
-  s.sun_disc = o.atmosphere.sun_disc;
-  s.sky_path = o.atmosphere.sky_path;
-  s.fast_sky.sky_view_width = o.atmosphere.sky_view_width;
-  s.fast_sky.sky_view_height = o.atmosphere.sky_view_height;
-  s.fast_sky.froxels = {o.atmosphere.froxels[0], o.atmosphere.froxels[1], o.atmosphere.froxels[2]};
-  if (s.sky_path == SkyPath::Fast) {
-    const auto& f = s.fast_sky;
-    if (f.sky_view_width < 2 || f.sky_view_height < 4 || f.sky_view_height % 2 != 0 || f.sky_view_width > 4096 ||
-        f.sky_view_height > 4096)
-      invalid("AtmosphereOptions::sky_view_width/height must be 2..4096 wide and an even 4..4096 high");
-    for (uint32_t n : o.atmosphere.froxels)
-      if (n < 2 || n > 256) invalid("AtmosphereOptions::froxels must be 2..256 on each axis");
+atmosphere::LutSettings lut_settings_of(bool fast, const LutOptions& k) {
+  atmosphere::LutSettings s = fast ? atmosphere::LutSettings::fast() : atmosphere::LutSettings{};
+  const auto size4 = [](const std::array<uint32_t, 4>& v) { return atmosphere::ScatteringSize{v[0], v[1], v[2], v[3]}; };
+  if (k.orders && k.adaptive_epsilon)
+    throw Error(ErrorCode::InvalidOptions, "LutOptions: give orders or adaptive_epsilon, not both");
+  if (k.max_orders && !k.adaptive_epsilon)
+    throw Error(ErrorCode::InvalidOptions, "LutOptions.max_orders needs adaptive_epsilon");
+  if (k.orders) s.orders = *k.orders;
+  if (k.adaptive_epsilon) {
+    s.adaptive = true;
+    s.epsilon = *k.adaptive_epsilon;
   }
+  if (k.max_orders) s.max_orders = *k.max_orders;
+  if (k.fp32_scattering) s.fp32_scattering = true;
+  if (k.scattering_size) s.scattering = size4(*k.scattering_size);
+  if (k.density_size) s.density = size4(*k.density_size);
+  if (k.density_directions) s.density_directions = *k.density_directions;
+  if (k.wavelengths) s.wavelengths = *k.wavelengths;
+  if (k.segments) {
+    s.single_segments = (*k.segments)[0];
+    s.multiple_segments = (*k.segments)[1];
+  }
+  try {
+    atmosphere::validate(s);
+  } catch (const std::invalid_argument& e) {
+    throw Error(ErrorCode::InvalidOptions, std::string("AtmosphereOptions.luts: ") + e.what());
+  }
+  return s;
+}
+
+renderer::RenderConfig config_of(const EngineOptions& o) {
+  const auto bad = [](const std::string& what) { throw Error(ErrorCode::InvalidOptions, what); };
+  constexpr uint32_t k_max_size = 16384;
+  if (o.width == 0 || o.height == 0 || o.width > k_max_size || o.height > k_max_size)
+    bad("EngineOptions width and height must be in [1, 16384] pixels, not " + std::to_string(o.width) + "x" +
+        std::to_string(o.height));
+  const AtmosphereOptions& a = o.atmosphere;
+  if (!(std::isfinite(a.ground_altitude_m) && a.ground_altitude_m >= -1e4 && a.ground_altitude_m <= 1e8))
+    bad("EngineOptions.atmosphere.ground_altitude_m must be in [-10 km, 100 000 km], not " +
+        std::to_string(a.ground_altitude_m));
+  if (!(std::isfinite(a.visibility_km) && a.visibility_km >= 0.0))
+    bad("EngineOptions.atmosphere.visibility_km must be >= 0 (0 = clear atmosphere)");
+  if (a.sky_view_width < 2 || a.sky_view_height < 4 || a.sky_view_height % 2 != 0 || a.sky_view_width > 4096 ||
+      a.sky_view_height > 4096)
+    bad("AtmosphereOptions::sky_view_width/height must be 2..4096 wide and an even 4..4096 high");
+  for (uint32_t n : a.froxels)
+    if (n < 2 || n > 256) bad("AtmosphereOptions::froxels must be 2..256 on each axis");
+  const TransparencyOptions& t = o.transparency_options;
+  if (t.list_depth != 8 && t.list_depth != 16 && t.list_depth != 32)
+    bad("EngineOptions.transparency_options.list_depth must be 8, 16 or 32, not " + std::to_string(t.list_depth));
+  if (t.inferred_lighting_scale != 1 && t.inferred_lighting_scale != 2 && t.inferred_lighting_scale != 4)
+    bad("EngineOptions.transparency_options.inferred_lighting_scale must be 1, 2 or 4, not " +
+        std::to_string(t.inferred_lighting_scale));
+
+  renderer::RenderConfig c;
+  c.width = o.width;
+  c.height = o.height;
+  c.lighting = a.enabled ? renderer::LightingMode::Atmosphere : renderer::LightingMode::Plain;
+  c.luts = lut_settings_of(a.fast_luts, a.luts);
+  c.altitude_offset_m = a.ground_altitude_m;
+  c.sun_disc = a.sun_disc;
+  c.sky_path = a.sky_path;
+  c.fast_sky.sky_view_width = a.sky_view_width;
+  c.fast_sky.sky_view_height = a.sky_view_height;
+  c.fast_sky.froxels = {a.froxels[0], a.froxels[1], a.froxels[2]};
+  c.skip_hidden_sky = a.sky_skipping;
+  c.split_lighting = a.split_lighting;
+  c.frustum_culling = o.checks.frustum_culling;
+  c.gbuffer_material_variants = o.checks.gbuffer_material_variants;
+  c.transparency.technique = o.transparency;
+  c.transparency.list_depth = t.list_depth;
+  c.transparency.inferred_lighting_scale = t.inferred_lighting_scale;
+  return c;
+}
+
+renderer::FrameInputs inputs_of(const FrameRequest& r, const EngineOptions& o, const scene::SceneFile* file) {
+  renderer::FrameInputs s;
+  const bool atmosphere = o.atmosphere.enabled;
   s.time_each_pass = r.time_each_pass;
 
   // The sun: the request's direction or time, else the scene file's, else a
@@ -186,14 +243,32 @@ renderer::FrameSettings settings_of(const FrameRequest& r, const EngineOptions& 
   s.exposure_mode = *mode;
   s.exposure = float(value);
   s.exposure_compensation_ev = float(r.exposure.compensation_ev);
-
-  s.transparency.technique = o.transparency;
   return s;
+}
+
+renderer::FrameSettings settings_of(const FrameRequest& r, const EngineOptions& o, const scene::SceneFile* file) {
+  return renderer::FrameSettings(config_of(o), inputs_of(r, o, file));
 }
 
 }  // namespace skyglass::api
 
 namespace skyglass {
+
+Vec3 sun_direction(double elevation_deg, double azimuth_deg) {
+  const glm::vec3 d = sun::sun_direction(elevation_deg, azimuth_deg);
+  return Vec3{d.x, d.y, d.z};
+}
+
+SunPosition sun_position(const SolarTime& t) {
+  try {
+    const sun::SolarPosition p =
+        sun::solar_position(sun::parse_iso8601(t.iso8601), sun::Observer{t.latitude_deg, t.longitude_deg});
+    return SunPosition{p.apparent_elevation_deg, p.azimuth_deg,
+                       sun_direction(p.apparent_elevation_deg, p.azimuth_deg - t.north_offset_deg)};
+  } catch (const std::exception& e) {
+    api::invalid(std::string("SolarTime: ") + e.what());
+  }
+}
 
 CameraPose CameraPose::look_at(const Vec3& eye, const Vec3& target, const Vec3& up) {
   using api::invalid, api::finite, api::to_glm, api::str;

@@ -1,8 +1,9 @@
 #pragma once
-// FrameRequest -> what the renderer takes: the camera's ViewSetup and the
-// FrameSettings, with every value checked (Error InvalidRequest otherwise) and
-// the scene file's sun, visibility and exposure filling what the request leaves
-// unset. Pure CPU code, unit-tested without a device.
+// EngineOptions and FrameRequest -> what the renderer takes: the camera's
+// ViewSetup, the RenderConfig of the options and the FrameInputs of the
+// request, with every value checked (Error InvalidOptions / InvalidRequest
+// otherwise) and the scene file's sun, visibility and exposure filling what the
+// request leaves unset. Pure CPU code, unit-tested without a device.
 #include "engine/renderer/renderer.hpp"
 #include "engine/scene/scene_file.hpp"
 #include "engine/scene/view.hpp"
@@ -17,7 +18,21 @@ scene::ViewSetup view_of(const FrameRequest& request, uint32_t width, uint32_t h
 /// at integers, v down); depth as scene::vulkan_perspective.
 glm::mat4 intrinsics_projection(const Intrinsics& k, uint32_t width, uint32_t height, float znear, float zfar);
 
-/// Frame settings for `request`; `scene_file` (may be null) supplies defaults.
+/// The atmosphere tables' settings: the preset `fast` picks, refined by `knobs`.
+/// Throws Error InvalidOptions naming every bad knob.
+atmosphere::LutSettings lut_settings_of(bool fast, const LutOptions& knobs);
+
+/// The engine configuration of `options`, every value checked (Error
+/// InvalidOptions naming the field otherwise).
+renderer::RenderConfig config_of(const EngineOptions& options);
+
+/// This frame's inputs. The one place the precedence of the sun, visibility
+/// and exposure is decided: the request's value, else the scene file's
+/// (`scene_file` may be null), else the options' default.
+renderer::FrameInputs inputs_of(const FrameRequest& request, const EngineOptions& options,
+                                const scene::SceneFile* scene_file);
+
+/// config_of(options) and inputs_of(...) together: what Renderer::render() takes.
 renderer::FrameSettings settings_of(const FrameRequest& request, const EngineOptions& options,
                                     const scene::SceneFile* scene_file);
 

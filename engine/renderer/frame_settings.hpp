@@ -1,7 +1,6 @@
 #pragma once
-// What the renderer is asked for each frame: size, lighting mode and its
-// parameters, exposure, transparency, lens warp and the switches that exist to
-// check a claim (the image stays the same with them off).
+// What the renderer is asked for each frame, in two halves: the engine
+// configuration (RenderConfig) and the frame's own inputs (FrameInputs).
 #include "engine/atmosphere/atmosphere_parameters.hpp"
 #include "engine/atmosphere/lut_settings.hpp"
 #include "engine/include/skyglass/enums.hpp"
@@ -37,21 +36,19 @@ struct FastSkySettings {
   friend bool operator==(const FastSkySettings&, const FastSkySettings&) = default;
 };
 
-struct FrameSettings {
+/// Engine configuration: what a rig sets once (EngineOptions) and the frames
+/// share: output size, lighting mode and its tables, sky path, transparency
+/// technique and the switches that exist to check a claim (the image stays the
+/// same with them off). Changing it may rebuild pipelines or tables.
+struct RenderConfig {
   uint32_t width = 1280;
   uint32_t height = 720;
   LightingMode lighting = LightingMode::Plain;
-  /// Exposure: a raw multiplier (plain mode's default), a manual EV100, or auto.
-  ExposureMode exposure_mode = ExposureMode::Multiplier;
-  float exposure = 1.0f;  ///< multiplier, or EV100
-  float exposure_compensation_ev = 0.0f;
-  glm::vec3 sun_direction = glm::normalize(glm::vec3(0.4f, 0.8f, 0.45f));  ///< towards the sun, world (+Y up)
   // Plain mode.
   glm::vec3 sun_illuminance{3.0f};
   glm::vec3 ambient{0.25f, 0.28f, 0.35f};
   glm::vec3 sky_color{0.0f};
   // Atmosphere mode.
-  atmosphere::AtmosphereParameters atmosphere = atmosphere::earth();
   atmosphere::LutSettings luts;
   double altitude_offset_m = 0.0;  ///< world y = 0 is this altitude above the ground
   bool sun_disc = true;
@@ -67,7 +64,6 @@ struct FrameSettings {
   /// draw for every pixel, the reference the split is tested against (the same
   /// image; docs/lighting-cost.md).
   bool split_lighting = true;
-  bool time_each_pass = false;  ///< exact per-pass wall-clock times (one submit per pass)
   /// Leave out of the G-buffer the opaque draws whose world bounds lie outside
   /// the view frustum (the image is the same: they cover no pixel). Off only to
   /// check that claim.
@@ -78,6 +74,22 @@ struct FrameSettings {
   bool gbuffer_material_variants = true;
   /// How BLEND materials are drawn; a scene without any adds no transparency pass.
   passes::TransparencySettings transparency;
+};
+
+/// What each frame brings (FrameRequest, with the scene file's defaults): the
+/// sun, the air it shines through, exposure, the lens and timing. A change of
+/// `atmosphere` rebuilds the atmosphere tables; nothing else here costs more
+/// than the frame.
+struct FrameInputs {
+  /// Exposure: a raw multiplier (plain mode's default), a manual EV100, or auto.
+  ExposureMode exposure_mode = ExposureMode::Multiplier;
+  float exposure = 1.0f;  ///< multiplier, or EV100
+  float exposure_compensation_ev = 0.0f;
+  glm::vec3 sun_direction = glm::normalize(glm::vec3(0.4f, 0.8f, 0.45f));  ///< towards the sun, world (+Y up)
+  /// The atmosphere of this frame: Earth's, with the scene file's overrides and
+  /// the frame's visibility applied (atmosphere mode only).
+  atmosphere::AtmosphereParameters atmosphere = atmosphere::earth();
+  bool time_each_pass = false;  ///< exact per-pass wall-clock times (one submit per pass)
   /// A distorted camera: the frame is rendered as a pinhole view of
   /// source_width x source_height (the ViewSetup's projection must be that
   /// view's), then LensWarpPass resamples it into width x height through `map`
@@ -87,6 +99,14 @@ struct FrameSettings {
     std::shared_ptr<const std::vector<glm::vec2>> map;  ///< uploaded again only when the pointer changes
   };
   std::optional<LensWarp> lens_warp;
+};
+
+/// What Renderer::render() takes: the configuration and this frame's inputs.
+/// The public API builds the two halves in one place each
+/// (engine/api/frame_request.hpp: config_of, inputs_of).
+struct FrameSettings : RenderConfig, FrameInputs {
+  FrameSettings() = default;
+  FrameSettings(const RenderConfig& config, const FrameInputs& inputs) : RenderConfig(config), FrameInputs(inputs) {}
 };
 
 }  // namespace skyglass::renderer

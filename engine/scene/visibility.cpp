@@ -1,5 +1,7 @@
 #include "engine/scene/visibility.hpp"
 
+#include <algorithm>
+
 namespace skyglass::scene {
 
 bool box_in_frustum(const Aabb& box, const glm::mat4& vp, bool infinite_far) {
@@ -51,6 +53,32 @@ std::vector<SceneObject> objects_of(const Scene& scene) {
   out.reserve(scene.draws.size());
   for (uint32_t i = 0; i < scene.draws.size(); ++i) out.push_back(SceneObject{"draw " + std::to_string(i), i, 1});
   return out;
+}
+
+bool is_blend_draw(const Scene& scene, const Draw& d) {
+  const uint32_t m = d.primitive < scene.primitives.size() ? scene.primitives[d.primitive].material : ~0u;
+  return m < scene.materials.size() && scene.materials[m].alpha_mode == AlphaMode::Blend;
+}
+
+SceneFile without_blend_draws(SceneFile file) {
+  std::vector<Draw> kept;
+  kept.reserve(file.scene.draws.size());
+  // new_index[i]: draws of the original 0..i-1 that were kept, so an object's
+  // range [first, first + count) maps to [new_index[first], new_index[first + count]).
+  std::vector<uint32_t> new_index(file.scene.draws.size() + 1, 0);
+  for (size_t i = 0; i < file.scene.draws.size(); ++i) {
+    new_index[i] = uint32_t(kept.size());
+    if (!is_blend_draw(file.scene, file.scene.draws[i])) kept.push_back(file.scene.draws[i]);
+  }
+  new_index[file.scene.draws.size()] = uint32_t(kept.size());
+  for (SceneObject& o : file.objects) {
+    const size_t first = std::min<size_t>(o.first_draw, file.scene.draws.size());
+    const size_t end = std::min<size_t>(size_t(o.first_draw) + o.draw_count, file.scene.draws.size());
+    o.first_draw = new_index[first];
+    o.draw_count = new_index[end] - new_index[first];
+  }
+  file.scene.draws = std::move(kept);
+  return file;
 }
 
 }  // namespace skyglass::scene

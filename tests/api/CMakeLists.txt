@@ -6,7 +6,7 @@ target_link_libraries(api_request_tests PRIVATE skyglass_api_internal GTest::gte
 gtest_discover_tests(api_request_tests TEST_PREFIX "api." DISCOVERY_TIMEOUT 60)
 
 # Links only the installed-style target: the test sees what a host sees.
-add_executable(api_engine_tests api_engine_test.cpp api_intrinsics_test.cpp)
+add_executable(api_engine_tests api_engine_test.cpp api_engine_options_test.cpp api_intrinsics_test.cpp)
 skyglass_warnings(api_engine_tests)
 target_link_libraries(api_engine_tests PRIVATE Skyglass::engine GTest::gtest_main)
 target_compile_definitions(api_engine_tests PRIVATE SKYGLASS_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")

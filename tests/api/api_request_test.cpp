@@ -150,9 +150,59 @@ TEST(ApiRequest, SkyPathAndTableSizesReachTheRenderer) {
   EXPECT_EQ(s.fast_sky.sky_view_width, 96u);
   EXPECT_EQ(s.fast_sky.sky_view_height, 54u);
   EXPECT_EQ(s.fast_sky.froxels, glm::uvec3(16, 16, 24));
-  o.atmosphere.sky_view_height = 55;
-  EXPECT_EQ(code_of([&] { api::settings_of(r, o, nullptr); }), ErrorCode::InvalidRequest);
+  o.atmosphere.sky_view_height = 55;  // a bad option, found wherever the options are read
+  EXPECT_EQ(code_of([&] { api::settings_of(r, o, nullptr); }), ErrorCode::InvalidOptions);
   EXPECT_NE(message_of([&] { api::settings_of(r, o, nullptr); }).find("sky_view"), std::string::npos);
+}
+
+TEST(ApiRequest, EngineKnobsReachTheRenderConfig) {
+  EngineOptions o;
+  o.atmosphere.fast_luts = true;
+  o.atmosphere.luts.orders = 2;
+  o.atmosphere.luts.wavelengths = 6;
+  o.atmosphere.sky_skipping = false;
+  o.atmosphere.split_lighting = false;
+  o.transparency_options = TransparencyOptions{32, 2};
+  o.checks.frustum_culling = false;
+  const renderer::RenderConfig c = api::config_of(o);
+  EXPECT_EQ(c.luts.orders, 2u);
+  EXPECT_EQ(c.luts.wavelengths, 6u);
+  EXPECT_EQ(c.luts.scattering, atmosphere::LutSettings::fast().scattering);  // the preset under the knobs
+  EXPECT_EQ(c.luts.single_segments, atmosphere::LutSettings::fast().single_segments);
+  EXPECT_FALSE(c.skip_hidden_sky);
+  EXPECT_FALSE(c.split_lighting);
+  EXPECT_EQ(c.transparency.list_depth, 32u);
+  EXPECT_EQ(c.transparency.inferred_lighting_scale, 2u);
+  EXPECT_FALSE(c.frustum_culling);
+  EXPECT_TRUE(c.gbuffer_material_variants);
+  o.atmosphere.luts.wavelengths = 7;
+  EXPECT_EQ(code_of([&] { api::config_of(o); }), ErrorCode::InvalidOptions);
+  EXPECT_NE(message_of([&] { api::config_of(o); }).find("wavelengths"), std::string::npos);
+  o.atmosphere.luts.wavelengths.reset();
+  o.transparency_options.inferred_lighting_scale = 3;
+  EXPECT_NE(message_of([&] { api::config_of(o); }).find("inferred_lighting_scale"), std::string::npos);
+  o.transparency_options.inferred_lighting_scale = 1;
+  o.atmosphere.ground_altitude_m = 2e8;
+  EXPECT_NE(message_of([&] { api::config_of(o); }).find("ground_altitude_m"), std::string::npos);
+}
+
+TEST(ApiRequest, SunDirectionsFollowTheCompass) {
+  const auto near = [](const Vec3& a, const Vec3& b) {
+    return std::abs(a[0] - b[0]) < 1e-6 && std::abs(a[1] - b[1]) < 1e-6 && std::abs(a[2] - b[2]) < 1e-6;
+  };
+  EXPECT_TRUE(near(sun_direction(90.0, 123.0), Vec3{0, 1, 0}));
+  EXPECT_TRUE(near(sun_direction(0.0, 0.0), Vec3{0, 0, -1}));  // north is world -Z
+  EXPECT_TRUE(near(sun_direction(0.0, 90.0), Vec3{1, 0, 0}));  // east is +X
+  const SunPosition noon = sun_position(SolarTime{"2024-06-21T11:15:00Z", 48.14, 11.58});  // Munich
+  EXPECT_NEAR(noon.elevation_deg, 65.3, 0.5);
+  EXPECT_NEAR(noon.azimuth_deg, 180.0, 5.0);
+  EXPECT_TRUE(near(noon.direction, sun_direction(noon.elevation_deg, noon.azimuth_deg)));
+  // The request's solar time and sun_position agree on the direction.
+  FrameRequest r;
+  r.solar_time = SolarTime{"2024-06-21T11:15:00Z", 48.14, 11.58};
+  const glm::vec3 d = api::inputs_of(r, EngineOptions{}, nullptr).sun_direction;
+  EXPECT_NEAR(d.y, noon.direction[1], 1e-6);
+  EXPECT_EQ(code_of([] { sun_position(SolarTime{"noon", 0, 0}); }), ErrorCode::InvalidRequest);
 }
 
 TEST(ApiHalf, MatchesTheCompilersConversion) {

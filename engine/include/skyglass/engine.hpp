@@ -48,13 +48,34 @@ struct FrameResult {
 
 using FrameCallback = std::function<void(FrameResult&&)>;
 
-/// A named camera view of a scene file, as a pose and field of view.
+/// A named camera view of the loaded scene, as a pose and field of view.
 struct SceneView {
+  enum class Source {
+    SceneFile,   ///< a view the scene file names
+    GltfCamera,  ///< a camera of the glTF model, in the model's order
+    Framing,     ///< no view or camera: the whole scene framed for the output's aspect
+  };
   std::string name;
+  Source source = Source::SceneFile;
   CameraPose pose;
   double vertical_fov_rad = 0.8;
   double near_m = 0.05;
   double far_m = 0.0;
+};
+
+/// How load_scene() reads a scene.
+struct LoadOptions {
+  /// Leave out the draws of BLEND materials: what the rest of the frame costs
+  /// without a transparency technique (benchmarks use it).
+  bool opaque_only = false;
+};
+
+/// What a view sees of the loaded scene (frustum culling, no occlusion).
+struct VisibleCounts {
+  uint64_t objects = 0, objects_total = 0;  ///< scene-file objects (a glTF file: one per draw)
+  uint64_t draws = 0, draws_total = 0;
+  uint64_t triangles = 0, vertices = 0;
+  uint64_t blend_draws = 0, blend_triangles = 0;  ///< of the visible draws, those of BLEND materials
 };
 
 class SKYGLASS_API Engine {
@@ -73,11 +94,24 @@ class SKYGLASS_API Engine {
   /// use where their request leaves them unset. Throws Error InvalidScene naming
   /// the file and the problem; the previously loaded scene then stays loaded and
   /// the Engine stays usable.
-  void load_scene(const std::filesystem::path& path);
+  void load_scene(const std::filesystem::path& path, const LoadOptions& load = {});
   /// True once a scene has loaded.
   bool has_scene() const;
-  /// The scene file's named views (empty for glTF files and before a scene).
+  /// The loaded scene's views: the scene file's named views, then the glTF
+  /// cameras (named by the model, else "camera N"), and when there is neither,
+  /// one "overview" framing the whole scene. Empty before a scene.
   std::vector<SceneView> views() const;
+  /// What `request`'s camera sees of the loaded scene. Throws Error InvalidRequest
+  /// before a scene or for a bad camera.
+  VisibleCounts visible_counts(const FrameRequest& request) const;
+
+  /// Changes the options of the following frames (size, transparency and its
+  /// knobs, atmosphere, checks, LUT cache), keeping the device, the scene and
+  /// every pipeline and table that stays valid. First waits for queued frames.
+  /// The device's own options (device, validation, validation_fatal,
+  /// pipeline_cache_path, memory_budget_bytes) cannot change: Error InvalidOptions
+  /// names the one that differs; bad options throw InvalidOptions and change nothing.
+  void set_options(const EngineOptions& options);
 
   /// Renders one frame and returns it in host memory. Throws Error
   /// (InvalidRequest, Device, Validation); the Engine stays usable after an
@@ -88,6 +122,9 @@ class SKYGLASS_API Engine {
   void render_async(const FrameRequest& request, FrameCallback callback);
   /// Waits until every queued frame has been rendered and its callback returned.
   void wait_idle();
+  /// The compiled render graph a first frame of `request` has (every pass, the
+  /// barriers and the resources), as Graphviz dot; renders nothing. Throws as render().
+  std::string graph_dot(const FrameRequest& request);
 
   const EngineOptions& options() const;
   /// The Vulkan device in use, e.g. "llvmpipe (LLVM 15.0.6, 256 bits)".

@@ -31,6 +31,28 @@ SKYGLASS_API const char* transparency_name(Transparency technique) noexcept;
 /// The technique called `name`; nullopt when none is.
 SKYGLASS_API std::optional<Transparency> transparency_from_name(const std::string& name);
 
+/// Knobs of the atmosphere tables (Bruneton LUTs) on top of the preset that
+/// AtmosphereOptions::fast_luts picks; each unset knob keeps the preset's value.
+/// Every knob trades precompute time for accuracy; docs/atmosphere-luts.md
+/// gives the measured cost and error of each.
+struct LutOptions {
+  std::optional<uint32_t> orders;  ///< scattering orders, 1..32 (1 = single scattering)
+  /// Adaptive orders: add orders until the last one changes no texel by more
+  /// than this fraction (1e-9..1), at most `max_orders` (2..64). Not with `orders`.
+  std::optional<double> adaptive_epsilon;
+  std::optional<uint32_t> max_orders;
+  bool fp32_scattering = false;  ///< RGBA32F scattering tables (else RGBA16F)
+  /// Scattering table size (r, mu, mu_s, nu), each 2..512; and the grid of the
+  /// scattering density (the main speed knob: the density is smooth).
+  std::optional<std::array<uint32_t, 4>> scattering_size, density_size;
+  std::optional<uint32_t> density_directions;  ///< theta samples of the density's sphere integral, 2..16
+  /// Wavelengths sampled: 3 (the channels' own) or a multiple of 3 up to 30,
+  /// evenly over 400-700 nm (one precompute per band of three).
+  std::optional<uint32_t> wavelengths;
+  /// Integration segments per table ray: single scattering (4..1000), multiple (2..1000).
+  std::optional<std::array<uint32_t, 2>> segments;
+};
+
 /// Atmosphere (Bruneton precomputed scattering) or a plain sun + ambient light.
 struct AtmosphereOptions {
   /// false: one sun + constant ambient, black background (fastest, no precompute).
@@ -38,7 +60,9 @@ struct AtmosphereOptions {
   /// true: the fast LUT preset (half-resolution tables, 4 scattering orders,
   /// ~1 % error); false: the full tables (adaptive orders).
   bool fast_luts = true;
-  /// World y = 0 lies this high above the planet's surface, metres.
+  LutOptions luts;  ///< refinements of the preset above
+  /// World y = 0 lies this high above the planet's surface, metres, in
+  /// [-10 km, 100 000 km] (a camera far above it sees the planet from space).
   double ground_altitude_m = 0.0;
   /// Draw the sun's disc in the sky.
   bool sun_disc = true;
@@ -49,6 +73,30 @@ struct AtmosphereOptions {
   /// Fast path table sizes: sky view (azimuth x zenith, height even) and froxels (x, y, slices).
   uint32_t sky_view_width = 192, sky_view_height = 108;
   std::array<uint32_t, 3> froxels{32, 32, 32};
+  /// Fast path: skip the sky-view table when the GPU proves from the frame's
+  /// depth that no pixel shows the sky (docs/sky-skipping.md); false: always draw it.
+  bool sky_skipping = true;
+  /// Shade sky and surface pixels in two draws picked by the depth test, so
+  /// neither runs the other's shader code; false: one draw (the same image,
+  /// slower on lavapipe; docs/lighting-cost.md).
+  bool split_lighting = true;
+};
+
+/// Knobs of the transparency techniques (each applies to its technique only).
+struct TransparencyOptions {
+  /// Linked list: fragments kept sorted per pixel walk: 8, 16 or 32.
+  uint32_t list_depth = 16;
+  /// Inferred: output pixels per lighting texel and axis: 1, 2 or 4.
+  uint32_t inferred_lighting_scale = 1;
+};
+
+/// Switches that exist to check a claim: with either off the image is the same
+/// and the frame slower. Tests and benchmarks turn them off; rigs leave them on.
+struct EquivalenceChecks {
+  /// Leave out of the G-buffer the opaque draws outside the view frustum.
+  bool frustum_culling = true;
+  /// Draw each material with a G-buffer shader variant holding only what it uses.
+  bool gbuffer_material_variants = true;
 };
 
 struct SKYGLASS_API EngineOptions {
@@ -60,7 +108,9 @@ struct SKYGLASS_API EngineOptions {
   uint32_t height = 720;
   /// How BLEND materials are drawn. Scenes without any pay nothing for it.
   Transparency transparency = Transparency::LinkedList;
+  TransparencyOptions transparency_options;
   AtmosphereOptions atmosphere;
+  EquivalenceChecks checks;
   /// Anisotropic filtering of material textures: up to this many samples along a
   /// footprint's long axis, 1 = off; clamped to the device's maximum (and 16).
   /// 0 = the device's default: its maximum up to 16, but off on Mesa llvmpipe 22
@@ -98,6 +148,17 @@ struct SKYGLASS_API EngineOptions {
   /// lut_cache_max_bytes SKYGLASS_LUT_CACHE_MAX_MIB=<MiB>.
   static EngineOptions from_environment();
 };
+
+/// The sun seen from a place at a time (NOAA solar position, with refraction).
+struct SunPosition {
+  double elevation_deg = 0.0;  ///< apparent, above the horizon
+  double azimuth_deg = 0.0;    ///< clockwise from true north
+  Vec3 direction{};            ///< unit vector towards the sun, world (with the time's north_offset_deg)
+};
+
+/// The world direction towards a sun at `elevation_deg` above the horizon and
+/// `azimuth_deg` clockwise from north (world -Z; +X is east).
+SKYGLASS_API Vec3 sun_direction(double elevation_deg, double azimuth_deg);
 
 /// Where the camera is and where it looks.
 struct SKYGLASS_API CameraPose {
@@ -156,6 +217,9 @@ struct SolarTime {
   double north_offset_deg = 0.0;
 };
 
+/// The sun at `time`; throws Error InvalidRequest for a malformed time.
+SKYGLASS_API SunPosition sun_position(const SolarTime& time);
+
 struct Exposure {
   /// Unset: the scene file's exposure if it has one, else Auto with the
   /// atmosphere and Multiplier 1 without.
@@ -200,7 +264,9 @@ struct FrameRequest {
 
 struct PassTime {
   std::string name;
-  double wall_ms = 0.0;  ///< only with FrameRequest::time_each_pass, else 0
+  double wall_ms = 0.0;        ///< only with FrameRequest::time_each_pass, else 0
+  double cpu_ms = 0.0;         ///< process CPU time while it ran (with time_each_pass)
+  double record_cpu_ms = 0.0;  ///< CPU time recording its commands
 };
 
 struct FrameStats {
@@ -213,14 +279,29 @@ struct FrameStats {
   /// The atmosphere tables were computed in this frame (first frame, or the
   /// atmosphere or visibility changed); false when they were reused or off.
   bool precompute_ran = false;
+  /// Atmosphere tables (by stage name) this frame read from the on-disk LUT
+  /// cache instead of computing them, and those it computed and stored there.
+  std::vector<std::string> lut_tables_from_cache, lut_tables_stored;
+  bool fast_sky = false;                    ///< the fast sky path lit this frame
+  uint32_t opaque_draws = 0;                ///< OPAQUE and MASK draws of the scene
+  uint32_t opaque_draws_drawn = 0;          ///< of those, the ones inside the view frustum
   uint64_t transient_bytes = 0;             ///< per-frame render targets
   uint64_t persistent_bytes = 0;            ///< tables and history kept across frames
   uint64_t device_bytes_used = 0;           ///< all device memory the Engine's resources use
   bool has_transparency = false;            ///< the scene had BLEND draws, so a technique ran
   std::string transparency;                 ///< its name ("linked-list", ...)
   uint64_t transparent_fragments = 0;       ///< linked list / reference: visible transparent fragments
-  uint64_t transparent_fragments_lost = 0;  ///< fragments over the memory budget (0 normally)
-  uint32_t renders = 1;                     ///< > 1: the fragment pool grew and the frame was rendered again
+  /// Fragments missing from the image: linked list and reference, those over the
+  /// pool's memory budget (0 normally); inferred, those whose stipple slot a
+  /// nearer layer took.
+  uint64_t transparent_fragments_lost = 0;
+  uint64_t transparent_fragments_merged = 0;    ///< linked list: beyond the sorted K, merged into a tail layer
+  uint64_t transparent_fragments_borrowed = 0;  ///< inferred: lit from the wider search window
+  uint64_t fragment_pool_nodes = 0;             ///< linked list / reference: node pool capacity
+  uint64_t fragment_pool_bytes = 0;
+  double fragment_pool_occupancy = 0.0;         ///< stored nodes / capacity
+  uint64_t transparency_bytes = 0;              ///< all memory the technique holds
+  uint32_t renders = 1;                         ///< > 1: the fragment pool grew and the frame was rendered again
 };
 
 struct Frame {
