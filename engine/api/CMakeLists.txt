@@ -5,13 +5,14 @@
 find_package(Threads REQUIRED)
 include(GNUInstallDirs)
 
-# Request checking and conversions: CPU code that tests/api links directly
-# (the shared library compiles the same files itself: --exclude-libs would hide
-# the public CameraPose::look_at if it came from an archive).
-skyglass_library(skyglass_api_internal STATIC frame_request.cpp half.cpp lens.cpp error.cpp names.cpp)
+# The same API as a static library, for the repository's own apps (CLI,
+# samples, benchmarks) and the CPU tests of request checking (the shared
+# library compiles the same files itself: --exclude-libs would hide the public
+# CameraPose::look_at if it came from an archive).
+skyglass_library(skyglass_api_internal STATIC engine.cpp frame_request.cpp half.cpp lens.cpp error.cpp names.cpp)
 target_include_directories(skyglass_api_internal PUBLIC ${PROJECT_SOURCE_DIR}/engine/include)
 target_compile_definitions(skyglass_api_internal PUBLIC SKYGLASS_BUILDING_ENGINE)
-target_link_libraries(skyglass_api_internal PUBLIC skyglass_renderer skyglass_sun skyglass_scene)
+target_link_libraries(skyglass_api_internal PUBLIC skyglass_renderer skyglass_sun skyglass_scene Threads::Threads)
 
 add_library(skyglass_engine SHARED engine.cpp error.cpp frame_request.cpp half.cpp lens.cpp names.cpp)
 add_library(Skyglass::engine ALIAS skyglass_engine)

@@ -1,6 +1,7 @@
 // Argument parsing: every rejection names the offending argument.
 #include "tools/cli/cli_options.hpp"
-#include "tools/cli/lut_knobs.hpp"
+#include "engine/api/frame_request.hpp"
+#include "tools/cli/engine_request.hpp"
 
 #include <gtest/gtest.h>
 
@@ -85,11 +86,13 @@ TEST(CliOptions, RejectsBadArgumentsWithTheirName) {
             std::string::npos);
 }
 
-TEST(CliOptions, LutKnobsParseAndApplyOntoThePreset) {
+TEST(CliOptions, LutKnobsReachTheEngineAndRefineThePreset) {
   const Options o = parse_options({"luts", "--out", "dir", "--lut-preset", "fast", "--adaptive", "0.02", "--max-orders",
                                    "6", "--scattering-size", "16,64,16,4", "--density-directions", "4", "--lut-fp32"});
   EXPECT_EQ(o.luts_out, "dir");
-  const atmosphere::LutSettings s = apply_lut_knobs(o, atmosphere::LutSettings{});
+  const EngineOptions e = engine_options(o);
+  EXPECT_TRUE(e.atmosphere.fast_luts);
+  const atmosphere::LutSettings s = api::lut_settings_of(e.atmosphere.fast_luts, e.atmosphere.luts);
   const atmosphere::LutSettings fast = atmosphere::LutSettings::fast();
   EXPECT_TRUE(s.adaptive);
   EXPECT_DOUBLE_EQ(s.epsilon, 0.02);
@@ -125,6 +128,68 @@ TEST(CliOptions, SkyPathAndItsTableSizes) {
             std::string::npos);
   EXPECT_NE(rejection({"render", "--scene", "a.glb", "--out", "x.exr", "--froxels", "16,16"}).find("X,Y,Z"),
             std::string::npos);
+}
+
+}  // namespace
+}  // namespace skyglass::cli
+
+namespace skyglass::cli {
+namespace {
+
+std::vector<SceneView> some_views() {
+  std::vector<SceneView> v(4);
+  v[0].name = "street";
+  v[1].name = "square";
+  v[2].name = "dashcam";
+  v[2].source = SceneView::Source::GltfCamera;
+  v[3].name = "mirror";
+  v[3].source = SceneView::Source::GltfCamera;
+  v[3].vertical_fov_rad = 0.3;
+  return v;
+}
+
+TEST(CliEngineRequest, PicksTheViewTheCommandLineNames) {
+  const std::vector<SceneView> views = some_views();
+  EXPECT_EQ(pick_view(views, parse_options({"render", "--scene", "a.json", "--out", "x.exr"})).name, "street");
+  EXPECT_EQ(pick_view(views, parse_options({"render", "--scene", "a.json", "--out", "x.exr", "--view", "square"})).name,
+            "square");
+  EXPECT_EQ(pick_view(views, parse_options({"render", "--scene", "a.glb", "--out", "x.exr", "--camera", "1"})).name,
+            "mirror");
+  try {
+    pick_view(views, parse_options({"render", "--scene", "a.json", "--out", "x.exr", "--view", "roof"}));
+    ADD_FAILURE() << "an unknown view was accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("street, square"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(pick_view(views, parse_options({"render", "--scene", "a.glb", "--out", "x.exr", "--camera", "2"})),
+               std::runtime_error);
+  const SceneView eye = pick_view(views, parse_options({"render", "--scene", "a.glb", "--out", "x.exr", "--eye",
+                                                         "0,10,0", "--look-at", "0,0,0", "--fov", "90"}));
+  EXPECT_NEAR(eye.vertical_fov_rad, 1.5707963, 1e-6);
+  EXPECT_DOUBLE_EQ(eye.pose.position[1], 10.0);  // straight down is allowed: the up vector rolls
+}
+
+TEST(CliEngineRequest, LeavesUnsetWhatTheCommandLineDoesNotGive) {
+  const SceneView view = some_views()[3];
+  const FrameRequest plain = frame_request(parse_options({"render", "--scene", "a.glb", "--out", "x.exr"}), view);
+  EXPECT_FALSE(plain.sun_direction || plain.solar_time || plain.visibility_km || plain.exposure.mode);
+  EXPECT_DOUBLE_EQ(plain.vertical_fov_rad, 0.3);
+  EXPECT_FALSE(plain.outputs.tonemapped_rgba8);
+  const FrameRequest given = frame_request(
+      parse_options({"render", "--scene", "a.glb", "--out", "x.exr", "--png", "x.png", "--sun-elevation", "10",
+                     "--sun-azimuth", "90", "--exposure", "12", "--visibility-km", "5"}),
+      view);
+  ASSERT_TRUE(given.sun_direction);
+  EXPECT_GT((*given.sun_direction)[0], 0.9);  // azimuth 90: east, +X
+  EXPECT_EQ(given.exposure.mode, ExposureMode::Ev100);
+  EXPECT_DOUBLE_EQ(given.exposure.value, 12.0);
+  EXPECT_DOUBLE_EQ(*given.visibility_km, 5.0);
+  EXPECT_TRUE(given.outputs.tonemapped_rgba8);
+  const FrameRequest timed = frame_request(parse_options({"render", "--scene", "a.glb", "--out", "x.exr", "--time",
+                                                          "2024-06-21T12:00Z", "--lat", "48", "--lon", "11"}),
+                                           view);
+  ASSERT_TRUE(timed.solar_time);
+  EXPECT_EQ(timed.solar_time->iso8601, "2024-06-21T12:00Z");
 }
 
 }  // namespace

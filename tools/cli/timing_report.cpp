@@ -12,14 +12,14 @@ double median(std::vector<double> v) {
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
-void TimingReport::add(const rg::FrameStats& stats) {
-  for (const rg::PassTiming& p : stats.passes) {
+void TimingReport::add(const FrameStats& stats) {
+  for (const PassTime& p : stats.passes) {
     if (!pass_ms_.count(p.name)) order_.push_back(p.name);
     pass_ms_[p.name].push_back(p.wall_ms);
     pass_cpu_ms_[p.name].push_back(p.cpu_ms);
     pass_record_ms_[p.name].push_back(p.record_cpu_ms);
   }
-  frame_ms_.push_back(stats.frame_wall_ms);
+  frame_ms_.push_back(stats.frame_ms);
   transient_bytes_ = stats.transient_bytes;
 }
 

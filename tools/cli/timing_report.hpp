@@ -1,6 +1,6 @@
 #pragma once
 // Collects per-pass wall-clock and CPU times over several frames and prints medians.
-#include "rendergraph/executor/executor.hpp"
+#include "skyglass/types.hpp"
 
 #include <map>
 #include <string>
@@ -10,7 +10,7 @@ namespace skyglass::cli {
 
 class TimingReport {
  public:
-  void add(const rg::FrameStats& stats);
+  void add(const FrameStats& stats);
   /// A table: pass, median wall ms, min, max, median process CPU ms while it ran and
   /// median CPU ms of its command recording; then the frame time and memory.
   std::string format(uint32_t width, uint32_t height) const;
