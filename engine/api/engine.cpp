@@ -237,6 +237,7 @@ struct Engine::Impl {
 
     FrameStats& s = out.stats;
     s.frame_index = frames++;
+    s.sun_direction = Vec3{settings.sun_direction.x, settings.sun_direction.y, settings.sun_direction.z};
     s.frame_ms = f.stats.frame_wall_ms;
     for (const auto& p : f.stats.passes) s.passes.push_back(PassTime{p.name, p.wall_ms, p.cpu_ms, p.record_cpu_ms});
     s.precompute_ran = f.atmosphere_tables_computed;
@@ -388,6 +389,13 @@ void Engine::load_scene(const std::filesystem::path& path, const LoadOptions& lo
 
 void Engine::set_options(const EngineOptions& options) {
   impl_->set_options(options);
+}
+
+std::optional<Bounds> Engine::scene_bounds() const {
+  std::lock_guard lock(impl_->render_mutex);
+  if (!impl_->scene_file || impl_->scene_file->scene.bounds.empty()) return std::nullopt;
+  const scene::Aabb& b = impl_->scene_file->scene.bounds;
+  return Bounds{Vec3{b.min.x, b.min.y, b.min.z}, Vec3{b.max.x, b.max.y, b.max.z}};
 }
 
 VisibleCounts Engine::visible_counts(const FrameRequest& request) const {

@@ -1,3 +1,3 @@
 add_executable(skyglass_sample_orbit main.cpp)
 skyglass_warnings(skyglass_sample_orbit)
-target_link_libraries(skyglass_sample_orbit PRIVATE skyglass_renderer skyglass_io)
+target_link_libraries(skyglass_sample_orbit PRIVATE skyglass_api_internal skyglass_io)

@@ -4,7 +4,7 @@
 skyglass_library(skyglass_viewer STATIC
   viewer_options.cpp viewer_scene.cpp fly_camera.cpp frame_log.cpp glfw_window.cpp window_input.cpp
   swapchain_presenter.cpp viewer.cpp)
-target_link_libraries(skyglass_viewer PUBLIC skyglass_renderer skyglass_api_internal skyglass_io skyglass_sun glfw)
+target_link_libraries(skyglass_viewer PUBLIC skyglass_api_internal skyglass_io glfw)
 
 # skyglass_add_transparency_sample(forward) -> build/skyglass-sample-forward
 function(skyglass_add_transparency_sample technique)

@@ -1,8 +1,6 @@
 #include "samples/viewer/fly_camera.hpp"
 
-#include "engine/sun/solar_position.hpp"
-
-#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/quaternion.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -15,10 +13,13 @@ constexpr double k_max_pitch = 1.55;
 constexpr double k_radians_per_px = 0.004;
 }  // namespace
 
-void FlyCamera::set(const scene::Camera& camera) {
-  base_ = camera;
-  position_ = glm::vec3(camera.world[3]);
-  const glm::vec3 f = glm::normalize(-glm::vec3(camera.world[2]));
+void FlyCamera::set(const SceneView& view) {
+  base_ = view;
+  const Vec3& p = view.pose.position;
+  const Quat& q = view.pose.orientation;
+  position_ = glm::vec3(float(p[0]), float(p[1]), float(p[2]));
+  // The camera looks down its local -Z.
+  const glm::vec3 f = glm::normalize(glm::quat(float(q[0]), float(q[1]), float(q[2]), float(q[3])) * glm::vec3(0, 0, -1));
   yaw_ = std::atan2(-double(f.x), -double(f.z));
   pitch_ = std::clamp(std::asin(std::clamp(double(f.y), -1.0, 1.0)), -k_max_pitch, k_max_pitch);
 }
@@ -28,10 +29,11 @@ glm::vec3 FlyCamera::forward() const {
                    float(-std::cos(yaw_) * std::cos(pitch_)));
 }
 
-scene::Camera FlyCamera::camera() const {
-  scene::Camera c = base_;
-  c.world = glm::inverse(glm::lookAt(position_, position_ + forward(), glm::vec3(0, 1, 0)));
-  return c;
+SceneView FlyCamera::view() const {
+  SceneView v = base_;
+  const glm::vec3 target = position_ + forward();
+  v.pose = CameraPose::look_at({position_.x, position_.y, position_.z}, {target.x, target.y, target.z});
+  return v;
 }
 
 void FlyCamera::look(double dx_px, double dy_px) {
@@ -46,16 +48,16 @@ void FlyCamera::move(const glm::vec3& axes, double seconds, double speed_m_per_s
   if (glm::length(step) > 0.0f) position_ += glm::normalize(step) * float(seconds * speed_m_per_s);
 }
 
-void SunControl::set(const glm::vec3& direction) {
-  // Inverse of sun::sun_direction (north = -Z, east = +X).
-  const glm::vec3 d = glm::normalize(direction);
+void SunControl::set(const Vec3& direction) {
+  // Inverse of skyglass::sun_direction (north = -Z, east = +X).
+  const glm::vec3 d = glm::normalize(glm::vec3(float(direction[0]), float(direction[1]), float(direction[2])));
   elevation_deg_ = std::asin(std::clamp(double(d.y), -1.0, 1.0)) * 180.0 / std::numbers::pi;
   azimuth_deg_ = std::atan2(double(d.x), -double(d.z)) * 180.0 / std::numbers::pi;
   if (azimuth_deg_ < 0.0) azimuth_deg_ += 360.0;
 }
 
-glm::vec3 SunControl::direction() const {
-  return sun::sun_direction(elevation_deg_, azimuth_deg_);
+Vec3 SunControl::direction() const {
+  return sun_direction(elevation_deg_, azimuth_deg_);
 }
 
 void SunControl::move(double azimuth_deg_per_s, double elevation_deg_per_s, double seconds) {

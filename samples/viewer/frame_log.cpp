@@ -13,9 +13,9 @@ std::string ms(double v) {
 }
 }  // namespace
 
-std::string readout(const rg::FrameStats& stats) {
-  std::string line = ms(stats.frame_wall_ms) + " ms";
-  for (const rg::PassTiming& p : stats.passes)
+std::string readout(const FrameStats& stats) {
+  std::string line = ms(stats.frame_ms) + " ms";
+  for (const PassTime& p : stats.passes)
     if (p.wall_ms > 0.0) line += " | " + p.name + " " + ms(p.wall_ms);
   return line;
 }
@@ -25,9 +25,9 @@ TimingCsv::TimingCsv(const std::filesystem::path& path) : path_(path), out_(path
   if (!out_) throw io::IoError("cannot write " + path.string());
 }
 
-void TimingCsv::add(uint32_t frame, const rg::FrameStats& stats, double present_ms) {
-  for (const rg::PassTiming& p : stats.passes) out_ << frame << "," << p.name << "," << ms(p.wall_ms) << "\n";
-  out_ << frame << ",frame," << ms(stats.frame_wall_ms) << "\n";
+void TimingCsv::add(uint32_t frame, const FrameStats& stats, double present_ms) {
+  for (const PassTime& p : stats.passes) out_ << frame << "," << p.name << "," << ms(p.wall_ms) << "\n";
+  out_ << frame << ",frame," << ms(stats.frame_ms) << "\n";
   if (present_ms >= 0.0) out_ << frame << ",present," << ms(present_ms) << "\n";
   out_.flush();
   if (!out_) throw io::IoError("cannot write " + path_.string());

@@ -4,8 +4,7 @@
 #include "engine/core/timing.hpp"
 #include "engine/io/exr.hpp"
 #include "engine/io/png.hpp"
-#include "engine/renderer/renderer.hpp"
-#include "engine/scene/view.hpp"
+#include "skyglass/engine.hpp"
 #include "samples/viewer/fly_camera.hpp"
 #include "samples/viewer/frame_log.hpp"
 #include "samples/viewer/glfw_window.hpp"
@@ -32,43 +31,54 @@ fs::path frame_path(const std::string& dir, uint32_t frame, const char* extensio
   return fs::path(dir) / name;
 }
 
-void write_exr(const fs::path& path, const renderer::Frame& f) {
+void write_exr(const fs::path& path, const Frame& f) {
   std::map<std::string, std::string> attributes = {{"skyglassRadianceUnits", f.radiance_units}};
   if (!f.wavelengths_nm.empty()) attributes["skyglassWavelengthsNm"] = f.wavelengths_nm;
-  io::write_exr(path, f.width, f.height, f.radiance, f.distance, attributes);
-}
-
-scene::ViewSetup view_of(const FlyCamera& camera, const renderer::FrameSettings& s) {
-  return scene::camera_view(camera.camera(), float(s.width) / float(s.height));
+  io::write_exr(path, f.width, f.height, f.rgba32f, f.distance_m, attributes);
 }
 
 // Everything a run shares, headless or windowed.
 struct Session {
   const ViewerOptions& options;
+  Engine& engine;
   ViewerScene scene;
   size_t view = 0;
-  renderer::FrameSettings settings;
   FlyCamera camera;
   SunControl sun;
+  bool sun_known = false;  // false until the first frame says which sun the scene has
+  bool time_each_pass = false;
   std::optional<TimingCsv> csv;
 
   void select_view(size_t index) {
     view = index % scene.views.size();
-    camera.set(scene.views[view].camera);
+    camera.set(scene.views[view]);
   }
   std::string title(const std::string& readout_line) const {
     return "Skyglass " + options.technique + " | view '" + scene.views[view].name + "' | " + readout_line;
   }
+  // The frame of the current camera and sun; the first frame leaves the sun to
+  // the Engine (the scene file's, else its default) and the keys move it from there.
+  Frame render() {
+    const SceneView v = camera.view();
+    FrameRequest r;
+    r.pose = v.pose;
+    r.vertical_fov_rad = v.vertical_fov_rad;
+    r.near_m = v.near_m;
+    r.far_m = v.far_m;
+    if (sun_known) r.sun_direction = sun.direction();
+    r.outputs = Outputs{.linear_rgba32f = options.exr, .distance = options.exr, .tonemapped_rgba8 = true};
+    r.time_each_pass = time_each_pass;
+    Frame f = engine.render(r);
+    if (!sun_known) sun.set(f.stats.sun_direction);
+    sun_known = true;
+    return f;
+  }
 };
 
-int run_headless(Session& s, core::Context& ctx) {
-  renderer::Renderer r(ctx);
-  r.set_lut_cache(passes::atmosphere::lut_cache_options());  // SKYGLASS_LUT_CACHE, docs/lut-cache.md
-  r.load_scene(s.scene.file.scene);
+int run_headless(Session& s) {
   for (uint32_t i = 0; i < s.options.frames; ++i) {
-    s.settings.sun_direction = s.sun.direction();
-    const renderer::Frame f = r.render(view_of(s.camera, s.settings), s.settings);
-    io::write_png(frame_path(s.options.out, i, "png"), f.width, f.height, f.ldr);
+    const Frame f = s.render();
+    io::write_png(frame_path(s.options.out, i, "png"), f.width, f.height, f.rgba8);
     if (s.options.exr) write_exr(frame_path(s.options.out, i, "exr"), f);
     s.csv->add(i, f.stats);
     std::cout << "frame " << i << ": " << readout(f.stats) << "\n";
@@ -76,17 +86,17 @@ int run_headless(Session& s, core::Context& ctx) {
   return 0;
 }
 
-int run_windowed(Session& s, core::ContextOptions context_options,
-                 std::shared_ptr<core::ValidationMessenger>& validation) {
+int run_windowed(Session& s, std::shared_ptr<core::ValidationMessenger>& validation) {
   const ViewerOptions& o = s.options;
   GlfwWindow window(o.width, o.height, s.title("starting"));
-  context_options.instance_extensions = window.instance_extensions();
-  context_options.device_extensions = {VK_KHR_SWAPCHAIN_EXTENSION_NAME};
-  core::Context ctx(context_options);
+  // The window gets its own Vulkan device to present on: the Engine renders to
+  // host memory, and the presenter uploads each frame (its cost is reported).
+  core::ContextOptions present_options = core::ContextOptions::from_environment();
+  present_options.fatal_validation = present_options.validation;
+  present_options.instance_extensions = window.instance_extensions();
+  present_options.device_extensions = {VK_KHR_SWAPCHAIN_EXTENSION_NAME};
+  core::Context ctx(present_options);
   validation = ctx.shared_validation();
-  renderer::Renderer r(ctx);
-  r.set_lut_cache(passes::atmosphere::lut_cache_options());  // SKYGLASS_LUT_CACHE, docs/lut-cache.md
-  r.load_scene(s.scene.file.scene);
   const bool capture = !o.out.empty();
   SwapchainPresenter presenter(ctx, window, capture);
   WindowInput input(window.handle());
@@ -104,8 +114,8 @@ int run_windowed(Session& s, core::ContextOptions context_options,
     if (e.view_step != 0)
       s.select_view(size_t((long(s.view) + e.view_step) % long(s.scene.views.size()) + long(s.scene.views.size())));
     if (e.toggle_pass_times) {
-      s.settings.time_each_pass = !s.settings.time_each_pass;
-      std::cout << "per-pass times " << (s.settings.time_each_pass ? "on" : "off") << "\n";
+      s.time_each_pass = !s.time_each_pass;
+      std::cout << "per-pass times " << (s.time_each_pass ? "on" : "off") << "\n";
     }
     if (e.view_number || e.view_step) std::cout << "view '" << s.scene.views[s.view].name << "'\n";
     speed *= std::pow(1.25, e.scroll);
@@ -118,12 +128,16 @@ int run_windowed(Session& s, core::ContextOptions context_options,
       window.wait_events(0.1);
       continue;
     }
-    s.settings.width = presenter.extent().width;
-    s.settings.height = presenter.extent().height;
-    s.settings.sun_direction = s.sun.direction();
-    const renderer::Frame f = r.render(view_of(s.camera, s.settings), s.settings);
+    const VkExtent2D extent = presenter.extent();
+    if (extent.width != s.engine.options().width || extent.height != s.engine.options().height) {
+      EngineOptions resized = s.engine.options();
+      resized.width = extent.width;
+      resized.height = extent.height;
+      s.engine.set_options(resized);
+    }
+    const Frame f = s.render();
     const core::WallClock present_clock;
-    if (!presenter.present(f.ldr, capture ? &presented : nullptr)) continue;  // resized meanwhile
+    if (!presenter.present(f.rgba8, capture ? &presented : nullptr)) continue;  // resized meanwhile
     const double present_ms = present_clock.elapsed_ms();
 
     if (capture) {
@@ -150,33 +164,22 @@ int run_windowed(Session& s, core::ContextOptions context_options,
 }  // namespace
 
 int run_viewer(const ViewerOptions& o) {
-  // Scene and technique first: a bad file or an unknown technique fails before
-  // any window or device exists.
-  Session s{o, load_viewer_scene(o.scene)};
-  s.settings = base_settings(s.scene, o.technique, o.atmosphere, o.fast_luts, o.width, o.height);
-  s.settings.time_each_pass = o.pass_times;
-  s.sun.set(s.settings.sun_direction);
+  // The technique first: an unknown one fails before any window or device exists.
+  EngineOptions options = viewer_engine_options(o.technique, o.atmosphere, o.fast_luts, o.width, o.height);
+  // With validation on (SKYGLASS_VALIDATION=1), the first message fails the frame that caused it.
+  Engine engine(options);
+  engine.load_scene(o.scene);
+  Session s{o, engine, viewer_scene(engine)};
+  s.time_each_pass = o.pass_times;
   s.select_view(find_view(s.scene, o.view));
   if (!o.out.empty()) {
     fs::create_directories(o.out);
     s.csv.emplace(fs::path(o.out) / "timings.csv");
   }
-
-  core::ContextOptions context_options = core::ContextOptions::from_environment();
-  // With validation on, the first message fails the frame that caused it.
-  context_options.fatal_validation = context_options.validation;
-  // The messenger outlives the context, so the messages of its teardown
-  // (leaked objects) count too.
+  // The presenter's messenger outlives its context, so the messages of its
+  // teardown (leaked objects) count too.
   std::shared_ptr<core::ValidationMessenger> validation;
-  int code = 0;
-  if (o.headless()) {
-    core::Context ctx(context_options);
-    validation = ctx.shared_validation();
-    code = run_headless(s, ctx);
-  } else {
-    // The windowed run makes its own context: it needs the window's extensions.
-    code = run_windowed(s, context_options, validation);
-  }
+  const int code = o.headless() ? run_headless(s) : run_windowed(s, validation);
   const uint32_t messages = validation ? validation->error_count() + validation->warning_count() : 0;
   if (messages > 0) {
     std::cerr << "skyglass-sample: " << messages << " validation message(s), see above\n";

@@ -1,37 +1,19 @@
 #include "samples/viewer/viewer_scene.hpp"
 
-#include "engine/api/frame_request.hpp"
-#include "engine/scene/view.hpp"
-#include "passes/transparency/transparency.hpp"
-
-#include <glm/glm.hpp>
-
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 namespace skyglass::viewer {
-namespace {
 
-bool is_scene_file(const std::string& path) {
-  return path.size() >= 5 && path.compare(path.size() - 5, 5, ".json") == 0;
-}
-
-}  // namespace
-
-ViewerScene load_viewer_scene(const std::string& path) {
+ViewerScene viewer_scene(const Engine& engine) {
   ViewerScene s;
-  if (is_scene_file(path)) {
-    s.file = scene::load_scene_file(path);
-  } else {
-    s.file.source = path;
-    s.file.scene = scene::load_gltf(path);
+  s.views = engine.views();
+  if (s.views.empty()) throw std::logic_error("viewer_scene: the engine has no scene loaded");
+  if (const std::optional<Bounds> b = engine.scene_bounds()) {
+    const double dx = b->max[0] - b->min[0], dy = b->max[1] - b->min[1], dz = b->max[2] - b->min[2];
+    s.scale_m = std::max(1.0f, float(std::sqrt(dx * dx + dy * dy + dz * dz)));
   }
-  s.views = s.file.views;
-  for (const scene::Camera& c : s.file.scene.cameras)
-    s.views.push_back(scene::NamedView{c.name.empty() ? "camera " + std::to_string(s.views.size()) : c.name, c});
-  if (s.views.empty()) s.views.push_back(scene::NamedView{"overview", scene::frame_bounds(s.file.scene.bounds)});
-  const scene::Aabb& b = s.file.scene.bounds;
-  if (!b.empty()) s.scale_m = std::max(1.0f, glm::length(b.max - b.min));
   return s;
 }
 
@@ -42,21 +24,20 @@ size_t find_view(const ViewerScene& s, const std::string& name) {
     if (s.views[i].name == name) return i;
     known += (known.empty() ? "" : ", ") + s.views[i].name;
   }
-  throw std::runtime_error("--view '" + name + "': " + s.file.source + " has the views " + known);
+  throw std::runtime_error("--view '" + name + "': the scene has the views " + known);
 }
 
-renderer::FrameSettings base_settings(const ViewerScene& s, const std::string& technique, bool atmosphere,
-                                      bool fast_luts, uint32_t width, uint32_t height) {
-  const std::optional<skyglass::Transparency> t = passes::parse_technique(technique);
+EngineOptions viewer_engine_options(const std::string& technique, bool atmosphere, bool fast_luts, uint32_t width,
+                                    uint32_t height) {
+  const std::optional<Transparency> t = transparency_from_name(technique);
   if (!t) throw std::runtime_error("technique '" + technique + "' is not available in this build");
-  EngineOptions options;
+  EngineOptions options = EngineOptions::from_environment();
   options.width = width;
   options.height = height;
+  options.transparency = *t;
   options.atmosphere.enabled = atmosphere;
   options.atmosphere.fast_luts = fast_luts;
-  renderer::FrameSettings settings = api::settings_of(FrameRequest{}, options, &s.file);
-  settings.transparency.technique = *t;
-  return settings;
+  return options;
 }
 
 }  // namespace skyglass::viewer

@@ -1,11 +1,10 @@
 // The viewer's CPU parts: argument checking, the fly camera and the sun control.
-#include "engine/sun/solar_position.hpp"
 #include "samples/viewer/fly_camera.hpp"
 #include "samples/viewer/viewer_options.hpp"
 
 #include <gtest/gtest.h>
-#include <glm/gtc/matrix_transform.hpp>
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -53,22 +52,27 @@ TEST(ViewerOptions, RejectionsNameTheArgument) {
 }
 
 TEST(FlyCamera, KeepsTheViewItWasGiven) {
-  scene::Camera c;
-  c.yfov = 0.7f;
-  c.world = glm::inverse(glm::lookAt(glm::vec3(14, 4, 18), glm::vec3(0, 1, 3), glm::vec3(0, 1, 0)));
+  SceneView v;
+  v.name = "corner";
+  v.vertical_fov_rad = 0.7;
+  v.pose = CameraPose::look_at({14, 4, 18}, {0, 1, 3});
   FlyCamera fly;
-  fly.set(c);
-  const scene::Camera back = fly.camera();
-  EXPECT_FLOAT_EQ(back.yfov, 0.7f);
-  for (int col = 0; col < 4; ++col)
-    for (int row = 0; row < 3; ++row) EXPECT_NEAR(back.world[col][row], c.world[col][row], 1e-5f) << col << "," << row;
+  fly.set(v);
+  const SceneView back = fly.view();
+  EXPECT_EQ(back.name, "corner");
+  EXPECT_DOUBLE_EQ(back.vertical_fov_rad, 0.7);
+  for (size_t i = 0; i < 3; ++i) EXPECT_NEAR(back.pose.position[i], v.pose.position[i], 1e-5) << i;
+  // The same rotation, up to the quaternion's sign.
+  double dot = 0.0;
+  for (size_t i = 0; i < 4; ++i) dot += back.pose.orientation[i] * v.pose.orientation[i];
+  EXPECT_NEAR(std::abs(dot), 1.0, 1e-5);
 }
 
 TEST(FlyCamera, MovesAlongTheViewAndTurnsWithTheMouse) {
-  scene::Camera c;
-  c.world = glm::inverse(glm::lookAt(glm::vec3(0, 1, 0), glm::vec3(0, 1, -1), glm::vec3(0, 1, 0)));  // looks -Z
+  SceneView v;
+  v.pose = CameraPose::look_at({0, 1, 0}, {0, 1, -1});  // looks -Z
   FlyCamera fly;
-  fly.set(c);
+  fly.set(v);
   fly.move(glm::vec3(0, 0, 1), 2.0, 1.5);  // forward for 2 s at 1.5 m/s
   EXPECT_NEAR(fly.position().z, -3.0f, 1e-5f);
   fly.move(glm::vec3(1, 0, 0), 1.0, 1.0);  // right = +X when looking down -Z
@@ -82,7 +86,7 @@ TEST(FlyCamera, MovesAlongTheViewAndTurnsWithTheMouse) {
 
 TEST(SunControl, RoundTripsTheSolarConventionAndClampsElevation) {
   SunControl sun;
-  sun.set(sun::sun_direction(30.0, 250.0));
+  sun.set(sun_direction(30.0, 250.0));
   EXPECT_NEAR(sun.elevation_deg(), 30.0, 1e-3);
   EXPECT_NEAR(sun.azimuth_deg(), 250.0, 1e-3);
   sun.move(45.0, 20.0, 10.0);  // +450 deg azimuth, +200 deg elevation

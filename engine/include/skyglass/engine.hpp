@@ -63,6 +63,11 @@ struct SceneView {
   double far_m = 0.0;
 };
 
+/// An axis-aligned box in world metres.
+struct Bounds {
+  Vec3 min{}, max{};
+};
+
 /// How load_scene() reads a scene.
 struct LoadOptions {
   /// Leave out the draws of BLEND materials: what the rest of the frame costs
@@ -101,6 +106,9 @@ class SKYGLASS_API Engine {
   /// cameras (named by the model, else "camera N"), and when there is neither,
   /// one "overview" framing the whole scene. Empty before a scene.
   std::vector<SceneView> views() const;
+  /// The world bounds of the loaded scene's draws; nullopt before a scene or
+  /// for a scene without draws.
+  std::optional<Bounds> scene_bounds() const;
   /// What `request`'s camera sees of the loaded scene. Throws Error InvalidRequest
   /// before a scene or for a bad camera.
   VisibleCounts visible_counts(const FrameRequest& request) const;

@@ -279,6 +279,9 @@ struct FrameStats {
   /// The atmosphere tables were computed in this frame (first frame, or the
   /// atmosphere or visibility changed); false when they were reused or off.
   bool precompute_ran = false;
+  /// The sun this frame was lit by: the request's, else the scene file's, else
+  /// the default (unit vector towards the sun, world).
+  Vec3 sun_direction{};
   /// Atmosphere tables (by stage name) this frame read from the on-disk LUT
   /// cache instead of computing them, and those it computed and stored there.
   std::vector<std::string> lut_tables_from_cache, lut_tables_stored;
