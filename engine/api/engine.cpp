@@ -244,6 +244,7 @@ struct Engine::Impl {
     s.lut_tables_from_cache = f.lut_stages_restored;
     s.lut_tables_stored = f.lut_stages_stored;
     s.fast_sky = f.fast_sky;
+    s.fast_sky_far_m = f.fast_sky_far_m;
     s.opaque_draws = f.opaque_draws;
     s.opaque_draws_drawn = f.opaque_draws_drawn;
     s.culled = f.stats.culled;
@@ -435,6 +436,11 @@ const EngineOptions& Engine::options() const {
 
 std::string Engine::device_name() const {
   return impl_->context->info().name;
+}
+
+DeviceInfo Engine::device() const {
+  const core::DeviceInfo& i = impl_->context->info();
+  return DeviceInfo{i.name, i.driver_name + " " + i.driver_info, i.api_version, i.is_software};
 }
 
 }  // namespace skyglass

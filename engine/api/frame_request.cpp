@@ -136,12 +136,43 @@ atmosphere::LutSettings lut_settings_of(bool fast, const LutOptions& k) {
     s.single_segments = (*k.segments)[0];
     s.multiple_segments = (*k.segments)[1];
   }
+  for (const auto& size : {k.transmittance_size, k.irradiance_size})
+    if (size && ((*size)[0] > 4096 || (*size)[1] > 4096))
+      throw Error(ErrorCode::InvalidOptions, "LutOptions: transmittance and irradiance sizes must be at most 4096");
+  if (k.transmittance_size) {
+    s.transmittance_width = (*k.transmittance_size)[0];
+    s.transmittance_height = (*k.transmittance_size)[1];
+  }
+  if (k.irradiance_size) {
+    s.irradiance_width = (*k.irradiance_size)[0];
+    s.irradiance_height = (*k.irradiance_size)[1];
+  }
   try {
     atmosphere::validate(s);
   } catch (const std::invalid_argument& e) {
     throw Error(ErrorCode::InvalidOptions, std::string("AtmosphereOptions.luts: ") + e.what());
   }
   return s;
+}
+
+LutOptions lut_options_of(const atmosphere::LutSettings& s) {
+  const auto size4 = [](const atmosphere::ScatteringSize& z) { return std::array<uint32_t, 4>{z.r, z.mu, z.mu_s, z.nu}; };
+  LutOptions k;
+  if (s.adaptive) {
+    k.adaptive_epsilon = s.epsilon;
+    k.max_orders = s.max_orders;
+  } else {
+    k.orders = s.orders;
+  }
+  k.fp32_scattering = s.fp32_scattering;
+  k.scattering_size = size4(s.scattering);
+  k.density_size = size4(s.density);
+  k.density_directions = s.density_directions;
+  k.wavelengths = s.wavelengths;
+  k.segments = std::array<uint32_t, 2>{s.single_segments, s.multiple_segments};
+  k.transmittance_size = std::array<uint32_t, 2>{s.transmittance_width, s.transmittance_height};
+  k.irradiance_size = std::array<uint32_t, 2>{s.irradiance_width, s.irradiance_height};
+  return k;
 }
 
 renderer::RenderConfig config_of(const EngineOptions& o) {

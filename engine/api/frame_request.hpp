@@ -22,6 +22,10 @@ glm::mat4 intrinsics_projection(const Intrinsics& k, uint32_t width, uint32_t he
 /// Throws Error InvalidOptions naming every bad knob.
 atmosphere::LutSettings lut_settings_of(bool fast, const LutOptions& knobs);
 
+/// Every field of `settings` as knobs: lut_settings_of(false, lut_options_of(s))
+/// gives `s` back (benchmarks that sweep table settings use it).
+LutOptions lut_options_of(const atmosphere::LutSettings& settings);
+
 /// The engine configuration of `options`, every value checked (Error
 /// InvalidOptions naming the field otherwise).
 renderer::RenderConfig config_of(const EngineOptions& options);

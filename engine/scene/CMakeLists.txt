@@ -16,7 +16,8 @@ skyglass_library(skyglass_scene STATIC
   scene_file_parse.cpp
   scene_file_compose.cpp
   visibility.cpp
-  layer_stack.cpp)
+  layer_stack.cpp
+  gltf_export.cpp)
 # libstb: stbi_info_from_memory, to check an image's size before tinygltf
 # decodes it (gltf_image.cpp). SYSTEM: third-party headers must not trip -Werror.
 find_library(STB_LIBRARY stb REQUIRED)

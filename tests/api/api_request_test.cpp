@@ -186,6 +186,34 @@ TEST(ApiRequest, EngineKnobsReachTheRenderConfig) {
   EXPECT_NE(message_of([&] { api::config_of(o); }).find("ground_altitude_m"), std::string::npos);
 }
 
+TEST(ApiRequest, LutOptionsRoundTripEveryTableSetting) {
+  const auto same = [](const atmosphere::LutSettings& a, const atmosphere::LutSettings& b) {
+    return a.transmittance_width == b.transmittance_width && a.transmittance_height == b.transmittance_height &&
+           a.irradiance_width == b.irradiance_width && a.irradiance_height == b.irradiance_height &&
+           a.scattering == b.scattering && a.density == b.density && a.density_directions == b.density_directions &&
+           a.single_segments == b.single_segments && a.multiple_segments == b.multiple_segments &&
+           a.orders == b.orders && a.adaptive == b.adaptive && a.epsilon == b.epsilon &&
+           a.max_orders == b.max_orders && a.fp32_scattering == b.fp32_scattering && a.wavelengths == b.wavelengths;
+  };
+  atmosphere::LutSettings odd = atmosphere::LutSettings::fast();
+  odd.transmittance_width = 128;
+  odd.irradiance_height = 8;
+  odd.scattering = {16, 64, 16, 4};
+  odd.fp32_scattering = true;
+  odd.orders = 2;
+  atmosphere::LutSettings adaptive;
+  adaptive.adaptive = true;
+  adaptive.epsilon = 0.003;
+  adaptive.max_orders = 9;
+  for (const atmosphere::LutSettings& s : {atmosphere::LutSettings{}, atmosphere::LutSettings::fast(), odd, adaptive}) {
+    EXPECT_TRUE(same(api::lut_settings_of(false, api::lut_options_of(s)), s)) << atmosphere::describe(s);
+    EXPECT_TRUE(same(api::lut_settings_of(true, api::lut_options_of(s)), s)) << atmosphere::describe(s);
+  }
+  LutOptions huge;
+  huge.transmittance_size = std::array<uint32_t, 2>{8192, 64};
+  EXPECT_EQ(code_of([&] { api::lut_settings_of(true, huge); }), ErrorCode::InvalidOptions);
+}
+
 TEST(ApiRequest, SunDirectionsFollowTheCompass) {
   const auto near = [](const Vec3& a, const Vec3& b) {
     return std::abs(a[0] - b[0]) < 1e-6 && std::abs(a[1] - b[1]) < 1e-6 && std::abs(a[2] - b[2]) < 1e-6;

@@ -9,7 +9,8 @@ add_executable(scene_tests
   loader_extensions_test.cpp
   loader_limits_test.cpp
   large_triangles_test.cpp
-  blend_draws_test.cpp)
+  blend_draws_test.cpp
+  gltf_export_test.cpp)
 skyglass_warnings(scene_tests)
 target_link_libraries(scene_tests PRIVATE skyglass_scene nlohmann_json::nlohmann_json GTest::gtest_main)
 # The shared model pool sits next to the checkout; its sweep skips itself

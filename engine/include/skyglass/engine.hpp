@@ -137,6 +137,8 @@ class SKYGLASS_API Engine {
   const EngineOptions& options() const;
   /// The Vulkan device in use, e.g. "llvmpipe (LLVM 15.0.6, 256 bits)".
   std::string device_name() const;
+  /// The device's name, driver and Vulkan version.
+  DeviceInfo device() const;
 
  private:
   struct Impl;

@@ -51,6 +51,8 @@ struct LutOptions {
   std::optional<uint32_t> wavelengths;
   /// Integration segments per table ray: single scattering (4..1000), multiple (2..1000).
   std::optional<std::array<uint32_t, 2>> segments;
+  /// Transmittance (mu, r) and irradiance (mu_s, r) table sizes, each 2..4096.
+  std::optional<std::array<uint32_t, 2>> transmittance_size, irradiance_size;
 };
 
 /// Atmosphere (Bruneton precomputed scattering) or a plain sun + ambient light.
@@ -159,6 +161,14 @@ struct SunPosition {
 /// The world direction towards a sun at `elevation_deg` above the horizon and
 /// `azimuth_deg` clockwise from north (world -Z; +X is east).
 SKYGLASS_API Vec3 sun_direction(double elevation_deg, double azimuth_deg);
+
+/// The Vulkan device an Engine renders on.
+struct DeviceInfo {
+  std::string name;            ///< "llvmpipe (LLVM 15.0.6, 256 bits)", "NVIDIA H100 ..."
+  std::string driver;          ///< driver name and version, "llvmpipe Mesa 22.3.6 (LLVM 15.0.6)"
+  std::string vulkan_version;  ///< "1.3.230"
+  bool software = false;       ///< a CPU implementation (lavapipe, SwiftShader)
+};
 
 /// Where the camera is and where it looks.
 struct SKYGLASS_API CameraPose {
@@ -286,6 +296,7 @@ struct FrameStats {
   /// cache instead of computing them, and those it computed and stored there.
   std::vector<std::string> lut_tables_from_cache, lut_tables_stored;
   bool fast_sky = false;                    ///< the fast sky path lit this frame
+  double fast_sky_far_m = 0.0;              ///< fast path: the froxels' depth range, metres
   uint32_t opaque_draws = 0;                ///< OPAQUE and MASK draws of the scene
   uint32_t opaque_draws_drawn = 0;          ///< of those, the ones inside the view frustum
   uint64_t transient_bytes = 0;             ///< per-frame render targets
