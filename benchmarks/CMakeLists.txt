@@ -7,15 +7,15 @@
 # test (tests/bench).
 skyglass_library(skyglass_image_metrics STATIC image_metrics.cpp)
 
+# The scene benchmarks (frames, quality, trade) render through the public
+# skyglass::Engine (skyglass_api_internal); the table benchmarks (precompute,
+# lut-cache, and trade's table steps) drive the atmosphere nodes on a
+# core::Context of their own, as they measure the tables, not frames.
 add_executable(skyglass-bench skyglass_bench.cpp bench_common.cpp lut_matrix.cpp bench_scenes.cpp
-  precompute_bench.cpp frames_bench.cpp quality_bench.cpp trade_bench.cpp lut_cache_bench.cpp
-  # api::settings_of (the scene file's sun, exposure and atmosphere, as the
-  # public API applies them) throws skyglass::Error; the static API library
-  # leaves its definition to the shared one (as tests/api does).
-  ${PROJECT_SOURCE_DIR}/engine/api/error.cpp)
+  precompute_bench.cpp frames_bench.cpp quality_bench.cpp trade_bench.cpp lut_cache_bench.cpp)
 skyglass_warnings(skyglass-bench)
 target_include_directories(skyglass-bench PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(skyglass-bench PRIVATE skyglass_image_metrics skyglass_api_internal skyglass_renderer
+target_link_libraries(skyglass-bench PRIVATE skyglass_image_metrics skyglass_api_internal
   skyglass_atmosphere_passes skyglass_io)
 target_compile_definitions(skyglass-bench PRIVATE SKYGLASS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   SKYGLASS_BINARY_DIR="${CMAKE_BINARY_DIR}")
@@ -35,12 +35,12 @@ add_dependencies(skyglass-bench skyglass-bench-scenes)
 # Transparency techniques: cost and error of each on a layer stack.
 add_executable(skyglass-bench-transparency transparency_bench.cpp)
 skyglass_warnings(skyglass-bench-transparency)
-target_link_libraries(skyglass-bench-transparency PRIVATE skyglass_renderer)
+target_link_libraries(skyglass-bench-transparency PRIVATE skyglass_api_internal skyglass_scene)
 set_target_properties(skyglass-bench-transparency PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
 # Sky paths: full (per-pixel tables) against fast (sky-view LUT + froxels), cost and error.
 add_executable(skyglass-bench-sky-path sky_path_bench.cpp)
 skyglass_warnings(skyglass-bench-sky-path)
-target_link_libraries(skyglass-bench-sky-path PRIVATE skyglass_renderer skyglass_sun)
+target_link_libraries(skyglass-bench-sky-path PRIVATE skyglass_api_internal)
 target_compile_definitions(skyglass-bench-sky-path PRIVATE SKYGLASS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 set_target_properties(skyglass-bench-sky-path PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -2,6 +2,7 @@
 
 #include "engine/core/context.hpp"
 #include "engine/core/validation.hpp"
+#include "skyglass/engine.hpp"
 
 #include <algorithm>
 #include <charconv>
@@ -68,20 +69,34 @@ std::string source_commit() {
   return out.empty() ? "unknown" : out;
 }
 
-void print_header(const std::string& title, const core::Context& ctx, const std::vector<std::string>& lines) {
-  const core::DeviceInfo& info = ctx.info();
+namespace {
+
+void print_header_lines(const std::string& title, const std::string& device, const std::string& driver,
+                        const std::string& vulkan, bool validation, const std::vector<std::string>& lines) {
   const char* threads = std::getenv("LP_NUM_THREADS");
   const std::time_t now = std::time(nullptr);
   char date[32];
   std::strftime(date, sizeof date, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
   std::printf("# skyglass-bench %s\n\n", title.c_str());
-  std::printf("- device: %s\n- driver: %s %s (Vulkan %s)\n- commit: %s\n- date: %s\n- LP_NUM_THREADS: %s\n",
-              info.name.c_str(), info.driver_name.c_str(), info.driver_info.c_str(), info.api_version.c_str(),
-              source_commit().c_str(), date, threads ? threads : "unset");
-  std::printf("- validation: %s\n", ctx.options().validation ? "ON (timings are not representative)" : "off");
+  std::printf("- device: %s\n- driver: %s (Vulkan %s)\n- commit: %s\n- date: %s\n- LP_NUM_THREADS: %s\n",
+              device.c_str(), driver.c_str(), vulkan.c_str(), source_commit().c_str(), date, threads ? threads : "unset");
+  std::printf("- validation: %s\n", validation ? "ON (timings are not representative)" : "off");
   for (const std::string& line : lines) std::printf("- %s\n", line.c_str());
   std::printf("\n");
   std::fflush(stdout);
+}
+
+}  // namespace
+
+void print_header(const std::string& title, const Engine& engine, const std::vector<std::string>& lines) {
+  const DeviceInfo d = engine.device();
+  print_header_lines(title, d.name, d.driver, d.vulkan_version, engine.options().validation, lines);
+}
+
+void print_header(const std::string& title, const core::Context& ctx, const std::vector<std::string>& lines) {
+  const core::DeviceInfo& info = ctx.info();
+  print_header_lines(title, info.name, info.driver_name + " " + info.driver_info, info.api_version,
+                     ctx.options().validation, lines);
 }
 
 ResultTable::ResultTable(std::vector<std::string> columns, const std::string& csv_path)

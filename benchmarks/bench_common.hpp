@@ -9,10 +9,13 @@
 #include <string>
 #include <vector>
 
-namespace skyglass::core {
+namespace skyglass {
+class Engine;
+namespace core {
 class Context;
 struct ContextOptions;
-}
+}  // namespace core
+}  // namespace skyglass
 
 namespace skyglass::bench {
 
@@ -40,6 +43,9 @@ std::string source_commit();
 
 /// Prints "# skyglass-bench <title>" and the header list: device, driver,
 /// commit, date, LP_NUM_THREADS, validation, then `lines` ("key: value" each).
+void print_header(const std::string& title, const Engine& engine, const std::vector<std::string>& lines);
+/// The same for the table benchmarks, which drive the atmosphere's nodes on a
+/// core::Context of their own instead of rendering frames.
 void print_header(const std::string& title, const core::Context& ctx, const std::vector<std::string>& lines);
 
 /// A table printed as Markdown on stdout row by row (so a long run shows

@@ -1,7 +1,6 @@
 #include "benchmarks/bench_scenes.hpp"
 
 #include "benchmarks/bench_common.hpp"
-#include "engine/api/frame_request.hpp"
 
 #include <algorithm>
 
@@ -30,7 +29,7 @@ std::vector<SweepScene> load_sweep_scenes(const SceneSweep& sweep) {
   std::string known;
   size_t views = 0;
   for (const std::string& name : sweep.scenes) {
-    SweepScene s{name, load_bench_scene(sweep.scene_dir, name), {}};
+    SweepScene s{name, sweep.scene_dir / (name + ".json"), load_bench_scene(sweep.scene_dir, name), {}};
     s.views = pick_views(s.file, sweep.views);
     for (const scene::NamedView& v : s.file.views) known += (known.empty() ? "" : ", ") + name + ":" + v.name;
     views += s.views.size();
@@ -40,17 +39,27 @@ std::vector<SweepScene> load_sweep_scenes(const SceneSweep& sweep) {
   return out;
 }
 
-scene::ViewSetup view_of(const scene::SceneFile& file, const std::string& name, uint32_t width, uint32_t height) {
-  return scene::camera_view(file.view(name).camera, float(width) / float(height));
+FrameRequest view_request(const Engine& engine, const std::string& name, const Outputs& outputs) {
+  for (const SceneView& v : engine.views())
+    if (v.source == SceneView::Source::SceneFile && v.name == name) {
+      FrameRequest r;
+      r.pose = v.pose;
+      r.vertical_fov_rad = v.vertical_fov_rad;
+      r.near_m = v.near_m;
+      r.far_m = v.far_m;
+      r.outputs = outputs;
+      return r;
+    }
+  throw UsageError("the loaded scene has no view '" + name + "'");
 }
 
-renderer::FrameSettings scene_settings(const scene::SceneFile& file, uint32_t width, uint32_t height,
-                                       bool atmosphere) {
-  EngineOptions options;
-  options.width = width;
-  options.height = height;
-  options.atmosphere.enabled = atmosphere;
-  return api::settings_of(FrameRequest{}, options, &file);
+EngineOptions scene_engine_options(uint32_t width, uint32_t height, bool atmosphere) {
+  EngineOptions o = EngineOptions::from_environment();
+  o.verbose = false;  // the output header names the device
+  o.width = width;
+  o.height = height;
+  o.atmosphere.enabled = atmosphere;
+  return o;
 }
 
 }  // namespace skyglass::bench
@@ -65,7 +74,7 @@ const std::vector<std::string>& default_techniques() {
 void check_techniques(const std::vector<std::string>& names) {
   if (names.empty()) throw UsageError("--techniques needs at least one name");
   for (const std::string& n : names)
-    if (!passes::parse_technique(n)) throw UsageError("--techniques: unknown technique '" + n + "'");
+    if (!transparency_from_name(n)) throw UsageError("--techniques: unknown technique '" + n + "'");
 }
 
 const std::vector<std::string>& sky_paths() {
@@ -73,15 +82,14 @@ const std::vector<std::string>& sky_paths() {
   return names;
 }
 
-renderer::FrameSettings with_variant(renderer::FrameSettings s, const std::string& technique,
-                                     const std::string& sky_path) {
-  const std::optional<skyglass::Transparency> t = passes::parse_technique(technique);
+EngineOptions with_variant(EngineOptions o, const std::string& technique, const std::string& sky_path) {
+  const std::optional<Transparency> t = transparency_from_name(technique);
   if (!t) throw UsageError("unknown technique '" + technique + "'");
-  s.transparency.technique = *t;
+  o.transparency = *t;
   if (sky_path != "full" && sky_path != "fast")
     throw UsageError("unknown sky path '" + sky_path + "' (known: full, fast)");
-  s.sky_path = sky_path == "fast" ? skyglass::SkyPath::Fast : skyglass::SkyPath::Full;
-  return s;
+  o.atmosphere.sky_path = sky_path == "fast" ? SkyPath::Fast : SkyPath::Full;
+  return o;
 }
 
 }  // namespace skyglass::bench
@@ -119,18 +127,6 @@ std::string SceneSweep::usage() {
          "  --sky-paths LIST      per-frame sky paths of the atmosphere rows (default full; known " + paths + ")\n"
          "  --scene-dir DIR       the generated scene files (default " + default_scene_dir().string() + ")\n"
          "  --csv FILE            also write the table as CSV\n";
-}
-
-}  // namespace skyglass::bench
-
-namespace skyglass::bench {
-
-scene::Scene without_blend_draws(scene::Scene s) {
-  std::erase_if(s.draws, [&](const scene::Draw& d) {
-    const uint32_t m = d.primitive < s.primitives.size() ? s.primitives[d.primitive].material : ~0u;
-    return m < s.materials.size() && s.materials[m].alpha_mode == scene::AlphaMode::Blend;
-  });
-  return s;
 }
 
 }  // namespace skyglass::bench

@@ -1,11 +1,11 @@
 #pragma once
 // The benchmark scenes: the generated scene files (village, traffic, teapots,
 // written by skyglass-scenegen into the build's scenes/ folder) with their named
-// views, and the frame settings a scene file asks for (sun, exposure,
-// atmosphere overrides, visibility), applied as the public API applies them.
-#include "engine/renderer/renderer.hpp"
+// views, and the EngineOptions and FrameRequests the scene benchmarks render
+// them with through the public skyglass::Engine (so the scene file's sun,
+// exposure and atmosphere apply as they do for a rig).
 #include "engine/scene/scene_file.hpp"
-#include "engine/scene/view.hpp"
+#include "skyglass/engine.hpp"
 
 #include <filesystem>
 #include <functional>
@@ -25,28 +25,28 @@ scene::SceneFile load_bench_scene(const std::filesystem::path& dir, const std::s
 /// cover several scenes.
 std::vector<std::string> pick_views(const scene::SceneFile& file, const std::vector<std::string>& wanted);
 
-/// The camera of view `name` for a width x height image.
-scene::ViewSetup view_of(const scene::SceneFile& file, const std::string& name, uint32_t width, uint32_t height);
+/// The request of the scene-file view `name` of the scene `engine` has loaded;
+/// `outputs` says which images come back.
+FrameRequest view_request(const Engine& engine, const std::string& name, const Outputs& outputs);
 
-/// Frame settings for the scene file at width x height with or without the atmosphere.
-renderer::FrameSettings scene_settings(const scene::SceneFile& file, uint32_t width, uint32_t height,
-                                       bool atmosphere);
+/// The environment's EngineOptions (device, validation, LUT cache) at width x
+/// height, with or without the atmosphere (fast LUT preset, as the API's default).
+EngineOptions scene_engine_options(uint32_t width, uint32_t height, bool atmosphere);
 
 }  // namespace skyglass::bench
 
 namespace skyglass::bench {
 
 /// The transparency techniques the benchmarks sweep by default, by their
-/// parse_technique names. A new technique is one more name here.
+/// transparency_name()s. A new technique is one more name here.
 const std::vector<std::string>& default_techniques();
-/// UsageError unless parse_technique knows every name.
+/// UsageError unless transparency_from_name() knows every name.
 void check_techniques(const std::vector<std::string>& names);
 /// The per-frame sky paths the benchmarks know (full, fast); a new path is one
 /// more name here and its case in with_variant().
 const std::vector<std::string>& sky_paths();
-/// `s` with technique `technique` and sky path `sky_path`.
-renderer::FrameSettings with_variant(renderer::FrameSettings s, const std::string& technique,
-                                     const std::string& sky_path);
+/// `o` with technique `technique` (a transparency_name) and sky path `sky_path`.
+EngineOptions with_variant(EngineOptions o, const std::string& technique, const std::string& sky_path);
 
 }  // namespace skyglass::bench
 
@@ -76,19 +76,12 @@ namespace skyglass::bench {
 
 struct SweepScene {
   std::string name;
+  std::filesystem::path path;  ///< the scene file, for Engine::load_scene
   scene::SceneFile file;
   std::vector<std::string> views;  ///< the views to run, empty when --views names none of this scene's
 };
 
 /// The sweep's scenes with their views; UsageError when no view at all was picked.
 std::vector<SweepScene> load_sweep_scenes(const SceneSweep& sweep);
-
-}  // namespace skyglass::bench
-
-namespace skyglass::bench {
-
-/// `s` without its BLEND draws: what the atmosphere costs and changes on the
-/// opaque scene, with no transparency technique in the frame.
-scene::Scene without_blend_draws(scene::Scene s);
 
 }  // namespace skyglass::bench

@@ -2,7 +2,6 @@
 
 #include "benchmarks/bench_common.hpp"
 #include "benchmarks/bench_scenes.hpp"
-#include "engine/core/context.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -52,13 +51,13 @@ struct Timing {
   std::vector<std::string> pass_order;    // first seen order
 };
 
-Timing time_view(renderer::Renderer& r, const scene::ViewSetup& view, renderer::FrameSettings s, const Options& o) {
+Timing time_view(Engine& engine, FrameRequest request, const Options& o) {
   using clock = std::chrono::steady_clock;
-  for (uint32_t i = 0; i < o.warmup; ++i) (void)r.render(view, s);  // JIT, allocation, LUTs, pool sizing
+  for (uint32_t i = 0; i < o.warmup; ++i) (void)engine.render(request);  // JIT, allocation, LUTs, pool sizing
   std::vector<double> times;
   for (uint32_t i = 0; i < o.frames; ++i) {
     const auto t0 = clock::now();
-    (void)r.render(view, s);
+    (void)engine.render(request);
     times.push_back(std::chrono::duration<double, std::milli>(clock::now() - t0).count());
   }
   Timing t;
@@ -69,11 +68,11 @@ Timing time_view(renderer::Renderer& r, const scene::ViewSetup& view, renderer::
   t.max_ms = *std::max_element(times.begin(), times.end());
   // Per-pass times need one submit per pass, which changes the frame time:
   // they come from separate frames.
-  s.time_each_pass = true;
+  request.time_each_pass = true;
   std::map<std::string, std::vector<double>> passes;
   for (uint32_t i = 0; i < o.pass_frames; ++i) {
-    const renderer::Frame f = r.render(view, s);
-    for (const rg::PassTiming& p : f.stats.passes) {
+    const Frame f = engine.render(request);
+    for (const PassTime& p : f.stats.passes) {
       if (!passes.count(p.name)) t.pass_order.push_back(p.name);
       passes[p.name].push_back(p.wall_ms);
     }
@@ -98,7 +97,7 @@ std::string frames_usage() {
          "  --pass-frames N       frames with one submit per pass, for the pass medians (default 3)\n"
          "  --lighting LIST       plain,atmosphere (default both; the overhead column needs both)\n"
          "  --opaque-only         drop the scenes' BLEND draws (no transparency pass; technique column 'none')\n"
-         "Frame time is the wall clock of render() until the frame (HDR, depth, LDR) is in host memory.\n";
+         "Frame time is the wall clock of Engine::render() until the frame (HDR, distance, LDR) is in host memory.\n";
 }
 
 int run_frames(const std::vector<std::string>& args) {
@@ -107,33 +106,33 @@ int run_frames(const std::vector<std::string>& args) {
   const SceneSweep& sw = o.sweep;
   const std::vector<SweepScene> scenes = load_sweep_scenes(sw);  // bad files fail before Vulkan starts
 
-  core::Context ctx(quiet_context_options());
-  print_header("frames", ctx,
+  Engine engine(scene_engine_options(sw.width, sw.height, o.atmosphere));
+  print_header("frames", engine,
                {"resolution: " + std::to_string(sw.width) + "x" + std::to_string(sw.height),
                 std::string("scenes: ") + (o.opaque_only ? "opaque draws only (BLEND draws dropped)" : "as generated"),
                 "method: " + std::to_string(o.warmup) + " warm-up + " + std::to_string(o.frames) +
-                    " timed frames per case (wall clock of render() to host memory); pass medians of " +
+                    " timed frames per case (wall clock of Engine::render() until HDR, distance and LDR are in host "
+                    "memory); pass medians of " +
                     std::to_string(o.pass_frames) + " frames with one submit per pass"});
   const auto start = std::chrono::steady_clock::now();
 
   ResultTable table({"scene", "view", "technique", "sky_path", "lighting", "width", "height", "frames", "avg_ms",
                      "min_ms", "max_ms", "avg_fps", "min_fps", "max_fps", "atmosphere_over_plain", "pass_median_ms"},
                     sw.csv);
-  renderer::Renderer r(ctx);
-  r.set_lut_cache(passes::atmosphere::lut_cache_options());  // SKYGLASS_LUT_CACHE, docs/lut-cache.md
+  const Outputs outputs{.linear_rgba32f = true, .distance = true, .tonemapped_rgba8 = true};
   for (const SweepScene& sc : scenes) {
     if (sc.views.empty()) continue;
-    r.load_scene(o.opaque_only ? without_blend_draws(sc.file.scene) : sc.file.scene);
+    engine.load_scene(sc.path, LoadOptions{.opaque_only = o.opaque_only});
     for (const std::string& view_name : sc.views) {
-      const scene::ViewSetup view = view_of(sc.file, view_name, sw.width, sw.height);
+      const FrameRequest request = view_request(engine, view_name, outputs);
       // Without BLEND draws every technique renders the same frame: run one.
       const std::vector<std::string> techniques =
           o.opaque_only ? std::vector<std::string>{sw.techniques.front()} : sw.techniques;
       for (const std::string& technique : techniques) {
         // Plain lighting has no sky path: time it once per technique and set
         // each sky path's atmosphere row against it.
-        const auto settings = [&](bool atmo, const std::string& sky_path) {
-          return with_variant(scene_settings(sc.file, sw.width, sw.height, atmo), technique, sky_path);
+        const auto configure = [&](bool atmo, const std::string& sky_path) {
+          engine.set_options(with_variant(scene_engine_options(sw.width, sw.height, atmo), technique, sky_path));
         };
         const auto add_row = [&](const Timing& t, const std::string& sky_path, const std::string& lighting,
                                  const std::string& ratio) {
@@ -145,12 +144,14 @@ int run_frames(const std::vector<std::string>& args) {
         };
         Timing plain_timing;
         if (o.plain) {
-          plain_timing = time_view(r, view, settings(false, sw.sky_paths.front()), o);
+          configure(false, sw.sky_paths.front());
+          plain_timing = time_view(engine, request, o);
           add_row(plain_timing, "-", "plain", "-");
         }
         if (o.atmosphere)
           for (const std::string& sky_path : sw.sky_paths) {
-            const Timing t = time_view(r, view, settings(true, sky_path), o);
+            configure(true, sky_path);
+            const Timing t = time_view(engine, request, o);
             add_row(t, sky_path, "atmosphere", o.plain ? cell("%.3f", t.avg_ms / plain_timing.avg_ms) : "-");
           }
       }
@@ -159,7 +160,7 @@ int run_frames(const std::vector<std::string>& args) {
   table.finish();
   std::printf("elapsed: %.1f s\n",
               std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
-  return validation_exit_code(ctx);
+  return 0;  // with validation on, a message fails the frame (Error) and the run
 }
 
 }  // namespace skyglass::bench

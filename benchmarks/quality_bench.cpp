@@ -3,7 +3,6 @@
 #include "benchmarks/bench_common.hpp"
 #include "benchmarks/bench_scenes.hpp"
 #include "benchmarks/image_metrics.hpp"
-#include "engine/core/context.hpp"
 #include "engine/io/png.hpp"
 
 #include <algorithm>
@@ -50,10 +49,9 @@ Options parse(const std::vector<std::string>& args) {
   return o;
 }
 
-renderer::Frame render(renderer::Renderer& r, const scene::ViewSetup& view, const renderer::FrameSettings& s,
-                       uint32_t warmup) {
-  for (uint32_t i = 0; i < warmup; ++i) (void)r.render(view, s);
-  return r.render(view, s);
+Frame render(Engine& engine, const FrameRequest& request, uint32_t warmup) {
+  for (uint32_t i = 0; i < warmup; ++i) (void)engine.render(request);
+  return engine.render(request);
 }
 
 // The full sky path keeps the plain names; another path's images get its name
@@ -84,8 +82,8 @@ int run_quality(const std::vector<std::string>& args) {
   const std::vector<SweepScene> scenes = load_sweep_scenes(sw);
   std::filesystem::create_directories(o.out_dir);
 
-  core::Context ctx(quiet_context_options());
-  print_header("quality", ctx,
+  Engine engine(scene_engine_options(sw.width, sw.height, o.lighting == "atmosphere"));
+  print_header("quality", engine,
                {"resolution: " + std::to_string(sw.width) + "x" + std::to_string(sw.height),
                 "lighting: " + o.lighting,
                 "method: error against the reference technique of the same view; RMSE / max in linear HDR "
@@ -97,32 +95,33 @@ int run_quality(const std::vector<std::string>& args) {
   ResultTable table({"scene", "view", "technique", "sky_path", "lighting", "width", "height", "rmse", "rmse_rel",
                      "max_abs", "max_abs_rel", "psnr_db", "ssim", "nonfinite_px", "diff_png"},
                     sw.csv);
-  renderer::Renderer r(ctx);
-  r.set_lut_cache(passes::atmosphere::lut_cache_options());  // SKYGLASS_LUT_CACHE, docs/lut-cache.md
+  const Outputs outputs{.linear_rgba32f = true, .tonemapped_rgba8 = true};
   for (const SweepScene& sc : scenes) {
     if (sc.views.empty()) continue;
-    r.load_scene(sc.file.scene);
+    engine.load_scene(sc.path);
     for (const std::string& view_name : sc.views) {
-      const scene::ViewSetup view = view_of(sc.file, view_name, sw.width, sw.height);
+      const FrameRequest request = view_request(engine, view_name, outputs);
       for (const std::string& sky_path : sw.sky_paths) {
-        const renderer::FrameSettings base = scene_settings(sc.file, sw.width, sw.height, o.lighting == "atmosphere");
-        const renderer::Frame ref = render(r, view, with_variant(base, "reference", sky_path), o.warmup);
+        const EngineOptions base = scene_engine_options(sw.width, sw.height, o.lighting == "atmosphere");
+        engine.set_options(with_variant(base, "reference", sky_path));
+        const Frame ref = render(engine, request, o.warmup);
         io::write_png(o.out_dir / (file_stem(sc.name, view_name, sky_path, "reference") + ".png"), ref.width, ref.height,
-                      ref.ldr);
-        const double ref_rms = std::max(rms_rgb(ref.radiance), 1e-30);
+                      ref.rgba8);
+        const double ref_rms = std::max(rms_rgb(ref.rgba32f), 1e-30);
         for (const std::string& technique : sw.techniques) {
-          const renderer::Frame f = render(r, view, with_variant(base, technique, sky_path), o.warmup);
+          engine.set_options(with_variant(base, technique, sky_path));
+          const Frame f = render(engine, request, o.warmup);
           const std::string stem = file_stem(sc.name, view_name, sky_path, technique);
-          io::write_png(o.out_dir / (stem + ".png"), f.width, f.height, f.ldr);
+          io::write_png(o.out_dir / (stem + ".png"), f.width, f.height, f.rgba8);
           io::write_png(o.out_dir / (stem + "-diff.png"), f.width, f.height,
-                        difference_rgb8(f.ldr, ref.ldr, o.diff_gain));
-          const double rmse = rmse_rgb(f.radiance, ref.radiance), mx = max_abs_rgb(f.radiance, ref.radiance);
-          const double psnr = psnr_rgb8(f.ldr, ref.ldr);
+                        difference_rgb8(f.rgba8, ref.rgba8, o.diff_gain));
+          const double rmse = rmse_rgb(f.rgba32f, ref.rgba32f), mx = max_abs_rgb(f.rgba32f, ref.rgba32f);
+          const double psnr = psnr_rgb8(f.rgba8, ref.rgba8);
           table.add({sc.name, view_name, technique, sky_path, o.lighting, std::to_string(sw.width),
                      std::to_string(sw.height), cell("%.4g", rmse), cell("%.4g", rmse / ref_rms), cell("%.4g", mx),
                      cell("%.4g", mx / ref_rms), std::isinf(psnr) ? "inf" : cell("%.2f", psnr),
-                     cell("%.5f", ssim_rgb8(f.width, f.height, f.ldr, ref.ldr)),
-                     std::to_string(count_nonfinite_rgb(f.radiance, ref.radiance)), stem + "-diff.png"});
+                     cell("%.5f", ssim_rgb8(f.width, f.height, f.rgba8, ref.rgba8)),
+                     std::to_string(count_nonfinite_rgb(f.rgba32f, ref.rgba32f)), stem + "-diff.png"});
         }
       }
     }
@@ -130,7 +129,7 @@ int run_quality(const std::vector<std::string>& args) {
   table.finish();
   std::printf("elapsed: %.1f s\n",
               std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
-  return validation_exit_code(ctx);
+  return 0;  // with validation on, a message fails the frame (Error) and the run
 }
 
 }  // namespace skyglass::bench

@@ -13,11 +13,7 @@
 // one: mean relative luminance error over background pixels and RMSE over all
 // pixels / the full frame's mean, at the default table sizes and at half and
 // twice them. Prints a Markdown table; --csv also writes CSV. Asserts nothing.
-#include "engine/core/context.hpp"
-#include "engine/renderer/renderer.hpp"
-#include "engine/scene/scene_file.hpp"
-#include "engine/scene/view.hpp"
-#include "engine/sun/solar_position.hpp"
+#include "skyglass/engine.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -91,44 +87,44 @@ double luminance(const float* p) {
   return 0.0176 * p[0] + 0.9950 * p[1] + 0.0386 * p[2];
 }
 
-struct Error {
+struct PathError {
   double background_rel = 0, nrmse = 0;
 };
 
-Error compare(const renderer::Frame& full, const renderer::Frame& fast) {
-  Error e;
+PathError compare(const Frame& full, const Frame& fast) {
+  PathError e;
   double sq = 0, sum = 0, rel = 0;
   size_t background = 0;
-  for (size_t i = 0; i < full.distance.size(); ++i) {
-    const float* a = &full.radiance[i * 4];
-    const float* b = &fast.radiance[i * 4];
+  for (size_t i = 0; i < full.distance_m.size(); ++i) {
+    const float* a = &full.rgba32f[i * 4];
+    const float* b = &fast.rgba32f[i * 4];
     for (int c = 0; c < 3; ++c) {
       sq += double(b[c] - a[c]) * double(b[c] - a[c]);
       sum += a[c];
     }
-    if (std::isinf(full.distance[i])) {
+    if (std::isinf(full.distance_m[i])) {
       rel += std::abs(luminance(b) - luminance(a)) / std::max(luminance(a), 1e-30);
       ++background;
     }
   }
-  const double n = double(full.distance.size()) * 3.0;
+  const double n = double(full.distance_m.size()) * 3.0;
   e.nrmse = std::sqrt(sq / n) / std::max(sum / n, 1e-30);
   e.background_rel = background ? rel / double(background) : 0.0;
   return e;
 }
 
-// Median per pass over `frames` timed frames (one submit per pass); `vary` changes the settings each frame.
-std::map<std::string, double> time_passes(renderer::Renderer& r, const scene::ViewSetup& view,
-                                          renderer::FrameSettings s, uint32_t frames, bool vary_sun,
-                                          renderer::Frame* last) {
-  s.time_each_pass = true;
-  const glm::vec3 sun = s.sun_direction;
-  for (int i = 0; i < 2; ++i) *last = r.render(view, s);  // JIT, allocation, LUT precompute
+// Median per pass over `frames` timed frames (one submit per pass); with
+// `vary_sun` the sun moves a little every frame, so per-frame tables rerun.
+std::map<std::string, double> time_passes(Engine& engine, FrameRequest r, uint32_t frames, bool vary_sun,
+                                          Frame* last) {
+  r.time_each_pass = true;
+  const Vec3 sun = *r.sun_direction;
+  for (int i = 0; i < 2; ++i) *last = engine.render(r);  // JIT, allocation, LUT precompute
   std::map<std::string, std::vector<double>> passes;
   for (uint32_t i = 0; i < frames; ++i) {
-    if (vary_sun) s.sun_direction = glm::normalize(sun + glm::vec3(1e-4f * float(i + 1), 0.0f, 0.0f));
-    *last = r.render(view, s);
-    for (const auto& p : last->stats.passes) passes[p.name].push_back(p.wall_ms);
+    if (vary_sun) r.sun_direction = Vec3{sun[0] + 1e-4 * double(i + 1), sun[1], sun[2]};  // normalized by the Engine
+    *last = engine.render(r);
+    for (const PassTime& p : last->stats.passes) passes[p.name].push_back(p.wall_ms);
   }
   std::map<std::string, double> out;
   for (auto& [name, v] : passes) out[name] = median(v);
@@ -152,21 +148,23 @@ double shading_pass(const std::map<std::string, double>& m) {
 int main(int argc, char** argv) {
   try {
     const Options o = parse(argc, argv);
-    core::Context ctx(core::ContextOptions::from_environment());
-    const bool is_file = o.scene.size() >= 5 && o.scene.compare(o.scene.size() - 5, 5, ".json") == 0;
-    scene::SceneFile file;
-    if (is_file) {
-      file = scene::load_scene_file(o.scene);
-    } else {
-      file.scene = scene::load_gltf(o.scene);
+    EngineOptions options = EngineOptions::from_environment();
+    options.atmosphere.enabled = true;
+    options.atmosphere.fast_luts = false;  // the full tables: the error is the sky path's alone
+    options.atmosphere.sun_disc = false;   // analytic on both paths; it would swamp the error statistics
+    Engine engine(options);
+    engine.load_scene(o.scene);
+    // The named view, else the first the scene has (scene file, glTF camera, framing).
+    SceneView view = engine.views().front();
+    if (!o.view.empty()) {
+      bool found = false;
+      for (const SceneView& v : engine.views())
+        if (v.name == o.view) view = v, found = true;
+      if (!found) throw std::invalid_argument("--view '" + o.view + "': the scene has no such view");
     }
-    renderer::Renderer r(ctx);
-    r.set_lut_cache(passes::atmosphere::lut_cache_options());  // SKYGLASS_LUT_CACHE, docs/lut-cache.md
-    r.load_scene(file.scene);
-    const core::DeviceInfo& dev = ctx.info();
+    const DeviceInfo dev = engine.device();
     std::printf("# skyglass-bench-sky-path\n\ndevice: %s | driver: %s | scene %s | sun %.1f deg, azimuth %.1f deg\n\n",
-                dev.name.c_str(), (dev.driver_name + " " + dev.driver_info).c_str(), o.scene.c_str(), o.sun_elevation,
-                o.sun_azimuth);
+                dev.name.c_str(), dev.driver.c_str(), o.scene.c_str(), o.sun_elevation, o.sun_azimuth);
     std::printf(
         "| size | full lighting ms | fast lighting ms | ratio | full transparent ms | fast transparent ms | "
         "sky-view node ms | froxel node ms | bg rel. err x0.5 / x1 / x2 | NRMSE x0.5 / x1 / x2 |\n");
@@ -179,33 +177,36 @@ int main(int argc, char** argv) {
     }
     std::string notes;  // the froxels' depth range per size
     for (const auto& [w, h] : o.sizes) {
-      const float aspect = float(w) / float(h);
-      const scene::ViewSetup view =
-          !file.views.empty()
-              ? scene::camera_view((o.view.empty() ? file.views.front() : file.view(o.view)).camera, aspect)
-          : !file.scene.cameras.empty()
-              ? scene::camera_view(file.scene.cameras[0], aspect)
-              : scene::camera_view(scene::frame_bounds(file.scene.bounds, 0.8f, aspect), aspect);
-      renderer::FrameSettings s;
-      s.width = w;
-      s.height = h;
-      s.lighting = renderer::LightingMode::Atmosphere;
-      s.sun_direction = sun::sun_direction(o.sun_elevation, o.sun_azimuth);
-      s.sun_disc = false;  // analytic on both paths; it would swamp the error statistics
-      renderer::Frame full, fast, moving;
-      const auto full_ms = time_passes(r, view, s, o.frames, false, &full);
-      s.sky_path = skyglass::SkyPath::Fast;
-      const auto fast_ms = time_passes(r, view, s, o.frames, false, &fast);
-      const auto moving_ms = time_passes(r, view, s, o.frames, true, &moving);
-      Error errors[3];
+      FrameRequest r;
+      r.pose = view.pose;
+      r.vertical_fov_rad = view.vertical_fov_rad;
+      r.near_m = view.near_m;
+      r.far_m = view.far_m;
+      r.sun_direction = sun_direction(o.sun_elevation, o.sun_azimuth);
+      r.exposure.mode = ExposureMode::Multiplier;  // the radiance compared is unexposed; no exposure pass timed
+      r.outputs = Outputs{.linear_rgba32f = true, .distance = true};
+      EngineOptions sized = options;
+      sized.width = w;
+      sized.height = h;
+      sized.atmosphere.sky_path = SkyPath::Full;
+      engine.set_options(sized);
+      Frame full, fast, moving;
+      const auto full_ms = time_passes(engine, r, o.frames, false, &full);
+      sized.atmosphere.sky_path = SkyPath::Fast;
+      engine.set_options(sized);
+      const auto fast_ms = time_passes(engine, r, o.frames, false, &fast);
+      const auto moving_ms = time_passes(engine, r, o.frames, true, &moving);
+      PathError errors[3];
       const double factors[] = {0.5, 1.0, 2.0};
       for (int i = 0; i < 3; ++i) {
-        renderer::FastSkySettings f;
+        const AtmosphereOptions defaults;
         const auto scale = [&](uint32_t n) { return std::max(2u, uint32_t(std::lround(n * factors[i]))); };
-        s.fast_sky.sky_view_width = scale(f.sky_view_width);
-        s.fast_sky.sky_view_height = scale(f.sky_view_height / 2) * 2;
-        s.fast_sky.froxels = {scale(f.froxels.x), scale(f.froxels.y), scale(f.froxels.z)};
-        errors[i] = compare(full, r.render(view, s));
+        EngineOptions tables = sized;
+        tables.atmosphere.sky_view_width = scale(defaults.sky_view_width);
+        tables.atmosphere.sky_view_height = scale(defaults.sky_view_height / 2) * 2;
+        tables.atmosphere.froxels = {scale(defaults.froxels[0]), scale(defaults.froxels[1]), scale(defaults.froxels[2])};
+        engine.set_options(tables);
+        errors[i] = compare(full, engine.render(r));
       }
       const double fl = pass_or_zero(full_ms, "lighting"), fa = pass_or_zero(fast_ms, "lighting");
       const double sky = pass_or_zero(moving_ms, "fast_sky.sky_view");
@@ -216,7 +217,7 @@ int main(int argc, char** argv) {
           errors[0].background_rel, errors[1].background_rel, errors[2].background_rel, errors[0].nrmse,
           errors[1].nrmse, errors[2].nrmse);
       char note[96];
-      std::snprintf(note, sizeof note, "%s%ux%u %.1f m", notes.empty() ? "" : ", ", w, h, double(fast.fast_sky_far_m));
+      std::snprintf(note, sizeof note, "%s%ux%u %.1f m", notes.empty() ? "" : ", ", w, h, fast.stats.fast_sky_far_m);
       notes += note;
       std::fflush(stdout);
       if (csv)

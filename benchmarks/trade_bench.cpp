@@ -4,6 +4,7 @@
 #include "benchmarks/bench_scenes.hpp"
 #include "benchmarks/image_metrics.hpp"
 #include "benchmarks/lut_matrix.hpp"
+#include "engine/api/frame_request.hpp"
 #include "engine/core/context.hpp"
 #include "passes/atmosphere/sky_query_node.hpp"
 
@@ -155,11 +156,14 @@ int run_trade(const std::vector<std::string>& args) {
 
   const std::vector<glm::vec4> grid = sky_grid();
   passes::atmosphere::SkyQueryNode query(ctx);
-  renderer::Renderer r(ctx);
-  // Opaque draws only: the table measures the atmosphere's knobs, not the
-  // transparency technique.
-  r.load_scene(without_blend_draws(sc.file.scene));
-  const renderer::FrameSettings base = scene_settings(sc.file, sw.width, sw.height, true);
+  // The frames go through the public Engine (its own device); the table steps
+  // above run on `ctx`. Opaque draws only: the table measures the atmosphere's
+  // knobs, not the transparency technique.
+  const EngineOptions base = scene_engine_options(sw.width, sw.height, true);
+  Engine engine(base);
+  engine.load_scene(sc.path, LoadOptions{.opaque_only = true});
+  // The scene file's atmosphere (overrides, visibility), as the Engine lights it.
+  const atmo::AtmosphereParameters atmosphere = api::inputs_of(FrameRequest{}, base, &sc.file).atmosphere;
 
   ResultTable table({"size", "scattering", "format", "orders", "orders_used", "sky_path", "precompute_ms",
                      "lighting_ms", "lut_mib", "sky_rel_err_mean", "sky_rel_err_max", "rmse_rel_" + sc.views[0],
@@ -168,22 +172,23 @@ int run_trade(const std::vector<std::string>& args) {
   Measured reference;
   for (const Case& c : cases) {
     Measured me;
-    me.precompute = time_precompute(ctx, base.atmosphere, c.settings, &query, grid);
+    me.precompute = time_precompute(ctx, atmosphere, c.settings, &query, grid);
     for (size_t i = 0; i < grid.size(); ++i)
       me.luminance.push_back(me.precompute.results[passes::atmosphere::SkyQueryNode::k_vec4_per_result * i].w);
     std::vector<double> lighting;
+    EngineOptions options = with_variant(base, sw.techniques.front(), c.sky_path);
+    options.atmosphere.luts = api::lut_options_of(c.settings);
+    engine.set_options(options);
     for (const std::string& view_name : sc.views) {
-      const scene::ViewSetup view = view_of(sc.file, view_name, sw.width, sw.height);
-      renderer::FrameSettings s = with_variant(base, sw.techniques.front(), c.sky_path);
-      s.luts = c.settings;
-      renderer::Frame f = r.render(view, s);  // the renderer's own precompute of these tables, JIT
-      s.time_each_pass = true;
+      FrameRequest request = view_request(engine, view_name, Outputs{.linear_rgba32f = true});
+      Frame f = engine.render(request);  // the Engine's own precompute of these tables, JIT
+      request.time_each_pass = true;
       for (uint32_t k = 0; k < o.pass_frames; ++k) {
-        f = r.render(view, s);
-        for (const rg::PassTiming& p : f.stats.passes)
+        f = engine.render(request);
+        for (const PassTime& p : f.stats.passes)
           if (p.name == "lighting") lighting.push_back(p.wall_ms);
       }
-      me.images.push_back(std::move(f.radiance));
+      me.images.push_back(std::move(f.rgba32f));
     }
     me.lighting_ms = median(lighting);
     if (c.finest) reference = me;

@@ -6,19 +6,22 @@
 //                               [--frames F] [--atmosphere on|off] [--lit] [--csv FILE]
 //
 // Per technique (inferred at lighting scales 1, 1/2 and 1/4): wall-clock frame time (median, min, max of F frames after two
-// warm-up frames; a frame is render() to host memory), the median wall-clock
+// warm-up frames; a frame is Engine::render() to host memory), the median wall-clock
 // time of each pass (a second run with one submit per pass), the technique's
 // memory, and the error of the linear HDR image against the reference
 // technique (RMSE and max absolute, relative to the reference's RMS).
 // Prints a Markdown table; --csv also writes CSV. Not a test: it asserts nothing.
-#include "engine/core/context.hpp"
-#include "engine/renderer/renderer.hpp"
+#include "engine/scene/gltf_export.hpp"
 #include "engine/scene/layer_stack.hpp"
+#include "skyglass/engine.hpp"
+
+#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <map>
@@ -76,35 +79,37 @@ struct Result {
   std::vector<float> radiance;
 };
 
-Result run(renderer::Renderer& r, const scene::ViewSetup& view, renderer::FrameSettings s, uint32_t frames) {
+Result run(Engine& engine, const FrameRequest& request, uint32_t frames) {
+  const EngineOptions& options = engine.options();
   Result out;
-  out.technique = std::string(passes::technique_name(s.transparency.technique));
-  if (s.transparency.technique == skyglass::Transparency::Inferred)
-    out.technique += " 1/" + std::to_string(s.transparency.inferred_lighting_scale);
+  out.technique = transparency_name(options.transparency);
+  if (options.transparency == Transparency::Inferred)
+    out.technique += " 1/" + std::to_string(options.transparency_options.inferred_lighting_scale);
   using clock = std::chrono::steady_clock;
-  renderer::Frame f;
-  for (int i = 0; i < 2; ++i) f = r.render(view, s);  // JIT, allocation, pool sizing
+  Frame f;
+  for (int i = 0; i < 2; ++i) f = engine.render(request);  // JIT, allocation, pool sizing
   std::vector<double> times;
   for (uint32_t i = 0; i < frames; ++i) {
     const auto t0 = clock::now();
-    f = r.render(view, s);
+    f = engine.render(request);
     times.push_back(std::chrono::duration<double, std::milli>(clock::now() - t0).count());
   }
   out.median_ms = median(times);
   out.min_ms = *std::min_element(times.begin(), times.end());
   out.max_ms = *std::max_element(times.begin(), times.end());
-  out.radiance = f.radiance;
-  out.fragments = f.transparency.fragments;
-  out.lost = f.transparency.lost;
-  out.merged = f.transparency.merged;
-  out.memory_mib = double(f.transparency.memory_bytes) / (1024.0 * 1024.0);
-  if (out.technique == "wboit") out.memory_mib = double(s.width) * s.height * (16 + 4) / (1024.0 * 1024.0);
+  out.radiance = f.rgba32f;
+  out.fragments = f.stats.transparent_fragments;
+  out.lost = f.stats.transparent_fragments_lost;
+  out.merged = f.stats.transparent_fragments_merged;
+  out.memory_mib = double(f.stats.transparency_bytes) / (1024.0 * 1024.0);
+  if (out.technique == "wboit") out.memory_mib = double(options.width) * options.height * (16 + 4) / (1024.0 * 1024.0);
 
-  s.time_each_pass = true;
+  FrameRequest timed_request = request;
+  timed_request.time_each_pass = true;
   std::map<std::string, std::vector<double>> passes;
   for (uint32_t i = 0; i < frames; ++i) {
-    const renderer::Frame timed = r.render(view, s);
-    for (const auto& p : timed.stats.passes) passes[p.name].push_back(p.wall_ms);
+    const Frame timed = engine.render(timed_request);
+    for (const PassTime& p : timed.stats.passes) passes[p.name].push_back(p.wall_ms);
   }
   for (auto& [name, v] : passes) out.pass_ms[name] = median(v);
   return out;
@@ -115,31 +120,41 @@ Result run(renderer::Renderer& r, const scene::ViewSetup& view, renderer::FrameS
 int main(int argc, char** argv) {
   try {
     const Options o = parse(argc, argv);
-    core::Context ctx(core::ContextOptions::from_environment());
-    renderer::Renderer r(ctx);
-    r.set_lut_cache(passes::atmosphere::lut_cache_options());  // SKYGLASS_LUT_CACHE, docs/lut-cache.md
+    // The layer stack reaches the Engine as a glTF file (write_untextured_gltf).
     std::vector<uint32_t> order(o.layers);
     std::iota(order.begin(), order.end(), 0u);
     std::shuffle(order.begin(), order.end(), std::mt19937(7));
-    r.load_scene(scene::layer_stack(scene::test_layers(o.layers, o.alpha), order, o.lit));
-    const scene::ViewSetup view = scene::layer_stack_view(o.width, o.height);
+    const std::filesystem::path stack =
+        std::filesystem::temp_directory_path() / ("skyglass-layer-stack-" + std::to_string(::getpid()) + ".gltf");
+    scene::write_untextured_gltf(scene::layer_stack(scene::test_layers(o.layers, o.alpha), order, o.lit), stack);
+    EngineOptions options = EngineOptions::from_environment();
+    options.width = o.width;
+    options.height = o.height;
+    options.atmosphere.enabled = o.atmosphere;
+    options.atmosphere.fast_luts = false;
+    Engine engine(options);
+    engine.load_scene(stack);
+    std::filesystem::remove(stack);
+    // The camera the stacks are built for: the origin, looking down -Z, 60 degrees.
+    FrameRequest request;
+    request.pose = CameraPose{};
+    request.pose.position = {0.0, 0.0, 0.0};
+    request.vertical_fov_rad = 1.0471976;
+    request.sun_direction = Vec3{0.4, 0.8, 0.45};  // lights the --lit layers
+    request.exposure.mode = ExposureMode::Multiplier;
 
-    renderer::FrameSettings s;
-    s.width = o.width;
-    s.height = o.height;
-    s.lighting = o.atmosphere ? renderer::LightingMode::Atmosphere : renderer::LightingMode::Plain;
     std::vector<Result> results;
-    for (skyglass::Transparency t :
-         {skyglass::Transparency::Reference, skyglass::Transparency::Forward,
-          skyglass::Transparency::Wboit, skyglass::Transparency::LinkedList}) {
-      s.transparency.technique = t;
-      results.push_back(run(r, view, s, o.frames));
+    for (Transparency t : {Transparency::Reference, Transparency::Forward, Transparency::Wboit, Transparency::LinkedList}) {
+      options.transparency = t;
+      engine.set_options(options);
+      results.push_back(run(engine, request, o.frames));
     }
     // Inferred lighting at each lighting resolution (1, 1/2, 1/4 per axis).
     for (uint32_t scale : {1u, 2u, 4u}) {
-      s.transparency.technique = skyglass::Transparency::Inferred;
-      s.transparency.inferred_lighting_scale = scale;
-      results.push_back(run(r, view, s, o.frames));
+      options.transparency = Transparency::Inferred;
+      options.transparency_options.inferred_lighting_scale = scale;
+      engine.set_options(options);
+      results.push_back(run(engine, request, o.frames));
     }
     // Errors against the reference (the first run), relative to its RMS value.
     const std::vector<float>& ref = results.front().radiance;
@@ -159,9 +174,9 @@ int main(int argc, char** argv) {
       res.max_error = mx / std::max(ref_rms, 1e-30);
     }
 
-    const core::DeviceInfo& dev = ctx.info();
+    const DeviceInfo dev = engine.device();
     std::printf("# skyglass-bench-transparency\n\ndevice: %s | driver: %s | %ux%u | %u layers, alpha %.2f, %s, %s\n\n",
-                dev.name.c_str(), (dev.driver_name + " " + dev.driver_info).c_str(), o.width, o.height, o.layers, o.alpha,
+                dev.name.c_str(), dev.driver.c_str(), o.width, o.height, o.layers, o.alpha,
                 o.atmosphere ? "atmosphere" : "plain lighting", o.lit ? "lit layers" : "unlit layers");
     std::printf("| technique | frame ms (median) | min | max | vs wboit | memory MiB | RMSE / RMS | max err / RMS | fragments | lost | merged | passes (median ms) |\n");
     std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|\n");
