@@ -18,29 +18,23 @@ namespace {
 
 using shaders::ShaderId;
 
-// ATMOSPHERIC_LIGHTING_BINDING_* (shaders/shared/bindings.h): camera, the atmosphere
-// frame blocks, G-buffer, LUTs; the fast path adds the sky view and the froxels.
+// Every input of the lighting environment; the fast sky path's tables are
+// present only in the fast layout.
+constexpr LightingInput k_inputs = LightingInput::Uniforms | LightingInput::Transmittance | LightingInput::Scattering |
+                                   LightingInput::Irradiance | LightingInput::SkyView | LightingInput::AerialFroxels;
+
+// OPAQUE_LIGHTING_BINDING_* (camera, G-buffer) and the environment's (LIGHTING_ENV_BINDING_*).
 std::vector<core::DescriptorBinding> bindings(bool fast) {
   constexpr VkShaderStageFlags fs = VK_SHADER_STAGE_FRAGMENT_BIT;
   constexpr VkDescriptorType sampled = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-  std::vector<core::DescriptorBinding> b{
-      {ATMOSPHERIC_LIGHTING_BINDING_CAMERA, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, fs},
-      {ATMOSPHERIC_LIGHTING_BINDING_LIGHTING, k_atmosphere_frame_block_descriptor, fs},
-      {ATMOSPHERIC_LIGHTING_BINDING_ATMOSPHERE, k_atmosphere_frame_block_descriptor, fs},
-      {ATMOSPHERIC_LIGHTING_BINDING_ALBEDO, sampled, fs},
-      {ATMOSPHERIC_LIGHTING_BINDING_NORMAL, sampled, fs},
-      {ATMOSPHERIC_LIGHTING_BINDING_MATERIAL, sampled, fs},
-      {ATMOSPHERIC_LIGHTING_BINDING_DEPTH, sampled, fs},
-      {ATMOSPHERIC_LIGHTING_BINDING_EMISSIVE, sampled, fs},
-      {ATMOSPHERIC_LIGHTING_BINDING_TRANSMITTANCE, sampled, fs},
-      {ATMOSPHERIC_LIGHTING_BINDING_SCATTERING, sampled, fs},
-      {ATMOSPHERIC_LIGHTING_BINDING_SINGLE_MIE, sampled, fs},
-      {ATMOSPHERIC_LIGHTING_BINDING_IRRADIANCE, sampled, fs}};
-  if (fast) {
-    b.push_back({ATMOSPHERIC_LIGHTING_BINDING_SKY_VIEW, sampled, fs});
-    b.push_back({ATMOSPHERIC_LIGHTING_BINDING_AERIAL_INSCATTER, sampled, fs});
-    b.push_back({ATMOSPHERIC_LIGHTING_BINDING_AERIAL_TRANSMITTANCE, sampled, fs});
-  }
+  std::vector<core::DescriptorBinding> b{{OPAQUE_LIGHTING_BINDING_CAMERA, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, fs},
+                                         {OPAQUE_LIGHTING_BINDING_ALBEDO, sampled, fs},
+                                         {OPAQUE_LIGHTING_BINDING_NORMAL, sampled, fs},
+                                         {OPAQUE_LIGHTING_BINDING_MATERIAL, sampled, fs},
+                                         {OPAQUE_LIGHTING_BINDING_DEPTH, sampled, fs},
+                                         {OPAQUE_LIGHTING_BINDING_EMISSIVE, sampled, fs}};
+  const std::vector<core::DescriptorBinding> env = LightingLayout{true, fast, k_inputs}.bindings(fs);
+  b.insert(b.end(), env.begin(), env.end());
   return b;
 }
 
@@ -109,10 +103,7 @@ FrameImages AtmosphericLightingPass::add(rg::RenderGraph& graph, const GbufferOu
         d.width = width;
         d.height = height;
         d.camera = b.read(camera, rg::Access::UniformBuffer, rg::Stage::Fragment);
-        d.env = environment.read(b,
-                                 LightingInput::Uniforms | LightingInput::Transmittance | LightingInput::Scattering |
-                                     LightingInput::Irradiance | LightingInput::SkyView | LightingInput::AerialFroxels,
-                                 rg::Stage::Fragment);
+        d.env = environment.read(b, k_inputs, rg::Stage::Fragment);
         d.gbuffer.albedo = b.read(gbuffer.albedo, rg::Access::Sampled, rg::Stage::Fragment);
         d.gbuffer.normal = b.read(gbuffer.normal, rg::Access::Sampled, rg::Stage::Fragment);
         d.gbuffer.material = b.read(gbuffer.material, rg::Access::Sampled, rg::Stage::Fragment);
@@ -153,24 +144,13 @@ FrameImages AtmosphericLightingPass::add(rg::RenderGraph& graph, const GbufferOu
         const auto image = [&](uint32_t binding, rg::ImageHandle h, VkSampler sampler) {
           writer.image(binding, pc.image(h).view(), pc.layout(h), sampler);
         };
-        writer.buffer(ATMOSPHERIC_LIGHTING_BINDING_CAMERA, pc.buffer(d.camera).handle())
-            .buffer(ATMOSPHERIC_LIGHTING_BINDING_LIGHTING, pc.buffer(d.env.uniforms).handle())
-            .buffer(ATMOSPHERIC_LIGHTING_BINDING_ATMOSPHERE, pc.buffer(d.env.luts.uniforms).handle());
-        image(ATMOSPHERIC_LIGHTING_BINDING_ALBEDO, d.gbuffer.albedo, s);
-        image(ATMOSPHERIC_LIGHTING_BINDING_NORMAL, d.gbuffer.normal, s);
-        image(ATMOSPHERIC_LIGHTING_BINDING_MATERIAL, d.gbuffer.material, s);
-        image(ATMOSPHERIC_LIGHTING_BINDING_DEPTH, d.gbuffer.depth, s);
-        image(ATMOSPHERIC_LIGHTING_BINDING_EMISSIVE, d.gbuffer.emissive, s);
-        image(ATMOSPHERIC_LIGHTING_BINDING_TRANSMITTANCE, d.env.luts.transmittance, d.env.lut_sampler);
-        image(ATMOSPHERIC_LIGHTING_BINDING_SCATTERING, d.env.luts.scattering, d.env.lut_sampler);
-        image(ATMOSPHERIC_LIGHTING_BINDING_SINGLE_MIE, d.env.luts.single_mie, d.env.lut_sampler);
-        image(ATMOSPHERIC_LIGHTING_BINDING_IRRADIANCE, d.env.luts.irradiance, d.env.lut_sampler);
-        if (use_fast) {
-          image(ATMOSPHERIC_LIGHTING_BINDING_SKY_VIEW, d.env.fast_sky.sky_view, d.env.lut_sampler);
-          image(ATMOSPHERIC_LIGHTING_BINDING_AERIAL_INSCATTER, d.env.fast_sky.aerial_inscatter, d.env.lut_sampler);
-          image(ATMOSPHERIC_LIGHTING_BINDING_AERIAL_TRANSMITTANCE, d.env.fast_sky.aerial_transmittance,
-                d.env.lut_sampler);
-        }
+        writer.buffer(OPAQUE_LIGHTING_BINDING_CAMERA, pc.buffer(d.camera).handle());
+        image(OPAQUE_LIGHTING_BINDING_ALBEDO, d.gbuffer.albedo, s);
+        image(OPAQUE_LIGHTING_BINDING_NORMAL, d.gbuffer.normal, s);
+        image(OPAQUE_LIGHTING_BINDING_MATERIAL, d.gbuffer.material, s);
+        image(OPAQUE_LIGHTING_BINDING_DEPTH, d.gbuffer.depth, s);
+        image(OPAQUE_LIGHTING_BINDING_EMISSIVE, d.gbuffer.emissive, s);
+        d.env.write(writer, pc, k_inputs);
         writer.push(pc.context(), cmd, VK_PIPELINE_BIND_POINT_GRAPHICS);
         vkCmdDraw(cmd, 3, 1, 0, 0);
         if (d.split_lighting) {

@@ -1,6 +1,6 @@
 #pragma once
 // Plain deferred lighting pass: one directional sun plus a constant ambient term.
-// Reads: the G-buffer, camera and lighting uniforms. Writes: linear HDR radiance
+// Reads: the G-buffer, the camera and the lighting environment's uniforms. Writes: linear HDR radiance
 // (RGBA32F) and the per-pixel distance to the camera in metres (R32F, +inf for
 // sky), which becomes the EXR's Z channel. This mode stays as the baseline the
 // atmospheric lighting's cost is measured against.
@@ -8,6 +8,7 @@
 #include "engine/core/sampler.hpp"
 #include "passes/frame_images.hpp"
 #include "passes/gbuffer_pass.hpp"
+#include "passes/lighting_environment.hpp"
 #include "rendergraph/graph.hpp"
 
 namespace skyglass::passes {
@@ -15,9 +16,9 @@ namespace skyglass::passes {
 class DeferredLightingPass {
  public:
   explicit DeferredLightingPass(core::Context& ctx);
-  /// `lighting` holds PlainLightingUniforms.
+  /// `environment` is a plain one (its uniforms are PlainLightingUniforms).
   FrameImages add(rg::RenderGraph& graph, const GbufferOutputs& gbuffer, rg::BufferHandle camera,
-                  rg::BufferHandle lighting, uint32_t width, uint32_t height) const;
+                  const LightingEnvironment& environment, uint32_t width, uint32_t height) const;
 
  private:
   core::PipelineLayout layout_;

@@ -24,24 +24,21 @@
 #include "shared/lighting_types.h"
 #include "common/brdf.glsl"
 
-layout(set = 0, binding = ATMOSPHERIC_LIGHTING_BINDING_CAMERA) uniform Camera { CameraUniforms camera; };
-#define ATMOSPHERE_LIGHTING_BINDING ATMOSPHERIC_LIGHTING_BINDING_LIGHTING
-#define ATMOSPHERE_UNIFORMS_BINDING ATMOSPHERIC_LIGHTING_BINDING_ATMOSPHERE
-#include "atmosphere/frame_blocks.glsl"
-layout(set = 0, binding = ATMOSPHERIC_LIGHTING_BINDING_ALBEDO) uniform sampler2D gbuffer_albedo;
-layout(set = 0, binding = ATMOSPHERIC_LIGHTING_BINDING_NORMAL) uniform sampler2D gbuffer_normal;
-layout(set = 0, binding = ATMOSPHERIC_LIGHTING_BINDING_MATERIAL) uniform sampler2D gbuffer_material;
-layout(set = 0, binding = ATMOSPHERIC_LIGHTING_BINDING_DEPTH) uniform sampler2D gbuffer_depth;
-layout(set = 0, binding = ATMOSPHERIC_LIGHTING_BINDING_EMISSIVE) uniform sampler2D gbuffer_emissive;
-layout(set = 0, binding = ATMOSPHERIC_LIGHTING_BINDING_TRANSMITTANCE) uniform sampler2D transmittance_lut;
-layout(set = 0, binding = ATMOSPHERIC_LIGHTING_BINDING_SCATTERING) uniform sampler3D scattering_lut;
-layout(set = 0, binding = ATMOSPHERIC_LIGHTING_BINDING_SINGLE_MIE) uniform sampler3D single_mie_lut;
-layout(set = 0, binding = ATMOSPHERIC_LIGHTING_BINDING_IRRADIANCE) uniform sampler2D irradiance_lut;
+layout(set = 0, binding = OPAQUE_LIGHTING_BINDING_CAMERA) uniform Camera { CameraUniforms camera; };
+#define LIGHTING_ATMOSPHERE
+#define LIGHTING_READS_TRANSMITTANCE
+#define LIGHTING_READS_SCATTERING
+#define LIGHTING_READS_IRRADIANCE
 #ifdef ATMOSPHERE_FAST_SKY
-layout(set = 0, binding = ATMOSPHERIC_LIGHTING_BINDING_SKY_VIEW) uniform sampler2D sky_view_lut;
-layout(set = 0, binding = ATMOSPHERIC_LIGHTING_BINDING_AERIAL_INSCATTER) uniform sampler3D aerial_inscatter_lut;
-layout(set = 0, binding = ATMOSPHERIC_LIGHTING_BINDING_AERIAL_TRANSMITTANCE) uniform sampler3D aerial_transmittance_lut;
+#define LIGHTING_READS_SKY_VIEW
+#define LIGHTING_READS_AERIAL_FROXELS
 #endif
+#include "common/lighting_environment.glsl"
+layout(set = 0, binding = OPAQUE_LIGHTING_BINDING_ALBEDO) uniform sampler2D gbuffer_albedo;
+layout(set = 0, binding = OPAQUE_LIGHTING_BINDING_NORMAL) uniform sampler2D gbuffer_normal;
+layout(set = 0, binding = OPAQUE_LIGHTING_BINDING_MATERIAL) uniform sampler2D gbuffer_material;
+layout(set = 0, binding = OPAQUE_LIGHTING_BINDING_DEPTH) uniform sampler2D gbuffer_depth;
+layout(set = 0, binding = OPAQUE_LIGHTING_BINDING_EMISSIVE) uniform sampler2D gbuffer_emissive;
 
 #include "atmosphere/functions.glsl"
 #include "atmosphere/surface_lighting.glsl"

@@ -8,13 +8,14 @@
 #include "common/brdf.glsl"
 #include "common/plain_lighting.glsl"
 
-layout(set = 0, binding = DEFERRED_LIGHTING_BINDING_CAMERA) uniform Camera { CameraUniforms camera; };
-layout(set = 0, binding = DEFERRED_LIGHTING_BINDING_LIGHTING) uniform Lighting { PlainLightingUniforms lighting; };
-layout(set = 0, binding = DEFERRED_LIGHTING_BINDING_ALBEDO) uniform sampler2D gbuffer_albedo;
-layout(set = 0, binding = DEFERRED_LIGHTING_BINDING_NORMAL) uniform sampler2D gbuffer_normal;
-layout(set = 0, binding = DEFERRED_LIGHTING_BINDING_MATERIAL) uniform sampler2D gbuffer_material;
-layout(set = 0, binding = DEFERRED_LIGHTING_BINDING_DEPTH) uniform sampler2D gbuffer_depth;
-layout(set = 0, binding = DEFERRED_LIGHTING_BINDING_EMISSIVE) uniform sampler2D gbuffer_emissive;
+#include "common/lighting_environment.glsl"
+
+layout(set = 0, binding = OPAQUE_LIGHTING_BINDING_CAMERA) uniform Camera { CameraUniforms camera; };
+layout(set = 0, binding = OPAQUE_LIGHTING_BINDING_ALBEDO) uniform sampler2D gbuffer_albedo;
+layout(set = 0, binding = OPAQUE_LIGHTING_BINDING_NORMAL) uniform sampler2D gbuffer_normal;
+layout(set = 0, binding = OPAQUE_LIGHTING_BINDING_MATERIAL) uniform sampler2D gbuffer_material;
+layout(set = 0, binding = OPAQUE_LIGHTING_BINDING_DEPTH) uniform sampler2D gbuffer_depth;
+layout(set = 0, binding = OPAQUE_LIGHTING_BINDING_EMISSIVE) uniform sampler2D gbuffer_emissive;
 
 layout(location = 0) in vec2 in_uv;
 layout(location = 0) out vec4 out_radiance;  // RGBA32F linear

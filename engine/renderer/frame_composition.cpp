@@ -82,7 +82,7 @@ void add_opaque_lighting(rg::RenderGraph& graph, FrameBlackboard& board, const F
   const glm::uvec2 size = shape.render_size;
   board.put(env.atmosphere ? frame.nodes.atmospheric_lighting.add(graph, gbuffer, camera, env, size.x, size.y,
                                                                   shape.split_lighting)
-                           : frame.nodes.plain_lighting.add(graph, gbuffer, camera, env.uniforms, size.x, size.y));
+                           : frame.nodes.plain_lighting.add(graph, gbuffer, camera, env, size.x, size.y));
 }
 
 void add_transparency(rg::RenderGraph& graph, FrameBlackboard& board, const FrameContext& frame) {

@@ -50,21 +50,19 @@ std::vector<core::DescriptorBinding> material_bindings() {
           {INFERRED_MATERIAL_BINDING_COUNTERS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, k_fragment}};
 }
 
+// What the lighting pass reads of the environment: the full-path tables (inferred
+// lighting has no fast-path variant).
+constexpr LightingInput k_lighting_inputs =
+    LightingInput::Uniforms | LightingInput::Transmittance | LightingInput::Scattering | LightingInput::Irradiance;
+
+// INFERRED_LIGHTING_BINDING_* (camera, inferred G-buffer, depth) and the environment's.
 std::vector<core::DescriptorBinding> lighting_bindings(bool atmosphere) {
   constexpr VkDescriptorType sampled = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-  std::vector<core::DescriptorBinding> b{
-      {INFERRED_LIGHTING_BINDING_CAMERA, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, k_fragment},
-      {INFERRED_LIGHTING_BINDING_LIGHTING,
-       atmosphere ? k_atmosphere_frame_block_descriptor : VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, k_fragment}};
+  std::vector<core::DescriptorBinding> b{{INFERRED_LIGHTING_BINDING_CAMERA, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, k_fragment}};
   for (uint32_t binding : k_gbuffer_bindings) b.push_back({binding, sampled, k_fragment});
   b.push_back({INFERRED_LIGHTING_BINDING_DEPTH, sampled, k_fragment});
-  if (atmosphere) {
-    b.push_back({INFERRED_LIGHTING_BINDING_ATMOSPHERE, k_atmosphere_frame_block_descriptor, k_fragment});
-    b.push_back({INFERRED_LIGHTING_BINDING_TRANSMITTANCE, sampled, k_fragment});
-    b.push_back({INFERRED_LIGHTING_BINDING_SCATTERING, sampled, k_fragment});
-    b.push_back({INFERRED_LIGHTING_BINDING_SINGLE_MIE, sampled, k_fragment});
-    b.push_back({INFERRED_LIGHTING_BINDING_IRRADIANCE, sampled, k_fragment});
-  }
+  const std::vector<core::DescriptorBinding> env = LightingLayout{atmosphere, false, k_lighting_inputs}.bindings(k_fragment);
+  b.insert(b.end(), env.begin(), env.end());
   return b;
 }
 
@@ -230,11 +228,7 @@ rg::ImageHandle InferredTransparency::add(rg::RenderGraph& graph, const Transpar
         d.in.width = lw;
         d.in.height = lh;
         d.in.camera = b.read(in.camera, rg::Access::UniformBuffer, rg::Stage::Fragment);
-        // The full-path tables: inferred lighting has no fast-path variant.
-        d.in.lighting = in.lighting.read(b,
-                                         LightingInput::Uniforms | LightingInput::Transmittance |
-                                             LightingInput::Scattering | LightingInput::Irradiance,
-                                         rg::Stage::Fragment);
+        d.in.lighting = in.lighting.read(b, k_lighting_inputs, rg::Stage::Fragment);
         for (size_t i = 0; i < d.targets.size(); ++i)
           d.targets[i] = b.read(gbuffer.targets[i], rg::Access::Sampled, rg::Stage::Fragment);
         d.depth = b.read(gbuffer.in.depth, rg::Access::Sampled, rg::Stage::Fragment);
@@ -250,20 +244,13 @@ rg::ImageHandle InferredTransparency::add(rg::RenderGraph& graph, const Transpar
         const core::PipelineLayout& layout = d.in.lighting.atmosphere ? atmosphere_layout_ : plain_layout_;
         (d.in.lighting.atmosphere ? atmosphere_ : plain_).bind(cmd);
         core::DescriptorWriter writer(layout);
-        writer.buffer(INFERRED_LIGHTING_BINDING_CAMERA, pc.buffer(d.in.camera).handle())
-            .buffer(INFERRED_LIGHTING_BINDING_LIGHTING, pc.buffer(d.in.lighting.uniforms).handle());
+        writer.buffer(INFERRED_LIGHTING_BINDING_CAMERA, pc.buffer(d.in.camera).handle());
         const auto sampled = [&](uint32_t binding, rg::ImageHandle h, VkSampler sampler) {
           writer.image(binding, pc.image(h).view(), pc.layout(h), sampler);
         };
         for (uint32_t i = 0; i < d.targets.size(); ++i) sampled(k_gbuffer_bindings[i], d.targets[i], nearest_.handle());
         sampled(INFERRED_LIGHTING_BINDING_DEPTH, d.depth, nearest_.handle());
-        if (d.in.lighting.atmosphere) {
-          writer.buffer(INFERRED_LIGHTING_BINDING_ATMOSPHERE, pc.buffer(d.in.lighting.luts.uniforms).handle());
-          sampled(INFERRED_LIGHTING_BINDING_TRANSMITTANCE, d.in.lighting.luts.transmittance, d.in.lighting.lut_sampler);
-          sampled(INFERRED_LIGHTING_BINDING_SCATTERING, d.in.lighting.luts.scattering, d.in.lighting.lut_sampler);
-          sampled(INFERRED_LIGHTING_BINDING_SINGLE_MIE, d.in.lighting.luts.single_mie, d.in.lighting.lut_sampler);
-          sampled(INFERRED_LIGHTING_BINDING_IRRADIANCE, d.in.lighting.luts.irradiance, d.in.lighting.lut_sampler);
-        }
+        d.in.lighting.write(writer, pc, k_lighting_inputs);
         writer.push(pc.context(), cmd, VK_PIPELINE_BIND_POINT_GRAPHICS);
         vkCmdDraw(cmd, 3, 1, 0, 0);
         vkCmdEndRendering(cmd);

@@ -18,7 +18,16 @@ namespace {
 
 constexpr VkShaderStageFlags k_fragment = VK_SHADER_STAGE_FRAGMENT_BIT;
 
-std::vector<core::DescriptorBinding> bindings(bool atmosphere, const std::vector<core::DescriptorBinding>& extra) {
+// What a transparent surface reads of the environment: aerial perspective from
+// the froxels on the fast sky path, else from the scattering tables.
+LightingInput inputs(bool fast) {
+  return LightingInput::Uniforms | LightingInput::Transmittance | LightingInput::Irradiance |
+         (fast ? LightingInput::AerialFroxels : LightingInput::Scattering);
+}
+
+// SCENE_BINDING_* (camera, materials, textures), the environment's, then the technique's own.
+std::vector<core::DescriptorBinding> bindings(const LightingLayout& lighting,
+                                              const std::vector<core::DescriptorBinding>& extra) {
   constexpr VkDescriptorType sampled = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
   std::vector<core::DescriptorBinding> b{
       {SCENE_BINDING_CAMERA, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_VERTEX_BIT | k_fragment},
@@ -26,20 +35,17 @@ std::vector<core::DescriptorBinding> bindings(bool atmosphere, const std::vector
       {SCENE_BINDING_MATERIALS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_VERTEX_BIT | k_fragment}};
   for (uint32_t slot = 0; slot < DrawItem::k_texture_slots; ++slot)
     b.push_back({SCENE_BINDING_TEXTURES + slot, sampled, k_fragment});
-  b.push_back({TRANSPARENT_BINDING_LIGHTING,
-               atmosphere ? k_atmosphere_frame_block_descriptor : VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, k_fragment});
-  if (atmosphere) {
-    // The fast sky path binds the froxels at the scattering tables' bindings.
-    static_assert(TRANSPARENT_BINDING_AERIAL_INSCATTER == TRANSPARENT_BINDING_SCATTERING &&
-                  TRANSPARENT_BINDING_AERIAL_TRANSMITTANCE == TRANSPARENT_BINDING_SINGLE_MIE);
-    b.push_back({TRANSPARENT_BINDING_ATMOSPHERE, k_atmosphere_frame_block_descriptor, k_fragment});
-    b.push_back({TRANSPARENT_BINDING_TRANSMITTANCE, sampled, k_fragment});
-    b.push_back({TRANSPARENT_BINDING_SCATTERING, sampled, k_fragment});
-    b.push_back({TRANSPARENT_BINDING_SINGLE_MIE, sampled, k_fragment});
-    b.push_back({TRANSPARENT_BINDING_IRRADIANCE, sampled, k_fragment});
-  }
+  const std::vector<core::DescriptorBinding> env = lighting.bindings(k_fragment);
+  b.insert(b.end(), env.begin(), env.end());
   b.insert(b.end(), extra.begin(), extra.end());
   return b;
+}
+
+core::PipelineLayout layout(core::Context& ctx, const TransparentGeometryDesc& desc, const char* variant,
+                            bool atmosphere, bool fast) {
+  return core::PipelineLayout(ctx, desc.name + "." + variant,
+                              bindings(LightingLayout{atmosphere, fast, inputs(fast)}, desc.extra_bindings),
+                              sizeof(gpu::DrawConstants), VK_SHADER_STAGE_VERTEX_BIT | k_fragment);
 }
 
 core::Pipeline make_pipeline(core::Context& ctx, const core::PipelineLayout& layout, const TransparentGeometryDesc& d,
@@ -62,14 +68,13 @@ core::Pipeline make_pipeline(core::Context& ctx, const core::PipelineLayout& lay
 
 TransparentGeometry::TransparentGeometry(core::Context& ctx, const TransparentGeometryDesc& desc)
     : depth_write_(desc.depth_write),
-      plain_layout_(ctx, desc.name + ".plain", bindings(false, desc.extra_bindings), sizeof(gpu::DrawConstants),
-                    VK_SHADER_STAGE_VERTEX_BIT | k_fragment),
-      atmosphere_layout_(ctx, desc.name + ".atmosphere", bindings(true, desc.extra_bindings),
-                         sizeof(gpu::DrawConstants), VK_SHADER_STAGE_VERTEX_BIT | k_fragment),
+      plain_layout_(layout(ctx, desc, "plain", false, false)),
+      atmosphere_layout_(layout(ctx, desc, "atmosphere", true, false)),
+      atmosphere_fast_layout_(layout(ctx, desc, "atmosphere_fast", true, true)),
       plain_(make_pipeline(ctx, plain_layout_, desc, "plain", desc.fragment_shaders.plain)),
       atmosphere_(make_pipeline(ctx, atmosphere_layout_, desc, "atmosphere", desc.fragment_shaders.atmosphere)),
-      atmosphere_fast_(
-          make_pipeline(ctx, atmosphere_layout_, desc, "atmosphere_fast", desc.fragment_shaders.atmosphere_fast)) {}
+      atmosphere_fast_(make_pipeline(ctx, atmosphere_fast_layout_, desc, "atmosphere_fast",
+                                     desc.fragment_shaders.atmosphere_fast)) {}
 
 TransparencyInputs TransparentGeometry::declare(rg::PassBuilder& b, const TransparencyInputs& in) const {
   TransparencyInputs d = in;
@@ -77,11 +82,7 @@ TransparencyInputs TransparentGeometry::declare(rg::PassBuilder& b, const Transp
   d.vertices = b.read(in.vertices, rg::Access::VertexBuffer);
   d.indices = b.read(in.indices, rg::Access::IndexBuffer);
   d.materials = b.read(in.materials, rg::Access::StorageBufferRead, rg::Stage::Fragment);
-  // Aerial perspective: from the froxels on the fast path, else from the scattering tables.
-  const LightingInput aerial = in.lighting.fast() ? LightingInput::AerialFroxels : LightingInput::Scattering;
-  d.lighting = in.lighting.read(
-      b, LightingInput::Uniforms | LightingInput::Transmittance | LightingInput::Irradiance | aerial,
-      rg::Stage::Fragment);
+  d.lighting = in.lighting.read(b, inputs(in.lighting.fast()), rg::Stage::Fragment);
   d.depth = depth_write_ ? b.write(in.depth, rg::Access::DepthAttachmentWrite)
                          : b.read(in.depth, rg::Access::DepthAttachmentRead);
   return d;
@@ -109,7 +110,8 @@ void TransparentGeometry::draw(rg::PassContext& pc, const TransparencyInputs& in
 
   const bool fast = in.lighting.fast();
   const core::Pipeline& pipeline = !in.lighting.atmosphere ? plain_ : fast ? atmosphere_fast_ : atmosphere_;
-  const core::PipelineLayout& layout = in.lighting.atmosphere ? atmosphere_layout_ : plain_layout_;
+  const core::PipelineLayout& layout =
+      !in.lighting.atmosphere ? plain_layout_ : fast ? atmosphere_fast_layout_ : atmosphere_layout_;
   pipeline.bind(cmd);
   const VkBuffer vertex_buffer = pc.buffer(in.vertices).handle();
   const VkDeviceSize zero = 0;
@@ -120,26 +122,11 @@ void TransparentGeometry::draw(rg::PassContext& pc, const TransparencyInputs& in
     const DrawItem& item = in.draws->items.at(index);
     core::DescriptorWriter writer(layout);
     writer.buffer(SCENE_BINDING_CAMERA, pc.buffer(in.camera).handle())
-        .buffer(SCENE_BINDING_MATERIALS, pc.buffer(in.materials).handle())
-        .buffer(TRANSPARENT_BINDING_LIGHTING, pc.buffer(in.lighting.uniforms).handle());
+        .buffer(SCENE_BINDING_MATERIALS, pc.buffer(in.materials).handle());
     for (uint32_t slot = 0; slot < DrawItem::k_texture_slots; ++slot)
       writer.image(SCENE_BINDING_TEXTURES + slot, item.texture_views[slot], VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
                    item.texture_samplers[slot]);
-    if (in.lighting.atmosphere) {
-      const auto lut = [&](uint32_t binding, rg::ImageHandle h) {
-        writer.image(binding, pc.image(h).view(), pc.layout(h), in.lighting.lut_sampler);
-      };
-      writer.buffer(TRANSPARENT_BINDING_ATMOSPHERE, pc.buffer(in.lighting.luts.uniforms).handle());
-      lut(TRANSPARENT_BINDING_TRANSMITTANCE, in.lighting.luts.transmittance);
-      if (fast) {
-        lut(TRANSPARENT_BINDING_AERIAL_INSCATTER, in.lighting.fast_sky.aerial_inscatter);
-        lut(TRANSPARENT_BINDING_AERIAL_TRANSMITTANCE, in.lighting.fast_sky.aerial_transmittance);
-      } else {
-        lut(TRANSPARENT_BINDING_SCATTERING, in.lighting.luts.scattering);
-        lut(TRANSPARENT_BINDING_SINGLE_MIE, in.lighting.luts.single_mie);
-      }
-      lut(TRANSPARENT_BINDING_IRRADIANCE, in.lighting.luts.irradiance);
-    }
+    in.lighting.write(writer, pc, inputs(fast));
     if (extra) extra(writer);
     writer.push(pc.context(), cmd, VK_PIPELINE_BIND_POINT_GRAPHICS);
 

@@ -57,9 +57,9 @@ class TransparentGeometry {
 
  private:
   bool depth_write_ = false;
-  core::PipelineLayout plain_layout_, atmosphere_layout_;
-  // The fast sky path shares the atmosphere layout: the froxels take the scattering
-  // tables' bindings (TRANSPARENT_BINDING_AERIAL_*).
+  // One per lighting configuration: the fast sky path reads the froxels, the
+  // full path the scattering tables (LightingLayout).
+  core::PipelineLayout plain_layout_, atmosphere_layout_, atmosphere_fast_layout_;
   core::Pipeline plain_, atmosphere_, atmosphere_fast_;
 };
 

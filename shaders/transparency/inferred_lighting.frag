@@ -25,18 +25,16 @@ layout(set = 0, binding = INFERRED_LIGHTING_BINDING_DSF) uniform usampler2D gbuf
 layout(set = 0, binding = INFERRED_LIGHTING_BINDING_DEPTH) uniform sampler2D gbuffer_depth;
 
 #ifdef TRANSPARENCY_ATMOSPHERE
-#define ATMOSPHERE_LIGHTING_BINDING INFERRED_LIGHTING_BINDING_LIGHTING
-#define ATMOSPHERE_UNIFORMS_BINDING INFERRED_LIGHTING_BINDING_ATMOSPHERE
-#include "atmosphere/frame_blocks.glsl"
-layout(set = 0, binding = INFERRED_LIGHTING_BINDING_TRANSMITTANCE) uniform sampler2D transmittance_lut;
-layout(set = 0, binding = INFERRED_LIGHTING_BINDING_SCATTERING) uniform sampler3D scattering_lut;
-layout(set = 0, binding = INFERRED_LIGHTING_BINDING_SINGLE_MIE) uniform sampler3D single_mie_lut;
-layout(set = 0, binding = INFERRED_LIGHTING_BINDING_IRRADIANCE) uniform sampler2D irradiance_lut;
+#define LIGHTING_ATMOSPHERE
+#define LIGHTING_READS_TRANSMITTANCE
+#define LIGHTING_READS_SCATTERING  // the full-path tables: inferred lighting has no fast-path variant
+#define LIGHTING_READS_IRRADIANCE
+#include "common/lighting_environment.glsl"
 #include "atmosphere/functions.glsl"
 #include "atmosphere/surface_lighting.glsl"
 #else
 #include "common/plain_lighting.glsl"
-layout(set = 0, binding = INFERRED_LIGHTING_BINDING_LIGHTING) uniform Lighting { PlainLightingUniforms lighting; };
+#include "common/lighting_environment.glsl"
 #endif
 
 #include "transparency/surface_radiance.glsl"

@@ -30,23 +30,20 @@ layout(set = 0, binding = SCENE_BINDING_TEXTURES + MATERIAL_SLOT_EMISSIVE) unifo
 layout(push_constant) uniform Push { DrawConstants draw; };
 
 #ifdef TRANSPARENCY_ATMOSPHERE
-#define ATMOSPHERE_LIGHTING_BINDING TRANSPARENT_BINDING_LIGHTING
-#define ATMOSPHERE_UNIFORMS_BINDING TRANSPARENT_BINDING_ATMOSPHERE
-#include "atmosphere/frame_blocks.glsl"
-layout(set = 0, binding = TRANSPARENT_BINDING_TRANSMITTANCE) uniform sampler2D transmittance_lut;
+#define LIGHTING_ATMOSPHERE
+#define LIGHTING_READS_TRANSMITTANCE
+#define LIGHTING_READS_IRRADIANCE
 #ifdef ATMOSPHERE_FAST_SKY
-layout(set = 0, binding = TRANSPARENT_BINDING_AERIAL_INSCATTER) uniform sampler3D aerial_inscatter_lut;
-layout(set = 0, binding = TRANSPARENT_BINDING_AERIAL_TRANSMITTANCE) uniform sampler3D aerial_transmittance_lut;
+#define LIGHTING_READS_AERIAL_FROXELS  // aerial perspective from the froxels
 #else
-layout(set = 0, binding = TRANSPARENT_BINDING_SCATTERING) uniform sampler3D scattering_lut;
-layout(set = 0, binding = TRANSPARENT_BINDING_SINGLE_MIE) uniform sampler3D single_mie_lut;
+#define LIGHTING_READS_SCATTERING      // aerial perspective from the scattering tables
 #endif
-layout(set = 0, binding = TRANSPARENT_BINDING_IRRADIANCE) uniform sampler2D irradiance_lut;
+#include "common/lighting_environment.glsl"
 #include "atmosphere/functions.glsl"
 #include "atmosphere/surface_lighting.glsl"
 #else
 #include "common/plain_lighting.glsl"
-layout(set = 0, binding = TRANSPARENT_BINDING_LIGHTING) uniform Lighting { PlainLightingUniforms lighting; };
+#include "common/lighting_environment.glsl"
 #endif
 
 #include "common/material.glsl"
