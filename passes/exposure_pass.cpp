@@ -6,14 +6,15 @@
 #include "passes/render_target.hpp"
 #include "rendergraph/executor/pass_context.hpp"
 #include "shaders/shader_ids.hpp"
+#include "shaders/shared/bindings.hpp"
 #include "shaders/shared/gpu_types.hpp"
 
 namespace skyglass::passes {
 
 ExposurePass::ExposurePass(core::Context& ctx)
     : layout_(ctx, "exposure",
-              {{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_COMPUTE_BIT},
-               {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT}},
+              {{EXPOSURE_BINDING_HDR, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_COMPUTE_BIT},
+               {EXPOSURE_BINDING_EXPOSURE, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT}},
               sizeof(gpu::ExposureConstants), VK_SHADER_STAGE_COMPUTE_BIT),
       nearest_(nearest_clamp_sampler(ctx)) {
   pipeline_ = core::Pipeline(ctx, layout_,
@@ -41,8 +42,8 @@ rg::BufferHandle ExposurePass::add(rg::RenderGraph& graph, rg::ImageHandle hdr, 
         VkCommandBuffer cmd = pc.cmd();
         pipeline_.bind(cmd);
         core::DescriptorWriter(layout_)
-            .image(0, pc.image(d.hdr).view(), pc.layout(d.hdr), nearest_.handle())
-            .buffer(1, pc.buffer(d.exposure).handle())
+            .image(EXPOSURE_BINDING_HDR, pc.image(d.hdr).view(), pc.layout(d.hdr), nearest_.handle())
+            .buffer(EXPOSURE_BINDING_EXPOSURE, pc.buffer(d.exposure).handle())
             .push(pc.context(), cmd, VK_PIPELINE_BIND_POINT_COMPUTE);
         vkCmdPushConstants(cmd, layout_.handle(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(d.constants), &d.constants);
         vkCmdDispatch(cmd, 1, 1, 1);

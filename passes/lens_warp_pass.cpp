@@ -6,6 +6,7 @@
 #include "engine/core/image.hpp"
 #include "rendergraph/executor/pass_context.hpp"
 #include "shaders/shader_ids.hpp"
+#include "shaders/shared/bindings.hpp"
 
 #include <glm/glm.hpp>
 
@@ -13,11 +14,11 @@ namespace skyglass::passes {
 
 LensWarpPass::LensWarpPass(core::Context& ctx)
     : layout_(ctx, "lens_warp",
-              {{0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT},
-               {1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT},
-               {2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT},
-               {3, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT},
-               {4, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT}},
+              {{LENS_WARP_BINDING_SOURCE_RADIANCE, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT},
+               {LENS_WARP_BINDING_SOURCE_DISTANCE, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT},
+               {LENS_WARP_BINDING_MAP, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT},
+               {LENS_WARP_BINDING_RADIANCE, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT},
+               {LENS_WARP_BINDING_DISTANCE, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT}},
               sizeof(glm::uvec4), VK_SHADER_STAGE_COMPUTE_BIT) {
   pipeline_ = core::Pipeline(ctx, layout_,
                              core::ComputePipelineDesc{"lens_warp", shaders::name(shaders::ShaderId::lens_warp_comp)});
@@ -49,11 +50,11 @@ FrameImages LensWarpPass::add(rg::RenderGraph& graph, const FrameImages& source,
         VkCommandBuffer cmd = pc.cmd();
         pipeline_.bind(cmd);
         core::DescriptorWriter(layout_)
-            .image(0, pc.image(d.source_radiance).view(), pc.layout(d.source_radiance))
-            .image(1, pc.image(d.source_distance).view(), pc.layout(d.source_distance))
-            .buffer(2, pc.buffer(d.map).handle())
-            .image(3, pc.image(d.radiance).view(), pc.layout(d.radiance))
-            .image(4, pc.image(d.distance).view(), pc.layout(d.distance))
+            .image(LENS_WARP_BINDING_SOURCE_RADIANCE, pc.image(d.source_radiance).view(), pc.layout(d.source_radiance))
+            .image(LENS_WARP_BINDING_SOURCE_DISTANCE, pc.image(d.source_distance).view(), pc.layout(d.source_distance))
+            .buffer(LENS_WARP_BINDING_MAP, pc.buffer(d.map).handle())
+            .image(LENS_WARP_BINDING_RADIANCE, pc.image(d.radiance).view(), pc.layout(d.radiance))
+            .image(LENS_WARP_BINDING_DISTANCE, pc.image(d.distance).view(), pc.layout(d.distance))
             .push(pc.context(), cmd, VK_PIPELINE_BIND_POINT_COMPUTE);
         vkCmdPushConstants(cmd, layout_.handle(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(d.sizes), &d.sizes);
         vkCmdDispatch(cmd, (d.sizes.x + 7) / 8, (d.sizes.y + 7) / 8, 1);

@@ -6,14 +6,15 @@
 #include "passes/render_target.hpp"
 #include "rendergraph/executor/pass_context.hpp"
 #include "shaders/shader_ids.hpp"
+#include "shaders/shared/bindings.hpp"
 #include "shaders/shared/gpu_types.hpp"
 
 namespace skyglass::passes {
 
 TonemapPass::TonemapPass(core::Context& ctx)
     : layout_(ctx, "tonemap",
-              {{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
-               {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_FRAGMENT_BIT}},
+              {{TONEMAP_BINDING_HDR, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
+               {TONEMAP_BINDING_EXPOSURE, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_FRAGMENT_BIT}},
               sizeof(gpu::TonemapConstants), VK_SHADER_STAGE_FRAGMENT_BIT),
       nearest_(nearest_clamp_sampler(ctx)) {
   core::GraphicsPipelineDesc desc;
@@ -49,8 +50,8 @@ rg::ImageHandle TonemapPass::add(rg::RenderGraph& graph, rg::ImageHandle hdr, rg
         begin_fullscreen(cmd, std::span(&color, 1), d.width, d.height);
         pipeline_.bind(cmd);
         core::DescriptorWriter(layout_)
-            .image(0, pc.image(d.hdr).view(), pc.layout(d.hdr), nearest_.handle())
-            .buffer(1, pc.buffer(d.exposure).handle())
+            .image(TONEMAP_BINDING_HDR, pc.image(d.hdr).view(), pc.layout(d.hdr), nearest_.handle())
+            .buffer(TONEMAP_BINDING_EXPOSURE, pc.buffer(d.exposure).handle())
             .push(pc.context(), cmd, VK_PIPELINE_BIND_POINT_GRAPHICS);
         gpu::TonemapConstants constants{glm::vec4(d.channel_scale, 0.0f)};
         vkCmdPushConstants(cmd, layout_.handle(), VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(constants), &constants);

@@ -5,11 +5,12 @@
 // EV100 = log2(L_avg * 100 / 12.5) (reflected-light meter constant K = 12.5).
 // One workgroup reads every 4th pixel in each axis: enough for a meter reading.
 #extension GL_GOOGLE_include_directive : require
+#include "shared/bindings.h"
 #include "shared/gpu_types.h"
 
 layout(local_size_x = 256) in;
-layout(set = 0, binding = 0) uniform sampler2D hdr_image;
-layout(std430, set = 0, binding = 1) writeonly buffer Exposure { vec4 exposure; };  // x: multiplier, y: EV100
+layout(set = 0, binding = EXPOSURE_BINDING_HDR) uniform sampler2D hdr_image;
+layout(std430, set = 0, binding = EXPOSURE_BINDING_EXPOSURE) writeonly buffer Exposure { vec4 exposure; };  // x: multiplier, y: EV100
 layout(push_constant) uniform Push { ExposureConstants constants; };
 
 shared float partial_sum[256];

@@ -1,15 +1,17 @@
 #version 460
+#extension GL_GOOGLE_include_directive : require
+#include "shared/bindings.h"
 // Lens warp: resamples the wide pinhole render into the distorted camera image.
 // Each output pixel has a precomputed source position (the host inverts the lens
 // model once per lens and size); radiance is bilinear, distance nearest (blending
 // distances across an edge would invent surfaces). Pixels outside the lens's
 // field of view (source position negative) are black with infinite distance.
 layout(local_size_x = 8, local_size_y = 8) in;
-layout(set = 0, binding = 0, rgba32f) uniform readonly image2D source_radiance;
-layout(set = 0, binding = 1, r32f) uniform readonly image2D source_distance;
-layout(std430, set = 0, binding = 2) readonly buffer Map { vec2 source_position[]; };
-layout(set = 0, binding = 3, rgba32f) uniform writeonly image2D out_radiance;
-layout(set = 0, binding = 4, r32f) uniform writeonly image2D out_distance;
+layout(set = 0, binding = LENS_WARP_BINDING_SOURCE_RADIANCE, rgba32f) uniform readonly image2D source_radiance;
+layout(set = 0, binding = LENS_WARP_BINDING_SOURCE_DISTANCE, r32f) uniform readonly image2D source_distance;
+layout(std430, set = 0, binding = LENS_WARP_BINDING_MAP) readonly buffer Map { vec2 source_position[]; };
+layout(set = 0, binding = LENS_WARP_BINDING_RADIANCE, rgba32f) uniform writeonly image2D out_radiance;
+layout(set = 0, binding = LENS_WARP_BINDING_DISTANCE, r32f) uniform writeonly image2D out_distance;
 layout(push_constant) uniform Push { uvec4 sizes; };  // output w, h; source w, h
 
 void main() {

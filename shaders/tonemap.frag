@@ -2,11 +2,12 @@
 // Output pass: exposure (from the exposure pass), ACES fitted tonemap, sRGB
 // encoding into an RGBA8 image whose bytes are exactly what the PNG stores.
 #extension GL_GOOGLE_include_directive : require
+#include "shared/bindings.h"
 #include "shared/gpu_types.h"
 #include "common/color.glsl"
 
-layout(set = 0, binding = 0) uniform sampler2D hdr_image;
-layout(std430, set = 0, binding = 1) readonly buffer Exposure { vec4 exposure; };  // x: multiplier
+layout(set = 0, binding = TONEMAP_BINDING_HDR) uniform sampler2D hdr_image;
+layout(std430, set = 0, binding = TONEMAP_BINDING_EXPOSURE) readonly buffer Exposure { vec4 exposure; };  // x: multiplier
 layout(push_constant) uniform Push { TonemapConstants tonemap; };
 
 layout(location = 0) in vec2 in_uv;

@@ -7,6 +7,7 @@
 #include "passes/atmosphere/atmosphere_node.hpp"
 #include "rendergraph/executor/pass_context.hpp"
 #include "shaders/shader_ids.hpp"
+#include "shaders/shared/bindings.hpp"
 
 #include <cstring>
 
@@ -25,8 +26,8 @@ constexpr uint32_t k_texels_per_group = 8 * 8;
 
 SkyVisibilityNode::SkyVisibilityNode(core::Context& ctx)
     : layout_(ctx, k_pass_name,
-              {{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_COMPUTE_BIT},
-               {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT}},
+              {{SKY_VISIBILITY_BINDING_DEPTH, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_COMPUTE_BIT},
+               {SKY_VISIBILITY_BINDING_PREDICATE, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT}},
               0, VK_SHADER_STAGE_COMPUTE_BIT),
       pipeline_(
           ctx, layout_,
@@ -73,8 +74,8 @@ rg::BufferHandle SkyVisibilityNode::add(rg::RenderGraph& graph, rg::ImageHandle 
       [this](const Data& d, rg::PassContext& pc) {
         pipeline_.bind(pc.cmd());
         core::DescriptorWriter(layout_)
-            .image(0, pc.image(d.depth).view(), pc.layout(d.depth), nearest_.handle())
-            .buffer(1, pc.buffer(d.predicate).handle())
+            .image(SKY_VISIBILITY_BINDING_DEPTH, pc.image(d.depth).view(), pc.layout(d.depth), nearest_.handle())
+            .buffer(SKY_VISIBILITY_BINDING_PREDICATE, pc.buffer(d.predicate).handle())
             .push(pc.context(), pc.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE);
         vkCmdDispatch(pc.cmd(), groups(d.width, k_texels_per_group), groups(d.height, k_texels_per_group), 1);
       });

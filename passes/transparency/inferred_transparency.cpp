@@ -108,7 +108,7 @@ InferredTransparency::InferredTransparency(core::Context& ctx, const Transparenc
                                              {k_radiance_format},
                                              {core::blend_premultiplied_over()},
                                              material_bindings()}),
-      depth_layout_(ctx, "transparency.inferred.depth", {{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, k_fragment}},
+      depth_layout_(ctx, "transparency.inferred.depth", {{INFERRED_DEPTH_BINDING_OPAQUE_DEPTH, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, k_fragment}},
                     sizeof(glm::uvec4), k_fragment),
       plain_layout_(ctx, "transparency.inferred.lighting.plain", lighting_bindings(false)),
       atmosphere_layout_(ctx, "transparency.inferred.lighting.atmosphere", lighting_bindings(true)),
@@ -182,7 +182,7 @@ rg::ImageHandle InferredTransparency::add(rg::RenderGraph& graph, const Transpar
         vkCmdSetFrontFace(cmd, VK_FRONT_FACE_COUNTER_CLOCKWISE);
         depth_.bind(cmd);
         core::DescriptorWriter(depth_layout_)
-            .image(0, pc.image(d.opaque).view(), pc.layout(d.opaque), nearest_.handle())
+            .image(INFERRED_DEPTH_BINDING_OPAQUE_DEPTH, pc.image(d.opaque).view(), pc.layout(d.opaque), nearest_.handle())
             .push(pc.context(), cmd, VK_PIPELINE_BIND_POINT_GRAPHICS);
         const glm::uvec4 size(d.width, d.height, 0, 0);
         vkCmdPushConstants(cmd, depth_layout_.handle(), k_fragment, 0, sizeof(size), &size);

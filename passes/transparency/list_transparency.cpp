@@ -80,11 +80,11 @@ ListTransparency::ListTransparency(core::Context& ctx, bool reference, const Tra
                                              {},
                                              insert_bindings()}),
       resolve_layout_(ctx, reference ? "transparency.reference.resolve" : "transparency.linked_list.resolve",
-                      {{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT},
-                       {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT},
-                       {2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT},
-                       {3, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT},
-                       {4, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT}}),
+                      {{LIST_RESOLVE_BINDING_UNIFORMS, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT},
+                       {LIST_RESOLVE_BINDING_HEADS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT},
+                       {LIST_RESOLVE_BINDING_COUNTERS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT},
+                       {LIST_RESOLVE_BINDING_RADIANCE, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT},
+                       {LIST_RESOLVE_BINDING_OCCUPIED, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT}}),
       counters_(ctx, LIST_COUNTER_COUNT * sizeof(uint32_t),
                 VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT, core::MemoryUsage::Readback,
                 buffer_name(reference, "counters")),
@@ -221,11 +221,11 @@ rg::ImageHandle ListTransparency::add(rg::RenderGraph& graph, const Transparency
         VkCommandBuffer cmd = pc.cmd();
         resolve_.bind(cmd);
         core::DescriptorWriter(resolve_layout_)
-            .buffer(0, pc.buffer(d.uniforms).handle())
-            .buffer(1, pc.buffer(d.heads).handle())
-            .buffer(2, pc.buffer(d.counters).handle())
-            .image(3, pc.image(d.radiance).view(), pc.layout(d.radiance))
-            .buffer(4, pc.buffer(d.occupied).handle())
+            .buffer(LIST_RESOLVE_BINDING_UNIFORMS, pc.buffer(d.uniforms).handle())
+            .buffer(LIST_RESOLVE_BINDING_HEADS, pc.buffer(d.heads).handle())
+            .buffer(LIST_RESOLVE_BINDING_COUNTERS, pc.buffer(d.counters).handle())
+            .image(LIST_RESOLVE_BINDING_RADIANCE, pc.image(d.radiance).view(), pc.layout(d.radiance))
+            .buffer(LIST_RESOLVE_BINDING_OCCUPIED, pc.buffer(d.occupied).handle())
             .push(pc.context(), cmd, VK_PIPELINE_BIND_POINT_COMPUTE);
         vkCmdDispatchIndirect(cmd, pc.buffer(d.occupied).handle(), 0);
       });

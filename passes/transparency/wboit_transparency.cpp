@@ -6,6 +6,7 @@
 #include "passes/transparency/composite_blend.hpp"
 #include "rendergraph/executor/pass_context.hpp"
 #include "shaders/shader_ids.hpp"
+#include "shaders/shared/bindings.hpp"
 
 #include <array>
 
@@ -41,8 +42,8 @@ WboitTransparency::WboitTransparency(core::Context& ctx)
                                              {additive(), multiply_by_one_minus_source()},
                                              {}}),
       composite_layout_(ctx, "transparency.wboit.composite",
-                        {{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
-                         {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT}}),
+                        {{WBOIT_COMPOSITE_BINDING_ACCUMULATION, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
+                         {WBOIT_COMPOSITE_BINDING_REVEALAGE, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT}}),
       nearest_(nearest_clamp_sampler(ctx)) {
   core::GraphicsPipelineDesc desc;
   desc.name = "transparency.wboit.composite";
@@ -96,8 +97,8 @@ rg::ImageHandle WboitTransparency::add(rg::RenderGraph& graph, const Transparenc
         begin_fullscreen(cmd, colors, d.width, d.height);
         composite_.bind(cmd);
         core::DescriptorWriter(composite_layout_)
-            .image(0, pc.image(d.accumulation).view(), pc.layout(d.accumulation), nearest_.handle())
-            .image(1, pc.image(d.revealage).view(), pc.layout(d.revealage), nearest_.handle())
+            .image(WBOIT_COMPOSITE_BINDING_ACCUMULATION, pc.image(d.accumulation).view(), pc.layout(d.accumulation), nearest_.handle())
+            .image(WBOIT_COMPOSITE_BINDING_REVEALAGE, pc.image(d.revealage).view(), pc.layout(d.revealage), nearest_.handle())
             .push(pc.context(), cmd, VK_PIPELINE_BIND_POINT_GRAPHICS);
         vkCmdDraw(cmd, 3, 1, 0, 0);
         vkCmdEndRendering(cmd);

@@ -15,11 +15,12 @@
 // measured ~1.5x faster still, but its texel selection at quad corners rests on
 // rounding; a plain texelFetch of each texel is conservative by construction.
 #extension GL_GOOGLE_include_directive : require
+#include "shared/bindings.h"
 layout(local_size_x = 8, local_size_y = 8) in;
 const int TILE = 8;  // texels per invocation along x and y (k_tile in sky_visibility_node.cpp)
 
-layout(set = 0, binding = 0) uniform sampler2D gbuffer_depth;
-layout(std430, set = 0, binding = 1) buffer Predicate { uint sky_visible; };
+layout(set = 0, binding = SKY_VISIBILITY_BINDING_DEPTH) uniform sampler2D gbuffer_depth;
+layout(std430, set = 0, binding = SKY_VISIBILITY_BINDING_PREDICATE) buffer Predicate { uint sky_visible; };
 
 void main() {
   ivec2 size = textureSize(gbuffer_depth, 0);

@@ -67,4 +67,39 @@
 #define INFERRED_LIGHTING_BINDING_DSF 5
 #define INFERRED_LIGHTING_BINDING_DEPTH 6  // the downsampled opaque depth
 
+// Exposure (exposure.comp; passes/exposure_pass.cpp) and tone mapping
+// (tonemap.frag; passes/tonemap_pass.cpp) share the exposure buffer.
+#define EXPOSURE_BINDING_HDR 0       // linear HDR radiance (sampled)
+#define EXPOSURE_BINDING_EXPOSURE 1  // vec4 exposure (storage): x multiplier, y EV100
+#define TONEMAP_BINDING_HDR 0
+#define TONEMAP_BINDING_EXPOSURE 1
+
+// Lens warp (lens_warp.comp; passes/lens_warp_pass.cpp).
+#define LENS_WARP_BINDING_SOURCE_RADIANCE 0  // storage images and the map (storage buffer)
+#define LENS_WARP_BINDING_SOURCE_DISTANCE 1
+#define LENS_WARP_BINDING_MAP 2
+#define LENS_WARP_BINDING_RADIANCE 3
+#define LENS_WARP_BINDING_DISTANCE 4
+
+// The linked-list and reference resolves (transparency/list_nodes.glsl;
+// passes/transparency/list_transparency.cpp).
+#define LIST_RESOLVE_BINDING_UNIFORMS 0  // ListUniforms (uniform)
+#define LIST_RESOLVE_BINDING_HEADS 1     // storage
+#define LIST_RESOLVE_BINDING_COUNTERS 2  // storage
+#define LIST_RESOLVE_BINDING_RADIANCE 3  // storage image, composited in place
+#define LIST_RESOLVE_BINDING_OCCUPIED 4  // storage
+
+// WBOIT's composite (transparency/transparent_wboit_composite.frag;
+// passes/transparency/wboit_transparency.cpp).
+#define WBOIT_COMPOSITE_BINDING_ACCUMULATION 0
+#define WBOIT_COMPOSITE_BINDING_REVEALAGE 1
+
+// Inferred lighting's depth downsample (transparency/inferred_depth.frag).
+#define INFERRED_DEPTH_BINDING_OPAQUE_DEPTH 0
+
+// The fast sky path's visibility proof (atmosphere/atmosphere_sky_visibility.comp;
+// passes/atmosphere/sky_visibility_node.cpp).
+#define SKY_VISIBILITY_BINDING_DEPTH 0      // G-buffer depth (sampled)
+#define SKY_VISIBILITY_BINDING_PREDICATE 1  // uint sky_visible (storage)
+
 #endif

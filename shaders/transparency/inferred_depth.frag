@@ -1,9 +1,11 @@
 #version 460
+#extension GL_GOOGLE_include_directive : require
+#include "shared/bindings.h"
 // Inferred lighting: the opaque depth at lighting resolution, the farthest of
 // the output pixels a texel covers, so a transparent surface visible in any of
 // them reaches the G-buffer (the material pass tests the exact full-resolution
 // depth again).
-layout(set = 0, binding = 0) uniform sampler2D opaque_depth;
+layout(set = 0, binding = INFERRED_DEPTH_BINDING_OPAQUE_DEPTH) uniform sampler2D opaque_depth;
 layout(push_constant) uniform Push { uvec4 target_size; };  // xy: this pass's target size
 
 void main() {

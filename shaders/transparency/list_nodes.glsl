@@ -1,7 +1,8 @@
 // Reading the linked lists the insert pass built (transparent_list_insert.frag).
-// Bindings of the resolve passes (compute, set 0): 0 ListUniforms, 1 heads, 2 counters,
-// 3 the lit opaque radiance (rgba32f storage image), composited in place, 4 the
-// occupied pixels the insert pass listed: the dispatch covers those only (on a
+// Bindings of the resolve passes (compute, set 0, LIST_RESOLVE_BINDING_*): the
+// ListUniforms, heads, counters, the lit opaque radiance (rgba32f storage image),
+// composited in place, and the occupied pixels the insert pass listed: the
+// dispatch covers those only (on a
 // CPU rasterizer a full-screen pass paid every walk's straight-line code for every
 // empty pixel: 319 of 695 ms of a 1080p frame with 27k fragments).
 #ifndef SKYGLASS_LIST_NODES_GLSL
@@ -9,16 +10,17 @@
 
 #extension GL_EXT_buffer_reference : require
 #extension GL_EXT_buffer_reference_uvec2 : require
+#include "shared/bindings.h"
 #include "shared/transparency_types.h"
 #include "transparency/list_packing.glsl"
 
-layout(std140, set = 0, binding = 0) uniform ListBlock { ListUniforms list; };
-layout(std430, set = 0, binding = 1) readonly buffer Heads { uint heads[]; };
-layout(std430, set = 0, binding = 2) buffer Counters { uint counters[]; };
+layout(std140, set = 0, binding = LIST_RESOLVE_BINDING_UNIFORMS) uniform ListBlock { ListUniforms list; };
+layout(std430, set = 0, binding = LIST_RESOLVE_BINDING_HEADS) readonly buffer Heads { uint heads[]; };
+layout(std430, set = 0, binding = LIST_RESOLVE_BINDING_COUNTERS) buffer Counters { uint counters[]; };
 layout(buffer_reference, std430, buffer_reference_align = 16) readonly buffer NodePool { uvec4 nodes[]; };
 
-layout(set = 0, binding = 3, rgba32f) uniform image2D radiance;
-layout(std430, set = 0, binding = 4) readonly buffer Occupied {
+layout(set = 0, binding = LIST_RESOLVE_BINDING_RADIANCE, rgba32f) uniform image2D radiance;
+layout(std430, set = 0, binding = LIST_RESOLVE_BINDING_OCCUPIED) readonly buffer Occupied {
   uvec4 occupied_header;  // w: pixels listed
   uint occupied_pixels[];
 };

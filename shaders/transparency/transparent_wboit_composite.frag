@@ -2,9 +2,10 @@
 // WBOIT composite: the weighted average colour sum(w alpha c) / sum(w alpha)
 // covers 1 - revealage of the opaque image (out = (C, T): dst = C + T * dst).
 #extension GL_GOOGLE_include_directive : require
+#include "shared/bindings.h"
 
-layout(set = 0, binding = 0) uniform sampler2D accumulation;
-layout(set = 0, binding = 1) uniform sampler2D revealage;
+layout(set = 0, binding = WBOIT_COMPOSITE_BINDING_ACCUMULATION) uniform sampler2D accumulation;
+layout(set = 0, binding = WBOIT_COMPOSITE_BINDING_REVEALAGE) uniform sampler2D revealage;
 layout(location = 0) out vec4 out_radiance;
 
 void main() {
