@@ -1,5 +1,5 @@
 #pragma once
-// The renderer behind the CLI and (later) the public API: it owns the passes and
+// The renderer behind the public API (skyglass::Engine): it owns the passes and
 // the graph executor, builds each frame's render graph for the loaded scene, and
 // returns the frame in host memory.
 #include "engine/core/buffer.hpp"

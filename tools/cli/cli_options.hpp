@@ -57,7 +57,7 @@ struct Options {
   /// kept across processes; unset = SKYGLASS_LUT_CACHE or $XDG_CACHE_HOME/skyglass/luts.
   std::optional<std::string> lut_cache;
   bool into_cache = false;         ///< luts --into-cache: precompute into the cache (--out optional)
-  // Further LUT knobs (tools/cli/lut_knobs.hpp turns them into LutSettings):
+  // Further LUT knobs (engine_request.cpp passes them on as AtmosphereOptions::luts):
   std::optional<std::array<uint32_t, 4>> scattering_size;  ///< --scattering-size R,MU,MU_S,NU
   std::optional<std::array<uint32_t, 4>> density_size;     ///< --density-size R,MU,MU_S,NU
   std::optional<uint32_t> density_directions;              ///< --density-directions N
