@@ -5,6 +5,7 @@
 #include "passes/atmosphere/fast_sky_table_inputs.hpp"
 #include "rendergraph/executor/pass_context.hpp"
 #include "shaders/shader_ids.hpp"
+#include "shaders/shared/bindings.hpp"
 
 #include <stdexcept>
 #include <string>
@@ -13,8 +14,9 @@ namespace skyglass::passes::atmosphere {
 
 AerialPerspectiveNode::AerialPerspectiveNode(core::Context& ctx)
     : layout_(fast_sky_table_layout(ctx, "fast_sky.aerial_perspective", false,
-                                    {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE,
-                                     VK_DESCRIPTOR_TYPE_STORAGE_IMAGE})),
+                                    {{AERIAL_PERSPECTIVE_BINDING_CAMERA, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER},
+                                     {AERIAL_PERSPECTIVE_BINDING_INSCATTER, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE},
+                                     {AERIAL_PERSPECTIVE_BINDING_TRANSMITTANCE, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}})),
       pipeline_(ctx, layout_,
                 core::ComputePipelineDesc{"fast_sky.aerial_perspective",
                                           shaders::name(shaders::ShaderId::atmosphere_aerial_perspective_comp)}) {}
@@ -48,10 +50,10 @@ AerialPerspectiveNode::Volume AerialPerspectiveNode::add(rg::RenderGraph& graph,
         pipeline_.bind(pc.cmd());
         core::DescriptorWriter writer(layout_);
         write_fast_sky_table_inputs(writer, pc, d.in);
-        const uint32_t own = fast_sky_first_own_binding(false);
-        writer.buffer(own, pc.buffer(d.camera).handle())
-            .image(own + 1, pc.image(d.out.inscatter).view(), pc.layout(d.out.inscatter))
-            .image(own + 2, pc.image(d.out.transmittance).view(), pc.layout(d.out.transmittance))
+        writer.buffer(AERIAL_PERSPECTIVE_BINDING_CAMERA, pc.buffer(d.camera).handle())
+            .image(AERIAL_PERSPECTIVE_BINDING_INSCATTER, pc.image(d.out.inscatter).view(), pc.layout(d.out.inscatter))
+            .image(AERIAL_PERSPECTIVE_BINDING_TRANSMITTANCE, pc.image(d.out.transmittance).view(),
+                   pc.layout(d.out.transmittance))
             .push(pc.context(), pc.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE);
         vkCmdDispatch(pc.cmd(), groups(d.size.x, 4), groups(d.size.y, 4), groups(d.size.z, 4));
       });

@@ -39,9 +39,15 @@ inline glm::uvec4 size4(const atmo::ScatteringSize& z) { return {z.r, z.mu, z.mu
 
 inline uint32_t groups(uint32_t n, uint32_t local) { return (n + local - 1) / local; }
 
-/// A compute layout: binding 0 the uniform buffer, then `rest`, all compute stage,
-/// with room for AtmospherePrecomputeConstants.
-core::PipelineLayout make_layout(core::Context& ctx, const std::string& name, const std::vector<VkDescriptorType>& rest,
+/// One binding of a node's set: its number (a name from shaders/shared/bindings.h) and type.
+struct NodeBinding {
+  uint32_t binding = 0;
+  VkDescriptorType type = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
+};
+
+/// A compute layout: ATMOSPHERE_NODE_BINDING_UNIFORMS (the uniform buffer), then
+/// `rest`, all compute stage, with room for AtmospherePrecomputeConstants.
+core::PipelineLayout make_layout(core::Context& ctx, const std::string& name, const std::vector<NodeBinding>& rest,
                                  uint32_t push_bytes = sizeof(gpu::AtmospherePrecomputeConstants));
 
 }  // namespace skyglass::passes::atmosphere

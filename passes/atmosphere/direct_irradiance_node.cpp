@@ -4,12 +4,13 @@
 #include "engine/core/image.hpp"
 #include "rendergraph/executor/pass_context.hpp"
 #include "shaders/shader_ids.hpp"
+#include "shaders/shared/bindings.hpp"
 
 namespace skyglass::passes::atmosphere {
 
 DirectIrradianceNode::DirectIrradianceNode(core::Context& ctx)
     : layout_(make_layout(ctx, "atmosphere.direct_irradiance",
-                          {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE})),
+                          {{ATMOSPHERE_DIRECT_IRRADIANCE_BINDING_TRANSMITTANCE, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER}, {ATMOSPHERE_DIRECT_IRRADIANCE_BINDING_OUT, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}})),
       pipeline_(ctx, layout_,
                 core::ComputePipelineDesc{"atmosphere.direct_irradiance",
                                           shaders::name(shaders::ShaderId::atmosphere_direct_irradiance_comp)}) {}
@@ -39,9 +40,9 @@ rg::ImageHandle DirectIrradianceNode::add(rg::RenderGraph& graph, const NodeInpu
       [this](const Data& d, rg::PassContext& pc) {
         pipeline_.bind(pc.cmd());
         core::DescriptorWriter(layout_)
-            .buffer(0, pc.buffer(d.uniforms).handle())
-            .image(1, pc.image(d.transmittance).view(), pc.layout(d.transmittance), d.sampler)
-            .image(2, pc.image(d.out).view(), pc.layout(d.out))
+            .buffer(ATMOSPHERE_NODE_BINDING_UNIFORMS, pc.buffer(d.uniforms).handle())
+            .image(ATMOSPHERE_DIRECT_IRRADIANCE_BINDING_TRANSMITTANCE, pc.image(d.transmittance).view(), pc.layout(d.transmittance), d.sampler)
+            .image(ATMOSPHERE_DIRECT_IRRADIANCE_BINDING_OUT, pc.image(d.out).view(), pc.layout(d.out))
             .push(pc.context(), pc.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE);
         gpu::AtmospherePrecomputeConstants constants{};
         vkCmdPushConstants(pc.cmd(), layout_.handle(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(constants), &constants);

@@ -4,20 +4,23 @@
 #include "engine/core/image.hpp"
 #include "passes/atmosphere/frame_blocks.hpp"
 #include "rendergraph/executor/pass_context.hpp"
+#include "shaders/shared/bindings.hpp"
 
 namespace skyglass::passes::atmosphere {
 
 core::PipelineLayout fast_sky_table_layout(core::Context& ctx, const std::string& name, bool with_irradiance,
-                                           const std::vector<VkDescriptorType>& own) {
+                                           const std::vector<OwnBinding>& own) {
+  constexpr VkShaderStageFlags cs = VK_SHADER_STAGE_COMPUTE_BIT;
+  constexpr VkDescriptorType sampled = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
   std::vector<core::DescriptorBinding> bindings{
-      {k_fast_sky_atmosphere_binding, k_atmosphere_frame_block_descriptor, VK_SHADER_STAGE_COMPUTE_BIT},
-      {k_fast_sky_lighting_binding, k_atmosphere_frame_block_descriptor, VK_SHADER_STAGE_COMPUTE_BIT}};
-  const uint32_t first_own = fast_sky_first_own_binding(with_irradiance);
-  for (uint32_t b = k_fast_sky_first_lut_binding; b < first_own; ++b)
-    bindings.push_back({b, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_COMPUTE_BIT});
-  for (size_t i = 0; i < own.size(); ++i)
-    bindings.push_back({first_own + uint32_t(i), own[i], VK_SHADER_STAGE_COMPUTE_BIT});
-  return core::PipelineLayout(ctx, name, std::move(bindings), 0, VK_SHADER_STAGE_COMPUTE_BIT);
+      {FAST_SKY_TABLE_BINDING_ATMOSPHERE, k_atmosphere_frame_block_descriptor, cs},
+      {FAST_SKY_TABLE_BINDING_LIGHTING, k_atmosphere_frame_block_descriptor, cs},
+      {FAST_SKY_TABLE_BINDING_TRANSMITTANCE, sampled, cs},
+      {FAST_SKY_TABLE_BINDING_SCATTERING, sampled, cs},
+      {FAST_SKY_TABLE_BINDING_SINGLE_MIE, sampled, cs}};
+  if (with_irradiance) bindings.push_back({FAST_SKY_TABLE_BINDING_IRRADIANCE, sampled, cs});
+  for (const OwnBinding& b : own) bindings.push_back({b.binding, b.type, cs});
+  return core::PipelineLayout(ctx, name, std::move(bindings), 0, cs);
 }
 
 FastSkyTableInputs read_fast_sky_table_inputs(rg::PassBuilder& b, const LutHandles& luts, rg::BufferHandle lighting,
@@ -39,12 +42,12 @@ void write_fast_sky_table_inputs(core::DescriptorWriter& writer, const rg::PassC
   const auto lut = [&](uint32_t binding, rg::ImageHandle h) {
     writer.image(binding, pc.image(h).view(), pc.layout(h), in.linear);
   };
-  writer.buffer(k_fast_sky_atmosphere_binding, pc.buffer(in.luts.uniforms).handle())
-      .buffer(k_fast_sky_lighting_binding, pc.buffer(in.lighting).handle());
-  lut(k_fast_sky_first_lut_binding, in.luts.transmittance);
-  lut(k_fast_sky_first_lut_binding + 1, in.luts.scattering);
-  lut(k_fast_sky_first_lut_binding + 2, in.luts.single_mie);
-  if (in.with_irradiance) lut(k_fast_sky_first_lut_binding + 3, in.luts.irradiance);
+  writer.buffer(FAST_SKY_TABLE_BINDING_ATMOSPHERE, pc.buffer(in.luts.uniforms).handle())
+      .buffer(FAST_SKY_TABLE_BINDING_LIGHTING, pc.buffer(in.lighting).handle());
+  lut(FAST_SKY_TABLE_BINDING_TRANSMITTANCE, in.luts.transmittance);
+  lut(FAST_SKY_TABLE_BINDING_SCATTERING, in.luts.scattering);
+  lut(FAST_SKY_TABLE_BINDING_SINGLE_MIE, in.luts.single_mie);
+  if (in.with_irradiance) lut(FAST_SKY_TABLE_BINDING_IRRADIANCE, in.luts.irradiance);
 }
 
 }  // namespace skyglass::passes::atmosphere

@@ -28,18 +28,17 @@ struct FastSkyTableInputs {
   bool with_irradiance = false;
 };
 
-/// Bindings of the shared part of a table node's set, in the order the shaders declare them:
-/// 0 AtmosphereUniforms, 1 AtmosphericLightingUniforms (both storage buffers, frame_blocks.glsl),
-/// 2 transmittance, 3 scattering, 4 single Mie[, 5 irradiance] (sampled linearly).
-inline constexpr uint32_t k_fast_sky_atmosphere_binding = 0;
-inline constexpr uint32_t k_fast_sky_lighting_binding = 1;
-inline constexpr uint32_t k_fast_sky_first_lut_binding = 2;
-/// The first binding after the shared ones.
-inline constexpr uint32_t fast_sky_first_own_binding(bool with_irradiance) { return with_irradiance ? 6 : 5; }
+/// The shared part of a table node's set is FAST_SKY_TABLE_BINDING_* (shaders/shared/bindings.h):
+/// AtmosphereUniforms and AtmosphericLightingUniforms (storage buffers, frame_blocks.glsl), the
+/// transmittance, scattering and single Mie tables[, irradiance] (sampled linearly).
+struct OwnBinding {
+  uint32_t binding = 0;
+  VkDescriptorType type = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
+};
 
 /// A compute layout: the shared bindings, then `own` (the node's outputs and extra inputs), no push constants.
 core::PipelineLayout fast_sky_table_layout(core::Context& ctx, const std::string& name, bool with_irradiance,
-                                           const std::vector<VkDescriptorType>& own);
+                                           const std::vector<OwnBinding>& own);
 
 /// Declares the shared reads (compute stage) in a table node's setup().
 FastSkyTableInputs read_fast_sky_table_inputs(rg::PassBuilder& b, const LutHandles& luts, rg::BufferHandle lighting,

@@ -4,6 +4,7 @@
 #include "engine/core/image.hpp"
 #include "rendergraph/executor/pass_context.hpp"
 #include "shaders/shader_ids.hpp"
+#include "shaders/shared/bindings.hpp"
 
 #include <algorithm>
 #include <cstring>
@@ -12,8 +13,7 @@ namespace skyglass::passes::atmosphere {
 
 OrderContributionNode::OrderContributionNode(core::Context& ctx)
     : layout_(make_layout(ctx, "atmosphere.order_contribution",
-                          {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
-                           VK_DESCRIPTOR_TYPE_STORAGE_BUFFER})),
+                          {{ATMOSPHERE_ORDER_CONTRIBUTION_BINDING_DELTA, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER}, {ATMOSPHERE_ORDER_CONTRIBUTION_BINDING_SCATTERING, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER}, {ATMOSPHERE_ORDER_CONTRIBUTION_BINDING_RESULT, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER}})),
       pipeline_(ctx, layout_,
                 core::ComputePipelineDesc{"atmosphere.order_contribution",
                                           shaders::name(shaders::ShaderId::atmosphere_order_contribution_comp)}) {}
@@ -45,10 +45,10 @@ void OrderContributionNode::add(rg::RenderGraph& graph, const NodeInputs& in, ui
         [this](const Data& d, rg::PassContext& pc) {
           pipeline_.bind(pc.cmd());
           core::DescriptorWriter(layout_)
-              .buffer(0, pc.buffer(d.uniforms).handle())
-              .image(1, pc.image(d.delta).view(), pc.layout(d.delta), d.sampler)
-              .image(2, pc.image(d.scattering).view(), pc.layout(d.scattering), d.sampler)
-              .buffer(3, pc.buffer(d.result).handle())
+              .buffer(ATMOSPHERE_NODE_BINDING_UNIFORMS, pc.buffer(d.uniforms).handle())
+              .image(ATMOSPHERE_ORDER_CONTRIBUTION_BINDING_DELTA, pc.image(d.delta).view(), pc.layout(d.delta), d.sampler)
+              .image(ATMOSPHERE_ORDER_CONTRIBUTION_BINDING_SCATTERING, pc.image(d.scattering).view(), pc.layout(d.scattering), d.sampler)
+              .buffer(ATMOSPHERE_ORDER_CONTRIBUTION_BINDING_RESULT, pc.buffer(d.result).handle())
               .push(pc.context(), pc.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE);
           gpu::AtmospherePrecomputeConstants constants{};
           constants.target_size = size4(d.size);

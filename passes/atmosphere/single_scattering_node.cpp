@@ -4,13 +4,13 @@
 #include "engine/core/image.hpp"
 #include "rendergraph/executor/pass_context.hpp"
 #include "shaders/shader_ids.hpp"
+#include "shaders/shared/bindings.hpp"
 
 namespace skyglass::passes::atmosphere {
 
 SingleScatteringNode::SingleScatteringNode(core::Context& ctx)
     : layout_(make_layout(ctx, "atmosphere.single_scattering",
-                          {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE,
-                           VK_DESCRIPTOR_TYPE_STORAGE_IMAGE})),
+                          {{ATMOSPHERE_SINGLE_SCATTERING_BINDING_TRANSMITTANCE, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER}, {ATMOSPHERE_SINGLE_SCATTERING_BINDING_RAYLEIGH, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}, {ATMOSPHERE_SINGLE_SCATTERING_BINDING_MIE, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}})),
       fp16_(ctx, layout_,
             core::ComputePipelineDesc{"atmosphere.single_scattering.fp16",
                                       shaders::name(shaders::ShaderId::atmosphere_single_scattering_fp16_comp)}),
@@ -48,10 +48,10 @@ SingleScattering SingleScatteringNode::add(rg::RenderGraph& graph, const NodeInp
       [this](const Data& d, rg::PassContext& pc) {
         (d.fp32 ? fp32_ : fp16_).bind(pc.cmd());
         core::DescriptorWriter(layout_)
-            .buffer(0, pc.buffer(d.uniforms).handle())
-            .image(1, pc.image(d.transmittance).view(), pc.layout(d.transmittance), d.sampler)
-            .image(2, pc.image(d.rayleigh).view(), pc.layout(d.rayleigh))
-            .image(3, pc.image(d.mie).view(), pc.layout(d.mie))
+            .buffer(ATMOSPHERE_NODE_BINDING_UNIFORMS, pc.buffer(d.uniforms).handle())
+            .image(ATMOSPHERE_SINGLE_SCATTERING_BINDING_TRANSMITTANCE, pc.image(d.transmittance).view(), pc.layout(d.transmittance), d.sampler)
+            .image(ATMOSPHERE_SINGLE_SCATTERING_BINDING_RAYLEIGH, pc.image(d.rayleigh).view(), pc.layout(d.rayleigh))
+            .image(ATMOSPHERE_SINGLE_SCATTERING_BINDING_MIE, pc.image(d.mie).view(), pc.layout(d.mie))
             .push(pc.context(), pc.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE);
         gpu::AtmospherePrecomputeConstants constants{};
         constants.target_size = size4(d.size);

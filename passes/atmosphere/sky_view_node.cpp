@@ -5,13 +5,14 @@
 #include "passes/atmosphere/fast_sky_table_inputs.hpp"
 #include "rendergraph/executor/pass_context.hpp"
 #include "shaders/shader_ids.hpp"
+#include "shaders/shared/bindings.hpp"
 
 #include <stdexcept>
 
 namespace skyglass::passes::atmosphere {
 
 SkyViewNode::SkyViewNode(core::Context& ctx)
-    : layout_(fast_sky_table_layout(ctx, "fast_sky.sky_view", true, {VK_DESCRIPTOR_TYPE_STORAGE_IMAGE})),
+    : layout_(fast_sky_table_layout(ctx, "fast_sky.sky_view", true, {{SKY_VIEW_BINDING_OUT, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}})),
       pipeline_(
           ctx, layout_,
           core::ComputePipelineDesc{"fast_sky.sky_view", shaders::name(shaders::ShaderId::atmosphere_sky_view_comp)}) {}
@@ -42,7 +43,7 @@ rg::ImageHandle SkyViewNode::add(rg::RenderGraph& graph, const LutHandles& luts,
         pipeline_.bind(pc.cmd());
         core::DescriptorWriter writer(layout_);
         write_fast_sky_table_inputs(writer, pc, d.in);
-        writer.image(fast_sky_first_own_binding(true), pc.image(d.out).view(), pc.layout(d.out))
+        writer.image(SKY_VIEW_BINDING_OUT, pc.image(d.out).view(), pc.layout(d.out))
             .push(pc.context(), pc.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE);
         vkCmdDispatch(pc.cmd(), groups(d.width, 8), groups(d.height, 8), 1);
       });

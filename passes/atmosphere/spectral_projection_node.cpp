@@ -4,6 +4,7 @@
 #include "engine/core/image.hpp"
 #include "rendergraph/executor/pass_context.hpp"
 #include "shaders/shader_ids.hpp"
+#include "shaders/shared/bindings.hpp"
 
 #include <glm/glm.hpp>
 
@@ -37,18 +38,30 @@ core::ComputePipelineDesc desc(const char* step, const char* format, ShaderId sh
   return {std::string("atmosphere.spectral_projection.") + step + "." + format, shaders::name(shader)};
 }
 
-std::vector<VkDescriptorType> storage_images(size_t n) {
-  return std::vector<VkDescriptorType>(n, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE);
+// The band's tables and the running sums (accumulate); the finish step also writes the projected tables.
+std::vector<NodeBinding> projection_bindings(bool finish) {
+  constexpr VkDescriptorType image = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
+  std::vector<NodeBinding> b{{ATMOSPHERE_SPECTRAL_PROJECTION_BINDING_BAND_SCATTERING, image},
+                             {ATMOSPHERE_SPECTRAL_PROJECTION_BINDING_BAND_SINGLE_MIE, image},
+                             {ATMOSPHERE_SPECTRAL_PROJECTION_BINDING_SUM_SCATTERING, image},
+                             {ATMOSPHERE_SPECTRAL_PROJECTION_BINDING_SUM_SINGLE_MIE, image}};
+  if (finish) {
+    b.push_back({ATMOSPHERE_SPECTRAL_PROJECTION_BINDING_SCATTERING, image});
+    b.push_back({ATMOSPHERE_SPECTRAL_PROJECTION_BINDING_SINGLE_MIE, image});
+  }
+  return b;
 }
 
 }  // namespace
 
 SpectralProjectionNode::SpectralProjectionNode(core::Context& ctx)
-    : accumulate_layout_(make_layout(ctx, "atmosphere.spectral_projection.accumulate", storage_images(4),
+    : accumulate_layout_(make_layout(ctx, "atmosphere.spectral_projection.accumulate", projection_bindings(false),
                                      sizeof(ProjectionConstants))),
-      finish_layout_(make_layout(ctx, "atmosphere.spectral_projection.finish", storage_images(6),
+      finish_layout_(make_layout(ctx, "atmosphere.spectral_projection.finish", projection_bindings(true),
                                  sizeof(ProjectionConstants))),
-      irradiance_layout_(make_layout(ctx, "atmosphere.spectral_projection.irradiance", storage_images(2),
+      irradiance_layout_(make_layout(ctx, "atmosphere.spectral_projection.irradiance",
+                                     {{ATMOSPHERE_SPECTRAL_IRRADIANCE_BINDING_BAND_IRRADIANCE, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE},
+                                      {ATMOSPHERE_SPECTRAL_IRRADIANCE_BINDING_IRRADIANCE, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}},
                                      sizeof(ProjectionConstants))),
       accumulate_fp16_(ctx, accumulate_layout_,
                        desc("accumulate", "fp16", ShaderId::atmosphere_spectral_projection_accumulate_fp16_comp)),
@@ -125,23 +138,23 @@ ProjectedTables SpectralProjectionNode::add(rg::RenderGraph& graph, const NodeIn
         (d.last ? (d.fp32 ? finish_fp32_ : finish_fp16_) : (d.fp32 ? accumulate_fp32_ : accumulate_fp16_))
             .bind(pc.cmd());
         core::DescriptorWriter w(layout);
-        w.buffer(0, pc.buffer(d.uniforms).handle())
-            .image(1, pc.image(d.band_scattering).view(), pc.layout(d.band_scattering))
-            .image(2, pc.image(d.band_single_mie).view(), pc.layout(d.band_single_mie))
-            .image(3, pc.image(d.sum_scattering).view(), pc.layout(d.sum_scattering))
-            .image(4, pc.image(d.sum_single_mie).view(), pc.layout(d.sum_single_mie));
+        w.buffer(ATMOSPHERE_NODE_BINDING_UNIFORMS, pc.buffer(d.uniforms).handle())
+            .image(ATMOSPHERE_SPECTRAL_PROJECTION_BINDING_BAND_SCATTERING, pc.image(d.band_scattering).view(), pc.layout(d.band_scattering))
+            .image(ATMOSPHERE_SPECTRAL_PROJECTION_BINDING_BAND_SINGLE_MIE, pc.image(d.band_single_mie).view(), pc.layout(d.band_single_mie))
+            .image(ATMOSPHERE_SPECTRAL_PROJECTION_BINDING_SUM_SCATTERING, pc.image(d.sum_scattering).view(), pc.layout(d.sum_scattering))
+            .image(ATMOSPHERE_SPECTRAL_PROJECTION_BINDING_SUM_SINGLE_MIE, pc.image(d.sum_single_mie).view(), pc.layout(d.sum_single_mie));
         if (d.last)
-          w.image(5, pc.image(d.scattering).view(), pc.layout(d.scattering))
-              .image(6, pc.image(d.single_mie).view(), pc.layout(d.single_mie));
+          w.image(ATMOSPHERE_SPECTRAL_PROJECTION_BINDING_SCATTERING, pc.image(d.scattering).view(), pc.layout(d.scattering))
+              .image(ATMOSPHERE_SPECTRAL_PROJECTION_BINDING_SINGLE_MIE, pc.image(d.single_mie).view(), pc.layout(d.single_mie));
         w.push(pc.context(), pc.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE);
         vkCmdPushConstants(pc.cmd(), layout.handle(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof c, &c);
         vkCmdDispatch(pc.cmd(), groups(d.size.nu * d.size.mu_s, 8), groups(d.size.mu, 8), d.size.r);
 
         irradiance_.bind(pc.cmd());
         core::DescriptorWriter(irradiance_layout_)
-            .buffer(0, pc.buffer(d.uniforms).handle())
-            .image(1, pc.image(d.band_irradiance).view(), pc.layout(d.band_irradiance))
-            .image(2, pc.image(d.irradiance).view(), pc.layout(d.irradiance))
+            .buffer(ATMOSPHERE_NODE_BINDING_UNIFORMS, pc.buffer(d.uniforms).handle())
+            .image(ATMOSPHERE_SPECTRAL_IRRADIANCE_BINDING_BAND_IRRADIANCE, pc.image(d.band_irradiance).view(), pc.layout(d.band_irradiance))
+            .image(ATMOSPHERE_SPECTRAL_IRRADIANCE_BINDING_IRRADIANCE, pc.image(d.irradiance).view(), pc.layout(d.irradiance))
             .push(pc.context(), pc.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE);
         const ProjectionConstants e =
             constants(glm::uvec4(d.irradiance_width, d.irradiance_height, 0u, 0u), d.weights, d.first, d.last);

@@ -4,11 +4,12 @@
 #include "engine/core/image.hpp"
 #include "rendergraph/executor/pass_context.hpp"
 #include "shaders/shader_ids.hpp"
+#include "shaders/shared/bindings.hpp"
 
 namespace skyglass::passes::atmosphere {
 
 TransmittanceNode::TransmittanceNode(core::Context& ctx)
-    : layout_(make_layout(ctx, "atmosphere.transmittance", {VK_DESCRIPTOR_TYPE_STORAGE_IMAGE})),
+    : layout_(make_layout(ctx, "atmosphere.transmittance", {{ATMOSPHERE_TRANSMITTANCE_BINDING_OUT, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}})),
       pipeline_(ctx, layout_,
                 core::ComputePipelineDesc{"atmosphere.transmittance",
                                           shaders::name(shaders::ShaderId::atmosphere_transmittance_comp)}) {}
@@ -34,8 +35,8 @@ rg::ImageHandle TransmittanceNode::add(rg::RenderGraph& graph, const NodeInputs&
       [this](const Data& d, rg::PassContext& pc) {
         pipeline_.bind(pc.cmd());
         core::DescriptorWriter(layout_)
-            .buffer(0, pc.buffer(d.uniforms).handle())
-            .image(1, pc.image(d.out).view(), pc.layout(d.out))
+            .buffer(ATMOSPHERE_NODE_BINDING_UNIFORMS, pc.buffer(d.uniforms).handle())
+            .image(ATMOSPHERE_TRANSMITTANCE_BINDING_OUT, pc.image(d.out).view(), pc.layout(d.out))
             .push(pc.context(), pc.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE);
         gpu::AtmospherePrecomputeConstants constants{};
         vkCmdPushConstants(pc.cmd(), layout_.handle(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(constants), &constants);

@@ -6,20 +6,21 @@
 // same Bruneton evaluation the full path runs per fragment. Rebuilt when the
 // camera (position, orientation, projection, scene extent) or the sun changes.
 #extension GL_GOOGLE_include_directive : require
+#include "shared/bindings.h"
 layout(local_size_x = 4, local_size_y = 4, local_size_z = 4) in;
 #include "shared/gpu_types.h"
 
 // Storage buffers, not uniform buffers: see atmosphere/frame_blocks.glsl
 // (passes/atmosphere/fast_sky_table_inputs.hpp binds them).
-#define ATMOSPHERE_UNIFORMS_BINDING 0
-#define ATMOSPHERE_LIGHTING_BINDING 1
+#define ATMOSPHERE_UNIFORMS_BINDING FAST_SKY_TABLE_BINDING_ATMOSPHERE
+#define ATMOSPHERE_LIGHTING_BINDING FAST_SKY_TABLE_BINDING_LIGHTING
 #include "atmosphere/frame_blocks.glsl"
-layout(set = 0, binding = 2) uniform sampler2D transmittance_lut;
-layout(set = 0, binding = 3) uniform sampler3D scattering_lut;
-layout(set = 0, binding = 4) uniform sampler3D single_mie_lut;
-layout(set = 0, binding = 5) uniform Camera { CameraUniforms camera; };
-layout(set = 0, binding = 6, rgba32f) uniform writeonly image3D out_inscatter;
-layout(set = 0, binding = 7, rgba32f) uniform writeonly image3D out_transmittance;
+layout(set = 0, binding = FAST_SKY_TABLE_BINDING_TRANSMITTANCE) uniform sampler2D transmittance_lut;
+layout(set = 0, binding = FAST_SKY_TABLE_BINDING_SCATTERING) uniform sampler3D scattering_lut;
+layout(set = 0, binding = FAST_SKY_TABLE_BINDING_SINGLE_MIE) uniform sampler3D single_mie_lut;
+layout(set = 0, binding = AERIAL_PERSPECTIVE_BINDING_CAMERA) uniform Camera { CameraUniforms camera; };
+layout(set = 0, binding = AERIAL_PERSPECTIVE_BINDING_INSCATTER, rgba32f) uniform writeonly image3D out_inscatter;
+layout(set = 0, binding = AERIAL_PERSPECTIVE_BINDING_TRANSMITTANCE, rgba32f) uniform writeonly image3D out_transmittance;
 
 #include "atmosphere/functions.glsl"
 #include "atmosphere/aerial_perspective.glsl"

@@ -4,8 +4,9 @@
 #define SKYGLASS_ATMOSPHERE_COMMON_GLSL
 #extension GL_GOOGLE_include_directive : require
 #include "shared/atmosphere_types.h"
+#include "shared/bindings.h"
 
-layout(std140, set = 0, binding = 0) uniform AtmosphereBlock { AtmosphereUniforms atmosphere; };
+layout(std140, set = 0, binding = ATMOSPHERE_NODE_BINDING_UNIFORMS) uniform AtmosphereBlock { AtmosphereUniforms atmosphere; };
 layout(push_constant) uniform Push { AtmospherePrecomputeConstants pc; };
 
 #include "atmosphere/lookups.glsl"

@@ -3,10 +3,11 @@
 // input of the first ground bounce. The cosine factor averages over the part of
 // the sun disc above the horizon.
 #extension GL_GOOGLE_include_directive : require
+#include "shared/bindings.h"
 layout(local_size_x = 8, local_size_y = 8) in;
 #include "atmosphere/atmosphere_common.glsl"
-layout(set = 0, binding = 1) uniform sampler2D transmittance;
-layout(set = 0, binding = 2, rgba32f) uniform writeonly image2D out_irradiance;
+layout(set = 0, binding = ATMOSPHERE_DIRECT_IRRADIANCE_BINDING_TRANSMITTANCE) uniform sampler2D transmittance;
+layout(set = 0, binding = ATMOSPHERE_DIRECT_IRRADIANCE_BINDING_OUT, rgba32f) uniform writeonly image2D out_irradiance;
 
 void main() {
   uvec2 texel = gl_GlobalInvocationID.xy;

@@ -4,14 +4,15 @@
 // directions. Writes the order's delta (lights the ground in the next density
 // step) and adds it to the irradiance table (the first order starts it).
 #extension GL_GOOGLE_include_directive : require
+#include "shared/bindings.h"
 layout(local_size_x = 8, local_size_y = 8) in;
 #include "atmosphere/atmosphere_common.glsl"
 #include "atmosphere/incident_radiance.glsl"
-layout(set = 0, binding = 1) uniform sampler3D single_rayleigh;
-layout(set = 0, binding = 2) uniform sampler3D single_mie;
-layout(set = 0, binding = 3) uniform sampler3D previous_multiple;
-layout(set = 0, binding = 4, rgba32f) uniform writeonly image2D out_delta;
-layout(set = 0, binding = 5, rgba32f) uniform image2D irradiance;  // read-write accumulation
+layout(set = 0, binding = ATMOSPHERE_INDIRECT_IRRADIANCE_BINDING_SINGLE_RAYLEIGH) uniform sampler3D single_rayleigh;
+layout(set = 0, binding = ATMOSPHERE_INDIRECT_IRRADIANCE_BINDING_SINGLE_MIE) uniform sampler3D single_mie;
+layout(set = 0, binding = ATMOSPHERE_INDIRECT_IRRADIANCE_BINDING_MULTIPLE) uniform sampler3D previous_multiple;
+layout(set = 0, binding = ATMOSPHERE_INDIRECT_IRRADIANCE_BINDING_DELTA, rgba32f) uniform writeonly image2D out_delta;
+layout(set = 0, binding = ATMOSPHERE_INDIRECT_IRRADIANCE_BINDING_IRRADIANCE, rgba32f) uniform image2D irradiance;  // read-write accumulation
 
 const uint k_theta = 16u, k_phi = 64u;
 

@@ -9,14 +9,15 @@
 // the table from single Rayleigh, so that a skipped single-scattering node never
 // leaves a stale sum behind.
 #extension GL_GOOGLE_include_directive : require
+#include "shared/bindings.h"
 layout(local_size_x = 8, local_size_y = 8, local_size_z = 1) in;
 #include "atmosphere/atmosphere_common.glsl"
 #include "atmosphere/ray_nodes.glsl"
-layout(set = 0, binding = 1) uniform sampler2D transmittance;
-layout(set = 0, binding = 2) uniform sampler3D density;
-layout(set = 0, binding = 3, rgba32f) uniform writeonly image3D out_delta;
-layout(set = 0, binding = 4, TABLE_FORMAT) uniform image3D scattering;       // read-write accumulation
-layout(set = 0, binding = 5, TABLE_FORMAT) uniform readonly image3D single_rayleigh;  // order 2 only
+layout(set = 0, binding = ATMOSPHERE_MULTIPLE_SCATTERING_BINDING_TRANSMITTANCE) uniform sampler2D transmittance;
+layout(set = 0, binding = ATMOSPHERE_MULTIPLE_SCATTERING_BINDING_DENSITY) uniform sampler3D density;
+layout(set = 0, binding = ATMOSPHERE_MULTIPLE_SCATTERING_BINDING_DELTA, rgba32f) uniform writeonly image3D out_delta;
+layout(set = 0, binding = ATMOSPHERE_MULTIPLE_SCATTERING_BINDING_SCATTERING, TABLE_FORMAT) uniform image3D scattering;       // read-write accumulation
+layout(set = 0, binding = ATMOSPHERE_MULTIPLE_SCATTERING_BINDING_SINGLE_RAYLEIGH, TABLE_FORMAT) uniform readonly image3D single_rayleigh;  // order 2 only
 
 
 void main() {

@@ -8,11 +8,12 @@
 //      size instead of dividing by nothing (the same floor as the accuracy tests).
 // Non-negative floats order like their bit patterns, so atomicMax on uint works.
 #extension GL_GOOGLE_include_directive : require
+#include "shared/bindings.h"
 layout(local_size_x = 8, local_size_y = 8, local_size_z = 1) in;
 #include "atmosphere/atmosphere_common.glsl"
-layout(set = 0, binding = 1) uniform sampler3D delta;       // order k's delta_multiple (with phase)
-layout(set = 0, binding = 2) uniform sampler3D scattering;  // single Rayleigh + orders 2..k / Rayleigh phase
-layout(std430, set = 0, binding = 3) buffer Result { uint result[8]; };
+layout(set = 0, binding = ATMOSPHERE_ORDER_CONTRIBUTION_BINDING_DELTA) uniform sampler3D delta;       // order k's delta_multiple (with phase)
+layout(set = 0, binding = ATMOSPHERE_ORDER_CONTRIBUTION_BINDING_SCATTERING) uniform sampler3D scattering;  // single Rayleigh + orders 2..k / Rayleigh phase
+layout(std430, set = 0, binding = ATMOSPHERE_ORDER_CONTRIBUTION_BINDING_RESULT) buffer Result { uint result[8]; };
 
 const float k_relative_floor = 1e-3;
 shared uint group_max[3];

@@ -8,17 +8,18 @@
 //   out[5i..] = transmittance to the top (0 for ground rays), scattering table,
 //   single-Mie table, irradiance table (r, mu_s), (ground flag, 0, 0, 0).
 #extension GL_GOOGLE_include_directive : require
+#include "shared/bindings.h"
 layout(local_size_x = 64) in;
 #include "shared/atmosphere_types.h"
-layout(std140, set = 0, binding = 0) uniform AtmosphereBlock { AtmosphereUniforms atmosphere; };
+layout(std140, set = 0, binding = ATMOSPHERE_NODE_BINDING_UNIFORMS) uniform AtmosphereBlock { AtmosphereUniforms atmosphere; };
 layout(push_constant) uniform Push { AtmosphereQueryConstants pc; };
 #include "atmosphere/functions.glsl"
-layout(set = 0, binding = 1) uniform sampler2D transmittance;
-layout(set = 0, binding = 2) uniform sampler3D scattering;
-layout(set = 0, binding = 3) uniform sampler3D single_mie;
-layout(set = 0, binding = 4) uniform sampler2D irradiance;
-layout(std430, set = 0, binding = 5) readonly buffer Queries { vec4 queries[]; };
-layout(std430, set = 0, binding = 6) writeonly buffer Results { vec4 results[]; };
+layout(set = 0, binding = ATMOSPHERE_QUERY_BINDING_TRANSMITTANCE) uniform sampler2D transmittance;
+layout(set = 0, binding = ATMOSPHERE_QUERY_BINDING_SCATTERING) uniform sampler3D scattering;
+layout(set = 0, binding = ATMOSPHERE_QUERY_BINDING_SINGLE_MIE) uniform sampler3D single_mie;
+layout(set = 0, binding = ATMOSPHERE_QUERY_BINDING_IRRADIANCE) uniform sampler2D irradiance;
+layout(std430, set = 0, binding = ATMOSPHERE_QUERY_BINDING_QUERIES) readonly buffer Queries { vec4 queries[]; };
+layout(std430, set = 0, binding = ATMOSPHERE_QUERY_BINDING_RESULTS) writeonly buffer Results { vec4 results[]; };
 
 void main() {
   uint i = gl_GlobalInvocationID.x;

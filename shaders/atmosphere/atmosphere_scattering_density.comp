@@ -11,15 +11,16 @@
 // Reads: transmittance, single Rayleigh/Mie or the previous multiple delta, the
 // previous ground irradiance. Writes: the density table (its own grid size).
 #extension GL_GOOGLE_include_directive : require
+#include "shared/bindings.h"
 layout(local_size_x = 64) in;
 #include "atmosphere/atmosphere_common.glsl"
 #include "atmosphere/incident_radiance.glsl"
-layout(set = 0, binding = 1) uniform sampler2D transmittance;
-layout(set = 0, binding = 2) uniform sampler3D single_rayleigh;
-layout(set = 0, binding = 3) uniform sampler3D single_mie;
-layout(set = 0, binding = 4) uniform sampler3D previous_multiple;
-layout(set = 0, binding = 5) uniform sampler2D previous_irradiance;
-layout(set = 0, binding = 6, rgba32f) uniform writeonly image3D out_density;
+layout(set = 0, binding = ATMOSPHERE_SCATTERING_DENSITY_BINDING_TRANSMITTANCE) uniform sampler2D transmittance;
+layout(set = 0, binding = ATMOSPHERE_SCATTERING_DENSITY_BINDING_SINGLE_RAYLEIGH) uniform sampler3D single_rayleigh;
+layout(set = 0, binding = ATMOSPHERE_SCATTERING_DENSITY_BINDING_SINGLE_MIE) uniform sampler3D single_mie;
+layout(set = 0, binding = ATMOSPHERE_SCATTERING_DENSITY_BINDING_MULTIPLE) uniform sampler3D previous_multiple;
+layout(set = 0, binding = ATMOSPHERE_SCATTERING_DENSITY_BINDING_IRRADIANCE) uniform sampler2D previous_irradiance;
+layout(set = 0, binding = ATMOSPHERE_SCATTERING_DENSITY_BINDING_OUT, rgba32f) uniform writeonly image3D out_density;
 
 const uint k_max_directions = 16u * 32u;
 shared vec4 s_direction[k_max_directions];  // xyz: incoming direction, w: solid angle

@@ -14,12 +14,13 @@
 // LutSettings::single_segments segments (default 300, see lut_settings.hpp), half
 // uniform and half crowded towards the ray's lowest point.
 #extension GL_GOOGLE_include_directive : require
+#include "shared/bindings.h"
 layout(local_size_x = 8, local_size_y = 8, local_size_z = 1) in;
 #include "atmosphere/atmosphere_common.glsl"
 #include "atmosphere/ray_nodes.glsl"  // node spacing (0.25 uniform at 50 segments hurt twilight Rayleigh)
-layout(set = 0, binding = 1) uniform sampler2D transmittance;
-layout(set = 0, binding = 2, TABLE_FORMAT) uniform writeonly image3D out_rayleigh;
-layout(set = 0, binding = 3, TABLE_FORMAT) uniform writeonly image3D out_mie;
+layout(set = 0, binding = ATMOSPHERE_SINGLE_SCATTERING_BINDING_TRANSMITTANCE) uniform sampler2D transmittance;
+layout(set = 0, binding = ATMOSPHERE_SINGLE_SCATTERING_BINDING_RAYLEIGH, TABLE_FORMAT) uniform writeonly image3D out_rayleigh;
+layout(set = 0, binding = ATMOSPHERE_SINGLE_SCATTERING_BINDING_MIE, TABLE_FORMAT) uniform writeonly image3D out_mie;
 
 
 void main() {

@@ -5,19 +5,20 @@
 // per texel with the same functions the full path calls per pixel. Rebuilt when
 // the camera position or the sun moves; view direction does not matter.
 #extension GL_GOOGLE_include_directive : require
+#include "shared/bindings.h"
 layout(local_size_x = 8, local_size_y = 8) in;
 #include "common/brdf.glsl"
 
 // Storage buffers, not uniform buffers: see atmosphere/frame_blocks.glsl
 // (passes/atmosphere/fast_sky_table_inputs.hpp binds them).
-#define ATMOSPHERE_UNIFORMS_BINDING 0
-#define ATMOSPHERE_LIGHTING_BINDING 1
+#define ATMOSPHERE_UNIFORMS_BINDING FAST_SKY_TABLE_BINDING_ATMOSPHERE
+#define ATMOSPHERE_LIGHTING_BINDING FAST_SKY_TABLE_BINDING_LIGHTING
 #include "atmosphere/frame_blocks.glsl"
-layout(set = 0, binding = 2) uniform sampler2D transmittance_lut;
-layout(set = 0, binding = 3) uniform sampler3D scattering_lut;
-layout(set = 0, binding = 4) uniform sampler3D single_mie_lut;
-layout(set = 0, binding = 5) uniform sampler2D irradiance_lut;
-layout(set = 0, binding = 6, rgba32f) uniform writeonly image2D out_sky_view;
+layout(set = 0, binding = FAST_SKY_TABLE_BINDING_TRANSMITTANCE) uniform sampler2D transmittance_lut;
+layout(set = 0, binding = FAST_SKY_TABLE_BINDING_SCATTERING) uniform sampler3D scattering_lut;
+layout(set = 0, binding = FAST_SKY_TABLE_BINDING_SINGLE_MIE) uniform sampler3D single_mie_lut;
+layout(set = 0, binding = FAST_SKY_TABLE_BINDING_IRRADIANCE) uniform sampler2D irradiance_lut;
+layout(set = 0, binding = SKY_VIEW_BINDING_OUT, rgba32f) uniform writeonly image2D out_sky_view;
 
 #include "atmosphere/functions.glsl"
 #include "atmosphere/surface_lighting.glsl"

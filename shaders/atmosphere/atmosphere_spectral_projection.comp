@@ -8,20 +8,21 @@
 // last band writes the output tables instead, clamped at zero and encoded (sky-ray
 // rows as logarithms, lookups.glsl).
 #extension GL_GOOGLE_include_directive : require
+#include "shared/bindings.h"
 layout(local_size_x = 8, local_size_y = 8, local_size_z = 1) in;
 #include "shared/atmosphere_types.h"
-layout(std140, set = 0, binding = 0) uniform AtmosphereBlock { AtmosphereUniforms atmosphere; };
+layout(std140, set = 0, binding = ATMOSPHERE_NODE_BINDING_UNIFORMS) uniform AtmosphereBlock { AtmosphereUniforms atmosphere; };
 // size: the 4D table (r, mu, mu_s, nu); weights[c].xyz: channel c's weight of
 // each of the band's three wavelengths; flags.x: 1 = first band (no sum to add).
 layout(push_constant) uniform Push { uvec4 size; vec4 weights[3]; uvec4 flags; } projection;
 #include "atmosphere/lookups.glsl"
-layout(set = 0, binding = 1, TABLE_FORMAT) uniform readonly image3D band_scattering;
-layout(set = 0, binding = 2, TABLE_FORMAT) uniform readonly image3D band_single_mie;
-layout(set = 0, binding = 3, rgba32f) uniform image3D sum_scattering;
-layout(set = 0, binding = 4, rgba32f) uniform image3D sum_single_mie;
+layout(set = 0, binding = ATMOSPHERE_SPECTRAL_PROJECTION_BINDING_BAND_SCATTERING, TABLE_FORMAT) uniform readonly image3D band_scattering;
+layout(set = 0, binding = ATMOSPHERE_SPECTRAL_PROJECTION_BINDING_BAND_SINGLE_MIE, TABLE_FORMAT) uniform readonly image3D band_single_mie;
+layout(set = 0, binding = ATMOSPHERE_SPECTRAL_PROJECTION_BINDING_SUM_SCATTERING, rgba32f) uniform image3D sum_scattering;
+layout(set = 0, binding = ATMOSPHERE_SPECTRAL_PROJECTION_BINDING_SUM_SINGLE_MIE, rgba32f) uniform image3D sum_single_mie;
 #ifdef FINISH
-layout(set = 0, binding = 5, TABLE_FORMAT) uniform writeonly image3D scattering;
-layout(set = 0, binding = 6, TABLE_FORMAT) uniform writeonly image3D single_mie;
+layout(set = 0, binding = ATMOSPHERE_SPECTRAL_PROJECTION_BINDING_SCATTERING, TABLE_FORMAT) uniform writeonly image3D scattering;
+layout(set = 0, binding = ATMOSPHERE_SPECTRAL_PROJECTION_BINDING_SINGLE_MIE, TABLE_FORMAT) uniform writeonly image3D single_mie;
 #endif
 
 vec3 project(vec3 band) {

@@ -4,12 +4,13 @@
 // (which holds the partial sums, negative ones included, until the last band
 // clamps it: flags.y).
 #extension GL_GOOGLE_include_directive : require
+#include "shared/bindings.h"
 layout(local_size_x = 8, local_size_y = 8, local_size_z = 1) in;
 #include "shared/atmosphere_types.h"
-layout(std140, set = 0, binding = 0) uniform AtmosphereBlock { AtmosphereUniforms atmosphere; };
+layout(std140, set = 0, binding = ATMOSPHERE_NODE_BINDING_UNIFORMS) uniform AtmosphereBlock { AtmosphereUniforms atmosphere; };
 layout(push_constant) uniform Push { uvec4 size; vec4 weights[3]; uvec4 flags; } projection;
-layout(set = 0, binding = 1, rgba32f) uniform readonly image2D band_irradiance;
-layout(set = 0, binding = 2, rgba32f) uniform image2D irradiance;
+layout(set = 0, binding = ATMOSPHERE_SPECTRAL_IRRADIANCE_BINDING_BAND_IRRADIANCE, rgba32f) uniform readonly image2D band_irradiance;
+layout(set = 0, binding = ATMOSPHERE_SPECTRAL_IRRADIANCE_BINDING_IRRADIANCE, rgba32f) uniform image2D irradiance;
 
 void main() {
   uvec2 texel = gl_GlobalInvocationID.xy;

@@ -4,9 +4,10 @@
 // The exponential profiles use the log-linear segment rule (exact along vertical
 // rays), ozone's piecewise-linear tent the trapezoid rule.
 #extension GL_GOOGLE_include_directive : require
+#include "shared/bindings.h"
 layout(local_size_x = 8, local_size_y = 8) in;
 #include "atmosphere/atmosphere_common.glsl"
-layout(set = 0, binding = 1, rgba32f) uniform writeonly image2D out_transmittance;
+layout(set = 0, binding = ATMOSPHERE_TRANSMITTANCE_BINDING_OUT, rgba32f) uniform writeonly image2D out_transmittance;
 
 const int k_segments = 500;
 
