@@ -1,15 +1,15 @@
 # Render-graph nodes, one per file.
 skyglass_library(skyglass_passes STATIC
-  gbuffer_pass.cpp
-  deferred_lighting_pass.cpp
-  tonemap_pass.cpp
-  readback_pass.cpp
-  exposure_pass.cpp
-  lens_warp_pass.cpp
+  gbuffer_node.cpp
+  plain_lighting_node.cpp
+  tonemap_node.cpp
+  readback_node.cpp
+  exposure_node.cpp
+  lens_warp_node.cpp
 )
 target_link_libraries(skyglass_passes PUBLIC skyglass_rendergraph_executor skyglass_core skyglass_scene skyglass_shaders glm::glm)
 
 # Lighting that needs the atmosphere's LUT nodes (passes/atmosphere), and the
 # lighting environment every lighting node reads, sit in their own library so the atmosphere nodes can build on skyglass_passes' helpers.
-skyglass_library(skyglass_lighting_passes STATIC atmospheric_lighting_pass.cpp lighting_environment.cpp)
+skyglass_library(skyglass_lighting_passes STATIC atmospheric_lighting_node.cpp lighting_environment.cpp)
 target_link_libraries(skyglass_lighting_passes PUBLIC skyglass_passes skyglass_atmosphere_passes)

@@ -75,7 +75,7 @@ std::string quoted(std::string_view name) {
 
 std::string location(SourceLocation where) {
   // Strip the repository root (everything before "rendergraph/errors.cpp" in this
-  // file's own path) so messages read "passes/lighting_pass.cpp:42".
+  // file's own path) so messages read "passes/plain_lighting_node.cpp:42".
   std::string_view file = where.file_name();
   constexpr std::string_view self = "rendergraph/errors.cpp";
   const std::string_view this_file = SourceLocation::current().file_name();

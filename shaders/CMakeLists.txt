@@ -15,7 +15,7 @@ skyglass_shader(
 # or twice, split by the depth test against the G-buffer depth: BACKGROUND for the
 # pixels at depth 1 (LESS_OR_EQUAL against a fragment depth of 1), SURFACES for the
 # others (GREATER); the full path's background draw runs the one-draw variant
-# (passes/atmospheric_lighting_pass.cpp).
+# (passes/atmospheric_lighting_node.cpp).
 skyglass_shader_variant(NAME atmospheric_lighting_full.frag SOURCE atmospheric_lighting.frag)
 skyglass_shader_variant(NAME atmospheric_lighting_fast.frag SOURCE atmospheric_lighting.frag
                         DEFINES ATMOSPHERE_FAST_SKY)

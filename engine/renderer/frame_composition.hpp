@@ -23,13 +23,13 @@
 #include "passes/atmosphere/atmosphere_luts.hpp"
 #include "passes/atmosphere/sky_view_node.hpp"
 #include "passes/atmosphere/sky_visibility_node.hpp"
-#include "passes/atmospheric_lighting_pass.hpp"
-#include "passes/deferred_lighting_pass.hpp"
-#include "passes/exposure_pass.hpp"
-#include "passes/gbuffer_pass.hpp"
-#include "passes/lens_warp_pass.hpp"
-#include "passes/readback_pass.hpp"
-#include "passes/tonemap_pass.hpp"
+#include "passes/atmospheric_lighting_node.hpp"
+#include "passes/plain_lighting_node.hpp"
+#include "passes/exposure_node.hpp"
+#include "passes/gbuffer_node.hpp"
+#include "passes/lens_warp_node.hpp"
+#include "passes/readback_node.hpp"
+#include "passes/tonemap_node.hpp"
 #include "passes/transparency/transparency.hpp"
 #include "rendergraph/graph.hpp"
 
@@ -39,18 +39,18 @@ namespace skyglass::renderer {
 
 /// The node objects a frame is built from (owned by the renderer).
 struct FrameNodes {
-  const passes::GbufferPass& gbuffer;
-  const passes::DeferredLightingPass& plain_lighting;
-  const passes::AtmosphericLightingPass& atmospheric_lighting;
+  const passes::GbufferNode& gbuffer;
+  const passes::PlainLightingNode& plain_lighting;
+  const passes::AtmosphericLightingNode& atmospheric_lighting;
   const passes::atmosphere::AtmosphereLuts& luts;
   const passes::atmosphere::SkyVisibilityNode& sky_visibility;
   const passes::atmosphere::SkyViewNode& sky_view;
   const passes::atmosphere::AerialPerspectiveNode& aerial_perspective;
   passes::TransparencyNode* transparency;  ///< set when FrameShape::transparency
-  const passes::LensWarpPass& lens_warp;
-  const passes::ExposurePass& exposure;
-  const passes::TonemapPass& tonemap;
-  const passes::ReadbackPass& readback;
+  const passes::LensWarpNode& lens_warp;
+  const passes::ExposureNode& exposure;
+  const passes::TonemapNode& tonemap;
+  const passes::ReadbackNode& readback;
 };
 
 /// The resources a frame imports (owned by the renderer, alive until it executed).

@@ -4,7 +4,7 @@
 #include "engine/atmosphere/atmosphere_parameters.hpp"
 #include "engine/atmosphere/lut_settings.hpp"
 #include "engine/include/skyglass/enums.hpp"
-#include "passes/exposure_pass.hpp"
+#include "passes/exposure_node.hpp"
 #include "passes/transparency/transparency.hpp"
 
 #include <glm/glm.hpp>
@@ -92,7 +92,7 @@ struct FrameInputs {
   bool time_each_pass = false;  ///< exact per-pass wall-clock times (one submit per pass)
   /// A distorted camera: the frame is rendered as a pinhole view of
   /// source_width x source_height (the ViewSetup's projection must be that
-  /// view's), then LensWarpPass resamples it into width x height through `map`
+  /// view's), then LensWarpNode resamples it into width x height through `map`
   /// (width * height source pixel positions; negative = outside the lens).
   struct LensWarp {
     uint32_t source_width = 0, source_height = 0;

@@ -5,7 +5,7 @@
 // here, so the graph a frame renders and the one `skyglass graph --dot` shows
 // come from the same rules.
 #include "engine/renderer/frame_settings.hpp"
-#include "passes/exposure_pass.hpp"
+#include "passes/exposure_node.hpp"
 
 #include <glm/glm.hpp>
 

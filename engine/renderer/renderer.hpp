@@ -13,13 +13,13 @@
 #include "passes/atmosphere/lut_cache.hpp"
 #include "passes/atmosphere/sky_view_node.hpp"
 #include "passes/atmosphere/sky_visibility_node.hpp"
-#include "passes/atmospheric_lighting_pass.hpp"
-#include "passes/deferred_lighting_pass.hpp"
-#include "passes/exposure_pass.hpp"
-#include "passes/gbuffer_pass.hpp"
-#include "passes/lens_warp_pass.hpp"
-#include "passes/readback_pass.hpp"
-#include "passes/tonemap_pass.hpp"
+#include "passes/atmospheric_lighting_node.hpp"
+#include "passes/plain_lighting_node.hpp"
+#include "passes/exposure_node.hpp"
+#include "passes/gbuffer_node.hpp"
+#include "passes/lens_warp_node.hpp"
+#include "passes/readback_node.hpp"
+#include "passes/tonemap_node.hpp"
 #include "passes/transparency/transparency.hpp"
 #include "rendergraph/compiled_graph.hpp"
 #include "rendergraph/executor/executor.hpp"
@@ -107,12 +107,12 @@ class Renderer {
                              const glm::vec3& camera_position) const;
 
   core::Context& ctx_;
-  passes::GbufferPass gbuffer_;
-  passes::DeferredLightingPass lighting_;
-  passes::AtmosphericLightingPass atmospheric_lighting_;
-  passes::ExposurePass exposure_;
-  passes::TonemapPass tonemap_;
-  passes::LensWarpPass lens_warp_;
+  passes::GbufferNode gbuffer_;
+  passes::PlainLightingNode lighting_;
+  passes::AtmosphericLightingNode atmospheric_lighting_;
+  passes::ExposureNode exposure_;
+  passes::TonemapNode tonemap_;
+  passes::LensWarpNode lens_warp_;
   passes::atmosphere::AtmosphereLuts luts_;
   std::unique_ptr<passes::atmosphere::LutCache> lut_cache_;
   passes::atmosphere::SkyViewNode sky_view_;
@@ -122,7 +122,7 @@ class Renderer {
   scene::Aabb scene_bounds_;
   bool luts_configured_ = false;
   atmosphere::CacheKeys luts_keys_;
-  passes::ReadbackPass readback_;
+  passes::ReadbackNode readback_;
   rg::Executor executor_;
   std::unique_ptr<GpuScene> scene_;
   std::unique_ptr<passes::TransparencyNode> transparency_;

@@ -1,7 +1,7 @@
 #include "passes/transparency/forward_transparency.hpp"
 
 #include "engine/core/image.hpp"
-#include "passes/deferred_lighting_pass.hpp"
+#include "passes/plain_lighting_node.hpp"
 #include "passes/render_target.hpp"
 #include "rendergraph/executor/pass_context.hpp"
 #include "shaders/shader_ids.hpp"

@@ -4,8 +4,8 @@
 #include "engine/core/image.hpp"
 #include "rendergraph/executor/imports.hpp"
 #include "passes/atmosphere/frame_blocks.hpp"
-#include "passes/deferred_lighting_pass.hpp"
-#include "passes/gbuffer_pass.hpp"
+#include "passes/plain_lighting_node.hpp"
+#include "passes/gbuffer_node.hpp"
 #include "passes/render_target.hpp"
 #include "passes/transparency/forward_transparency.hpp"
 #include "rendergraph/executor/pass_context.hpp"
@@ -31,8 +31,8 @@ constexpr rg::ResourceState k_host_read{VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_
 
 // The G-buffer targets, in the order of inferred_gbuffer.frag's outputs.
 constexpr std::array<VkFormat, 5> k_gbuffer_formats{InferredTransparency::k_albedo_format,
-                                                     GbufferPass::k_normal_format, GbufferPass::k_material_format,
-                                                     GbufferPass::k_emissive_format,
+                                                     GbufferNode::k_normal_format, GbufferNode::k_material_format,
+                                                     GbufferNode::k_emissive_format,
                                                      InferredTransparency::k_dsf_format};
 constexpr std::array<const char*, 5> k_gbuffer_names{"inferred.albedo", "inferred.normal", "inferred.material",
                                                      "inferred.emissive", "inferred.dsf"};
@@ -77,7 +77,7 @@ core::Pipeline fullscreen_pipeline(core::Context& ctx, const core::PipelineLayou
     desc.depth_test = true;  // depth writes need the test enabled; ALWAYS passes
     desc.depth_write = true;
     desc.depth_compare = VK_COMPARE_OP_ALWAYS;
-    desc.depth_format = GbufferPass::k_depth_format;
+    desc.depth_format = GbufferNode::k_depth_format;
   }
   return core::Pipeline(ctx, layout, desc);
 }
@@ -137,7 +137,7 @@ std::vector<uint32_t> InferredTransparency::stipple_slots(const DrawList& draws,
 rg::ImageHandle InferredTransparency::add(rg::RenderGraph& graph, const TransparencyInputs& in) {
   const uint32_t lw = lighting_size(in.width), lh = lighting_size(in.height);
   const auto image = [&](VkFormat f) { return rg::ImageDesc{lw, lh, 1, 1, 1, f}; };
-  image_bytes_ = uint64_t(lw) * lh * (core::format_texel_size(GbufferPass::k_depth_format) + 2 * core::format_texel_size(k_lighting_format));
+  image_bytes_ = uint64_t(lw) * lh * (core::format_texel_size(GbufferNode::k_depth_format) + 2 * core::format_texel_size(k_lighting_format));
   for (VkFormat f : k_gbuffer_formats) image_bytes_ += uint64_t(lw) * lh * core::format_texel_size(f);
   const rg::BufferHandle counters =
       rg::import_buffer(graph, counters_, k_ready, k_host_read);
@@ -162,7 +162,7 @@ rg::ImageHandle InferredTransparency::add(rg::RenderGraph& graph, const Transpar
         d.width = lw;
         d.height = lh;
         d.opaque = b.read(in.depth, rg::Access::Sampled, rg::Stage::Fragment);
-        d.depth = b.write(b.create_image("inferred.depth", image(GbufferPass::k_depth_format)),
+        d.depth = b.write(b.create_image("inferred.depth", image(GbufferNode::k_depth_format)),
                           rg::Access::DepthAttachmentWrite);
       },
       [this](const Depth& d, rg::PassContext& pc) {

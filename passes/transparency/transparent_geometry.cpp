@@ -4,7 +4,7 @@
 #include "engine/core/context.hpp"
 #include "engine/core/image.hpp"
 #include "passes/atmosphere/frame_blocks.hpp"
-#include "passes/gbuffer_pass.hpp"
+#include "passes/gbuffer_node.hpp"
 #include "passes/draw_constants.hpp"
 #include "passes/render_target.hpp"
 #include "passes/scene_vertex_input.hpp"
@@ -58,7 +58,7 @@ core::Pipeline make_pipeline(core::Context& ctx, const core::PipelineLayout& lay
   desc.depth_write = d.depth_write;
   // Strictly in front of the opaque surface, as the G-buffer's own LESS test.
   desc.depth_compare = VK_COMPARE_OP_LESS;
-  desc.depth_format = GbufferPass::k_depth_format;
+  desc.depth_format = GbufferNode::k_depth_format;
   desc.color_formats = d.color_formats;
   desc.blend = d.blend;
   return core::Pipeline(ctx, layout, desc);

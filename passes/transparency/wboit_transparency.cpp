@@ -1,7 +1,7 @@
 #include "passes/transparency/wboit_transparency.hpp"
 
 #include "engine/core/image.hpp"
-#include "passes/deferred_lighting_pass.hpp"
+#include "passes/plain_lighting_node.hpp"
 #include "passes/render_target.hpp"
 #include "passes/transparency/composite_blend.hpp"
 #include "rendergraph/executor/pass_context.hpp"

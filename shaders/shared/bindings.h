@@ -33,8 +33,8 @@
 #define LIGHTING_ENV_BINDING_AERIAL_TRANSMITTANCE 32
 
 // Deferred opaque lighting, plain and atmospheric (deferred_lighting.frag,
-// atmospheric_lighting.frag; passes/deferred_lighting_pass.cpp,
-// passes/atmospheric_lighting_pass.cpp), besides the lighting environment.
+// atmospheric_lighting.frag; passes/plain_lighting_node.cpp,
+// passes/atmospheric_lighting_node.cpp), besides the lighting environment.
 #define OPAQUE_LIGHTING_BINDING_CAMERA 0  // CameraUniforms (uniform)
 #define OPAQUE_LIGHTING_BINDING_ALBEDO 1  // G-buffer targets from here on
 #define OPAQUE_LIGHTING_BINDING_NORMAL 2
@@ -67,14 +67,14 @@
 #define INFERRED_LIGHTING_BINDING_DSF 5
 #define INFERRED_LIGHTING_BINDING_DEPTH 6  // the downsampled opaque depth
 
-// Exposure (exposure.comp; passes/exposure_pass.cpp) and tone mapping
-// (tonemap.frag; passes/tonemap_pass.cpp) share the exposure buffer.
+// Exposure (exposure.comp; passes/exposure_node.cpp) and tone mapping
+// (tonemap.frag; passes/tonemap_node.cpp) share the exposure buffer.
 #define EXPOSURE_BINDING_HDR 0       // linear HDR radiance (sampled)
 #define EXPOSURE_BINDING_EXPOSURE 1  // vec4 exposure (storage): x multiplier, y EV100
 #define TONEMAP_BINDING_HDR 0
 #define TONEMAP_BINDING_EXPOSURE 1
 
-// Lens warp (lens_warp.comp; passes/lens_warp_pass.cpp).
+// Lens warp (lens_warp.comp; passes/lens_warp_node.cpp).
 #define LENS_WARP_BINDING_SOURCE_RADIANCE 0  // storage images and the map (storage buffer)
 #define LENS_WARP_BINDING_SOURCE_DISTANCE 1
 #define LENS_WARP_BINDING_MAP 2

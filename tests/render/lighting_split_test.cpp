@@ -1,5 +1,5 @@
 // The atmospheric lighting as two draws split by the depth test
-// (passes/atmospheric_lighting_pass.cpp, docs/lighting-cost.md): the G-buffer depth
+// (passes/atmospheric_lighting_node.cpp, docs/lighting-cost.md): the G-buffer depth
 // is the draws' read-only depth attachment, the background draw shades the pixels
 // where nothing was drawn and the surface draw the others. Checked against the one
 // draw that shades every pixel (FrameSettings::split_lighting = false) on
@@ -10,7 +10,7 @@
 #include "atmosphere_render_support.hpp"
 #include "engine/renderer/renderer.hpp"
 #include "outdoor_scene.hpp"
-#include "passes/atmospheric_lighting_pass.hpp"
+#include "passes/atmospheric_lighting_node.hpp"
 #include "rendergraph/compiled_graph.hpp"
 #include "tests/support/vulkan_test.hpp"
 
@@ -129,7 +129,7 @@ class LightingSplitGraphTest : public test::VulkanTest {
  protected:
   struct NoData {};
   rg::CompiledGraph compile(rg::RenderGraph& g, bool split) {
-    using passes::GbufferPass;
+    using passes::GbufferNode;
     passes::GbufferOutputs gb;
     g.add_pass<NoData>(
         "gbuffer", rg::PassType::Graphics,
@@ -137,11 +137,11 @@ class LightingSplitGraphTest : public test::VulkanTest {
           const auto target = [&](const char* name, VkFormat format, rg::Access access) {
             return b.write(b.create_image(name, rg::ImageDesc{16, 9, 1, 1, 1, format}), access);
           };
-          gb.depth = target("gbuffer.depth", GbufferPass::k_depth_format, rg::Access::DepthAttachmentWrite);
-          gb.albedo = target("gbuffer.albedo", GbufferPass::k_albedo_format, rg::Access::ColorAttachmentWrite);
-          gb.normal = target("gbuffer.normal", GbufferPass::k_normal_format, rg::Access::ColorAttachmentWrite);
-          gb.material = target("gbuffer.material", GbufferPass::k_material_format, rg::Access::ColorAttachmentWrite);
-          gb.emissive = target("gbuffer.emissive", GbufferPass::k_emissive_format, rg::Access::ColorAttachmentWrite);
+          gb.depth = target("gbuffer.depth", GbufferNode::k_depth_format, rg::Access::DepthAttachmentWrite);
+          gb.albedo = target("gbuffer.albedo", GbufferNode::k_albedo_format, rg::Access::ColorAttachmentWrite);
+          gb.normal = target("gbuffer.normal", GbufferNode::k_normal_format, rg::Access::ColorAttachmentWrite);
+          gb.material = target("gbuffer.material", GbufferNode::k_material_format, rg::Access::ColorAttachmentWrite);
+          gb.emissive = target("gbuffer.emissive", GbufferNode::k_emissive_format, rg::Access::ColorAttachmentWrite);
         },
         [](const NoData&, rg::PassContext&) {});
     const auto buffer = [&](const char* name) { return g.import_buffer(name, rg::BufferDesc{256}, {}); };
@@ -180,13 +180,13 @@ class LightingSplitGraphTest : public test::VulkanTest {
   }
   void SetUp() override {
     test::VulkanTest::SetUp();
-    pass_ = std::make_unique<passes::AtmosphericLightingPass>(ctx());
+    pass_ = std::make_unique<passes::AtmosphericLightingNode>(ctx());
   }
   void TearDown() override {
     pass_.reset();
     test::VulkanTest::TearDown();
   }
-  std::unique_ptr<passes::AtmosphericLightingPass> pass_;
+  std::unique_ptr<passes::AtmosphericLightingNode> pass_;
 };
 
 constexpr VkPipelineStageFlags2 k_tests =

@@ -3,7 +3,7 @@
 // Reads: the G-buffer, camera and lighting uniforms, and the atmosphere's LUTs
 // (transmittance, scattering, single Mie, irradiance) with their uniforms.
 // Writes: spectral HDR radiance (RGBA32F) and the distance to the camera (R32F),
-// the same outputs as the plain DeferredLightingPass, so everything after it
+// the same outputs as the plain PlainLightingNode, so everything after it
 // (tonemap, readback, transparency) is shared by both modes. Two pipelines: the
 // full sky path evaluates the 4D tables per pixel; the fast one reads the
 // per-frame sky-view LUT and froxel volume (FastSkyHandles) instead. Each path
@@ -14,16 +14,16 @@
 // failed early depth test rejects, never a branch; docs/lighting-cost.md).
 #include "engine/core/pipeline.hpp"
 #include "engine/core/sampler.hpp"
-#include "passes/deferred_lighting_pass.hpp"
-#include "passes/gbuffer_pass.hpp"
+#include "passes/plain_lighting_node.hpp"
+#include "passes/gbuffer_node.hpp"
 #include "passes/lighting_environment.hpp"
 #include "rendergraph/graph.hpp"
 
 namespace skyglass::passes {
 
-class AtmosphericLightingPass {
+class AtmosphericLightingNode {
  public:
-  explicit AtmosphericLightingPass(core::Context& ctx);
+  explicit AtmosphericLightingNode(core::Context& ctx);
   /// Lights the G-buffer from `environment` (which must hold the atmosphere); the
   /// fast sky path runs when it holds the fast-sky tables. `split_lighting` false
   /// draws every pixel with one shader (the same image).

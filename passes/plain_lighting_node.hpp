@@ -7,15 +7,15 @@
 #include "engine/core/pipeline.hpp"
 #include "engine/core/sampler.hpp"
 #include "passes/frame_images.hpp"
-#include "passes/gbuffer_pass.hpp"
+#include "passes/gbuffer_node.hpp"
 #include "passes/lighting_environment.hpp"
 #include "rendergraph/graph.hpp"
 
 namespace skyglass::passes {
 
-class DeferredLightingPass {
+class PlainLightingNode {
  public:
-  explicit DeferredLightingPass(core::Context& ctx);
+  explicit PlainLightingNode(core::Context& ctx);
   /// `environment` is a plain one (its uniforms are PlainLightingUniforms).
   FrameImages add(rg::RenderGraph& graph, const GbufferOutputs& gbuffer, rg::BufferHandle camera,
                   const LightingEnvironment& environment, uint32_t width, uint32_t height) const;

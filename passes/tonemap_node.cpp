@@ -1,4 +1,4 @@
-#include "passes/tonemap_pass.hpp"
+#include "passes/tonemap_node.hpp"
 
 #include "engine/core/buffer.hpp"
 #include "engine/core/context.hpp"
@@ -11,7 +11,7 @@
 
 namespace skyglass::passes {
 
-TonemapPass::TonemapPass(core::Context& ctx)
+TonemapNode::TonemapNode(core::Context& ctx)
     : layout_(ctx, "tonemap",
               {{TONEMAP_BINDING_HDR, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
                {TONEMAP_BINDING_EXPOSURE, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_FRAGMENT_BIT}},
@@ -25,7 +25,7 @@ TonemapPass::TonemapPass(core::Context& ctx)
   pipeline_ = core::Pipeline(ctx, layout_, desc);
 }
 
-rg::ImageHandle TonemapPass::add(rg::RenderGraph& graph, rg::ImageHandle hdr, rg::BufferHandle exposure,
+rg::ImageHandle TonemapNode::add(rg::RenderGraph& graph, rg::ImageHandle hdr, rg::BufferHandle exposure,
                                  glm::vec3 channel_scale, uint32_t width, uint32_t height) const {
   struct Data {
     rg::ImageHandle hdr, ldr;

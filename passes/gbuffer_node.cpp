@@ -1,4 +1,4 @@
-#include "passes/gbuffer_pass.hpp"
+#include "passes/gbuffer_node.hpp"
 
 #include "engine/core/buffer.hpp"
 #include "engine/core/context.hpp"
@@ -17,7 +17,7 @@
 
 namespace skyglass::passes {
 
-GbufferPass::GbufferPass(core::Context& ctx)
+GbufferNode::GbufferNode(core::Context& ctx)
     : ctx_(ctx),
       layout_(ctx, "gbuffer",
               {{SCENE_BINDING_CAMERA, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_VERTEX_BIT},
@@ -39,7 +39,7 @@ GbufferPass::GbufferPass(core::Context& ctx)
   pipeline(GbufferVariant{});  // the general variant: a bad shader fails at construction, not mid-frame
 }
 
-const core::Pipeline& GbufferPass::pipeline(const GbufferVariant& variant) const {
+const core::Pipeline& GbufferNode::pipeline(const GbufferVariant& variant) const {
   const auto found = pipelines_.find(variant.key());
   if (found != pipelines_.end()) return found->second;
   core::GraphicsPipelineDesc desc;
@@ -56,7 +56,7 @@ const core::Pipeline& GbufferPass::pipeline(const GbufferVariant& variant) const
   return pipelines_.emplace(variant.key(), core::Pipeline(ctx_, layout_, desc)).first->second;
 }
 
-GbufferOutputs GbufferPass::add(rg::RenderGraph& graph, const GbufferInputs& in) const {
+GbufferOutputs GbufferNode::add(rg::RenderGraph& graph, const GbufferInputs& in) const {
   struct Data {
     GbufferInputs in;
     GbufferOutputs out;

@@ -1,4 +1,4 @@
-#include "passes/atmospheric_lighting_pass.hpp"
+#include "passes/atmospheric_lighting_node.hpp"
 
 #include "engine/core/buffer.hpp"
 #include "engine/core/context.hpp"
@@ -54,14 +54,14 @@ core::Pipeline pipeline(core::Context& ctx, const core::PipelineLayout& layout, 
     desc.depth_test = true;
     desc.depth_write = false;
     desc.depth_compare = compare;
-    desc.depth_format = GbufferPass::k_depth_format;
+    desc.depth_format = GbufferNode::k_depth_format;
   }
   return core::Pipeline(ctx, layout, desc);
 }
 
 }  // namespace
 
-AtmosphericLightingPass::AtmosphericLightingPass(core::Context& ctx)
+AtmosphericLightingNode::AtmosphericLightingNode(core::Context& ctx)
     : layout_(ctx, "atmospheric_lighting", bindings(false)),
       fast_layout_(ctx, "atmospheric_lighting.fast", bindings(true)),
       nearest_(nearest_clamp_sampler(ctx)) {
@@ -84,11 +84,11 @@ AtmosphericLightingPass::AtmosphericLightingPass(core::Context& ctx)
                             ShaderId::atmospheric_lighting_fast_surfaces_frag, k_surfaces);
 }
 
-FrameImages AtmosphericLightingPass::add(rg::RenderGraph& graph, const GbufferOutputs& gbuffer,
+FrameImages AtmosphericLightingNode::add(rg::RenderGraph& graph, const GbufferOutputs& gbuffer,
                                              rg::BufferHandle camera, const LightingEnvironment& environment,
                                              uint32_t width, uint32_t height, bool split_lighting) const {
   if (!environment.atmosphere)
-    throw std::invalid_argument("AtmosphericLightingPass::add: the lighting environment has no atmosphere");
+    throw std::invalid_argument("AtmosphericLightingNode::add: the lighting environment has no atmosphere");
   struct Data {
     GbufferOutputs gbuffer;
     LightingEnvironment env;

@@ -6,14 +6,14 @@
 // the renderer draws an ordinary pinhole view, and any model the host can invert
 // (Brown-Conrady, Kannala-Brandt, ...) becomes one resampling pass.
 #include "engine/core/pipeline.hpp"
-#include "passes/deferred_lighting_pass.hpp"
+#include "passes/plain_lighting_node.hpp"
 #include "rendergraph/graph.hpp"
 
 namespace skyglass::passes {
 
-class LensWarpPass {
+class LensWarpNode {
  public:
-  explicit LensWarpPass(core::Context& ctx);
+  explicit LensWarpNode(core::Context& ctx);
   /// `map`: width * height vec2 source pixel positions (pixel centres at
   /// integers; negative = outside the lens), row-major, top row first.
   FrameImages add(rg::RenderGraph& graph, const FrameImages& source, rg::BufferHandle map,

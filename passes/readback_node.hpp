@@ -13,7 +13,7 @@ struct ReadbackCopy {
   rg::BufferHandle buffer;  ///< imported, at least width*height*texel bytes
 };
 
-class ReadbackPass {
+class ReadbackNode {
  public:
   void add(rg::RenderGraph& graph, const std::vector<ReadbackCopy>& copies) const;
 };

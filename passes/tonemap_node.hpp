@@ -9,11 +9,11 @@
 
 namespace skyglass::passes {
 
-class TonemapPass {
+class TonemapNode {
  public:
   static constexpr VkFormat k_output_format = VK_FORMAT_R8G8B8A8_UNORM;
 
-  explicit TonemapPass(core::Context& ctx);
+  explicit TonemapNode(core::Context& ctx);
   /// `exposure` is the exposure pass's buffer; `channel_scale` converts the
   /// lighting's units to photometric linear RGB (1 for the plain mode).
   rg::ImageHandle add(rg::RenderGraph& graph, rg::ImageHandle hdr, rg::BufferHandle exposure,

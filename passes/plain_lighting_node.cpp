@@ -1,4 +1,4 @@
-#include "passes/deferred_lighting_pass.hpp"
+#include "passes/plain_lighting_node.hpp"
 
 #include "engine/core/buffer.hpp"
 #include "engine/core/context.hpp"
@@ -35,7 +35,7 @@ std::vector<core::DescriptorBinding> bindings() {
 
 }  // namespace
 
-DeferredLightingPass::DeferredLightingPass(core::Context& ctx)
+PlainLightingNode::PlainLightingNode(core::Context& ctx)
     : layout_(ctx, "deferred_lighting", bindings()),
       nearest_(nearest_clamp_sampler(ctx)) {
   core::GraphicsPipelineDesc desc;
@@ -46,10 +46,10 @@ DeferredLightingPass::DeferredLightingPass(core::Context& ctx)
   pipeline_ = core::Pipeline(ctx, layout_, desc);
 }
 
-FrameImages DeferredLightingPass::add(rg::RenderGraph& graph, const GbufferOutputs& gbuffer, rg::BufferHandle camera,
+FrameImages PlainLightingNode::add(rg::RenderGraph& graph, const GbufferOutputs& gbuffer, rg::BufferHandle camera,
                                       const LightingEnvironment& environment, uint32_t width, uint32_t height) const {
   if (environment.atmosphere)
-    throw std::invalid_argument("DeferredLightingPass::add: the lighting environment has the atmosphere");
+    throw std::invalid_argument("PlainLightingNode::add: the lighting environment has the atmosphere");
   struct Data {
     GbufferOutputs gbuffer;
     LightingEnvironment env;

@@ -1,4 +1,4 @@
-#include "passes/exposure_pass.hpp"
+#include "passes/exposure_node.hpp"
 
 #include "engine/core/buffer.hpp"
 #include "engine/core/context.hpp"
@@ -11,7 +11,7 @@
 
 namespace skyglass::passes {
 
-ExposurePass::ExposurePass(core::Context& ctx)
+ExposureNode::ExposureNode(core::Context& ctx)
     : layout_(ctx, "exposure",
               {{EXPOSURE_BINDING_HDR, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_COMPUTE_BIT},
                {EXPOSURE_BINDING_EXPOSURE, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT}},
@@ -21,7 +21,7 @@ ExposurePass::ExposurePass(core::Context& ctx)
                              core::ComputePipelineDesc{"exposure", shaders::name(shaders::ShaderId::exposure_comp)});
 }
 
-rg::BufferHandle ExposurePass::add(rg::RenderGraph& graph, rg::ImageHandle hdr, const ExposureSettings& s) const {
+rg::BufferHandle ExposureNode::add(rg::RenderGraph& graph, rg::ImageHandle hdr, const ExposureSettings& s) const {
   struct Data {
     rg::ImageHandle hdr;
     rg::BufferHandle exposure;

@@ -37,7 +37,7 @@ struct GbufferOutputs {
   rg::ImageHandle emissive;  ///< rgb emitted radiance (emissive x strength x texture; unlit: base colour)
 };
 
-class GbufferPass {
+class GbufferNode {
  public:
   static constexpr VkFormat k_depth_format = VK_FORMAT_D32_SFLOAT;
   static constexpr VkFormat k_albedo_format = VK_FORMAT_R8G8B8A8_SRGB;
@@ -48,7 +48,7 @@ class GbufferPass {
   /// Binding of MATERIAL_SLOT_BASE_COLOR; the other slots follow in order.
   static constexpr uint32_t k_first_texture_binding = SCENE_BINDING_TEXTURES;
 
-  explicit GbufferPass(core::Context& ctx);
+  explicit GbufferNode(core::Context& ctx);
   GbufferOutputs add(rg::RenderGraph& graph, const GbufferInputs& in) const;
   /// The variant's pipeline, created on first use (a scene needs a handful).
   const core::Pipeline& pipeline(const GbufferVariant& variant) const;

@@ -18,9 +18,9 @@ struct ExposureSettings {
   glm::vec3 channel_scale{1.0f};  ///< lighting units -> photometric linear RGB
 };
 
-class ExposurePass {
+class ExposureNode {
  public:
-  explicit ExposurePass(core::Context& ctx);
+  explicit ExposureNode(core::Context& ctx);
   rg::BufferHandle add(rg::RenderGraph& graph, rg::ImageHandle hdr, const ExposureSettings& settings) const;
 
  private:

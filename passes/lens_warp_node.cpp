@@ -1,4 +1,4 @@
-#include "passes/lens_warp_pass.hpp"
+#include "passes/lens_warp_node.hpp"
 
 #include "engine/core/buffer.hpp"
 #include "engine/core/context.hpp"
@@ -12,7 +12,7 @@
 
 namespace skyglass::passes {
 
-LensWarpPass::LensWarpPass(core::Context& ctx)
+LensWarpNode::LensWarpNode(core::Context& ctx)
     : layout_(ctx, "lens_warp",
               {{LENS_WARP_BINDING_SOURCE_RADIANCE, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT},
                {LENS_WARP_BINDING_SOURCE_DISTANCE, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT},
@@ -24,7 +24,7 @@ LensWarpPass::LensWarpPass(core::Context& ctx)
                              core::ComputePipelineDesc{"lens_warp", shaders::name(shaders::ShaderId::lens_warp_comp)});
 }
 
-FrameImages LensWarpPass::add(rg::RenderGraph& graph, const FrameImages& source, rg::BufferHandle map,
+FrameImages LensWarpNode::add(rg::RenderGraph& graph, const FrameImages& source, rg::BufferHandle map,
                                   uint32_t source_width, uint32_t source_height, uint32_t width,
                                   uint32_t height) const {
   struct Data {

@@ -1,4 +1,4 @@
-#include "passes/readback_pass.hpp"
+#include "passes/readback_node.hpp"
 
 #include "engine/core/buffer.hpp"
 #include "engine/core/image.hpp"
@@ -6,7 +6,7 @@
 
 namespace skyglass::passes {
 
-void ReadbackPass::add(rg::RenderGraph& graph, const std::vector<ReadbackCopy>& copies) const {
+void ReadbackNode::add(rg::RenderGraph& graph, const std::vector<ReadbackCopy>& copies) const {
   struct Data {
     std::vector<ReadbackCopy> copies;
   };
