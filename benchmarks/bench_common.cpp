@@ -79,7 +79,8 @@ void print_header_lines(const std::string& title, const std::string& device, con
   std::strftime(date, sizeof date, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
   std::printf("# skyglass-bench %s\n\n", title.c_str());
   std::printf("- device: %s\n- driver: %s (Vulkan %s)\n- commit: %s\n- date: %s\n- LP_NUM_THREADS: %s\n",
-              device.c_str(), driver.c_str(), vulkan.c_str(), source_commit().c_str(), date, threads ? threads : "unset");
+              device.c_str(), driver.c_str(), vulkan.c_str(), source_commit().c_str(), date,
+              threads ? threads : "unset");
   std::printf("- validation: %s\n", validation ? "ON (timings are not representative)" : "off");
   for (const std::string& line : lines) std::printf("- %s\n", line.c_str());
   std::printf("\n");

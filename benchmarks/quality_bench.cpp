@@ -84,10 +84,10 @@ int run_quality(const std::vector<std::string>& args) {
 
   Engine engine(scene_engine_options(sw.width, sw.height, o.lighting == "atmosphere"));
   print_header("quality", engine,
-               {"resolution: " + std::to_string(sw.width) + "x" + std::to_string(sw.height),
-                "lighting: " + o.lighting,
+               {"resolution: " + std::to_string(sw.width) + "x" + std::to_string(sw.height), "lighting: " + o.lighting,
                 "method: error against the reference technique of the same view; RMSE / max in linear HDR "
-                "(rel: divided by the reference's RMS; non-finite pixels left out and counted); PSNR and SSIM (Wang et al. 2004, 11x11 Gaussian, "
+                "(rel: divided by the reference's RMS; non-finite pixels left out and counted); PSNR and SSIM (Wang et "
+                "al. 2004, 11x11 Gaussian, "
                 "mean over RGB) of the renderer's tonemapped 8-bit output",
                 "images: " + o.out_dir.string() + " (difference x" + cell("%g", o.diff_gain) + ")"});
   const auto start = std::chrono::steady_clock::now();
@@ -105,8 +105,8 @@ int run_quality(const std::vector<std::string>& args) {
         const EngineOptions base = scene_engine_options(sw.width, sw.height, o.lighting == "atmosphere");
         engine.set_options(with_variant(base, "reference", sky_path));
         const Frame ref = render(engine, request, o.warmup);
-        io::write_png(o.out_dir / (file_stem(sc.name, view_name, sky_path, "reference") + ".png"), ref.width, ref.height,
-                      ref.rgba8);
+        io::write_png(o.out_dir / (file_stem(sc.name, view_name, sky_path, "reference") + ".png"), ref.width,
+                      ref.height, ref.rgba8);
         const double ref_rms = std::max(rms_rgb(ref.rgba32f), 1e-30);
         for (const std::string& technique : sw.techniques) {
           engine.set_options(with_variant(base, technique, sky_path));

@@ -115,8 +115,7 @@ PathError compare(const Frame& full, const Frame& fast) {
 
 // Median per pass over `frames` timed frames (one submit per pass); with
 // `vary_sun` the sun moves a little every frame, so per-frame tables rerun.
-std::map<std::string, double> time_passes(Engine& engine, FrameRequest r, uint32_t frames, bool vary_sun,
-                                          Frame* last) {
+std::map<std::string, double> time_passes(Engine& engine, FrameRequest r, uint32_t frames, bool vary_sun, Frame* last) {
   r.time_each_pass = true;
   const Vec3 sun = *r.sun_direction;
   for (int i = 0; i < 2; ++i) *last = engine.render(r);  // JIT, allocation, LUT precompute
@@ -204,7 +203,8 @@ int main(int argc, char** argv) {
         EngineOptions tables = sized;
         tables.atmosphere.sky_view_width = scale(defaults.sky_view_width);
         tables.atmosphere.sky_view_height = scale(defaults.sky_view_height / 2) * 2;
-        tables.atmosphere.froxels = {scale(defaults.froxels[0]), scale(defaults.froxels[1]), scale(defaults.froxels[2])};
+        tables.atmosphere.froxels = {scale(defaults.froxels[0]), scale(defaults.froxels[1]),
+                                     scale(defaults.froxels[2])};
         engine.set_options(tables);
         errors[i] = compare(full, engine.render(r));
       }

@@ -5,10 +5,9 @@
 //   skyglass-bench-transparency [--width W --height H] [--layers N] [--alpha A]
 //                               [--frames F] [--atmosphere on|off] [--lit] [--csv FILE]
 //
-// Per technique (inferred at lighting scales 1, 1/2 and 1/4): wall-clock frame time (median, min, max of F frames after two
-// warm-up frames; a frame is Engine::render() to host memory), the median wall-clock
-// time of each pass (a second run with one submit per pass), the technique's
-// memory, and the error of the linear HDR image against the reference
+// Per technique (inferred at lighting scales 1, 1/2 and 1/4): wall-clock frame time (median, min, max of F frames after
+// two warm-up frames; a frame is Engine::render() to host memory), the median wall-clock time of each pass (a second
+// run with one submit per pass), the technique's memory, and the error of the linear HDR image against the reference
 // technique (RMSE and max absolute, relative to the reference's RMS).
 // Prints a Markdown table; --csv also writes CSV. Not a test: it asserts nothing.
 #include "engine/scene/gltf_export.hpp"
@@ -144,7 +143,8 @@ int main(int argc, char** argv) {
     request.exposure.mode = ExposureMode::Multiplier;
 
     std::vector<Result> results;
-    for (Transparency t : {Transparency::Reference, Transparency::Forward, Transparency::Wboit, Transparency::LinkedList}) {
+    for (Transparency t :
+         {Transparency::Reference, Transparency::Forward, Transparency::Wboit, Transparency::LinkedList}) {
       options.transparency = t;
       engine.set_options(options);
       results.push_back(run(engine, request, o.frames));

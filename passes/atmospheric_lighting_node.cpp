@@ -84,9 +84,9 @@ AtmosphericLightingNode::AtmosphericLightingNode(core::Context& ctx)
                             ShaderId::atmospheric_lighting_fast_surfaces_frag, k_surfaces);
 }
 
-FrameImages AtmosphericLightingNode::add(rg::RenderGraph& graph, const GbufferOutputs& gbuffer,
-                                             rg::BufferHandle camera, const LightingEnvironment& environment,
-                                             uint32_t width, uint32_t height, bool split_lighting) const {
+FrameImages AtmosphericLightingNode::add(rg::RenderGraph& graph, const GbufferOutputs& gbuffer, rg::BufferHandle camera,
+                                         const LightingEnvironment& environment, uint32_t width, uint32_t height,
+                                         bool split_lighting) const {
   if (!environment.atmosphere)
     throw std::invalid_argument("AtmosphericLightingNode::add: the lighting environment has no atmosphere");
   struct Data {
@@ -114,10 +114,9 @@ FrameImages AtmosphericLightingNode::add(rg::RenderGraph& graph, const GbufferOu
         if (d.split_lighting) b.read(gbuffer.depth, rg::Access::DepthAttachmentRead);
         d.gbuffer.emissive = b.read(gbuffer.emissive, rg::Access::Sampled, rg::Stage::Fragment);
         const auto image = [&](VkFormat f) { return rg::ImageDesc{width, height, 1, 1, 1, f}; };
-        d.out.radiance = b.write(b.create_image("hdr", image(k_radiance_format)),
-                                 rg::Access::ColorAttachmentWrite);
-        d.out.distance = b.write(b.create_image("distance", image(k_distance_format)),
-                                 rg::Access::ColorAttachmentWrite);
+        d.out.radiance = b.write(b.create_image("hdr", image(k_radiance_format)), rg::Access::ColorAttachmentWrite);
+        d.out.distance =
+            b.write(b.create_image("distance", image(k_distance_format)), rg::Access::ColorAttachmentWrite);
       },
       [this](const Data& d, rg::PassContext& pc) {
         VkCommandBuffer cmd = pc.cmd();

@@ -14,9 +14,9 @@
 // failed early depth test rejects, never a branch; docs/lighting-cost.md).
 #include "engine/core/pipeline.hpp"
 #include "engine/core/sampler.hpp"
-#include "passes/plain_lighting_node.hpp"
 #include "passes/gbuffer_node.hpp"
 #include "passes/lighting_environment.hpp"
+#include "passes/plain_lighting_node.hpp"
 #include "rendergraph/graph.hpp"
 
 namespace skyglass::passes {

@@ -13,8 +13,8 @@ namespace skyglass::passes {
 
 struct ExposureSettings {
   ExposureMode mode = ExposureMode::Multiplier;
-  float value = 1.0f;          ///< multiplier or EV100
-  float compensation_ev = 0.0f;  ///< auto only
+  float value = 1.0f;             ///< multiplier or EV100
+  float compensation_ev = 0.0f;   ///< auto only
   glm::vec3 channel_scale{1.0f};  ///< lighting units -> photometric linear RGB
 };
 

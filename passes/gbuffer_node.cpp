@@ -67,8 +67,10 @@ GbufferOutputs GbufferNode::add(rg::RenderGraph& graph, const GbufferInputs& in)
         d.in = in;
         const auto image = [&](VkFormat format) { return rg::ImageDesc{in.width, in.height, 1, 1, 1, format}; };
         d.out.depth = b.write(b.create_image("gbuffer.depth", image(k_depth_format)), rg::Access::DepthAttachmentWrite);
-        d.out.albedo = b.write(b.create_image("gbuffer.albedo", image(k_albedo_format)), rg::Access::ColorAttachmentWrite);
-        d.out.normal = b.write(b.create_image("gbuffer.normal", image(k_normal_format)), rg::Access::ColorAttachmentWrite);
+        d.out.albedo =
+            b.write(b.create_image("gbuffer.albedo", image(k_albedo_format)), rg::Access::ColorAttachmentWrite);
+        d.out.normal =
+            b.write(b.create_image("gbuffer.normal", image(k_normal_format)), rg::Access::ColorAttachmentWrite);
         d.out.material =
             b.write(b.create_image("gbuffer.material", image(k_material_format)), rg::Access::ColorAttachmentWrite);
         d.out.emissive =

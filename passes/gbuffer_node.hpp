@@ -17,10 +17,10 @@
 namespace skyglass::passes {
 
 struct GbufferInputs {
-  rg::BufferHandle camera;     ///< CameraUniforms
-  rg::BufferHandle vertices;   ///< scene::Vertex array
-  rg::BufferHandle indices;    ///< uint32 indices
-  rg::BufferHandle materials;  ///< MaterialData array
+  rg::BufferHandle camera;          ///< CameraUniforms
+  rg::BufferHandle vertices;        ///< scene::Vertex array
+  rg::BufferHandle indices;         ///< uint32 indices
+  rg::BufferHandle materials;       ///< MaterialData array
   const DrawList* draws = nullptr;  ///< must outlive the frame's execution
   uint32_t width = 0;
   uint32_t height = 0;

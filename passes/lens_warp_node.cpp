@@ -25,8 +25,7 @@ LensWarpNode::LensWarpNode(core::Context& ctx)
 }
 
 FrameImages LensWarpNode::add(rg::RenderGraph& graph, const FrameImages& source, rg::BufferHandle map,
-                                  uint32_t source_width, uint32_t source_height, uint32_t width,
-                                  uint32_t height) const {
+                              uint32_t source_width, uint32_t source_height, uint32_t width, uint32_t height) const {
   struct Data {
     rg::ImageHandle source_radiance, source_distance, radiance, distance;
     rg::BufferHandle map;
@@ -39,12 +38,10 @@ FrameImages LensWarpNode::add(rg::RenderGraph& graph, const FrameImages& source,
         d.source_radiance = b.read(source.radiance, rg::Access::StorageImageRead, rg::Stage::Compute);
         d.source_distance = b.read(source.distance, rg::Access::StorageImageRead, rg::Stage::Compute);
         d.map = b.read(map, rg::Access::StorageBufferRead, rg::Stage::Compute);
-        d.radiance = b.write(
-            b.create_image("lens_warp.radiance", {width, height, 1, 1, 1, k_radiance_format}),
-            rg::Access::StorageImageWrite, rg::Stage::Compute);
-        d.distance = b.write(
-            b.create_image("lens_warp.distance", {width, height, 1, 1, 1, k_distance_format}),
-            rg::Access::StorageImageWrite, rg::Stage::Compute);
+        d.radiance = b.write(b.create_image("lens_warp.radiance", {width, height, 1, 1, 1, k_radiance_format}),
+                             rg::Access::StorageImageWrite, rg::Stage::Compute);
+        d.distance = b.write(b.create_image("lens_warp.distance", {width, height, 1, 1, 1, k_distance_format}),
+                             rg::Access::StorageImageWrite, rg::Stage::Compute);
       },
       [this](const Data& d, rg::PassContext& pc) {
         VkCommandBuffer cmd = pc.cmd();

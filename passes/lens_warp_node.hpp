@@ -16,8 +16,8 @@ class LensWarpNode {
   explicit LensWarpNode(core::Context& ctx);
   /// `map`: width * height vec2 source pixel positions (pixel centres at
   /// integers; negative = outside the lens), row-major, top row first.
-  FrameImages add(rg::RenderGraph& graph, const FrameImages& source, rg::BufferHandle map,
-                  uint32_t source_width, uint32_t source_height, uint32_t width, uint32_t height) const;
+  FrameImages add(rg::RenderGraph& graph, const FrameImages& source, rg::BufferHandle map, uint32_t source_width,
+                  uint32_t source_height, uint32_t width, uint32_t height) const;
 
  private:
   core::PipelineLayout layout_;

@@ -35,7 +35,8 @@ LightingInput LightingLayout::present() const {
   LightingInput p = inputs & LightingInput::Uniforms;
   if (!atmosphere) return p;
   const LightingInput tables = inputs & k_atmosphere_inputs;
-  return p | (fast ? tables : static_cast<LightingInput>(static_cast<uint8_t>(tables) & ~static_cast<uint8_t>(k_fast_inputs)));
+  return p | (fast ? tables
+                   : static_cast<LightingInput>(static_cast<uint8_t>(tables) & ~static_cast<uint8_t>(k_fast_inputs)));
 }
 
 std::vector<core::DescriptorBinding> LightingLayout::bindings(VkShaderStageFlags stages) const {

@@ -22,12 +22,13 @@ constexpr LightingInput k_inputs = LightingInput::Uniforms;
 
 // OPAQUE_LIGHTING_BINDING_* (camera, G-buffer) and the plain environment's.
 std::vector<core::DescriptorBinding> bindings() {
-  std::vector<core::DescriptorBinding> b{{OPAQUE_LIGHTING_BINDING_CAMERA, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, k_fragment},
-                                         {OPAQUE_LIGHTING_BINDING_ALBEDO, k_sampled, k_fragment},
-                                         {OPAQUE_LIGHTING_BINDING_NORMAL, k_sampled, k_fragment},
-                                         {OPAQUE_LIGHTING_BINDING_MATERIAL, k_sampled, k_fragment},
-                                         {OPAQUE_LIGHTING_BINDING_DEPTH, k_sampled, k_fragment},
-                                         {OPAQUE_LIGHTING_BINDING_EMISSIVE, k_sampled, k_fragment}};
+  std::vector<core::DescriptorBinding> b{
+      {OPAQUE_LIGHTING_BINDING_CAMERA, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, k_fragment},
+      {OPAQUE_LIGHTING_BINDING_ALBEDO, k_sampled, k_fragment},
+      {OPAQUE_LIGHTING_BINDING_NORMAL, k_sampled, k_fragment},
+      {OPAQUE_LIGHTING_BINDING_MATERIAL, k_sampled, k_fragment},
+      {OPAQUE_LIGHTING_BINDING_DEPTH, k_sampled, k_fragment},
+      {OPAQUE_LIGHTING_BINDING_EMISSIVE, k_sampled, k_fragment}};
   const std::vector<core::DescriptorBinding> env = LightingLayout{false, false, k_inputs}.bindings(k_fragment);
   b.insert(b.end(), env.begin(), env.end());
   return b;
@@ -36,8 +37,7 @@ std::vector<core::DescriptorBinding> bindings() {
 }  // namespace
 
 PlainLightingNode::PlainLightingNode(core::Context& ctx)
-    : layout_(ctx, "deferred_lighting", bindings()),
-      nearest_(nearest_clamp_sampler(ctx)) {
+    : layout_(ctx, "deferred_lighting", bindings()), nearest_(nearest_clamp_sampler(ctx)) {
   core::GraphicsPipelineDesc desc;
   desc.name = "deferred_lighting";
   desc.vertex_shader = shaders::name(shaders::ShaderId::fullscreen_vert);
@@ -47,7 +47,7 @@ PlainLightingNode::PlainLightingNode(core::Context& ctx)
 }
 
 FrameImages PlainLightingNode::add(rg::RenderGraph& graph, const GbufferOutputs& gbuffer, rg::BufferHandle camera,
-                                      const LightingEnvironment& environment, uint32_t width, uint32_t height) const {
+                                   const LightingEnvironment& environment, uint32_t width, uint32_t height) const {
   if (environment.atmosphere)
     throw std::invalid_argument("PlainLightingNode::add: the lighting environment has the atmosphere");
   struct Data {
@@ -71,7 +71,8 @@ FrameImages PlainLightingNode::add(rg::RenderGraph& graph, const GbufferOutputs&
         d.gbuffer.emissive = b.read(gbuffer.emissive, rg::Access::Sampled, rg::Stage::Fragment);
         const auto image = [&](VkFormat f) { return rg::ImageDesc{width, height, 1, 1, 1, f}; };
         d.out.radiance = b.write(b.create_image("hdr", image(k_radiance_format)), rg::Access::ColorAttachmentWrite);
-        d.out.distance = b.write(b.create_image("distance", image(k_distance_format)), rg::Access::ColorAttachmentWrite);
+        d.out.distance =
+            b.write(b.create_image("distance", image(k_distance_format)), rg::Access::ColorAttachmentWrite);
       },
       [this](const Data& d, rg::PassContext& pc) {
         VkCommandBuffer cmd = pc.cmd();
@@ -84,11 +85,11 @@ FrameImages PlainLightingNode::add(rg::RenderGraph& graph, const GbufferOutputs&
         writer.buffer(OPAQUE_LIGHTING_BINDING_CAMERA, pc.buffer(d.camera).handle())
             .image(OPAQUE_LIGHTING_BINDING_ALBEDO, pc.image(d.gbuffer.albedo).view(), pc.layout(d.gbuffer.albedo), s)
             .image(OPAQUE_LIGHTING_BINDING_NORMAL, pc.image(d.gbuffer.normal).view(), pc.layout(d.gbuffer.normal), s)
-            .image(OPAQUE_LIGHTING_BINDING_MATERIAL, pc.image(d.gbuffer.material).view(),
-                   pc.layout(d.gbuffer.material), s)
+            .image(OPAQUE_LIGHTING_BINDING_MATERIAL, pc.image(d.gbuffer.material).view(), pc.layout(d.gbuffer.material),
+                   s)
             .image(OPAQUE_LIGHTING_BINDING_DEPTH, pc.image(d.gbuffer.depth).view(), pc.layout(d.gbuffer.depth), s)
-            .image(OPAQUE_LIGHTING_BINDING_EMISSIVE, pc.image(d.gbuffer.emissive).view(),
-                   pc.layout(d.gbuffer.emissive), s);
+            .image(OPAQUE_LIGHTING_BINDING_EMISSIVE, pc.image(d.gbuffer.emissive).view(), pc.layout(d.gbuffer.emissive),
+                   s);
         d.env.write(writer, pc, k_inputs);
         writer.push(pc.context(), cmd, VK_PIPELINE_BIND_POINT_GRAPHICS);
         vkCmdDraw(cmd, 3, 1, 0, 0);

@@ -16,8 +16,8 @@ class TonemapNode {
   explicit TonemapNode(core::Context& ctx);
   /// `exposure` is the exposure pass's buffer; `channel_scale` converts the
   /// lighting's units to photometric linear RGB (1 for the plain mode).
-  rg::ImageHandle add(rg::RenderGraph& graph, rg::ImageHandle hdr, rg::BufferHandle exposure,
-                      glm::vec3 channel_scale, uint32_t width, uint32_t height) const;
+  rg::ImageHandle add(rg::RenderGraph& graph, rg::ImageHandle hdr, rg::BufferHandle exposure, glm::vec3 channel_scale,
+                      uint32_t width, uint32_t height) const;
 
  private:
   core::PipelineLayout layout_;

@@ -109,8 +109,7 @@ std::vector<SceneView> views_of(const scene::SceneFile& f, float aspect) {
     const scene::Camera& c = f.scene.cameras[i];
     add(c.name.empty() ? "camera " + std::to_string(i) : c.name, SceneView::Source::GltfCamera, c);
   }
-  if (out.empty())
-    add("overview", SceneView::Source::Framing, scene::frame_bounds(f.scene.bounds, 0.8f, aspect));
+  if (out.empty()) add("overview", SceneView::Source::Framing, scene::frame_bounds(f.scene.bounds, 0.8f, aspect));
   return out;
 }
 
@@ -166,8 +165,9 @@ struct Engine::Impl {
     wait_idle();
     std::lock_guard lock(render_mutex);
     if (o.lut_cache_dir != options.lut_cache_dir || o.lut_cache_max_bytes != options.lut_cache_max_bytes)
-      guarded(ErrorCode::InvalidOptions, "EngineOptions.lut_cache_dir: ",
-              [&] { renderer->set_lut_cache({o.lut_cache_dir, o.lut_cache_max_bytes}); });
+      guarded(ErrorCode::InvalidOptions, "EngineOptions.lut_cache_dir: ", [&] {
+        renderer->set_lut_cache({o.lut_cache_dir, o.lut_cache_max_bytes});
+      });
     if (o.width != options.width || o.height != options.height) {
       cached_warp.reset();  // made for the old size
     }
@@ -271,7 +271,8 @@ struct Engine::Impl {
 
   std::string graph_dot(const FrameRequest& request) {
     std::lock_guard lock(render_mutex);
-    if (!scene_file) throw Error(ErrorCode::InvalidRequest, "graph_dot() before a scene loaded: call load_scene() first");
+    if (!scene_file)
+      throw Error(ErrorCode::InvalidRequest, "graph_dot() before a scene loaded: call load_scene() first");
     renderer::FrameSettings settings(config, api::inputs_of(request, options, scene_file.get()));
     if (request.distortion && request.distortion->model != LensModel::Pinhole) {
       if (!request.intrinsics)
@@ -287,10 +288,11 @@ struct Engine::Impl {
     std::lock_guard lock(render_mutex);
     if (!scene_file)
       throw Error(ErrorCode::InvalidRequest, "visible_counts() before a scene loaded: call load_scene() first");
-    const scene::ViewCounts c =
-        scene::count_visible(scene_file->scene, scene_file->objects, api::view_of(request, options.width, options.height));
-    return VisibleCounts{c.objects, scene_file->objects.size(), c.draws, scene_file->scene.draws.size(),
-                         c.triangles, c.vertices, c.blend_draws, c.blend_triangles};
+    const scene::ViewCounts c = scene::count_visible(scene_file->scene, scene_file->objects,
+                                                     api::view_of(request, options.width, options.height));
+    return VisibleCounts{
+        c.objects,     scene_file->objects.size(), c.draws, scene_file->scene.draws.size(), c.triangles, c.vertices,
+        c.blend_draws, c.blend_triangles};
   }
 
   const api::LensWarp& lens_warp(const Intrinsics& k, const Distortion& d) {

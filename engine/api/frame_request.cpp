@@ -116,7 +116,9 @@ scene::ViewSetup view_of(const FrameRequest& r, uint32_t width, uint32_t height)
 
 atmosphere::LutSettings lut_settings_of(bool fast, const LutOptions& k) {
   atmosphere::LutSettings s = fast ? atmosphere::LutSettings::fast() : atmosphere::LutSettings{};
-  const auto size4 = [](const std::array<uint32_t, 4>& v) { return atmosphere::ScatteringSize{v[0], v[1], v[2], v[3]}; };
+  const auto size4 = [](const std::array<uint32_t, 4>& v) {
+    return atmosphere::ScatteringSize{v[0], v[1], v[2], v[3]};
+  };
   if (k.orders && k.adaptive_epsilon)
     throw Error(ErrorCode::InvalidOptions, "LutOptions: give orders or adaptive_epsilon, not both");
   if (k.max_orders && !k.adaptive_epsilon)
@@ -156,7 +158,9 @@ atmosphere::LutSettings lut_settings_of(bool fast, const LutOptions& k) {
 }
 
 LutOptions lut_options_of(const atmosphere::LutSettings& s) {
-  const auto size4 = [](const atmosphere::ScatteringSize& z) { return std::array<uint32_t, 4>{z.r, z.mu, z.mu_s, z.nu}; };
+  const auto size4 = [](const atmosphere::ScatteringSize& z) {
+    return std::array<uint32_t, 4>{z.r, z.mu, z.mu_s, z.nu};
+  };
   LutOptions k;
   if (s.adaptive) {
     k.adaptive_epsilon = s.epsilon;

@@ -4,8 +4,8 @@
 #include <nlohmann/json.hpp>
 
 #include <cstring>
-#include <limits>
 #include <fstream>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -20,7 +20,8 @@ std::string base64(const std::vector<uint8_t>& bytes) {
   std::string out;
   out.reserve((bytes.size() + 2) / 3 * 4);
   for (size_t i = 0; i < bytes.size(); i += 3) {
-    const uint32_t b0 = bytes[i], b1 = i + 1 < bytes.size() ? bytes[i + 1] : 0, b2 = i + 2 < bytes.size() ? bytes[i + 2] : 0;
+    const uint32_t b0 = bytes[i], b1 = i + 1 < bytes.size() ? bytes[i + 1] : 0,
+                   b2 = i + 2 < bytes.size() ? bytes[i + 2] : 0;
     const uint32_t n = (b0 << 16) | (b1 << 8) | b2;
     out += k[(n >> 18) & 63];
     out += k[(n >> 12) & 63];
@@ -93,12 +94,12 @@ void write_untextured_gltf(const Scene& scene, const std::filesystem::path& path
     const auto add = [&](size_t offset, size_t bytes, uint32_t target, uint32_t component, size_t count,
                          const char* type) {
       views.push_back({{"buffer", 0}, {"byteOffset", offset}, {"byteLength", bytes}, {"target", target}});
-      accessors.push_back({{"bufferView", views.size() - 1}, {"componentType", component}, {"count", count},
-                           {"type", type}});
+      accessors.push_back(
+          {{"bufferView", views.size() - 1}, {"componentType", component}, {"count", count}, {"type", type}});
       return accessors.size() - 1;
     };
-    const size_t position = add(append(buffer, positions.data(), positions.size()), positions.size() * 12, 34962,
-                                5126, positions.size(), "VEC3");
+    const size_t position = add(append(buffer, positions.data(), positions.size()), positions.size() * 12, 34962, 5126,
+                                positions.size(), "VEC3");
     accessors[position]["min"] = {lo.x, lo.y, lo.z};
     accessors[position]["max"] = {hi.x, hi.y, hi.z};
     const size_t normal =
@@ -128,8 +129,7 @@ void write_untextured_gltf(const Scene& scene, const std::filesystem::path& path
   doc["scene"] = 0;
   doc["accessors"] = accessors;
   doc["bufferViews"] = views;
-  doc["buffers"] = {{{"byteLength", buffer.size()},
-                     {"uri", "data:application/octet-stream;base64," + base64(buffer)}}};
+  doc["buffers"] = {{{"byteLength", buffer.size()}, {"uri", "data:application/octet-stream;base64," + base64(buffer)}}};
 
   std::ofstream out(path, std::ios::binary);
   out << doc.dump();

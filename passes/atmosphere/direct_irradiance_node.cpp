@@ -9,8 +9,10 @@
 namespace skyglass::passes::atmosphere {
 
 DirectIrradianceNode::DirectIrradianceNode(core::Context& ctx)
-    : layout_(make_layout(ctx, "atmosphere.direct_irradiance",
-                          {{ATMOSPHERE_DIRECT_IRRADIANCE_BINDING_TRANSMITTANCE, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER}, {ATMOSPHERE_DIRECT_IRRADIANCE_BINDING_OUT, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}})),
+    : layout_(
+          make_layout(ctx, "atmosphere.direct_irradiance",
+                      {{ATMOSPHERE_DIRECT_IRRADIANCE_BINDING_TRANSMITTANCE, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER},
+                       {ATMOSPHERE_DIRECT_IRRADIANCE_BINDING_OUT, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}})),
       pipeline_(ctx, layout_,
                 core::ComputePipelineDesc{"atmosphere.direct_irradiance",
                                           shaders::name(shaders::ShaderId::atmosphere_direct_irradiance_comp)}) {}
@@ -41,7 +43,8 @@ rg::ImageHandle DirectIrradianceNode::add(rg::RenderGraph& graph, const NodeInpu
         pipeline_.bind(pc.cmd());
         core::DescriptorWriter(layout_)
             .buffer(ATMOSPHERE_NODE_BINDING_UNIFORMS, pc.buffer(d.uniforms).handle())
-            .image(ATMOSPHERE_DIRECT_IRRADIANCE_BINDING_TRANSMITTANCE, pc.image(d.transmittance).view(), pc.layout(d.transmittance), d.sampler)
+            .image(ATMOSPHERE_DIRECT_IRRADIANCE_BINDING_TRANSMITTANCE, pc.image(d.transmittance).view(),
+                   pc.layout(d.transmittance), d.sampler)
             .image(ATMOSPHERE_DIRECT_IRRADIANCE_BINDING_OUT, pc.image(d.out).view(), pc.layout(d.out))
             .push(pc.context(), pc.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE);
         gpu::AtmospherePrecomputeConstants constants{};

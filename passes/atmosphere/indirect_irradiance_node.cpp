@@ -9,8 +9,13 @@
 namespace skyglass::passes::atmosphere {
 
 IndirectIrradianceNode::IndirectIrradianceNode(core::Context& ctx)
-    : layout_(make_layout(ctx, "atmosphere.indirect_irradiance",
-                          {{ATMOSPHERE_INDIRECT_IRRADIANCE_BINDING_SINGLE_RAYLEIGH, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER}, {ATMOSPHERE_INDIRECT_IRRADIANCE_BINDING_SINGLE_MIE, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER}, {ATMOSPHERE_INDIRECT_IRRADIANCE_BINDING_MULTIPLE, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER}, {ATMOSPHERE_INDIRECT_IRRADIANCE_BINDING_DELTA, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}, {ATMOSPHERE_INDIRECT_IRRADIANCE_BINDING_IRRADIANCE, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}})),
+    : layout_(make_layout(
+          ctx, "atmosphere.indirect_irradiance",
+          {{ATMOSPHERE_INDIRECT_IRRADIANCE_BINDING_SINGLE_RAYLEIGH, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER},
+           {ATMOSPHERE_INDIRECT_IRRADIANCE_BINDING_SINGLE_MIE, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER},
+           {ATMOSPHERE_INDIRECT_IRRADIANCE_BINDING_MULTIPLE, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER},
+           {ATMOSPHERE_INDIRECT_IRRADIANCE_BINDING_DELTA, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE},
+           {ATMOSPHERE_INDIRECT_IRRADIANCE_BINDING_IRRADIANCE, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}})),
       pipeline_(ctx, layout_,
                 core::ComputePipelineDesc{"atmosphere.indirect_irradiance",
                                           shaders::name(shaders::ShaderId::atmosphere_indirect_irradiance_comp)}) {}
@@ -57,11 +62,15 @@ IndirectIrradiance IndirectIrradianceNode::add(rg::RenderGraph& graph, const Nod
         pipeline_.bind(pc.cmd());
         core::DescriptorWriter(layout_)
             .buffer(ATMOSPHERE_NODE_BINDING_UNIFORMS, pc.buffer(d.uniforms).handle())
-            .image(ATMOSPHERE_INDIRECT_IRRADIANCE_BINDING_SINGLE_RAYLEIGH, pc.image(d.rayleigh).view(), pc.layout(d.rayleigh), d.sampler)
-            .image(ATMOSPHERE_INDIRECT_IRRADIANCE_BINDING_SINGLE_MIE, pc.image(d.mie).view(), pc.layout(d.mie), d.sampler)
-            .image(ATMOSPHERE_INDIRECT_IRRADIANCE_BINDING_MULTIPLE, pc.image(d.multiple).view(), pc.layout(d.multiple), d.sampler)
+            .image(ATMOSPHERE_INDIRECT_IRRADIANCE_BINDING_SINGLE_RAYLEIGH, pc.image(d.rayleigh).view(),
+                   pc.layout(d.rayleigh), d.sampler)
+            .image(ATMOSPHERE_INDIRECT_IRRADIANCE_BINDING_SINGLE_MIE, pc.image(d.mie).view(), pc.layout(d.mie),
+                   d.sampler)
+            .image(ATMOSPHERE_INDIRECT_IRRADIANCE_BINDING_MULTIPLE, pc.image(d.multiple).view(), pc.layout(d.multiple),
+                   d.sampler)
             .image(ATMOSPHERE_INDIRECT_IRRADIANCE_BINDING_DELTA, pc.image(d.delta).view(), pc.layout(d.delta))
-            .image(ATMOSPHERE_INDIRECT_IRRADIANCE_BINDING_IRRADIANCE, pc.image(d.irradiance).view(), pc.layout(d.irradiance))
+            .image(ATMOSPHERE_INDIRECT_IRRADIANCE_BINDING_IRRADIANCE, pc.image(d.irradiance).view(),
+                   pc.layout(d.irradiance))
             .push(pc.context(), pc.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE);
         gpu::AtmospherePrecomputeConstants constants{};
         constants.source_size = size4(d.source);

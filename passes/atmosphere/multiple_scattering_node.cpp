@@ -9,8 +9,13 @@
 namespace skyglass::passes::atmosphere {
 
 MultipleScatteringNode::MultipleScatteringNode(core::Context& ctx)
-    : layout_(make_layout(ctx, "atmosphere.multiple_scattering",
-                          {{ATMOSPHERE_MULTIPLE_SCATTERING_BINDING_TRANSMITTANCE, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER}, {ATMOSPHERE_MULTIPLE_SCATTERING_BINDING_DENSITY, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER}, {ATMOSPHERE_MULTIPLE_SCATTERING_BINDING_DELTA, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}, {ATMOSPHERE_MULTIPLE_SCATTERING_BINDING_SCATTERING, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}, {ATMOSPHERE_MULTIPLE_SCATTERING_BINDING_SINGLE_RAYLEIGH, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}})),
+    : layout_(make_layout(
+          ctx, "atmosphere.multiple_scattering",
+          {{ATMOSPHERE_MULTIPLE_SCATTERING_BINDING_TRANSMITTANCE, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER},
+           {ATMOSPHERE_MULTIPLE_SCATTERING_BINDING_DENSITY, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER},
+           {ATMOSPHERE_MULTIPLE_SCATTERING_BINDING_DELTA, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE},
+           {ATMOSPHERE_MULTIPLE_SCATTERING_BINDING_SCATTERING, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE},
+           {ATMOSPHERE_MULTIPLE_SCATTERING_BINDING_SINGLE_RAYLEIGH, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}})),
       fp16_(ctx, layout_,
             core::ComputePipelineDesc{"atmosphere.multiple_scattering.fp16",
                                       shaders::name(shaders::ShaderId::atmosphere_multiple_scattering_fp16_comp)}),
@@ -58,11 +63,15 @@ MultipleScattering MultipleScatteringNode::add(rg::RenderGraph& graph, const Nod
         (d.fp32 ? fp32_ : fp16_).bind(pc.cmd());
         core::DescriptorWriter(layout_)
             .buffer(ATMOSPHERE_NODE_BINDING_UNIFORMS, pc.buffer(d.uniforms).handle())
-            .image(ATMOSPHERE_MULTIPLE_SCATTERING_BINDING_TRANSMITTANCE, pc.image(d.transmittance).view(), pc.layout(d.transmittance), d.sampler)
-            .image(ATMOSPHERE_MULTIPLE_SCATTERING_BINDING_DENSITY, pc.image(d.density).view(), pc.layout(d.density), d.sampler)
+            .image(ATMOSPHERE_MULTIPLE_SCATTERING_BINDING_TRANSMITTANCE, pc.image(d.transmittance).view(),
+                   pc.layout(d.transmittance), d.sampler)
+            .image(ATMOSPHERE_MULTIPLE_SCATTERING_BINDING_DENSITY, pc.image(d.density).view(), pc.layout(d.density),
+                   d.sampler)
             .image(ATMOSPHERE_MULTIPLE_SCATTERING_BINDING_DELTA, pc.image(d.delta).view(), pc.layout(d.delta))
-            .image(ATMOSPHERE_MULTIPLE_SCATTERING_BINDING_SCATTERING, pc.image(d.scattering).view(), pc.layout(d.scattering))
-            .image(ATMOSPHERE_MULTIPLE_SCATTERING_BINDING_SINGLE_RAYLEIGH, pc.image(d.single_rayleigh).view(), pc.layout(d.single_rayleigh))
+            .image(ATMOSPHERE_MULTIPLE_SCATTERING_BINDING_SCATTERING, pc.image(d.scattering).view(),
+                   pc.layout(d.scattering))
+            .image(ATMOSPHERE_MULTIPLE_SCATTERING_BINDING_SINGLE_RAYLEIGH, pc.image(d.single_rayleigh).view(),
+                   pc.layout(d.single_rayleigh))
             .push(pc.context(), pc.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE);
         gpu::AtmospherePrecomputeConstants constants{};
         constants.target_size = size4(d.target);

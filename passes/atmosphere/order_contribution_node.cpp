@@ -12,8 +12,11 @@
 namespace skyglass::passes::atmosphere {
 
 OrderContributionNode::OrderContributionNode(core::Context& ctx)
-    : layout_(make_layout(ctx, "atmosphere.order_contribution",
-                          {{ATMOSPHERE_ORDER_CONTRIBUTION_BINDING_DELTA, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER}, {ATMOSPHERE_ORDER_CONTRIBUTION_BINDING_SCATTERING, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER}, {ATMOSPHERE_ORDER_CONTRIBUTION_BINDING_RESULT, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER}})),
+    : layout_(
+          make_layout(ctx, "atmosphere.order_contribution",
+                      {{ATMOSPHERE_ORDER_CONTRIBUTION_BINDING_DELTA, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER},
+                       {ATMOSPHERE_ORDER_CONTRIBUTION_BINDING_SCATTERING, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER},
+                       {ATMOSPHERE_ORDER_CONTRIBUTION_BINDING_RESULT, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER}})),
       pipeline_(ctx, layout_,
                 core::ComputePipelineDesc{"atmosphere.order_contribution",
                                           shaders::name(shaders::ShaderId::atmosphere_order_contribution_comp)}) {}
@@ -46,8 +49,10 @@ void OrderContributionNode::add(rg::RenderGraph& graph, const NodeInputs& in, ui
           pipeline_.bind(pc.cmd());
           core::DescriptorWriter(layout_)
               .buffer(ATMOSPHERE_NODE_BINDING_UNIFORMS, pc.buffer(d.uniforms).handle())
-              .image(ATMOSPHERE_ORDER_CONTRIBUTION_BINDING_DELTA, pc.image(d.delta).view(), pc.layout(d.delta), d.sampler)
-              .image(ATMOSPHERE_ORDER_CONTRIBUTION_BINDING_SCATTERING, pc.image(d.scattering).view(), pc.layout(d.scattering), d.sampler)
+              .image(ATMOSPHERE_ORDER_CONTRIBUTION_BINDING_DELTA, pc.image(d.delta).view(), pc.layout(d.delta),
+                     d.sampler)
+              .image(ATMOSPHERE_ORDER_CONTRIBUTION_BINDING_SCATTERING, pc.image(d.scattering).view(),
+                     pc.layout(d.scattering), d.sampler)
               .buffer(ATMOSPHERE_ORDER_CONTRIBUTION_BINDING_RESULT, pc.buffer(d.result).handle())
               .push(pc.context(), pc.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE);
           gpu::AtmospherePrecomputeConstants constants{};

@@ -9,8 +9,14 @@
 namespace skyglass::passes::atmosphere {
 
 ScatteringDensityNode::ScatteringDensityNode(core::Context& ctx)
-    : layout_(make_layout(ctx, "atmosphere.scattering_density",
-                          {{ATMOSPHERE_SCATTERING_DENSITY_BINDING_TRANSMITTANCE, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER}, {ATMOSPHERE_SCATTERING_DENSITY_BINDING_SINGLE_RAYLEIGH, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER}, {ATMOSPHERE_SCATTERING_DENSITY_BINDING_SINGLE_MIE, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER}, {ATMOSPHERE_SCATTERING_DENSITY_BINDING_MULTIPLE, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER}, {ATMOSPHERE_SCATTERING_DENSITY_BINDING_IRRADIANCE, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER}, {ATMOSPHERE_SCATTERING_DENSITY_BINDING_OUT, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}})),
+    : layout_(make_layout(
+          ctx, "atmosphere.scattering_density",
+          {{ATMOSPHERE_SCATTERING_DENSITY_BINDING_TRANSMITTANCE, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER},
+           {ATMOSPHERE_SCATTERING_DENSITY_BINDING_SINGLE_RAYLEIGH, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER},
+           {ATMOSPHERE_SCATTERING_DENSITY_BINDING_SINGLE_MIE, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER},
+           {ATMOSPHERE_SCATTERING_DENSITY_BINDING_MULTIPLE, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER},
+           {ATMOSPHERE_SCATTERING_DENSITY_BINDING_IRRADIANCE, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER},
+           {ATMOSPHERE_SCATTERING_DENSITY_BINDING_OUT, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}})),
       pipeline_(ctx, layout_,
                 core::ComputePipelineDesc{"atmosphere.scattering_density",
                                           shaders::name(shaders::ShaderId::atmosphere_scattering_density_comp)}) {}
@@ -55,11 +61,16 @@ rg::ImageHandle ScatteringDensityNode::add(rg::RenderGraph& graph, const NodeInp
         pipeline_.bind(pc.cmd());
         core::DescriptorWriter(layout_)
             .buffer(ATMOSPHERE_NODE_BINDING_UNIFORMS, pc.buffer(d.uniforms).handle())
-            .image(ATMOSPHERE_SCATTERING_DENSITY_BINDING_TRANSMITTANCE, pc.image(d.transmittance).view(), pc.layout(d.transmittance), d.sampler)
-            .image(ATMOSPHERE_SCATTERING_DENSITY_BINDING_SINGLE_RAYLEIGH, pc.image(d.rayleigh).view(), pc.layout(d.rayleigh), d.sampler)
-            .image(ATMOSPHERE_SCATTERING_DENSITY_BINDING_SINGLE_MIE, pc.image(d.mie).view(), pc.layout(d.mie), d.sampler)
-            .image(ATMOSPHERE_SCATTERING_DENSITY_BINDING_MULTIPLE, pc.image(d.multiple).view(), pc.layout(d.multiple), d.sampler)
-            .image(ATMOSPHERE_SCATTERING_DENSITY_BINDING_IRRADIANCE, pc.image(d.irradiance).view(), pc.layout(d.irradiance), d.sampler)
+            .image(ATMOSPHERE_SCATTERING_DENSITY_BINDING_TRANSMITTANCE, pc.image(d.transmittance).view(),
+                   pc.layout(d.transmittance), d.sampler)
+            .image(ATMOSPHERE_SCATTERING_DENSITY_BINDING_SINGLE_RAYLEIGH, pc.image(d.rayleigh).view(),
+                   pc.layout(d.rayleigh), d.sampler)
+            .image(ATMOSPHERE_SCATTERING_DENSITY_BINDING_SINGLE_MIE, pc.image(d.mie).view(), pc.layout(d.mie),
+                   d.sampler)
+            .image(ATMOSPHERE_SCATTERING_DENSITY_BINDING_MULTIPLE, pc.image(d.multiple).view(), pc.layout(d.multiple),
+                   d.sampler)
+            .image(ATMOSPHERE_SCATTERING_DENSITY_BINDING_IRRADIANCE, pc.image(d.irradiance).view(),
+                   pc.layout(d.irradiance), d.sampler)
             .image(ATMOSPHERE_SCATTERING_DENSITY_BINDING_OUT, pc.image(d.out).view(), pc.layout(d.out))
             .push(pc.context(), pc.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE);
         gpu::AtmospherePrecomputeConstants constants{};

@@ -9,8 +9,11 @@
 namespace skyglass::passes::atmosphere {
 
 SingleScatteringNode::SingleScatteringNode(core::Context& ctx)
-    : layout_(make_layout(ctx, "atmosphere.single_scattering",
-                          {{ATMOSPHERE_SINGLE_SCATTERING_BINDING_TRANSMITTANCE, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER}, {ATMOSPHERE_SINGLE_SCATTERING_BINDING_RAYLEIGH, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}, {ATMOSPHERE_SINGLE_SCATTERING_BINDING_MIE, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}})),
+    : layout_(
+          make_layout(ctx, "atmosphere.single_scattering",
+                      {{ATMOSPHERE_SINGLE_SCATTERING_BINDING_TRANSMITTANCE, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER},
+                       {ATMOSPHERE_SINGLE_SCATTERING_BINDING_RAYLEIGH, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE},
+                       {ATMOSPHERE_SINGLE_SCATTERING_BINDING_MIE, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}})),
       fp16_(ctx, layout_,
             core::ComputePipelineDesc{"atmosphere.single_scattering.fp16",
                                       shaders::name(shaders::ShaderId::atmosphere_single_scattering_fp16_comp)}),
@@ -49,7 +52,8 @@ SingleScattering SingleScatteringNode::add(rg::RenderGraph& graph, const NodeInp
         (d.fp32 ? fp32_ : fp16_).bind(pc.cmd());
         core::DescriptorWriter(layout_)
             .buffer(ATMOSPHERE_NODE_BINDING_UNIFORMS, pc.buffer(d.uniforms).handle())
-            .image(ATMOSPHERE_SINGLE_SCATTERING_BINDING_TRANSMITTANCE, pc.image(d.transmittance).view(), pc.layout(d.transmittance), d.sampler)
+            .image(ATMOSPHERE_SINGLE_SCATTERING_BINDING_TRANSMITTANCE, pc.image(d.transmittance).view(),
+                   pc.layout(d.transmittance), d.sampler)
             .image(ATMOSPHERE_SINGLE_SCATTERING_BINDING_RAYLEIGH, pc.image(d.rayleigh).view(), pc.layout(d.rayleigh))
             .image(ATMOSPHERE_SINGLE_SCATTERING_BINDING_MIE, pc.image(d.mie).view(), pc.layout(d.mie))
             .push(pc.context(), pc.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE);

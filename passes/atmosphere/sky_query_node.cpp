@@ -10,7 +10,12 @@ namespace skyglass::passes::atmosphere {
 
 SkyQueryNode::SkyQueryNode(core::Context& ctx)
     : layout_(make_layout(ctx, "atmosphere.query",
-                          {{ATMOSPHERE_QUERY_BINDING_TRANSMITTANCE, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER}, {ATMOSPHERE_QUERY_BINDING_SCATTERING, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER}, {ATMOSPHERE_QUERY_BINDING_SINGLE_MIE, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER}, {ATMOSPHERE_QUERY_BINDING_IRRADIANCE, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER}, {ATMOSPHERE_QUERY_BINDING_QUERIES, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER}, {ATMOSPHERE_QUERY_BINDING_RESULTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER}},
+                          {{ATMOSPHERE_QUERY_BINDING_TRANSMITTANCE, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER},
+                           {ATMOSPHERE_QUERY_BINDING_SCATTERING, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER},
+                           {ATMOSPHERE_QUERY_BINDING_SINGLE_MIE, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER},
+                           {ATMOSPHERE_QUERY_BINDING_IRRADIANCE, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER},
+                           {ATMOSPHERE_QUERY_BINDING_QUERIES, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
+                           {ATMOSPHERE_QUERY_BINDING_RESULTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER}},
                           sizeof(gpu::AtmosphereQueryConstants))),
       pipeline_(
           ctx, layout_,
@@ -43,10 +48,14 @@ void SkyQueryNode::add(rg::RenderGraph& graph, const LutHandles& luts, VkSampler
         pipeline_.bind(pc.cmd());
         core::DescriptorWriter(layout_)
             .buffer(ATMOSPHERE_NODE_BINDING_UNIFORMS, pc.buffer(d.uniforms).handle())
-            .image(ATMOSPHERE_QUERY_BINDING_TRANSMITTANCE, pc.image(d.transmittance).view(), pc.layout(d.transmittance), d.sampler)
-            .image(ATMOSPHERE_QUERY_BINDING_SCATTERING, pc.image(d.scattering).view(), pc.layout(d.scattering), d.sampler)
-            .image(ATMOSPHERE_QUERY_BINDING_SINGLE_MIE, pc.image(d.single_mie).view(), pc.layout(d.single_mie), d.sampler)
-            .image(ATMOSPHERE_QUERY_BINDING_IRRADIANCE, pc.image(d.irradiance).view(), pc.layout(d.irradiance), d.sampler)
+            .image(ATMOSPHERE_QUERY_BINDING_TRANSMITTANCE, pc.image(d.transmittance).view(), pc.layout(d.transmittance),
+                   d.sampler)
+            .image(ATMOSPHERE_QUERY_BINDING_SCATTERING, pc.image(d.scattering).view(), pc.layout(d.scattering),
+                   d.sampler)
+            .image(ATMOSPHERE_QUERY_BINDING_SINGLE_MIE, pc.image(d.single_mie).view(), pc.layout(d.single_mie),
+                   d.sampler)
+            .image(ATMOSPHERE_QUERY_BINDING_IRRADIANCE, pc.image(d.irradiance).view(), pc.layout(d.irradiance),
+                   d.sampler)
             .buffer(ATMOSPHERE_QUERY_BINDING_QUERIES, pc.buffer(d.queries).handle())
             .buffer(ATMOSPHERE_QUERY_BINDING_RESULTS, pc.buffer(d.results).handle())
             .push(pc.context(), pc.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE);

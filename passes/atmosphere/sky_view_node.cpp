@@ -12,7 +12,8 @@
 namespace skyglass::passes::atmosphere {
 
 SkyViewNode::SkyViewNode(core::Context& ctx)
-    : layout_(fast_sky_table_layout(ctx, "fast_sky.sky_view", true, {{SKY_VIEW_BINDING_OUT, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}})),
+    : layout_(fast_sky_table_layout(ctx, "fast_sky.sky_view", true,
+                                    {{SKY_VIEW_BINDING_OUT, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}})),
       pipeline_(
           ctx, layout_,
           core::ComputePipelineDesc{"fast_sky.sky_view", shaders::name(shaders::ShaderId::atmosphere_sky_view_comp)}) {}

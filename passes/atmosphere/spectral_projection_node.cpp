@@ -59,10 +59,11 @@ SpectralProjectionNode::SpectralProjectionNode(core::Context& ctx)
                                      sizeof(ProjectionConstants))),
       finish_layout_(make_layout(ctx, "atmosphere.spectral_projection.finish", projection_bindings(true),
                                  sizeof(ProjectionConstants))),
-      irradiance_layout_(make_layout(ctx, "atmosphere.spectral_projection.irradiance",
-                                     {{ATMOSPHERE_SPECTRAL_IRRADIANCE_BINDING_BAND_IRRADIANCE, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE},
-                                      {ATMOSPHERE_SPECTRAL_IRRADIANCE_BINDING_IRRADIANCE, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}},
-                                     sizeof(ProjectionConstants))),
+      irradiance_layout_(
+          make_layout(ctx, "atmosphere.spectral_projection.irradiance",
+                      {{ATMOSPHERE_SPECTRAL_IRRADIANCE_BINDING_BAND_IRRADIANCE, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE},
+                       {ATMOSPHERE_SPECTRAL_IRRADIANCE_BINDING_IRRADIANCE, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}},
+                      sizeof(ProjectionConstants))),
       accumulate_fp16_(ctx, accumulate_layout_,
                        desc("accumulate", "fp16", ShaderId::atmosphere_spectral_projection_accumulate_fp16_comp)),
       accumulate_fp32_(ctx, accumulate_layout_,
@@ -139,13 +140,19 @@ ProjectedTables SpectralProjectionNode::add(rg::RenderGraph& graph, const NodeIn
             .bind(pc.cmd());
         core::DescriptorWriter w(layout);
         w.buffer(ATMOSPHERE_NODE_BINDING_UNIFORMS, pc.buffer(d.uniforms).handle())
-            .image(ATMOSPHERE_SPECTRAL_PROJECTION_BINDING_BAND_SCATTERING, pc.image(d.band_scattering).view(), pc.layout(d.band_scattering))
-            .image(ATMOSPHERE_SPECTRAL_PROJECTION_BINDING_BAND_SINGLE_MIE, pc.image(d.band_single_mie).view(), pc.layout(d.band_single_mie))
-            .image(ATMOSPHERE_SPECTRAL_PROJECTION_BINDING_SUM_SCATTERING, pc.image(d.sum_scattering).view(), pc.layout(d.sum_scattering))
-            .image(ATMOSPHERE_SPECTRAL_PROJECTION_BINDING_SUM_SINGLE_MIE, pc.image(d.sum_single_mie).view(), pc.layout(d.sum_single_mie));
+            .image(ATMOSPHERE_SPECTRAL_PROJECTION_BINDING_BAND_SCATTERING, pc.image(d.band_scattering).view(),
+                   pc.layout(d.band_scattering))
+            .image(ATMOSPHERE_SPECTRAL_PROJECTION_BINDING_BAND_SINGLE_MIE, pc.image(d.band_single_mie).view(),
+                   pc.layout(d.band_single_mie))
+            .image(ATMOSPHERE_SPECTRAL_PROJECTION_BINDING_SUM_SCATTERING, pc.image(d.sum_scattering).view(),
+                   pc.layout(d.sum_scattering))
+            .image(ATMOSPHERE_SPECTRAL_PROJECTION_BINDING_SUM_SINGLE_MIE, pc.image(d.sum_single_mie).view(),
+                   pc.layout(d.sum_single_mie));
         if (d.last)
-          w.image(ATMOSPHERE_SPECTRAL_PROJECTION_BINDING_SCATTERING, pc.image(d.scattering).view(), pc.layout(d.scattering))
-              .image(ATMOSPHERE_SPECTRAL_PROJECTION_BINDING_SINGLE_MIE, pc.image(d.single_mie).view(), pc.layout(d.single_mie));
+          w.image(ATMOSPHERE_SPECTRAL_PROJECTION_BINDING_SCATTERING, pc.image(d.scattering).view(),
+                  pc.layout(d.scattering))
+              .image(ATMOSPHERE_SPECTRAL_PROJECTION_BINDING_SINGLE_MIE, pc.image(d.single_mie).view(),
+                     pc.layout(d.single_mie));
         w.push(pc.context(), pc.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE);
         vkCmdPushConstants(pc.cmd(), layout.handle(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof c, &c);
         vkCmdDispatch(pc.cmd(), groups(d.size.nu * d.size.mu_s, 8), groups(d.size.mu, 8), d.size.r);
@@ -153,8 +160,10 @@ ProjectedTables SpectralProjectionNode::add(rg::RenderGraph& graph, const NodeIn
         irradiance_.bind(pc.cmd());
         core::DescriptorWriter(irradiance_layout_)
             .buffer(ATMOSPHERE_NODE_BINDING_UNIFORMS, pc.buffer(d.uniforms).handle())
-            .image(ATMOSPHERE_SPECTRAL_IRRADIANCE_BINDING_BAND_IRRADIANCE, pc.image(d.band_irradiance).view(), pc.layout(d.band_irradiance))
-            .image(ATMOSPHERE_SPECTRAL_IRRADIANCE_BINDING_IRRADIANCE, pc.image(d.irradiance).view(), pc.layout(d.irradiance))
+            .image(ATMOSPHERE_SPECTRAL_IRRADIANCE_BINDING_BAND_IRRADIANCE, pc.image(d.band_irradiance).view(),
+                   pc.layout(d.band_irradiance))
+            .image(ATMOSPHERE_SPECTRAL_IRRADIANCE_BINDING_IRRADIANCE, pc.image(d.irradiance).view(),
+                   pc.layout(d.irradiance))
             .push(pc.context(), pc.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE);
         const ProjectionConstants e =
             constants(glm::uvec4(d.irradiance_width, d.irradiance_height, 0u, 0u), d.weights, d.first, d.last);

@@ -9,7 +9,8 @@
 namespace skyglass::passes::atmosphere {
 
 TransmittanceNode::TransmittanceNode(core::Context& ctx)
-    : layout_(make_layout(ctx, "atmosphere.transmittance", {{ATMOSPHERE_TRANSMITTANCE_BINDING_OUT, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}})),
+    : layout_(make_layout(ctx, "atmosphere.transmittance",
+                          {{ATMOSPHERE_TRANSMITTANCE_BINDING_OUT, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}})),
       pipeline_(ctx, layout_,
                 core::ComputePipelineDesc{"atmosphere.transmittance",
                                           shaders::name(shaders::ShaderId::atmosphere_transmittance_comp)}) {}

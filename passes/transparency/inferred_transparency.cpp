@@ -2,12 +2,12 @@
 
 #include "engine/core/formats.hpp"
 #include "engine/core/image.hpp"
-#include "rendergraph/executor/imports.hpp"
 #include "passes/atmosphere/frame_blocks.hpp"
-#include "passes/plain_lighting_node.hpp"
 #include "passes/gbuffer_node.hpp"
+#include "passes/plain_lighting_node.hpp"
 #include "passes/render_target.hpp"
 #include "passes/transparency/forward_transparency.hpp"
+#include "rendergraph/executor/imports.hpp"
 #include "rendergraph/executor/pass_context.hpp"
 #include "rendergraph/executor/resource_pool.hpp"
 #include "shaders/shader_ids.hpp"
@@ -30,10 +30,9 @@ constexpr rg::ResourceState k_host_read{VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_
                                         VK_IMAGE_LAYOUT_UNDEFINED};
 
 // The G-buffer targets, in the order of inferred_gbuffer.frag's outputs.
-constexpr std::array<VkFormat, 5> k_gbuffer_formats{InferredTransparency::k_albedo_format,
-                                                     GbufferNode::k_normal_format, GbufferNode::k_material_format,
-                                                     GbufferNode::k_emissive_format,
-                                                     InferredTransparency::k_dsf_format};
+constexpr std::array<VkFormat, 5> k_gbuffer_formats{InferredTransparency::k_albedo_format, GbufferNode::k_normal_format,
+                                                    GbufferNode::k_material_format, GbufferNode::k_emissive_format,
+                                                    InferredTransparency::k_dsf_format};
 constexpr std::array<const char*, 5> k_gbuffer_names{"inferred.albedo", "inferred.normal", "inferred.material",
                                                      "inferred.emissive", "inferred.dsf"};
 constexpr uint32_t k_dsf = 4;
@@ -58,10 +57,12 @@ constexpr LightingInput k_lighting_inputs =
 // INFERRED_LIGHTING_BINDING_* (camera, inferred G-buffer, depth) and the environment's.
 std::vector<core::DescriptorBinding> lighting_bindings(bool atmosphere) {
   constexpr VkDescriptorType sampled = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-  std::vector<core::DescriptorBinding> b{{INFERRED_LIGHTING_BINDING_CAMERA, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, k_fragment}};
+  std::vector<core::DescriptorBinding> b{
+      {INFERRED_LIGHTING_BINDING_CAMERA, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, k_fragment}};
   for (uint32_t binding : k_gbuffer_bindings) b.push_back({binding, sampled, k_fragment});
   b.push_back({INFERRED_LIGHTING_BINDING_DEPTH, sampled, k_fragment});
-  const std::vector<core::DescriptorBinding> env = LightingLayout{atmosphere, false, k_lighting_inputs}.bindings(k_fragment);
+  const std::vector<core::DescriptorBinding> env =
+      LightingLayout{atmosphere, false, k_lighting_inputs}.bindings(k_fragment);
   b.insert(b.end(), env.begin(), env.end());
   return b;
 }
@@ -108,7 +109,8 @@ InferredTransparency::InferredTransparency(core::Context& ctx, const Transparenc
                                              {k_radiance_format},
                                              {core::blend_premultiplied_over()},
                                              material_bindings()}),
-      depth_layout_(ctx, "transparency.inferred.depth", {{INFERRED_DEPTH_BINDING_OPAQUE_DEPTH, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, k_fragment}},
+      depth_layout_(ctx, "transparency.inferred.depth",
+                    {{INFERRED_DEPTH_BINDING_OPAQUE_DEPTH, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, k_fragment}},
                     sizeof(glm::uvec4), k_fragment),
       plain_layout_(ctx, "transparency.inferred.lighting.plain", lighting_bindings(false)),
       atmosphere_layout_(ctx, "transparency.inferred.lighting.atmosphere", lighting_bindings(true)),
@@ -137,7 +139,9 @@ std::vector<uint32_t> InferredTransparency::stipple_slots(const DrawList& draws,
 rg::ImageHandle InferredTransparency::add(rg::RenderGraph& graph, const TransparencyInputs& in) {
   const uint32_t lw = lighting_size(in.width), lh = lighting_size(in.height);
   const auto image = [&](VkFormat f) { return rg::ImageDesc{lw, lh, 1, 1, 1, f}; };
-  image_bytes_ = uint64_t(lw) * lh * (core::format_texel_size(GbufferNode::k_depth_format) + 2 * core::format_texel_size(k_lighting_format));
+  image_bytes_ =
+      uint64_t(lw) * lh *
+      (core::format_texel_size(GbufferNode::k_depth_format) + 2 * core::format_texel_size(k_lighting_format));
   for (VkFormat f : k_gbuffer_formats) image_bytes_ += uint64_t(lw) * lh * core::format_texel_size(f);
   const rg::BufferHandle counters =
       rg::import_buffer(graph, counters_, k_ready, k_host_read);
@@ -182,7 +186,8 @@ rg::ImageHandle InferredTransparency::add(rg::RenderGraph& graph, const Transpar
         vkCmdSetFrontFace(cmd, VK_FRONT_FACE_COUNTER_CLOCKWISE);
         depth_.bind(cmd);
         core::DescriptorWriter(depth_layout_)
-            .image(INFERRED_DEPTH_BINDING_OPAQUE_DEPTH, pc.image(d.opaque).view(), pc.layout(d.opaque), nearest_.handle())
+            .image(INFERRED_DEPTH_BINDING_OPAQUE_DEPTH, pc.image(d.opaque).view(), pc.layout(d.opaque),
+                   nearest_.handle())
             .push(pc.context(), cmd, VK_PIPELINE_BIND_POINT_GRAPHICS);
         const glm::uvec4 size(d.width, d.height, 0, 0);
         vkCmdPushConstants(cmd, depth_layout_.handle(), k_fragment, 0, sizeof(size), &size);

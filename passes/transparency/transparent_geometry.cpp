@@ -4,8 +4,8 @@
 #include "engine/core/context.hpp"
 #include "engine/core/image.hpp"
 #include "passes/atmosphere/frame_blocks.hpp"
-#include "passes/gbuffer_node.hpp"
 #include "passes/draw_constants.hpp"
+#include "passes/gbuffer_node.hpp"
 #include "passes/render_target.hpp"
 #include "passes/scene_vertex_input.hpp"
 #include "rendergraph/executor/pass_context.hpp"
@@ -110,8 +110,9 @@ void TransparentGeometry::draw(rg::PassContext& pc, const TransparencyInputs& in
 
   const bool fast = in.lighting.fast();
   const core::Pipeline& pipeline = !in.lighting.atmosphere ? plain_ : fast ? atmosphere_fast_ : atmosphere_;
-  const core::PipelineLayout& layout =
-      !in.lighting.atmosphere ? plain_layout_ : fast ? atmosphere_fast_layout_ : atmosphere_layout_;
+  const core::PipelineLayout& layout = !in.lighting.atmosphere ? plain_layout_
+                                       : fast                  ? atmosphere_fast_layout_
+                                                               : atmosphere_layout_;
   pipeline.bind(cmd);
   const VkBuffer vertex_buffer = pc.buffer(in.vertices).handle();
   const VkDeviceSize zero = 0;

@@ -42,8 +42,10 @@ WboitTransparency::WboitTransparency(core::Context& ctx)
                                              {additive(), multiply_by_one_minus_source()},
                                              {}}),
       composite_layout_(ctx, "transparency.wboit.composite",
-                        {{WBOIT_COMPOSITE_BINDING_ACCUMULATION, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
-                         {WBOIT_COMPOSITE_BINDING_REVEALAGE, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT}}),
+                        {{WBOIT_COMPOSITE_BINDING_ACCUMULATION, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
+                          VK_SHADER_STAGE_FRAGMENT_BIT},
+                         {WBOIT_COMPOSITE_BINDING_REVEALAGE, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
+                          VK_SHADER_STAGE_FRAGMENT_BIT}}),
       nearest_(nearest_clamp_sampler(ctx)) {
   core::GraphicsPipelineDesc desc;
   desc.name = "transparency.wboit.composite";
@@ -97,8 +99,10 @@ rg::ImageHandle WboitTransparency::add(rg::RenderGraph& graph, const Transparenc
         begin_fullscreen(cmd, colors, d.width, d.height);
         composite_.bind(cmd);
         core::DescriptorWriter(composite_layout_)
-            .image(WBOIT_COMPOSITE_BINDING_ACCUMULATION, pc.image(d.accumulation).view(), pc.layout(d.accumulation), nearest_.handle())
-            .image(WBOIT_COMPOSITE_BINDING_REVEALAGE, pc.image(d.revealage).view(), pc.layout(d.revealage), nearest_.handle())
+            .image(WBOIT_COMPOSITE_BINDING_ACCUMULATION, pc.image(d.accumulation).view(), pc.layout(d.accumulation),
+                   nearest_.handle())
+            .image(WBOIT_COMPOSITE_BINDING_REVEALAGE, pc.image(d.revealage).view(), pc.layout(d.revealage),
+                   nearest_.handle())
             .push(pc.context(), cmd, VK_PIPELINE_BIND_POINT_GRAPHICS);
         vkCmdDraw(cmd, 3, 1, 0, 0);
         vkCmdEndRendering(cmd);

@@ -19,7 +19,8 @@ void FlyCamera::set(const SceneView& view) {
   const Quat& q = view.pose.orientation;
   position_ = glm::vec3(float(p[0]), float(p[1]), float(p[2]));
   // The camera looks down its local -Z.
-  const glm::vec3 f = glm::normalize(glm::quat(float(q[0]), float(q[1]), float(q[2]), float(q[3])) * glm::vec3(0, 0, -1));
+  const glm::vec3 f =
+      glm::normalize(glm::quat(float(q[0]), float(q[1]), float(q[2]), float(q[3])) * glm::vec3(0, 0, -1));
   yaw_ = std::atan2(-double(f.x), -double(f.z));
   pitch_ = std::clamp(std::asin(std::clamp(double(f.y), -1.0, 1.0)), -k_max_pitch, k_max_pitch);
 }

@@ -4,13 +4,13 @@
 #include "engine/core/timing.hpp"
 #include "engine/io/exr.hpp"
 #include "engine/io/png.hpp"
-#include "skyglass/engine.hpp"
 #include "samples/viewer/fly_camera.hpp"
 #include "samples/viewer/frame_log.hpp"
 #include "samples/viewer/glfw_window.hpp"
 #include "samples/viewer/swapchain_presenter.hpp"
 #include "samples/viewer/viewer_scene.hpp"
 #include "samples/viewer/window_input.hpp"
+#include "skyglass/engine.hpp"
 
 #include <algorithm>
 #include <cmath>

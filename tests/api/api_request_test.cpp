@@ -192,8 +192,8 @@ TEST(ApiRequest, LutOptionsRoundTripEveryTableSetting) {
            a.irradiance_width == b.irradiance_width && a.irradiance_height == b.irradiance_height &&
            a.scattering == b.scattering && a.density == b.density && a.density_directions == b.density_directions &&
            a.single_segments == b.single_segments && a.multiple_segments == b.multiple_segments &&
-           a.orders == b.orders && a.adaptive == b.adaptive && a.epsilon == b.epsilon &&
-           a.max_orders == b.max_orders && a.fp32_scattering == b.fp32_scattering && a.wavelengths == b.wavelengths;
+           a.orders == b.orders && a.adaptive == b.adaptive && a.epsilon == b.epsilon && a.max_orders == b.max_orders &&
+           a.fp32_scattering == b.fp32_scattering && a.wavelengths == b.wavelengths;
   };
   atmosphere::LutSettings odd = atmosphere::LutSettings::fast();
   odd.transmittance_width = 128;
@@ -219,8 +219,8 @@ TEST(ApiRequest, SunDirectionsFollowTheCompass) {
     return std::abs(a[0] - b[0]) < 1e-6 && std::abs(a[1] - b[1]) < 1e-6 && std::abs(a[2] - b[2]) < 1e-6;
   };
   EXPECT_TRUE(near(sun_direction(90.0, 123.0), Vec3{0, 1, 0}));
-  EXPECT_TRUE(near(sun_direction(0.0, 0.0), Vec3{0, 0, -1}));  // north is world -Z
-  EXPECT_TRUE(near(sun_direction(0.0, 90.0), Vec3{1, 0, 0}));  // east is +X
+  EXPECT_TRUE(near(sun_direction(0.0, 0.0), Vec3{0, 0, -1}));                              // north is world -Z
+  EXPECT_TRUE(near(sun_direction(0.0, 90.0), Vec3{1, 0, 0}));                              // east is +X
   const SunPosition noon = sun_position(SolarTime{"2024-06-21T11:15:00Z", 48.14, 11.58});  // Munich
   EXPECT_NEAR(noon.elevation_deg, 65.3, 0.5);
   EXPECT_NEAR(noon.azimuth_deg, 180.0, 5.0);

@@ -164,7 +164,7 @@ TEST(CliEngineRequest, PicksTheViewTheCommandLineNames) {
   EXPECT_THROW(pick_view(views, parse_options({"render", "--scene", "a.glb", "--out", "x.exr", "--camera", "2"})),
                std::runtime_error);
   const SceneView eye = pick_view(views, parse_options({"render", "--scene", "a.glb", "--out", "x.exr", "--eye",
-                                                         "0,10,0", "--look-at", "0,0,0", "--fov", "90"}));
+                                                        "0,10,0", "--look-at", "0,0,0", "--fov", "90"}));
   EXPECT_NEAR(eye.vertical_fov_rad, 1.5707963, 1e-6);
   EXPECT_DOUBLE_EQ(eye.pose.position[1], 10.0);  // straight down is allowed: the up vector rolls
 }
@@ -175,10 +175,10 @@ TEST(CliEngineRequest, LeavesUnsetWhatTheCommandLineDoesNotGive) {
   EXPECT_FALSE(plain.sun_direction || plain.solar_time || plain.visibility_km || plain.exposure.mode);
   EXPECT_DOUBLE_EQ(plain.vertical_fov_rad, 0.3);
   EXPECT_FALSE(plain.outputs.tonemapped_rgba8);
-  const FrameRequest given = frame_request(
-      parse_options({"render", "--scene", "a.glb", "--out", "x.exr", "--png", "x.png", "--sun-elevation", "10",
-                     "--sun-azimuth", "90", "--exposure", "12", "--visibility-km", "5"}),
-      view);
+  const FrameRequest given =
+      frame_request(parse_options({"render", "--scene", "a.glb", "--out", "x.exr", "--png", "x.png", "--sun-elevation",
+                                   "10", "--sun-azimuth", "90", "--exposure", "12", "--visibility-km", "5"}),
+                    view);
   ASSERT_TRUE(given.sun_direction);
   EXPECT_GT((*given.sun_direction)[0], 0.9);  // azimuth 90: east, +X
   EXPECT_EQ(given.exposure.mode, ExposureMode::Ev100);

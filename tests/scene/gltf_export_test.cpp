@@ -20,7 +20,8 @@ glm::vec3 world_position(const Scene& s, const Draw& d, uint32_t corner) {
 TEST(GltfExport, ALayerStackLoadsBackAsTheSameScene) {
   const std::vector<Layer> layers = test_layers(5, 0.4f);
   const Scene written = layer_stack(layers, {3, 0, 4, 1, 2});
-  const auto path = std::filesystem::temp_directory_path() / ("skyglass-export-" + std::to_string(::getpid()) + ".gltf");
+  const auto path =
+      std::filesystem::temp_directory_path() / ("skyglass-export-" + std::to_string(::getpid()) + ".gltf");
   write_untextured_gltf(written, path);
   const Scene read = load_gltf(path);
   std::filesystem::remove(path);

@@ -106,8 +106,8 @@ FrameRequest frame_request(const Options& o, const SceneView& view) {
     r.exposure.value = *o.exposure_ev100;
   }
   r.visibility_km = o.visibility_km;
-  r.outputs = Outputs{.linear_rgba32f = true, .linear_rgba16f = false, .distance = true,
-                      .tonemapped_rgba8 = !o.out_png.empty()};
+  r.outputs = Outputs{
+      .linear_rgba32f = true, .linear_rgba16f = false, .distance = true, .tonemapped_rgba8 = !o.out_png.empty()};
   r.time_each_pass = o.timings;
   return r;
 }

@@ -83,7 +83,8 @@ AtmosphereTables atmosphere_tables(const cli::Options& o) {
 int run(const cli::Options& o) {
   if (o.command == "sky") {
     const AtmosphereTables t = atmosphere_tables(o);
-    return cli::run_sky_command(o.sky_in, o.sky_out, t.params, t.luts, passes::atmosphere::lut_cache_options(o.lut_cache));
+    return cli::run_sky_command(o.sky_in, o.sky_out, t.params, t.luts,
+                                passes::atmosphere::lut_cache_options(o.lut_cache));
   }
   if (o.command == "luts") {
     const AtmosphereTables t = atmosphere_tables(o);
@@ -96,8 +97,7 @@ int run(const cli::Options& o) {
   FrameRequest request = cli::frame_request(o, view);
   if (request.solar_time) {
     const SunPosition sun = sun_position(*request.solar_time);
-    std::cerr << "skyglass: sun at elevation " << sun.elevation_deg << " deg, azimuth " << sun.azimuth_deg
-              << " deg\n";
+    std::cerr << "skyglass: sun at elevation " << sun.elevation_deg << " deg, azimuth " << sun.azimuth_deg << " deg\n";
   }
 
   if (o.command == "graph") {

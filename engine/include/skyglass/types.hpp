@@ -313,9 +313,9 @@ struct FrameStats {
   uint64_t transparent_fragments_borrowed = 0;  ///< inferred: lit from the wider search window
   uint64_t fragment_pool_nodes = 0;             ///< linked list / reference: node pool capacity
   uint64_t fragment_pool_bytes = 0;
-  double fragment_pool_occupancy = 0.0;         ///< stored nodes / capacity
-  uint64_t transparency_bytes = 0;              ///< all memory the technique holds
-  uint32_t renders = 1;                         ///< > 1: the fragment pool grew and the frame was rendered again
+  double fragment_pool_occupancy = 0.0;  ///< stored nodes / capacity
+  uint64_t transparency_bytes = 0;       ///< all memory the technique holds
+  uint32_t renders = 1;                  ///< > 1: the fragment pool grew and the frame was rendered again
 };
 
 struct Frame {
