@@ -116,7 +116,7 @@ LutHandles AtmosphereLuts::add(rg::RenderGraph& graph, uint32_t orders) const {
   for (size_t b = 0; b < bands_.size(); ++b) {
     NodeInputs band_in = in;
     band_in.uniforms = rg::import_buffer(graph, *band_uniforms_[b], k_host_written);
-    band_in.prefix = "atmosphere.band" + std::to_string(b);
+    band_in.names = PrecomputationNames::band(uint32_t(b));
     const LutHandles band = add_precomputation(graph, band_in, bands_[b].keys, orders);
     sum = projection_.add(graph, in, uint32_t(b), b + 1 == bands_.size(),
                           BandTables{band.scattering, band.single_mie, band.irradiance, bands_[b].weights}, sum,
@@ -163,39 +163,42 @@ LutHandles AtmosphereLuts::add_precomputation(rg::RenderGraph& graph, const Node
 }
 
 std::vector<CacheStage> AtmosphereLuts::cache_stages(uint32_t orders) const {
-  // Mirrors add_precomputation: the single-scattering steps (what a change of
-  // ground albedo or of the order count leaves valid) apart from the orders >= 2.
+  // Mirrors add_precomputation, with the names its nodes declare
+  // (PrecomputationNames): the single-scattering steps (what a change of ground
+  // albedo or of the order count leaves valid) apart from the orders >= 2.
   std::vector<CacheStage> stages;
-  const auto precomputation = [&](const std::string& p) {
-    stages.push_back({p + ".base",
-                      {p + ".transmittance", p + ".direct_irradiance", p + ".single_scattering"},
-                      {p + ".transmittance", p + ".direct_irradiance", p + ".single_rayleigh", p + ".single_mie"},
+  const auto precomputation = [&](const PrecomputationNames& n) {
+    stages.push_back({n.base_stage(),
+                      {n.transmittance_pass(), n.direct_irradiance_pass(), n.single_scattering_pass()},
+                      {n.transmittance(), n.direct_irradiance(), n.single_rayleigh(), n.single_mie()},
                       {}});
-    CacheStage multiple{p + ".multiple", {}, {}, {}};
+    CacheStage multiple{n.multiple_stage(), {}, {}, {}};
     if (orders == 1) {
-      multiple.passes = {p + ".irradiance_zero"};
-      multiple.tables = {p + ".irradiance"};
+      multiple.passes = {n.irradiance_zero_pass()};
+      multiple.tables = {n.irradiance()};
     } else {
       for (uint32_t k = 2; k <= orders; ++k)
-        for (const char* step : {".scattering_density.", ".indirect_irradiance.", ".multiple_scattering."})
-          multiple.passes.push_back(p + step + std::to_string(k));
-      multiple.tables = {p + ".scattering", p + ".irradiance"};
-      multiple.scratch = {p + ".scattering_density", p + ".delta_irradiance", p + ".delta_multiple"};
+        for (const std::string& pass :
+             {n.scattering_density_pass(k), n.indirect_irradiance_pass(k), n.multiple_scattering_pass(k)})
+          multiple.passes.push_back(pass);
+      multiple.tables = {n.scattering(), n.irradiance()};
+      multiple.scratch = {n.scattering_density(), n.delta_irradiance(), n.delta_multiple()};
     }
     stages.push_back(std::move(multiple));
   };
+  const PrecomputationNames whole;
   if (bands_.empty()) {
-    precomputation("atmosphere");
+    precomputation(whole);
     return stages;
   }
-  stages.push_back({"atmosphere.transmittance", {"atmosphere.transmittance"}, {"atmosphere.transmittance"}, {}});
-  CacheStage projection{"atmosphere.projection",
+  stages.push_back({ProjectionNames::transmittance_stage(), {whole.transmittance_pass()}, {whole.transmittance()}, {}});
+  CacheStage projection{ProjectionNames::stage(),
                         {},
-                        {"atmosphere.scattering", "atmosphere.single_mie", "atmosphere.irradiance"},
-                        {"atmosphere.spectral_sum.scattering", "atmosphere.spectral_sum.single_mie"}};
+                        {whole.scattering(), whole.single_mie(), whole.irradiance()},
+                        {ProjectionNames::sum_scattering(), ProjectionNames::sum_single_mie()}};
   for (size_t b = 0; b < bands_.size(); ++b) {
-    precomputation("atmosphere.band" + std::to_string(b));
-    projection.passes.push_back("atmosphere.spectral_projection." + std::to_string(b));
+    precomputation(PrecomputationNames::band(uint32_t(b)));
+    projection.passes.push_back(ProjectionNames::pass(uint32_t(b)));
   }
   stages.push_back(std::move(projection));
   return stages;

@@ -1,5 +1,5 @@
 #pragma once
-// AtmosphereLuts: the façade that adds the whole Bruneton precomputation to a
+// AtmosphereLuts: the node group that adds the whole Bruneton precomputation to a
 // render graph, one cached node per step: transmittance, direct irradiance,
 // single scattering, then for each order k = 2..N scattering density ->
 // indirect irradiance (order k-1) -> multiple scattering. Each node's cache key
@@ -97,7 +97,7 @@ class AtmosphereLuts {
     uint64_t projection_key = 0;
   };
   static std::string band_uniforms_name(size_t band);
-  /// The whole precomputation for one set of uniforms (names prefixed by in.prefix).
+  /// The whole precomputation for one set of uniforms (its names: in.names).
   LutHandles add_precomputation(rg::RenderGraph& graph, const NodeInputs& in, const atmo::CacheKeys& keys,
                                 uint32_t orders) const;
 

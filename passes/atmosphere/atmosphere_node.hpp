@@ -5,6 +5,7 @@
 // is a persistent graph image.
 #include "engine/atmosphere/lut_settings.hpp"
 #include "engine/core/descriptors.hpp"
+#include "passes/atmosphere/precomputation_names.hpp"
 #include "rendergraph/graph.hpp"
 #include "shaders/shared/atmosphere_types.hpp"
 
@@ -19,9 +20,9 @@ struct NodeInputs {
   rg::BufferHandle uniforms;  ///< AtmosphereUniforms, read by every node at binding 0
   VkSampler linear = VK_NULL_HANDLE;
   const atmo::LutSettings* settings = nullptr;
-  /// Names of the node's passes and persistent tables start with this: one
-  /// precomputation per band of wavelengths keeps its own tables (spectrum.hpp).
-  std::string prefix = "atmosphere";
+  /// The names of the node's persistent tables and passes: one precomputation
+  /// per band of wavelengths keeps its own tables (spectrum.hpp).
+  PrecomputationNames names;
 };
 
 inline constexpr VkFormat k_fp32 = VK_FORMAT_R32G32B32A32_SFLOAT;

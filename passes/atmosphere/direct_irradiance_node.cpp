@@ -27,9 +27,9 @@ rg::ImageHandle DirectIrradianceNode::add(rg::RenderGraph& graph, const NodeInpu
   };
   const atmo::LutSettings& s = *in.settings;
   const rg::ImageHandle table =
-      graph.persistent_image(in.prefix + ".direct_irradiance", table2d(s.irradiance_width, s.irradiance_height));
+      graph.persistent_image(in.names.direct_irradiance(), table2d(s.irradiance_width, s.irradiance_height));
   const Data& data = graph.add_pass<Data>(
-      in.prefix + ".direct_irradiance", rg::PassType::Compute,
+      in.names.direct_irradiance_pass(), rg::PassType::Compute,
       [&](rg::PassBuilder& b, Data& d) {
         d.uniforms = b.read(in.uniforms, rg::Access::UniformBuffer, rg::Stage::Compute);
         d.transmittance = b.read(transmittance, rg::Access::Sampled, rg::Stage::Compute);

@@ -32,11 +32,11 @@ IndirectIrradiance IndirectIrradianceNode::add(rg::RenderGraph& graph, const Nod
   const atmo::LutSettings& s = *in.settings;
   const rg::ImageDesc desc = table2d(s.irradiance_width, s.irradiance_height);
   const rg::ImageHandle delta =
-      inputs.order == 2 ? graph.persistent_image(in.prefix + ".delta_irradiance", desc) : inputs.previous_delta;
+      inputs.order == 2 ? graph.persistent_image(in.names.delta_irradiance(), desc) : inputs.previous_delta;
   const rg::ImageHandle irradiance =
-      inputs.order == 2 ? graph.persistent_image(in.prefix + ".irradiance", desc) : inputs.irradiance;
+      inputs.order == 2 ? graph.persistent_image(in.names.irradiance(), desc) : inputs.irradiance;
   const Data& data = graph.add_pass<Data>(
-      in.prefix + ".indirect_irradiance." + std::to_string(inputs.order), rg::PassType::Compute,
+      in.names.indirect_irradiance_pass(inputs.order), rg::PassType::Compute,
       [&](rg::PassBuilder& b, Data& d) {
         d.uniforms = b.read(in.uniforms, rg::Access::UniformBuffer, rg::Stage::Compute);
         if (inputs.order == 2) {
@@ -88,9 +88,9 @@ rg::ImageHandle IndirectIrradianceNode::add_zero(rg::RenderGraph& graph, const N
   };
   const atmo::LutSettings& s = *in.settings;
   const rg::ImageHandle irradiance =
-      graph.persistent_image(in.prefix + ".irradiance", table2d(s.irradiance_width, s.irradiance_height));
+      graph.persistent_image(in.names.irradiance(), table2d(s.irradiance_width, s.irradiance_height));
   const Data& data = graph.add_pass<Data>(
-      in.prefix + ".irradiance_zero", rg::PassType::Transfer,
+      in.names.irradiance_zero_pass(), rg::PassType::Transfer,
       [&](rg::PassBuilder& b, Data& d) {
         d.irradiance = b.write(irradiance, rg::Access::TransferDst);
         b.set_cache_key(cache_key);

@@ -35,13 +35,13 @@ MultipleScattering MultipleScatteringNode::add(rg::RenderGraph& graph, const Nod
   };
   const atmo::LutSettings& s = *in.settings;
   const rg::ImageHandle delta = inputs.order == 2
-                                    ? graph.persistent_image(in.prefix + ".delta_multiple", table4d(s.scattering, k_fp32))
+                                    ? graph.persistent_image(in.names.delta_multiple(), table4d(s.scattering, k_fp32))
                                     : inputs.previous_delta;
   const rg::ImageHandle scattering =
-      inputs.order == 2 ? graph.persistent_image(in.prefix + ".scattering", table4d(s.scattering, scattering_format(s)))
+      inputs.order == 2 ? graph.persistent_image(in.names.scattering(), table4d(s.scattering, scattering_format(s)))
                         : inputs.scattering;
   const Data& data = graph.add_pass<Data>(
-      in.prefix + ".multiple_scattering." + std::to_string(inputs.order), rg::PassType::Compute,
+      in.names.multiple_scattering_pass(inputs.order), rg::PassType::Compute,
       [&](rg::PassBuilder& b, Data& d) {
         d.uniforms = b.read(in.uniforms, rg::Access::UniformBuffer, rg::Stage::Compute);
         d.transmittance = b.read(inputs.transmittance, rg::Access::Sampled, rg::Stage::Compute);

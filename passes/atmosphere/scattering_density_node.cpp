@@ -34,9 +34,9 @@ rg::ImageHandle ScatteringDensityNode::add(rg::RenderGraph& graph, const NodeInp
   const atmo::ScatteringSize grid = atmo::resolved_density_size(s);
   const rg::ImageHandle density = inputs.target.valid()
                                       ? inputs.target
-                                      : graph.persistent_image(in.prefix + ".scattering_density", table4d(grid, k_fp32));
+                                      : graph.persistent_image(in.names.scattering_density(), table4d(grid, k_fp32));
   const Data& data = graph.add_pass<Data>(
-      in.prefix + ".scattering_density." + std::to_string(inputs.order), rg::PassType::Compute,
+      in.names.scattering_density_pass(inputs.order), rg::PassType::Compute,
       [&](rg::PassBuilder& b, Data& d) {
         d.uniforms = b.read(in.uniforms, rg::Access::UniformBuffer, rg::Stage::Compute);
         d.transmittance = b.read(inputs.transmittance, rg::Access::Sampled, rg::Stage::Compute);

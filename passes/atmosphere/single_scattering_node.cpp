@@ -33,10 +33,10 @@ SingleScattering SingleScatteringNode::add(rg::RenderGraph& graph, const NodeInp
   };
   const atmo::LutSettings& s = *in.settings;
   const rg::ImageDesc desc = table4d(s.scattering, scattering_format(s));
-  const rg::ImageHandle rayleigh = graph.persistent_image(in.prefix + ".single_rayleigh", desc);
-  const rg::ImageHandle mie = graph.persistent_image(in.prefix + ".single_mie", desc);
+  const rg::ImageHandle rayleigh = graph.persistent_image(in.names.single_rayleigh(), desc);
+  const rg::ImageHandle mie = graph.persistent_image(in.names.single_mie(), desc);
   const Data& data = graph.add_pass<Data>(
-      in.prefix + ".single_scattering", rg::PassType::Compute,
+      in.names.single_scattering_pass(), rg::PassType::Compute,
       [&](rg::PassBuilder& b, Data& d) {
         d.uniforms = b.read(in.uniforms, rg::Access::UniformBuffer, rg::Stage::Compute);
         d.transmittance = b.read(transmittance, rg::Access::Sampled, rg::Stage::Compute);

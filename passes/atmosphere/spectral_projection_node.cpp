@@ -92,22 +92,22 @@ ProjectedTables SpectralProjectionNode::add(rg::RenderGraph& graph, const NodeIn
   const bool first = band == 0;
   if (first && last) throw std::logic_error("SpectralProjectionNode: needs at least two bands");
   const rg::ImageHandle sum_scattering =
-      first ? graph.persistent_image("atmosphere.spectral_sum.scattering", table4d(s.scattering, k_fp32))
+      first ? graph.persistent_image(ProjectionNames::sum_scattering(), table4d(s.scattering, k_fp32))
             : sum.sum_scattering;
   const rg::ImageHandle sum_single_mie =
-      first ? graph.persistent_image("atmosphere.spectral_sum.single_mie", table4d(s.scattering, k_fp32))
+      first ? graph.persistent_image(ProjectionNames::sum_single_mie(), table4d(s.scattering, k_fp32))
             : sum.sum_single_mie;
   const rg::ImageHandle irradiance =
-      first ? graph.persistent_image("atmosphere.irradiance", table2d(s.irradiance_width, s.irradiance_height))
+      first ? graph.persistent_image(PrecomputationNames{}.irradiance(), table2d(s.irradiance_width, s.irradiance_height))
             : sum.irradiance;
   rg::ImageHandle scattering, single_mie;
   if (last) {
-    scattering = graph.persistent_image("atmosphere.scattering", table4d(s.scattering, scattering_format(s)));
-    single_mie = graph.persistent_image("atmosphere.single_mie", table4d(s.scattering, scattering_format(s)));
+    scattering = graph.persistent_image(PrecomputationNames{}.scattering(), table4d(s.scattering, scattering_format(s)));
+    single_mie = graph.persistent_image(PrecomputationNames{}.single_mie(), table4d(s.scattering, scattering_format(s)));
   }
   const rg::Access sum_access = first ? rg::Access::StorageImageWrite : rg::Access::StorageImageReadWrite;
   const Data& data = graph.add_pass<Data>(
-      "atmosphere.spectral_projection." + std::to_string(band), rg::PassType::Compute,
+      ProjectionNames::pass(band), rg::PassType::Compute,
       [&](rg::PassBuilder& b, Data& d) {
         d.uniforms = b.read(in.uniforms, rg::Access::UniformBuffer, rg::Stage::Compute);
         d.band_scattering = b.read(tables.scattering, rg::Access::StorageImageRead, rg::Stage::Compute);

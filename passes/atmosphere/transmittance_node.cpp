@@ -23,9 +23,9 @@ rg::ImageHandle TransmittanceNode::add(rg::RenderGraph& graph, const NodeInputs&
   };
   const atmo::LutSettings& s = *in.settings;
   const rg::ImageHandle table =
-      graph.persistent_image(in.prefix + ".transmittance", table2d(s.transmittance_width, s.transmittance_height));
+      graph.persistent_image(in.names.transmittance(), table2d(s.transmittance_width, s.transmittance_height));
   const Data& data = graph.add_pass<Data>(
-      in.prefix + ".transmittance", rg::PassType::Compute,
+      in.names.transmittance_pass(), rg::PassType::Compute,
       [&](rg::PassBuilder& b, Data& d) {
         d.uniforms = b.read(in.uniforms, rg::Access::UniformBuffer, rg::Stage::Compute);
         d.out = b.write(table, rg::Access::StorageImageWrite, rg::Stage::Compute);

@@ -6,6 +6,7 @@ add_executable(renderer_tests
   frame_shape_test.cpp
   no_device_context_test.cpp
   technique_registry_test.cpp
+  atmosphere_cache_stages_test.cpp
 )
 target_link_libraries(renderer_tests PRIVATE skyglass_renderer GTest::gtest_main)
 skyglass_warnings(renderer_tests)
