@@ -12,6 +12,13 @@
 #include <string>
 #include <vector>
 
+namespace skyglass::core {
+class Pipeline;
+}
+namespace skyglass::rg {
+class PassContext;
+}
+
 namespace skyglass::passes::atmosphere {
 
 namespace atmo = skyglass::atmosphere;
@@ -50,5 +57,39 @@ struct NodeBinding {
 /// `rest`, all compute stage, with room for AtmospherePrecomputeConstants.
 core::PipelineLayout make_layout(core::Context& ctx, const std::string& name, const std::vector<NodeBinding>& rest,
                                  uint32_t push_bytes = sizeof(gpu::AtmospherePrecomputeConstants));
+
+/// What every precomputation pass declares first in its setup: the uniforms
+/// (compute stage) and its cache key. Returns the uniforms' handle for execute.
+rg::BufferHandle declare_node_pass(rg::PassBuilder& b, const NodeInputs& in, uint64_t cache_key);
+
+/// One precomputation dispatch, recorded in a pass's execute: the uniforms at
+/// ATMOSPHERE_NODE_BINDING_UNIFORMS, then the node's tables and buffers, then
+/// the pipeline, the descriptors and the push constants, and the dispatch.
+///
+///   NodeDispatch(pc, pipeline_, d.uniforms)
+///       .sampled(ATMOSPHERE_X_BINDING_TRANSMITTANCE, d.transmittance, d.sampler)
+///       .storage(ATMOSPHERE_X_BINDING_OUT, d.out)
+///       .dispatch(constants, groups(w, 8), groups(h, 8), 1);
+class NodeDispatch {
+ public:
+  NodeDispatch(rg::PassContext& pc, const core::Pipeline& pipeline, rg::BufferHandle uniforms);
+  /// A table read through `sampler` (linear, clamp to edge).
+  NodeDispatch& sampled(uint32_t binding, rg::ImageHandle table, VkSampler sampler);
+  /// A table written or accumulated as a storage image.
+  NodeDispatch& storage(uint32_t binding, rg::ImageHandle table);
+  NodeDispatch& buffer(uint32_t binding, rg::BufferHandle buffer);
+  /// Binds the pipeline, pushes the descriptors and `constants` (the layout's
+  /// push-constant range), and dispatches x * y * z workgroups.
+  template <typename Constants>
+  void dispatch(const Constants& constants, uint32_t x, uint32_t y, uint32_t z) {
+    record(&constants, sizeof constants, x, y, z);
+  }
+
+ private:
+  void record(const void* constants, uint32_t bytes, uint32_t x, uint32_t y, uint32_t z);
+  rg::PassContext& pc_;
+  const core::Pipeline& pipeline_;
+  core::DescriptorWriter writer_;
+};
 
 }  // namespace skyglass::passes::atmosphere

@@ -31,25 +31,18 @@ rg::ImageHandle DirectIrradianceNode::add(rg::RenderGraph& graph, const NodeInpu
   const Data& data = graph.add_pass<Data>(
       in.names.direct_irradiance_pass(), rg::PassType::Compute,
       [&](rg::PassBuilder& b, Data& d) {
-        d.uniforms = b.read(in.uniforms, rg::Access::UniformBuffer, rg::Stage::Compute);
+        d.uniforms = declare_node_pass(b, in, cache_key);
         d.transmittance = b.read(transmittance, rg::Access::Sampled, rg::Stage::Compute);
         d.out = b.write(table, rg::Access::StorageImageWrite, rg::Stage::Compute);
         d.sampler = in.linear;
         d.width = s.irradiance_width;
         d.height = s.irradiance_height;
-        b.set_cache_key(cache_key);
       },
       [this](const Data& d, rg::PassContext& pc) {
-        pipeline_.bind(pc.cmd());
-        core::DescriptorWriter(layout_)
-            .buffer(ATMOSPHERE_NODE_BINDING_UNIFORMS, pc.buffer(d.uniforms).handle())
-            .image(ATMOSPHERE_DIRECT_IRRADIANCE_BINDING_TRANSMITTANCE, pc.image(d.transmittance).view(),
-                   pc.layout(d.transmittance), d.sampler)
-            .image(ATMOSPHERE_DIRECT_IRRADIANCE_BINDING_OUT, pc.image(d.out).view(), pc.layout(d.out))
-            .push(pc.context(), pc.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE);
-        gpu::AtmospherePrecomputeConstants constants{};
-        vkCmdPushConstants(pc.cmd(), layout_.handle(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(constants), &constants);
-        vkCmdDispatch(pc.cmd(), groups(d.width, 8), groups(d.height, 8), 1);
+        NodeDispatch(pc, pipeline_, d.uniforms)
+            .sampled(ATMOSPHERE_DIRECT_IRRADIANCE_BINDING_TRANSMITTANCE, d.transmittance, d.sampler)
+            .storage(ATMOSPHERE_DIRECT_IRRADIANCE_BINDING_OUT, d.out)
+            .dispatch(gpu::AtmospherePrecomputeConstants{}, groups(d.width, 8), groups(d.height, 8), 1);
       });
   return data.out;
 }

@@ -38,7 +38,7 @@ IndirectIrradiance IndirectIrradianceNode::add(rg::RenderGraph& graph, const Nod
   const Data& data = graph.add_pass<Data>(
       in.names.indirect_irradiance_pass(inputs.order), rg::PassType::Compute,
       [&](rg::PassBuilder& b, Data& d) {
-        d.uniforms = b.read(in.uniforms, rg::Access::UniformBuffer, rg::Stage::Compute);
+        d.uniforms = declare_node_pass(b, in, cache_key);
         if (inputs.order == 2) {
           d.rayleigh = b.read(inputs.single_rayleigh, rg::Access::Sampled, rg::Stage::Compute);
           d.mie = b.read(inputs.single_mie, rg::Access::Sampled, rg::Stage::Compute);
@@ -56,27 +56,18 @@ IndirectIrradiance IndirectIrradianceNode::add(rg::RenderGraph& graph, const Nod
         d.order = inputs.order;
         d.width = s.irradiance_width;
         d.height = s.irradiance_height;
-        b.set_cache_key(cache_key);
       },
       [this](const Data& d, rg::PassContext& pc) {
-        pipeline_.bind(pc.cmd());
-        core::DescriptorWriter(layout_)
-            .buffer(ATMOSPHERE_NODE_BINDING_UNIFORMS, pc.buffer(d.uniforms).handle())
-            .image(ATMOSPHERE_INDIRECT_IRRADIANCE_BINDING_SINGLE_RAYLEIGH, pc.image(d.rayleigh).view(),
-                   pc.layout(d.rayleigh), d.sampler)
-            .image(ATMOSPHERE_INDIRECT_IRRADIANCE_BINDING_SINGLE_MIE, pc.image(d.mie).view(), pc.layout(d.mie),
-                   d.sampler)
-            .image(ATMOSPHERE_INDIRECT_IRRADIANCE_BINDING_MULTIPLE, pc.image(d.multiple).view(), pc.layout(d.multiple),
-                   d.sampler)
-            .image(ATMOSPHERE_INDIRECT_IRRADIANCE_BINDING_DELTA, pc.image(d.delta).view(), pc.layout(d.delta))
-            .image(ATMOSPHERE_INDIRECT_IRRADIANCE_BINDING_IRRADIANCE, pc.image(d.irradiance).view(),
-                   pc.layout(d.irradiance))
-            .push(pc.context(), pc.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE);
         gpu::AtmospherePrecomputeConstants constants{};
         constants.source_size = size4(d.source);
         constants.params = {d.order, 0u, d.order == 2 ? 1u : 0u, 0u};
-        vkCmdPushConstants(pc.cmd(), layout_.handle(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(constants), &constants);
-        vkCmdDispatch(pc.cmd(), groups(d.width, 8), groups(d.height, 8), 1);
+        NodeDispatch(pc, pipeline_, d.uniforms)
+            .sampled(ATMOSPHERE_INDIRECT_IRRADIANCE_BINDING_SINGLE_RAYLEIGH, d.rayleigh, d.sampler)
+            .sampled(ATMOSPHERE_INDIRECT_IRRADIANCE_BINDING_SINGLE_MIE, d.mie, d.sampler)
+            .sampled(ATMOSPHERE_INDIRECT_IRRADIANCE_BINDING_MULTIPLE, d.multiple, d.sampler)
+            .storage(ATMOSPHERE_INDIRECT_IRRADIANCE_BINDING_DELTA, d.delta)
+            .storage(ATMOSPHERE_INDIRECT_IRRADIANCE_BINDING_IRRADIANCE, d.irradiance)
+            .dispatch(constants, groups(d.width, 8), groups(d.height, 8), 1);
       });
   return {data.delta, data.irradiance};
 }

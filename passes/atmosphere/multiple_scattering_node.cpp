@@ -43,7 +43,7 @@ MultipleScattering MultipleScatteringNode::add(rg::RenderGraph& graph, const Nod
   const Data& data = graph.add_pass<Data>(
       in.names.multiple_scattering_pass(inputs.order), rg::PassType::Compute,
       [&](rg::PassBuilder& b, Data& d) {
-        d.uniforms = b.read(in.uniforms, rg::Access::UniformBuffer, rg::Stage::Compute);
+        d.uniforms = declare_node_pass(b, in, cache_key);
         d.transmittance = b.read(inputs.transmittance, rg::Access::Sampled, rg::Stage::Compute);
         d.density = b.read(inputs.density, rg::Access::Sampled, rg::Stage::Compute);
         d.single_rayleigh = b.read(inputs.single_rayleigh, rg::Access::StorageImageRead, rg::Stage::Compute);
@@ -57,28 +57,19 @@ MultipleScattering MultipleScatteringNode::add(rg::RenderGraph& graph, const Nod
         d.density_size = atmo::resolved_density_size(s);
         d.order = inputs.order;
         d.segments = s.multiple_segments;
-        b.set_cache_key(cache_key);
       },
       [this](const Data& d, rg::PassContext& pc) {
-        (d.fp32 ? fp32_ : fp16_).bind(pc.cmd());
-        core::DescriptorWriter(layout_)
-            .buffer(ATMOSPHERE_NODE_BINDING_UNIFORMS, pc.buffer(d.uniforms).handle())
-            .image(ATMOSPHERE_MULTIPLE_SCATTERING_BINDING_TRANSMITTANCE, pc.image(d.transmittance).view(),
-                   pc.layout(d.transmittance), d.sampler)
-            .image(ATMOSPHERE_MULTIPLE_SCATTERING_BINDING_DENSITY, pc.image(d.density).view(), pc.layout(d.density),
-                   d.sampler)
-            .image(ATMOSPHERE_MULTIPLE_SCATTERING_BINDING_DELTA, pc.image(d.delta).view(), pc.layout(d.delta))
-            .image(ATMOSPHERE_MULTIPLE_SCATTERING_BINDING_SCATTERING, pc.image(d.scattering).view(),
-                   pc.layout(d.scattering))
-            .image(ATMOSPHERE_MULTIPLE_SCATTERING_BINDING_SINGLE_RAYLEIGH, pc.image(d.single_rayleigh).view(),
-                   pc.layout(d.single_rayleigh))
-            .push(pc.context(), pc.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE);
         gpu::AtmospherePrecomputeConstants constants{};
         constants.target_size = size4(d.target);
         constants.source_size = size4(d.density_size);
         constants.params = {d.order, 0u, d.order == 2 ? 1u : 0u, d.segments};
-        vkCmdPushConstants(pc.cmd(), layout_.handle(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(constants), &constants);
-        vkCmdDispatch(pc.cmd(), groups(d.target.nu * d.target.mu_s, 8), groups(d.target.mu, 8), d.target.r);
+        NodeDispatch(pc, d.fp32 ? fp32_ : fp16_, d.uniforms)
+            .sampled(ATMOSPHERE_MULTIPLE_SCATTERING_BINDING_TRANSMITTANCE, d.transmittance, d.sampler)
+            .sampled(ATMOSPHERE_MULTIPLE_SCATTERING_BINDING_DENSITY, d.density, d.sampler)
+            .storage(ATMOSPHERE_MULTIPLE_SCATTERING_BINDING_DELTA, d.delta)
+            .storage(ATMOSPHERE_MULTIPLE_SCATTERING_BINDING_SCATTERING, d.scattering)
+            .storage(ATMOSPHERE_MULTIPLE_SCATTERING_BINDING_SINGLE_RAYLEIGH, d.single_rayleigh)
+            .dispatch(constants, groups(d.target.nu * d.target.mu_s, 8), groups(d.target.mu, 8), d.target.r);
       });
   return {data.delta, data.scattering};
 }

@@ -46,21 +46,14 @@ void OrderContributionNode::add(rg::RenderGraph& graph, const NodeInputs& in, ui
           b.set_side_effect();
         },
         [this](const Data& d, rg::PassContext& pc) {
-          pipeline_.bind(pc.cmd());
-          core::DescriptorWriter(layout_)
-              .buffer(ATMOSPHERE_NODE_BINDING_UNIFORMS, pc.buffer(d.uniforms).handle())
-              .image(ATMOSPHERE_ORDER_CONTRIBUTION_BINDING_DELTA, pc.image(d.delta).view(), pc.layout(d.delta),
-                     d.sampler)
-              .image(ATMOSPHERE_ORDER_CONTRIBUTION_BINDING_SCATTERING, pc.image(d.scattering).view(),
-                     pc.layout(d.scattering), d.sampler)
-              .buffer(ATMOSPHERE_ORDER_CONTRIBUTION_BINDING_RESULT, pc.buffer(d.result).handle())
-              .push(pc.context(), pc.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE);
           gpu::AtmospherePrecomputeConstants constants{};
           constants.target_size = size4(d.size);
           constants.params = {d.mode, 0u, 0u, 0u};
-          vkCmdPushConstants(pc.cmd(), layout_.handle(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(constants),
-                             &constants);
-          vkCmdDispatch(pc.cmd(), groups(d.size.nu * d.size.mu_s, 8), groups(d.size.mu, 8), d.size.r);
+          NodeDispatch(pc, pipeline_, d.uniforms)
+              .sampled(ATMOSPHERE_ORDER_CONTRIBUTION_BINDING_DELTA, d.delta, d.sampler)
+              .sampled(ATMOSPHERE_ORDER_CONTRIBUTION_BINDING_SCATTERING, d.scattering, d.sampler)
+              .buffer(ATMOSPHERE_ORDER_CONTRIBUTION_BINDING_RESULT, d.result)
+              .dispatch(constants, groups(d.size.nu * d.size.mu_s, 8), groups(d.size.mu, 8), d.size.r);
         });
     current = data.result;
   }

@@ -38,7 +38,7 @@ rg::ImageHandle ScatteringDensityNode::add(rg::RenderGraph& graph, const NodeInp
   const Data& data = graph.add_pass<Data>(
       in.names.scattering_density_pass(inputs.order), rg::PassType::Compute,
       [&](rg::PassBuilder& b, Data& d) {
-        d.uniforms = b.read(in.uniforms, rg::Access::UniformBuffer, rg::Stage::Compute);
+        d.uniforms = declare_node_pass(b, in, cache_key);
         d.transmittance = b.read(inputs.transmittance, rg::Access::Sampled, rg::Stage::Compute);
         if (inputs.order == 2) {
           d.rayleigh = b.read(inputs.single_rayleigh, rg::Access::Sampled, rg::Stage::Compute);
@@ -55,31 +55,21 @@ rg::ImageHandle ScatteringDensityNode::add(rg::RenderGraph& graph, const NodeInp
         d.source = s.scattering;
         d.order = inputs.order;
         d.directions = s.density_directions;
-        b.set_cache_key(cache_key);
       },
       [this](const Data& d, rg::PassContext& pc) {
-        pipeline_.bind(pc.cmd());
-        core::DescriptorWriter(layout_)
-            .buffer(ATMOSPHERE_NODE_BINDING_UNIFORMS, pc.buffer(d.uniforms).handle())
-            .image(ATMOSPHERE_SCATTERING_DENSITY_BINDING_TRANSMITTANCE, pc.image(d.transmittance).view(),
-                   pc.layout(d.transmittance), d.sampler)
-            .image(ATMOSPHERE_SCATTERING_DENSITY_BINDING_SINGLE_RAYLEIGH, pc.image(d.rayleigh).view(),
-                   pc.layout(d.rayleigh), d.sampler)
-            .image(ATMOSPHERE_SCATTERING_DENSITY_BINDING_SINGLE_MIE, pc.image(d.mie).view(), pc.layout(d.mie),
-                   d.sampler)
-            .image(ATMOSPHERE_SCATTERING_DENSITY_BINDING_MULTIPLE, pc.image(d.multiple).view(), pc.layout(d.multiple),
-                   d.sampler)
-            .image(ATMOSPHERE_SCATTERING_DENSITY_BINDING_IRRADIANCE, pc.image(d.irradiance).view(),
-                   pc.layout(d.irradiance), d.sampler)
-            .image(ATMOSPHERE_SCATTERING_DENSITY_BINDING_OUT, pc.image(d.out).view(), pc.layout(d.out))
-            .push(pc.context(), pc.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE);
         gpu::AtmospherePrecomputeConstants constants{};
         constants.target_size = size4(d.target);
         constants.source_size = size4(d.source);
         constants.params = {d.order, d.directions, 0u, 0u};
-        vkCmdPushConstants(pc.cmd(), layout_.handle(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(constants), &constants);
         // One workgroup per (mu_s, r): it shares the incident radiance of all (mu, nu) texels.
-        vkCmdDispatch(pc.cmd(), d.target.mu_s, d.target.r, 1);
+        NodeDispatch(pc, pipeline_, d.uniforms)
+            .sampled(ATMOSPHERE_SCATTERING_DENSITY_BINDING_TRANSMITTANCE, d.transmittance, d.sampler)
+            .sampled(ATMOSPHERE_SCATTERING_DENSITY_BINDING_SINGLE_RAYLEIGH, d.rayleigh, d.sampler)
+            .sampled(ATMOSPHERE_SCATTERING_DENSITY_BINDING_SINGLE_MIE, d.mie, d.sampler)
+            .sampled(ATMOSPHERE_SCATTERING_DENSITY_BINDING_MULTIPLE, d.multiple, d.sampler)
+            .sampled(ATMOSPHERE_SCATTERING_DENSITY_BINDING_IRRADIANCE, d.irradiance, d.sampler)
+            .storage(ATMOSPHERE_SCATTERING_DENSITY_BINDING_OUT, d.out)
+            .dispatch(constants, d.target.mu_s, d.target.r, 1);
       });
   return data.out;
 }

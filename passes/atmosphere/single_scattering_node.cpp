@@ -38,7 +38,7 @@ SingleScattering SingleScatteringNode::add(rg::RenderGraph& graph, const NodeInp
   const Data& data = graph.add_pass<Data>(
       in.names.single_scattering_pass(), rg::PassType::Compute,
       [&](rg::PassBuilder& b, Data& d) {
-        d.uniforms = b.read(in.uniforms, rg::Access::UniformBuffer, rg::Stage::Compute);
+        d.uniforms = declare_node_pass(b, in, cache_key);
         d.transmittance = b.read(transmittance, rg::Access::Sampled, rg::Stage::Compute);
         d.rayleigh = b.write(rayleigh, rg::Access::StorageImageWrite, rg::Stage::Compute);
         d.mie = b.write(mie, rg::Access::StorageImageWrite, rg::Stage::Compute);
@@ -46,22 +46,16 @@ SingleScattering SingleScatteringNode::add(rg::RenderGraph& graph, const NodeInp
         d.fp32 = s.fp32_scattering;
         d.size = s.scattering;
         d.segments = s.single_segments;
-        b.set_cache_key(cache_key);
       },
       [this](const Data& d, rg::PassContext& pc) {
-        (d.fp32 ? fp32_ : fp16_).bind(pc.cmd());
-        core::DescriptorWriter(layout_)
-            .buffer(ATMOSPHERE_NODE_BINDING_UNIFORMS, pc.buffer(d.uniforms).handle())
-            .image(ATMOSPHERE_SINGLE_SCATTERING_BINDING_TRANSMITTANCE, pc.image(d.transmittance).view(),
-                   pc.layout(d.transmittance), d.sampler)
-            .image(ATMOSPHERE_SINGLE_SCATTERING_BINDING_RAYLEIGH, pc.image(d.rayleigh).view(), pc.layout(d.rayleigh))
-            .image(ATMOSPHERE_SINGLE_SCATTERING_BINDING_MIE, pc.image(d.mie).view(), pc.layout(d.mie))
-            .push(pc.context(), pc.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE);
         gpu::AtmospherePrecomputeConstants constants{};
         constants.target_size = size4(d.size);
         constants.params = {1u, 0u, 0u, d.segments};
-        vkCmdPushConstants(pc.cmd(), layout_.handle(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(constants), &constants);
-        vkCmdDispatch(pc.cmd(), groups(d.size.nu * d.size.mu_s, 8), groups(d.size.mu, 8), d.size.r);
+        NodeDispatch(pc, d.fp32 ? fp32_ : fp16_, d.uniforms)
+            .sampled(ATMOSPHERE_SINGLE_SCATTERING_BINDING_TRANSMITTANCE, d.transmittance, d.sampler)
+            .storage(ATMOSPHERE_SINGLE_SCATTERING_BINDING_RAYLEIGH, d.rayleigh)
+            .storage(ATMOSPHERE_SINGLE_SCATTERING_BINDING_MIE, d.mie)
+            .dispatch(constants, groups(d.size.nu * d.size.mu_s, 8), groups(d.size.mu, 8), d.size.r);
       });
   return {data.rayleigh, data.mie};
 }

@@ -45,24 +45,16 @@ void SkyQueryNode::add(rg::RenderGraph& graph, const LutHandles& luts, VkSampler
         b.set_side_effect();
       },
       [this](const Data& d, rg::PassContext& pc) {
-        pipeline_.bind(pc.cmd());
-        core::DescriptorWriter(layout_)
-            .buffer(ATMOSPHERE_NODE_BINDING_UNIFORMS, pc.buffer(d.uniforms).handle())
-            .image(ATMOSPHERE_QUERY_BINDING_TRANSMITTANCE, pc.image(d.transmittance).view(), pc.layout(d.transmittance),
-                   d.sampler)
-            .image(ATMOSPHERE_QUERY_BINDING_SCATTERING, pc.image(d.scattering).view(), pc.layout(d.scattering),
-                   d.sampler)
-            .image(ATMOSPHERE_QUERY_BINDING_SINGLE_MIE, pc.image(d.single_mie).view(), pc.layout(d.single_mie),
-                   d.sampler)
-            .image(ATMOSPHERE_QUERY_BINDING_IRRADIANCE, pc.image(d.irradiance).view(), pc.layout(d.irradiance),
-                   d.sampler)
-            .buffer(ATMOSPHERE_QUERY_BINDING_QUERIES, pc.buffer(d.queries).handle())
-            .buffer(ATMOSPHERE_QUERY_BINDING_RESULTS, pc.buffer(d.results).handle())
-            .push(pc.context(), pc.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE);
         gpu::AtmosphereQueryConstants constants{};
         constants.params = {d.count, d.mode, 0u, 0u};
-        vkCmdPushConstants(pc.cmd(), layout_.handle(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(constants), &constants);
-        vkCmdDispatch(pc.cmd(), groups(d.count, 64), 1, 1);
+        NodeDispatch(pc, pipeline_, d.uniforms)
+            .sampled(ATMOSPHERE_QUERY_BINDING_TRANSMITTANCE, d.transmittance, d.sampler)
+            .sampled(ATMOSPHERE_QUERY_BINDING_SCATTERING, d.scattering, d.sampler)
+            .sampled(ATMOSPHERE_QUERY_BINDING_SINGLE_MIE, d.single_mie, d.sampler)
+            .sampled(ATMOSPHERE_QUERY_BINDING_IRRADIANCE, d.irradiance, d.sampler)
+            .buffer(ATMOSPHERE_QUERY_BINDING_QUERIES, d.queries)
+            .buffer(ATMOSPHERE_QUERY_BINDING_RESULTS, d.results)
+            .dispatch(constants, groups(d.count, 64), 1, 1);
       });
 }
 

@@ -109,7 +109,7 @@ ProjectedTables SpectralProjectionNode::add(rg::RenderGraph& graph, const NodeIn
   const Data& data = graph.add_pass<Data>(
       ProjectionNames::pass(band), rg::PassType::Compute,
       [&](rg::PassBuilder& b, Data& d) {
-        d.uniforms = b.read(in.uniforms, rg::Access::UniformBuffer, rg::Stage::Compute);
+        d.uniforms = declare_node_pass(b, in, cache_key);
         d.band_scattering = b.read(tables.scattering, rg::Access::StorageImageRead, rg::Stage::Compute);
         d.band_single_mie = b.read(tables.single_mie, rg::Access::StorageImageRead, rg::Stage::Compute);
         d.band_irradiance = b.read(tables.irradiance, rg::Access::StorageImageRead, rg::Stage::Compute);
@@ -131,7 +131,6 @@ ProjectedTables SpectralProjectionNode::add(rg::RenderGraph& graph, const NodeIn
         d.first = first;
         d.last = last;
         d.fp32 = s.fp32_scattering;
-        b.set_cache_key(cache_key);
       },
       [this](const Data& d, rg::PassContext& pc) {
         const ProjectionConstants c = constants(size4(d.size), d.weights, d.first, d.last);

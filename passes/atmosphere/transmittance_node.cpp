@@ -27,21 +27,15 @@ rg::ImageHandle TransmittanceNode::add(rg::RenderGraph& graph, const NodeInputs&
   const Data& data = graph.add_pass<Data>(
       in.names.transmittance_pass(), rg::PassType::Compute,
       [&](rg::PassBuilder& b, Data& d) {
-        d.uniforms = b.read(in.uniforms, rg::Access::UniformBuffer, rg::Stage::Compute);
+        d.uniforms = declare_node_pass(b, in, cache_key);
         d.out = b.write(table, rg::Access::StorageImageWrite, rg::Stage::Compute);
         d.width = s.transmittance_width;
         d.height = s.transmittance_height;
-        b.set_cache_key(cache_key);
       },
       [this](const Data& d, rg::PassContext& pc) {
-        pipeline_.bind(pc.cmd());
-        core::DescriptorWriter(layout_)
-            .buffer(ATMOSPHERE_NODE_BINDING_UNIFORMS, pc.buffer(d.uniforms).handle())
-            .image(ATMOSPHERE_TRANSMITTANCE_BINDING_OUT, pc.image(d.out).view(), pc.layout(d.out))
-            .push(pc.context(), pc.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE);
-        gpu::AtmospherePrecomputeConstants constants{};
-        vkCmdPushConstants(pc.cmd(), layout_.handle(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(constants), &constants);
-        vkCmdDispatch(pc.cmd(), groups(d.width, 8), groups(d.height, 8), 1);
+        NodeDispatch(pc, pipeline_, d.uniforms)
+            .storage(ATMOSPHERE_TRANSMITTANCE_BINDING_OUT, d.out)
+            .dispatch(gpu::AtmospherePrecomputeConstants{}, groups(d.width, 8), groups(d.height, 8), 1);
       });
   return data.out;
 }
