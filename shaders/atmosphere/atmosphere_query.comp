@@ -39,8 +39,12 @@ void main() {
   const float deg = k_pi / 180.0;
   // Altitudes in double-free float km: 1 mm rounds to the ground, which is what the tables resolve anyway.
   vec3 camera = vec3(0.0, 0.0, ATMO_BOTTOM + max(q.x, 0.0) / 1000.0);
-  float vz = q.y * deg, sz = q.z * deg, az = q.w * deg;
-  vec3 view = vec3(sin(vz) * cos(az), sin(vz) * sin(az), cos(vz));
+  float sz = q.z * deg, az = q.w * deg;
+  // From the elevation, not the zenith angle: cos(90 deg) in float is -4.4e-8,
+  // which made the horizontal ray from 0 m a ray into the ground (0 radiance)
+  // while its neighbour at 89.99 deg sees the bright horizon; sin(0) is 0.
+  float ve = (90.0 - q.y) * deg;
+  vec3 view = vec3(cos(ve) * cos(az), cos(ve) * sin(az), sin(ve));
   vec3 sun = vec3(sin(sz), 0.0, cos(sz));
   vec3 t;
   vec3 radiance = atmosphere_sky_radiance(transmittance, scattering, single_mie, camera, normalize(view), sun, t);

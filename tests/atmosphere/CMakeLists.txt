@@ -18,7 +18,8 @@ add_executable(atmosphere_tests
   overrides_test.cpp
   spectrum_test.cpp
   wavelengths_test.cpp
-  lut_cache_test.cpp)
+  lut_cache_test.cpp
+  horizon_continuity_test.cpp)
 skyglass_warnings(atmosphere_tests)
 target_compile_definitions(atmosphere_tests PRIVATE SKYGLASS_SHADER_SOURCE_DIR="${PROJECT_SOURCE_DIR}/shaders")
 target_link_libraries(atmosphere_tests PRIVATE skyglass_atmosphere_passes skyglass_test_support GTest::gtest_main)
