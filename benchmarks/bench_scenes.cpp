@@ -67,7 +67,11 @@ EngineOptions scene_engine_options(uint32_t width, uint32_t height, bool atmosph
 namespace skyglass::bench {
 
 const std::vector<std::string>& default_techniques() {
-  static const std::vector<std::string> names = {"forward", "wboit", "linked-list", "inferred", "reference"};
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> n;
+    for (const Transparency t : transparency_techniques()) n.push_back(transparency_name(t));
+    return n;
+  }();
   return names;
 }
 

@@ -37,8 +37,8 @@ EngineOptions scene_engine_options(uint32_t width, uint32_t height, bool atmosph
 
 namespace skyglass::bench {
 
-/// The transparency techniques the benchmarks sweep by default, by their
-/// transparency_name()s. A new technique is one more name here.
+/// The transparency techniques the benchmarks sweep by default: every one the
+/// engine has (skyglass::transparency_techniques()), by transparency_name().
 const std::vector<std::string>& default_techniques();
 /// UsageError unless transparency_from_name() knows every name.
 void check_techniques(const std::vector<std::string>& names);

@@ -13,4 +13,10 @@ std::optional<Transparency> transparency_from_name(const std::string& name) {
   return passes::parse_technique(name);
 }
 
+std::vector<Transparency> transparency_techniques() {
+  std::vector<Transparency> out;
+  for (const passes::TechniqueEntry& e : passes::techniques()) out.push_back(e.technique);
+  return out;
+}
+
 }  // namespace skyglass

@@ -233,6 +233,18 @@ TEST(ApiRequest, SunDirectionsFollowTheCompass) {
   EXPECT_EQ(code_of([] { sun_position(SolarTime{"noon", 0, 0}); }), ErrorCode::InvalidRequest);
 }
 
+TEST(ApiRequest, EveryTechniqueIsListedOnceAndItsNameRoundTrips) {
+  const std::vector<Transparency> all = transparency_techniques();
+  EXPECT_EQ(all.size(), 5u);  // forward, wboit, linked-list, reference, inferred
+  for (size_t i = 0; i < all.size(); ++i) {
+    const std::string name = transparency_name(all[i]);
+    EXPECT_FALSE(name.empty());
+    EXPECT_EQ(transparency_from_name(name), all[i]) << name;
+    for (size_t j = 0; j < i; ++j) EXPECT_NE(all[i], all[j]) << name << " listed twice";
+  }
+  EXPECT_FALSE(transparency_from_name("bogus").has_value());
+}
+
 TEST(ApiHalf, MatchesTheCompilersConversion) {
 #ifndef __FLT16_MAX__
   GTEST_SKIP() << "this compiler has no _Float16 (clang before 15 on x86-64) to compare with";

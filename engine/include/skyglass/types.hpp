@@ -30,6 +30,8 @@ using Quat = std::array<double, 4>;
 SKYGLASS_API const char* transparency_name(Transparency technique) noexcept;
 /// The technique called `name`; nullopt when none is.
 SKYGLASS_API std::optional<Transparency> transparency_from_name(const std::string& name);
+/// Every technique this build has, in the engine's registry order.
+SKYGLASS_API std::vector<Transparency> transparency_techniques();
 
 /// Knobs of the atmosphere tables (Bruneton LUTs) on top of the preset that
 /// AtmosphereOptions::fast_luts picks; each unset knob keeps the preset's value.
