@@ -264,6 +264,7 @@ struct Engine::Impl {
       s.fragment_pool_occupancy = f.transparency.occupancy;
       s.transparency_bytes = f.transparency.memory_bytes;
       s.renders = f.transparency.renders;
+      s.transparency_summary = f.transparency.summary;
     }
     s.total_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     return out;

@@ -255,7 +255,10 @@ Frame Renderer::render(const scene::ViewSetup& view, const FrameSettings& s) {
     }
     if (!frame.has_transparency || !transparency_->after_frame() || attempt >= 3) break;
   }
-  if (frame.has_transparency) frame.transparency = transparency_->stats();
+  if (frame.has_transparency) {
+    frame.transparency = transparency_->stats();
+    frame.transparency.summary = transparency_->summary();
+  }
   frame.width = s.width;
   frame.height = s.height;
   frame.radiance_units = s.lighting == LightingMode::Atmosphere ? "W m^-2 sr^-1 nm^-1" : "relative";

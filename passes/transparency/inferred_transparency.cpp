@@ -15,6 +15,7 @@
 #include "shaders/shared/transparency_types.hpp"
 
 #include <array>
+#include <cstdio>
 #include <cstring>
 #include <stdexcept>
 #include <string>
@@ -310,6 +311,17 @@ bool InferredTransparency::after_frame() {
   stats_.borrowed = total(INFERRED_COUNTER_BORROWED);
   stats_.memory_bytes = image_bytes_ + counters_.size();
   return false;  // nothing to grow: the slots are the technique's documented limit
+}
+
+std::string InferredTransparency::summary() const {
+  const TransparencyStats& t = stats_;
+  char line[256];
+  std::snprintf(line, sizeof line,
+                "%llu fragments, %llu lost (stipple slot taken by a nearer layer), %llu lit from the wider DSF "
+                "window, %.1f MiB",
+                (unsigned long long)t.fragments, (unsigned long long)t.lost, (unsigned long long)t.borrowed,
+                double(t.memory_bytes) / (1024.0 * 1024.0));
+  return line;
 }
 
 }  // namespace skyglass::passes

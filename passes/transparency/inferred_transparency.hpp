@@ -33,6 +33,7 @@ class InferredTransparency final : public TransparencyNode {
 
   rg::ImageHandle add(rg::RenderGraph& graph, const TransparencyInputs& in) override;
   bool after_frame() override;
+  std::string summary() const override;
 
   /// Stipple slot of each draw (by draw index) for a camera position.
   static std::vector<uint32_t> stipple_slots(const DrawList& draws, const glm::vec3& camera_position);

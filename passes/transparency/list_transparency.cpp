@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <stdexcept>
 
@@ -263,6 +264,17 @@ bool ListTransparency::guard_intact() const {
     if (word != k_guard_word) return false;
   }
   return true;
+}
+
+std::string ListTransparency::summary() const {
+  const TransparencyStats& t = stats_;
+  char line[256];
+  std::snprintf(line, sizeof line,
+                "%llu fragments, %llu lost, %llu merged beyond K, pool %llu nodes (%.1f MiB, %d %% used), %u render(s)",
+                (unsigned long long)t.fragments, (unsigned long long)t.lost, (unsigned long long)t.merged,
+                (unsigned long long)t.capacity_nodes, double(t.pool_bytes) / (1024.0 * 1024.0),
+                int(t.occupancy * 100.0 + 0.5), t.renders);
+  return line;
 }
 
 }  // namespace skyglass::passes

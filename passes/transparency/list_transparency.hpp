@@ -29,6 +29,7 @@ class ListTransparency final : public TransparencyNode {
 
   rg::ImageHandle add(rg::RenderGraph& graph, const TransparencyInputs& in) override;
   bool after_frame() override;
+  std::string summary() const override;
 
   uint32_t node_bytes() const;
   /// Reads back the guard region after the pool's last node: true when no

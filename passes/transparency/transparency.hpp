@@ -63,6 +63,8 @@ struct TransparencyStats {
   uint64_t memory_bytes = 0;     ///< all memory the technique owns (pool, heads, counters)
   double occupancy = 0.0;        ///< stored nodes / capacity
   uint32_t renders = 1;          ///< renders of this frame (> 1: the pool grew and the frame re-rendered)
+  /// The technique's own figures in one line for logs (TransparencyNode::summary()).
+  std::string summary;
 };
 
 /// What a technique reads. Handles are of the frame's graph.
@@ -91,6 +93,9 @@ class TransparencyNode {
   /// Called when the frame starts (renders reset to 1).
   virtual void begin_frame() { stats_.renders = 1; }
   const TransparencyStats& stats() const { return stats_; }
+  /// This frame's figures that matter for this technique, in one line for logs
+  /// and readouts (the CLI prints it as it is); empty when there are none.
+  virtual std::string summary() const { return {}; }
 
  protected:
   TransparencyStats stats_;

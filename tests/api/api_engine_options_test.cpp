@@ -64,6 +64,12 @@ TEST(ApiEngineOptions, SetOptionsChangesTheFramesAndKeepsThemDeterministic) {
   EXPECT_EQ(wboit.height, 18u);
   EXPECT_EQ(wboit.rgba32f.size(), size_t(32) * 18 * 4);
   EXPECT_EQ(wboit.stats.transparency, "wboit");
+  // Each technique words its own figures: the list its fragments and pool, WBOIT none.
+  EXPECT_TRUE(contains(linked.stats.transparency_summary,
+                       std::to_string(linked.stats.transparent_fragments) + " fragments"))
+      << linked.stats.transparency_summary;
+  EXPECT_TRUE(contains(linked.stats.transparency_summary, "pool")) << linked.stats.transparency_summary;
+  EXPECT_TRUE(wboit.stats.transparency_summary.empty()) << wboit.stats.transparency_summary;
 
   // Back to the first options: the same frame, bit for bit.
   engine.set_options(plain_options());

@@ -54,17 +54,10 @@ int print_stats(Engine& engine, const cli::Options& o) {
   return 0;
 }
 
+// The technique names its own figures (TransparencyNode::summary()).
 void print_transparency(const FrameStats& s) {
   std::cerr << "skyglass: transparency " << s.transparency;
-  if (s.fragment_pool_nodes > 0)
-    std::cerr << ": " << s.transparent_fragments << " fragments, " << s.transparent_fragments_lost << " lost, "
-              << s.transparent_fragments_merged << " merged beyond K, pool " << s.fragment_pool_nodes << " nodes ("
-              << double(s.fragment_pool_bytes) / (1024.0 * 1024.0) << " MiB, "
-              << int(s.fragment_pool_occupancy * 100.0 + 0.5) << " % used), " << s.renders << " render(s)";
-  else if (s.transparency == "inferred")
-    std::cerr << ": " << s.transparent_fragments << " fragments, " << s.transparent_fragments_lost
-              << " lost (stipple slot taken by a nearer layer), " << s.transparent_fragments_borrowed
-              << " lit from the wider DSF window, " << double(s.transparency_bytes) / (1024.0 * 1024.0) << " MiB";
+  if (!s.transparency_summary.empty()) std::cerr << ": " << s.transparency_summary;
   std::cerr << "\n";
 }
 

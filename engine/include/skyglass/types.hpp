@@ -318,6 +318,8 @@ struct FrameStats {
   double fragment_pool_occupancy = 0.0;  ///< stored nodes / capacity
   uint64_t transparency_bytes = 0;       ///< all memory the technique holds
   uint32_t renders = 1;                  ///< > 1: the fragment pool grew and the frame was rendered again
+  /// The technique's own figures in one line, for logs ("1234 fragments, 0 lost, ..."); empty for none.
+  std::string transparency_summary;
 };
 
 struct Frame {
