@@ -1,5 +1,6 @@
 #include "engine/scene/scene.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace skyglass::scene {
@@ -11,13 +12,14 @@ void TextureRef::transform_rows(glm::vec3& row0, glm::vec3& row1) const {
   row1 = glm::vec3(-s * scale.x, c * scale.y, offset.y);
 }
 
+bool Scene::is_blend(const Draw& d) const {
+  if (d.primitive >= primitives.size()) return false;
+  const uint32_t m = primitives[d.primitive].material;
+  return m < materials.size() && materials[m].alpha_mode == AlphaMode::Blend;
+}
+
 bool Scene::has_blend_materials() const {
-  for (const Draw& d : draws) {
-    if (d.primitive >= primitives.size()) continue;
-    const uint32_t m = primitives[d.primitive].material;
-    if (m < materials.size() && materials[m].alpha_mode == AlphaMode::Blend) return true;
-  }
-  return false;
+  return std::any_of(draws.begin(), draws.end(), [&](const Draw& d) { return is_blend(d); });
 }
 
 }  // namespace skyglass::scene

@@ -150,6 +150,9 @@ struct Scene {
   /// extensions...). Each names the object; show them to the user.
   std::vector<std::string> warnings;
 
+  /// True when `draw`'s material uses AlphaMode::Blend (false for an index
+  /// outside the scene's arrays).
+  bool is_blend(const Draw& draw) const;
   /// True when some material of a drawn primitive uses AlphaMode::Blend, i.e.
   /// the frame needs a transparency pass.
   bool has_blend_materials() const;

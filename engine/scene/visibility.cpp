@@ -38,7 +38,7 @@ ViewCounts count_visible(const Scene& scene, const std::vector<SceneObject>& obj
       ++c.draws;
       c.triangles += p.index_count / 3;
       c.vertices += p.vertex_count;
-      if (scene.materials[p.material].alpha_mode == AlphaMode::Blend) {
+      if (scene.is_blend(d)) {
         ++c.blend_draws;
         c.blend_triangles += p.index_count / 3;
       }
@@ -55,11 +55,6 @@ std::vector<SceneObject> objects_of(const Scene& scene) {
   return out;
 }
 
-bool is_blend_draw(const Scene& scene, const Draw& d) {
-  const uint32_t m = d.primitive < scene.primitives.size() ? scene.primitives[d.primitive].material : ~0u;
-  return m < scene.materials.size() && scene.materials[m].alpha_mode == AlphaMode::Blend;
-}
-
 SceneFile without_blend_draws(SceneFile file) {
   std::vector<Draw> kept;
   kept.reserve(file.scene.draws.size());
@@ -68,7 +63,7 @@ SceneFile without_blend_draws(SceneFile file) {
   std::vector<uint32_t> new_index(file.scene.draws.size() + 1, 0);
   for (size_t i = 0; i < file.scene.draws.size(); ++i) {
     new_index[i] = uint32_t(kept.size());
-    if (!is_blend_draw(file.scene, file.scene.draws[i])) kept.push_back(file.scene.draws[i]);
+    if (!file.scene.is_blend(file.scene.draws[i])) kept.push_back(file.scene.draws[i]);
   }
   new_index[file.scene.draws.size()] = uint32_t(kept.size());
   for (SceneObject& o : file.objects) {

@@ -32,9 +32,6 @@ ViewCounts count_visible(const Scene& scene, const std::vector<SceneObject>& obj
 /// One object per draw, for plain glTF scenes.
 std::vector<SceneObject> objects_of(const Scene& scene);
 
-/// True when `draw` uses a BLEND (transparent) material.
-bool is_blend_draw(const Scene& scene, const Draw& draw);
-
 /// `file` without the draws of BLEND materials; each object keeps its opaque
 /// draws (an object of only BLEND draws stays, with none). What the rest of a
 /// frame costs and shows with no transparency technique in it.

@@ -24,11 +24,11 @@ SceneFile file_of(const std::string& pattern, const std::vector<SceneObject>& ob
 TEST(BlendDraws, ObjectsKeepTheirOpaqueDrawsInOrder) {
   // Objects: [o b o] [b b] [o] [b o].
   const SceneFile f = file_of("obobbobo", {{"a", 0, 3}, {"b", 3, 2}, {"c", 5, 1}, {"d", 6, 2}});
-  ASSERT_TRUE(is_blend_draw(f.scene, f.scene.draws[1]));
-  ASSERT_FALSE(is_blend_draw(f.scene, f.scene.draws[0]));
+  ASSERT_TRUE(f.scene.is_blend(f.scene.draws[1]));
+  ASSERT_FALSE(f.scene.is_blend(f.scene.draws[0]));
   const SceneFile o = without_blend_draws(f);
   ASSERT_EQ(o.scene.draws.size(), 4u);
-  for (const Draw& d : o.scene.draws) EXPECT_FALSE(is_blend_draw(o.scene, d));
+  for (const Draw& d : o.scene.draws) EXPECT_FALSE(o.scene.is_blend(d));
   ASSERT_EQ(o.objects.size(), 4u);
   EXPECT_EQ(o.objects[0].first_draw, 0u);
   EXPECT_EQ(o.objects[0].draw_count, 2u);
