@@ -4,6 +4,7 @@
 #include "engine/core/context.hpp"
 #include "engine/core/image.hpp"
 #include "passes/atmosphere/frame_blocks.hpp"
+#include "passes/opaque_lighting_inputs.hpp"
 #include "passes/render_target.hpp"
 #include "rendergraph/executor/pass_context.hpp"
 #include "shaders/shader_ids.hpp"
@@ -22,21 +23,6 @@ using shaders::ShaderId;
 // present only in the fast layout.
 constexpr LightingInput k_inputs = LightingInput::Uniforms | LightingInput::Transmittance | LightingInput::Scattering |
                                    LightingInput::Irradiance | LightingInput::SkyView | LightingInput::AerialFroxels;
-
-// OPAQUE_LIGHTING_BINDING_* (camera, G-buffer) and the environment's (LIGHTING_ENV_BINDING_*).
-std::vector<core::DescriptorBinding> bindings(bool fast) {
-  constexpr VkShaderStageFlags fs = VK_SHADER_STAGE_FRAGMENT_BIT;
-  constexpr VkDescriptorType sampled = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-  std::vector<core::DescriptorBinding> b{{OPAQUE_LIGHTING_BINDING_CAMERA, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, fs},
-                                         {OPAQUE_LIGHTING_BINDING_ALBEDO, sampled, fs},
-                                         {OPAQUE_LIGHTING_BINDING_NORMAL, sampled, fs},
-                                         {OPAQUE_LIGHTING_BINDING_MATERIAL, sampled, fs},
-                                         {OPAQUE_LIGHTING_BINDING_DEPTH, sampled, fs},
-                                         {OPAQUE_LIGHTING_BINDING_EMISSIVE, sampled, fs}};
-  const std::vector<core::DescriptorBinding> env = LightingLayout{true, fast, k_inputs}.bindings(fs);
-  b.insert(b.end(), env.begin(), env.end());
-  return b;
-}
 
 // One lighting pipeline. The split draws (`compare` other than ALWAYS) test a
 // fragment depth of 1 (the viewport's depth range is [1, 1]) against the G-buffer
@@ -62,8 +48,8 @@ core::Pipeline pipeline(core::Context& ctx, const core::PipelineLayout& layout, 
 }  // namespace
 
 AtmosphericLightingNode::AtmosphericLightingNode(core::Context& ctx)
-    : layout_(ctx, "atmospheric_lighting", bindings(false)),
-      fast_layout_(ctx, "atmospheric_lighting.fast", bindings(true)),
+    : layout_(ctx, "atmospheric_lighting", opaque_lighting_bindings(LightingLayout{true, false, k_inputs})),
+      fast_layout_(ctx, "atmospheric_lighting.fast", opaque_lighting_bindings(LightingLayout{true, true, k_inputs})),
       nearest_(nearest_clamp_sampler(ctx)) {
   constexpr VkCompareOp k_background = VK_COMPARE_OP_LESS_OR_EQUAL, k_surfaces = VK_COMPARE_OP_GREATER;
   full_.single =
@@ -90,9 +76,8 @@ FrameImages AtmosphericLightingNode::add(rg::RenderGraph& graph, const GbufferOu
   if (!environment.atmosphere)
     throw std::invalid_argument("AtmosphericLightingNode::add: the lighting environment has no atmosphere");
   struct Data {
-    GbufferOutputs gbuffer;
+    OpaqueLightingInputs in;
     LightingEnvironment env;
-    rg::BufferHandle camera;
     FrameImages out;
     uint32_t width = 0, height = 0;
     bool split_lighting = false;
@@ -102,17 +87,12 @@ FrameImages AtmosphericLightingNode::add(rg::RenderGraph& graph, const GbufferOu
       [&](rg::PassBuilder& b, Data& d) {
         d.width = width;
         d.height = height;
-        d.camera = b.read(camera, rg::Access::UniformBuffer, rg::Stage::Fragment);
+        d.in = read_opaque_lighting_inputs(b, camera, gbuffer);
         d.env = environment.read(b, k_inputs, rg::Stage::Fragment);
-        d.gbuffer.albedo = b.read(gbuffer.albedo, rg::Access::Sampled, rg::Stage::Fragment);
-        d.gbuffer.normal = b.read(gbuffer.normal, rg::Access::Sampled, rg::Stage::Fragment);
-        d.gbuffer.material = b.read(gbuffer.material, rg::Access::Sampled, rg::Stage::Fragment);
-        d.gbuffer.depth = b.read(gbuffer.depth, rg::Access::Sampled, rg::Stage::Fragment);
         // Split: the same depth is also the draws' read-only depth attachment; both
         // accesses share DEPTH_READ_ONLY_OPTIMAL, so the compiler merges them.
         d.split_lighting = split_lighting;
         if (d.split_lighting) b.read(gbuffer.depth, rg::Access::DepthAttachmentRead);
-        d.gbuffer.emissive = b.read(gbuffer.emissive, rg::Access::Sampled, rg::Stage::Fragment);
         const auto image = [&](VkFormat f) { return rg::ImageDesc{width, height, 1, 1, 1, f}; };
         d.out.radiance = b.write(b.create_image("hdr", image(k_radiance_format)), rg::Access::ColorAttachmentWrite);
         d.out.distance =
@@ -126,8 +106,8 @@ FrameImages AtmosphericLightingNode::add(rg::RenderGraph& graph, const GbufferOu
         const PathPipelines& path = use_fast ? fast_ : full_;
         if (d.split_lighting) {
           VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-          depth.imageView = pc.image(d.gbuffer.depth).view();
-          depth.imageLayout = pc.layout(d.gbuffer.depth);
+          depth.imageView = pc.image(d.in.gbuffer.depth).view();
+          depth.imageLayout = pc.layout(d.in.gbuffer.depth);
           depth.loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;
           depth.storeOp = VK_ATTACHMENT_STORE_OP_NONE;  // read only: the G-buffer's depth stays as it is
           begin_fullscreen(cmd, colors, d.width, d.height, &depth);
@@ -138,17 +118,8 @@ FrameImages AtmosphericLightingNode::add(rg::RenderGraph& graph, const GbufferOu
           begin_fullscreen(cmd, colors, d.width, d.height);
         }
         (d.split_lighting ? path.surfaces : path.single).bind(cmd);
-        const VkSampler s = nearest_.handle();
         core::DescriptorWriter writer(use_fast ? fast_layout_ : layout_);
-        const auto image = [&](uint32_t binding, rg::ImageHandle h, VkSampler sampler) {
-          writer.image(binding, pc.image(h).view(), pc.layout(h), sampler);
-        };
-        writer.buffer(OPAQUE_LIGHTING_BINDING_CAMERA, pc.buffer(d.camera).handle());
-        image(OPAQUE_LIGHTING_BINDING_ALBEDO, d.gbuffer.albedo, s);
-        image(OPAQUE_LIGHTING_BINDING_NORMAL, d.gbuffer.normal, s);
-        image(OPAQUE_LIGHTING_BINDING_MATERIAL, d.gbuffer.material, s);
-        image(OPAQUE_LIGHTING_BINDING_DEPTH, d.gbuffer.depth, s);
-        image(OPAQUE_LIGHTING_BINDING_EMISSIVE, d.gbuffer.emissive, s);
+        write_opaque_lighting_inputs(writer, pc, d.in, nearest_.handle());
         d.env.write(writer, pc, k_inputs);
         writer.push(pc.context(), cmd, VK_PIPELINE_BIND_POINT_GRAPHICS);
         vkCmdDraw(cmd, 3, 1, 0, 0);

@@ -3,6 +3,7 @@
 #include "engine/core/buffer.hpp"
 #include "engine/core/context.hpp"
 #include "engine/core/image.hpp"
+#include "passes/opaque_lighting_inputs.hpp"
 #include "passes/render_target.hpp"
 #include "rendergraph/executor/pass_context.hpp"
 #include "shaders/shader_ids.hpp"
@@ -15,29 +16,13 @@
 namespace skyglass::passes {
 namespace {
 
-constexpr VkShaderStageFlags k_fragment = VK_SHADER_STAGE_FRAGMENT_BIT;
-constexpr VkDescriptorType k_sampled = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
 // Plain lighting reads the sun and ambient of the environment's uniforms.
 constexpr LightingInput k_inputs = LightingInput::Uniforms;
-
-// OPAQUE_LIGHTING_BINDING_* (camera, G-buffer) and the plain environment's.
-std::vector<core::DescriptorBinding> bindings() {
-  std::vector<core::DescriptorBinding> b{
-      {OPAQUE_LIGHTING_BINDING_CAMERA, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, k_fragment},
-      {OPAQUE_LIGHTING_BINDING_ALBEDO, k_sampled, k_fragment},
-      {OPAQUE_LIGHTING_BINDING_NORMAL, k_sampled, k_fragment},
-      {OPAQUE_LIGHTING_BINDING_MATERIAL, k_sampled, k_fragment},
-      {OPAQUE_LIGHTING_BINDING_DEPTH, k_sampled, k_fragment},
-      {OPAQUE_LIGHTING_BINDING_EMISSIVE, k_sampled, k_fragment}};
-  const std::vector<core::DescriptorBinding> env = LightingLayout{false, false, k_inputs}.bindings(k_fragment);
-  b.insert(b.end(), env.begin(), env.end());
-  return b;
-}
 
 }  // namespace
 
 PlainLightingNode::PlainLightingNode(core::Context& ctx)
-    : layout_(ctx, "deferred_lighting", bindings()), nearest_(nearest_clamp_sampler(ctx)) {
+    : layout_(ctx, "deferred_lighting", opaque_lighting_bindings(LightingLayout{false, false, k_inputs})), nearest_(nearest_clamp_sampler(ctx)) {
   core::GraphicsPipelineDesc desc;
   desc.name = "deferred_lighting";
   desc.vertex_shader = shaders::name(shaders::ShaderId::fullscreen_vert);
@@ -51,9 +36,8 @@ FrameImages PlainLightingNode::add(rg::RenderGraph& graph, const GbufferOutputs&
   if (environment.atmosphere)
     throw std::invalid_argument("PlainLightingNode::add: the lighting environment has the atmosphere");
   struct Data {
-    GbufferOutputs gbuffer;
+    OpaqueLightingInputs in;
     LightingEnvironment env;
-    rg::BufferHandle camera;
     FrameImages out;
     uint32_t width = 0, height = 0;
   };
@@ -62,13 +46,8 @@ FrameImages PlainLightingNode::add(rg::RenderGraph& graph, const GbufferOutputs&
       [&](rg::PassBuilder& b, Data& d) {
         d.width = width;
         d.height = height;
-        d.camera = b.read(camera, rg::Access::UniformBuffer, rg::Stage::Fragment);
+        d.in = read_opaque_lighting_inputs(b, camera, gbuffer);
         d.env = environment.read(b, k_inputs, rg::Stage::Fragment);
-        d.gbuffer.albedo = b.read(gbuffer.albedo, rg::Access::Sampled, rg::Stage::Fragment);
-        d.gbuffer.normal = b.read(gbuffer.normal, rg::Access::Sampled, rg::Stage::Fragment);
-        d.gbuffer.material = b.read(gbuffer.material, rg::Access::Sampled, rg::Stage::Fragment);
-        d.gbuffer.depth = b.read(gbuffer.depth, rg::Access::Sampled, rg::Stage::Fragment);
-        d.gbuffer.emissive = b.read(gbuffer.emissive, rg::Access::Sampled, rg::Stage::Fragment);
         const auto image = [&](VkFormat f) { return rg::ImageDesc{width, height, 1, 1, 1, f}; };
         d.out.radiance = b.write(b.create_image("hdr", image(k_radiance_format)), rg::Access::ColorAttachmentWrite);
         d.out.distance =
@@ -80,16 +59,8 @@ FrameImages PlainLightingNode::add(rg::RenderGraph& graph, const GbufferOutputs&
                           color_attachment(pc.image(d.out.distance).view(), false)};
         begin_fullscreen(cmd, colors, d.width, d.height);
         pipeline_.bind(cmd);
-        const VkSampler s = nearest_.handle();
         core::DescriptorWriter writer(layout_);
-        writer.buffer(OPAQUE_LIGHTING_BINDING_CAMERA, pc.buffer(d.camera).handle())
-            .image(OPAQUE_LIGHTING_BINDING_ALBEDO, pc.image(d.gbuffer.albedo).view(), pc.layout(d.gbuffer.albedo), s)
-            .image(OPAQUE_LIGHTING_BINDING_NORMAL, pc.image(d.gbuffer.normal).view(), pc.layout(d.gbuffer.normal), s)
-            .image(OPAQUE_LIGHTING_BINDING_MATERIAL, pc.image(d.gbuffer.material).view(), pc.layout(d.gbuffer.material),
-                   s)
-            .image(OPAQUE_LIGHTING_BINDING_DEPTH, pc.image(d.gbuffer.depth).view(), pc.layout(d.gbuffer.depth), s)
-            .image(OPAQUE_LIGHTING_BINDING_EMISSIVE, pc.image(d.gbuffer.emissive).view(), pc.layout(d.gbuffer.emissive),
-                   s);
+        write_opaque_lighting_inputs(writer, pc, d.in, nearest_.handle());
         d.env.write(writer, pc, k_inputs);
         writer.push(pc.context(), cmd, VK_PIPELINE_BIND_POINT_GRAPHICS);
         vkCmdDraw(cmd, 3, 1, 0, 0);
