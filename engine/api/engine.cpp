@@ -168,9 +168,6 @@ struct Engine::Impl {
       guarded(ErrorCode::InvalidOptions, "EngineOptions.lut_cache_dir: ", [&] {
         renderer->set_lut_cache({o.lut_cache_dir, o.lut_cache_max_bytes});
       });
-    if (o.width != options.width || o.height != options.height) {
-      cached_warp.reset();  // made for the old size
-    }
     options = o;
     config = std::move(next);
   }
@@ -199,22 +196,7 @@ struct Engine::Impl {
     const auto start = std::chrono::steady_clock::now();
     std::lock_guard lock(render_mutex);
     if (!scene_file) throw Error(ErrorCode::InvalidRequest, "render() before a scene loaded: call load_scene() first");
-    renderer::FrameSettings settings(config, api::inputs_of(request, options, scene_file.get()));
-    scene::ViewSetup view;
-    if (request.distortion && request.distortion->model != LensModel::Pinhole) {
-      // A distorted camera: render the wide pinhole view the warp needs, then
-      // resample it (the warp is cached while the lens and size stay the same).
-      if (!request.intrinsics)
-        throw Error(ErrorCode::InvalidRequest,
-                    "FrameRequest.distortion needs FrameRequest.intrinsics (fx, fy, cx, cy)");
-      const api::LensWarp& warp = lens_warp(*request.intrinsics, *request.distortion);
-      FrameRequest pinhole = request;
-      pinhole.intrinsics = warp.source;
-      view = api::view_of(pinhole, warp.source_width, warp.source_height);
-      settings.lens_warp = renderer::FrameSettings::LensWarp{warp.source_width, warp.source_height, warp.map};
-    } else {
-      view = api::view_of(request, options.width, options.height);
-    }
+    auto [settings, view] = prepare(request);
     renderer::Frame f = guarded(ErrorCode::Internal, "render: ", [&] {
       renderer::Frame rendered = renderer->render(view, settings);
       context->validation().throw_if_fatal();
@@ -274,14 +256,7 @@ struct Engine::Impl {
     std::lock_guard lock(render_mutex);
     if (!scene_file)
       throw Error(ErrorCode::InvalidRequest, "graph_dot() before a scene loaded: call load_scene() first");
-    renderer::FrameSettings settings(config, api::inputs_of(request, options, scene_file.get()));
-    if (request.distortion && request.distortion->model != LensModel::Pinhole) {
-      if (!request.intrinsics)
-        throw Error(ErrorCode::InvalidRequest,
-                    "FrameRequest.distortion needs FrameRequest.intrinsics (fx, fy, cx, cy)");
-      const api::LensWarp& warp = lens_warp(*request.intrinsics, *request.distortion);
-      settings.lens_warp = renderer::FrameSettings::LensWarp{warp.source_width, warp.source_height, warp.map};
-    }
+    const renderer::FrameSettings settings = prepare(request).settings;
     return guarded(ErrorCode::Internal, "graph_dot: ", [&] { return renderer->graph_dot(settings); });
   }
 
@@ -296,8 +271,34 @@ struct Engine::Impl {
         c.blend_draws, c.blend_triangles};
   }
 
+  struct Prepared {
+    renderer::FrameSettings settings;
+    scene::ViewSetup view;
+  };
+  // The renderer's settings and view of `request` (render() and graph_dot()).
+  // A distorted camera renders the wide pinhole view its warp needs and is then
+  // resampled; the warp is cached while the lens and the output size stay the same.
+  Prepared prepare(const FrameRequest& request) {
+    Prepared p{renderer::FrameSettings(config, api::inputs_of(request, options, scene_file.get())), {}};
+    if (request.distortion && request.distortion->model != LensModel::Pinhole) {
+      if (!request.intrinsics)
+        throw Error(ErrorCode::InvalidRequest,
+                    "FrameRequest.distortion needs FrameRequest.intrinsics (fx, fy, cx, cy)");
+      const api::LensWarp& warp = lens_warp(*request.intrinsics, *request.distortion);
+      FrameRequest pinhole = request;
+      pinhole.intrinsics = warp.source;
+      p.view = api::view_of(pinhole, warp.source_width, warp.source_height);
+      p.settings.lens_warp = renderer::FrameSettings::LensWarp{warp.source_width, warp.source_height, warp.map};
+    } else {
+      p.view = api::view_of(request, options.width, options.height);
+    }
+    return p;
+  }
+
   const api::LensWarp& lens_warp(const Intrinsics& k, const Distortion& d) {
-    const std::array<double, 11> key{k.fx, k.fy, k.cx, k.cy, double(int(d.model)), d.k1, d.k2, d.k3, d.k4, d.p1, d.p2};
+    // The output size is part of the key: set_options() may change it.
+    const std::array<double, 13> key{k.fx, k.fy, k.cx,  k.cy,  double(int(d.model)), d.k1,          d.k2,
+                                     d.k3, d.k4, d.p1, d.p2, double(options.width), double(options.height)};
     for (const double x : key)
       if (!std::isfinite(x))
         throw Error(ErrorCode::InvalidRequest, "FrameRequest.intrinsics and distortion must be finite");
@@ -372,7 +373,7 @@ struct Engine::Impl {
   std::unique_ptr<scene::SceneFile> scene_file;  // null: no scene loaded
   uint64_t frames = 0;
   std::optional<api::LensWarp> cached_warp;  // the last distorted camera's warp
-  std::array<double, 11> warp_key{};
+  std::array<double, 13> warp_key{};
 
   mutable std::mutex render_mutex;  // serializes the renderer (and scene_file)
   std::mutex queue_mutex;

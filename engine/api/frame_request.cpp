@@ -40,13 +40,15 @@ glm::dquat rotation_of(const CameraPose& pose) {
   return glm::dquat(q[0] / norm, q[1] / norm, q[2] / norm, q[3] / norm);
 }
 
-glm::vec3 sun_of_time(const SolarTime& t) {
+// The sun at `t`; Error InvalidRequest naming `who` for a malformed time.
+SunPosition solar(const SolarTime& t, const char* who) {
   try {
     const sun::SolarPosition p =
         sun::solar_position(sun::parse_iso8601(t.iso8601), sun::Observer{t.latitude_deg, t.longitude_deg});
-    return sun::sun_direction(p.apparent_elevation_deg, p.azimuth_deg - t.north_offset_deg);
+    const glm::vec3 d = sun::sun_direction(p.apparent_elevation_deg, p.azimuth_deg - t.north_offset_deg);
+    return SunPosition{p.apparent_elevation_deg, p.azimuth_deg, Vec3{d.x, d.y, d.z}};
   } catch (const std::exception& e) {
-    invalid(std::string("FrameRequest.solar_time: ") + e.what());
+    invalid(std::string(who) + ": " + e.what());
   }
 }
 
@@ -239,7 +241,8 @@ renderer::FrameInputs inputs_of(const FrameRequest& r, const EngineOptions& o, c
       invalid("FrameRequest.sun_direction must be a non-zero finite vector, not " + str(d));
     s.sun_direction = glm::vec3(float(d[0] / len), float(d[1] / len), float(d[2] / len));
   } else if (r.solar_time) {
-    s.sun_direction = sun_of_time(*r.solar_time);
+    const Vec3 d = solar(*r.solar_time, "FrameRequest.solar_time").direction;
+    s.sun_direction = glm::vec3(float(d[0]), float(d[1]), float(d[2]));
   } else if (file && (file->sun.direction || file->sun.has_date_time())) {
     s.sun_direction = sun_of_scene(file->sun);
   } else {
@@ -295,14 +298,7 @@ Vec3 sun_direction(double elevation_deg, double azimuth_deg) {
 }
 
 SunPosition sun_position(const SolarTime& t) {
-  try {
-    const sun::SolarPosition p =
-        sun::solar_position(sun::parse_iso8601(t.iso8601), sun::Observer{t.latitude_deg, t.longitude_deg});
-    return SunPosition{p.apparent_elevation_deg, p.azimuth_deg,
-                       sun_direction(p.apparent_elevation_deg, p.azimuth_deg - t.north_offset_deg)};
-  } catch (const std::exception& e) {
-    api::invalid(std::string("SolarTime: ") + e.what());
-  }
+  return api::solar(t, "SolarTime");
 }
 
 CameraPose CameraPose::look_at(const Vec3& eye, const Vec3& target, const Vec3& up) {

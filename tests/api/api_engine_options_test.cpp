@@ -76,6 +76,26 @@ TEST(ApiEngineOptions, SetOptionsChangesTheFramesAndKeepsThemDeterministic) {
   EXPECT_EQ(engine.render(corner_view()).rgba32f, linked.rgba32f);
 }
 
+TEST(ApiEngineOptions, ADistortedCameraFollowsAResize) {
+  Engine engine(plain_options());
+  engine.load_scene(k_box);
+  FrameRequest r;
+  r.pose = CameraPose::look_at({2, 1.5, 3}, {0, 0, 0});
+  r.intrinsics = Intrinsics{40.0, 40.0, 31.5, 17.5};
+  r.distortion = Distortion{LensModel::BrownConrady, -0.2, 0.05};
+  r.outputs.distance = true;
+  const Frame wide = engine.render(r);
+  EXPECT_EQ(wide.distance_m.size(), size_t(64) * 36);
+  // The same lens: the warp made for 64x36 must not serve the 32x18 output.
+  engine.set_options(plain_options(32, 18));
+  const Frame small = engine.render(r);
+  EXPECT_EQ(small.width, 32u);
+  ASSERT_EQ(small.distance_m.size(), size_t(32) * 18);
+  size_t box = 0;
+  for (const float d : small.distance_m) box += std::isfinite(d) ? 1 : 0;
+  EXPECT_GT(box, 0u);
+}
+
 TEST(ApiEngineOptions, SetOptionsRefusesDeviceChangesAndBadValuesAndChangesNothing) {
   Engine engine(plain_options());
   engine.load_scene(k_box);

@@ -1,6 +1,7 @@
 #include "tools/cli/engine_request.hpp"
 
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 
 namespace skyglass::cli {
@@ -69,7 +70,7 @@ SceneView pick_view(const std::vector<SceneView>& views, const Options& o) {
     SceneView v;
     v.name = "--eye";
     v.pose = CameraPose::look_at(eye, target, up);
-    v.vertical_fov_rad = double(o.fov_deg) * 3.14159265358979323846 / 180.0;
+    v.vertical_fov_rad = double(o.fov_deg) * std::numbers::pi / 180.0;
     v.far_m = 0.0;  // infinite: outdoor views reach the horizon
     return v;
   }
