@@ -196,9 +196,11 @@ struct Engine::Impl {
     const auto start = std::chrono::steady_clock::now();
     std::lock_guard lock(render_mutex);
     if (!scene_file) throw Error(ErrorCode::InvalidRequest, "render() before a scene loaded: call load_scene() first");
-    auto [settings, view] = prepare(request);
+    // Not a structured binding: clang 14 cannot capture one in the lambda below.
+    const Prepared prepared = prepare(request);
+    const renderer::FrameSettings& settings = prepared.settings;
     renderer::Frame f = guarded(ErrorCode::Internal, "render: ", [&] {
-      renderer::Frame rendered = renderer->render(view, settings);
+      renderer::Frame rendered = renderer->render(prepared.view, settings);
       context->validation().throw_if_fatal();
       return rendered;
     });
