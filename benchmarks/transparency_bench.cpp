@@ -83,7 +83,7 @@ Result run(Engine& engine, const FrameRequest& request, uint32_t frames) {
   Result out;
   out.technique = transparency_name(options.transparency);
   if (options.transparency == Transparency::Inferred)
-    out.technique += " 1/" + std::to_string(options.transparency_options.inferred_lighting_scale);
+    out.technique += " 1/" + std::to_string(int(options.transparency_knobs.at("inferred-lighting-scale")));
   using clock = std::chrono::steady_clock;
   Frame f;
   for (int i = 0; i < 2; ++i) f = engine.render(request);  // JIT, allocation, pool sizing
@@ -99,7 +99,8 @@ Result run(Engine& engine, const FrameRequest& request, uint32_t frames) {
   out.radiance = f.rgba32f;
   out.fragments = f.stats.transparent_fragments;
   out.lost = f.stats.transparent_fragments_lost;
-  out.merged = f.stats.transparent_fragments_merged;
+  if (const auto merged = f.stats.transparency_figures.find("merged"); merged != f.stats.transparency_figures.end())
+    out.merged = uint64_t(merged->second);
   out.memory_mib = double(f.stats.transparency_bytes) / (1024.0 * 1024.0);
   if (out.technique == "wboit") out.memory_mib = double(options.width) * options.height * (16 + 4) / (1024.0 * 1024.0);
 
@@ -152,7 +153,7 @@ int main(int argc, char** argv) {
     // Inferred lighting at each lighting resolution (1, 1/2, 1/4 per axis).
     for (uint32_t scale : {1u, 2u, 4u}) {
       options.transparency = Transparency::Inferred;
-      options.transparency_options.inferred_lighting_scale = scale;
+      options.transparency_knobs["inferred-lighting-scale"] = scale;
       engine.set_options(options);
       results.push_back(run(engine, request, o.frames));
     }

@@ -1,9 +1,9 @@
 # Sample programs that embed the renderer.
 add_subdirectory(orbit)
 add_subdirectory(embed_rig)
-# One windowed viewer per transparency technique (samples/viewer). "inferred"
-# is built too: where this build lacks the technique it exits with a message.
+# One windowed viewer per registered transparency technique (samples/viewer).
 add_subdirectory(viewer)
-foreach(technique forward wboit inferred linked-list)
+get_property(techniques GLOBAL PROPERTY SKYGLASS_TRANSPARENCY_TECHNIQUES)
+foreach(technique ${techniques})
   skyglass_add_transparency_sample(${technique})
 endforeach()

@@ -241,11 +241,7 @@ struct Engine::Impl {
       s.transparency = f.transparency.technique;
       s.transparent_fragments = f.transparency.fragments;
       s.transparent_fragments_lost = f.transparency.lost;
-      s.transparent_fragments_merged = f.transparency.merged;
-      s.transparent_fragments_borrowed = f.transparency.borrowed;
-      s.fragment_pool_nodes = f.transparency.capacity_nodes;
-      s.fragment_pool_bytes = f.transparency.pool_bytes;
-      s.fragment_pool_occupancy = f.transparency.occupancy;
+      s.transparency_figures.insert(f.transparency.figures.begin(), f.transparency.figures.end());
       s.transparency_bytes = f.transparency.memory_bytes;
       s.renders = f.transparency.renders;
       s.transparency_summary = f.transparency.summary;

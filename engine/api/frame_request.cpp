@@ -2,6 +2,7 @@
 
 #include "engine/atmosphere/atmosphere_overrides.hpp"
 #include "engine/sun/solar_position.hpp"
+#include "passes/transparency/technique_registry.hpp"
 #include "skyglass/error.hpp"
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -10,6 +11,7 @@
 #include <cmath>
 #include <numbers>
 #include <sstream>
+#include <stdexcept>
 
 namespace skyglass::api {
 namespace {
@@ -198,12 +200,12 @@ renderer::RenderConfig config_of(const EngineOptions& o) {
     bad("AtmosphereOptions::sky_view_width/height must be 2..4096 wide and an even 4..4096 high");
   for (uint32_t n : a.froxels)
     if (n < 2 || n > 256) bad("AtmosphereOptions::froxels must be 2..256 on each axis");
-  const TransparencyOptions& t = o.transparency_options;
-  if (t.list_depth != 8 && t.list_depth != 16 && t.list_depth != 32)
-    bad("EngineOptions.transparency_options.list_depth must be 8, 16 or 32, not " + std::to_string(t.list_depth));
-  if (t.inferred_lighting_scale != 1 && t.inferred_lighting_scale != 2 && t.inferred_lighting_scale != 4)
-    bad("EngineOptions.transparency_options.inferred_lighting_scale must be 1, 2 or 4, not " +
-        std::to_string(t.inferred_lighting_scale));
+  const passes::KnobValues knobs(o.transparency_knobs.begin(), o.transparency_knobs.end());
+  try {
+    (void)passes::resolve_knobs(o.transparency, knobs);  // the registry checks names and values
+  } catch (const std::invalid_argument& e) {
+    bad(std::string("EngineOptions.transparency_knobs: ") + e.what());
+  }
 
   renderer::RenderConfig c;
   c.width = o.width;
@@ -221,8 +223,7 @@ renderer::RenderConfig config_of(const EngineOptions& o) {
   c.frustum_culling = o.checks.frustum_culling;
   c.gbuffer_material_variants = o.checks.gbuffer_material_variants;
   c.transparency.technique = o.transparency;
-  c.transparency.list_depth = t.list_depth;
-  c.transparency.inferred_lighting_scale = t.inferred_lighting_scale;
+  c.transparency.knobs = knobs;
   return c;
 }
 

@@ -19,4 +19,21 @@ std::vector<Transparency> transparency_techniques() {
   return out;
 }
 
+std::vector<TransparencyKnob> transparency_knobs() {
+  std::vector<TransparencyKnob> out;
+  for (const passes::RegisteredKnob& k : passes::registered_knobs()) {
+    TransparencyKnob knob;
+    knob.name = k.spec.name;
+    knob.help = k.spec.help;
+    knob.default_value = k.spec.default_value;
+    knob.min = k.spec.min;
+    knob.max = k.spec.max;
+    knob.integer = k.spec.integer;
+    knob.allowed.assign(k.spec.allowed.begin(), k.spec.allowed.end());
+    knob.techniques = k.techniques;
+    out.push_back(std::move(knob));
+  }
+  return out;
+}
+
 }  // namespace skyglass

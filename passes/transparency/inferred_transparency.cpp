@@ -84,6 +84,13 @@ core::Pipeline fullscreen_pipeline(core::Context& ctx, const core::PipelineLayou
   return core::Pipeline(ctx, layout, desc);
 }
 
+constexpr double k_scales[] = {1, 2, 4};
+constexpr KnobSpec k_knobs[] = {
+    {"inferred-lighting-scale",
+     "output pixels per lighting texel and axis (lighting at 1/scale of the output resolution)", 1, 1, 4, true,
+     k_scales},
+};
+
 uint32_t checked_scale(uint32_t scale) {
   if (scale != 1 && scale != 2 && scale != 4)
     throw std::invalid_argument("inferred lighting scale must be 1, 2 or 4 (output pixels per lighting texel), got " +
@@ -93,8 +100,15 @@ uint32_t checked_scale(uint32_t scale) {
 
 }  // namespace
 
-InferredTransparency::InferredTransparency(core::Context& ctx, const TransparencySettings& settings)
-    : scale_(checked_scale(settings.inferred_lighting_scale)),
+std::span<const KnobSpec> inferred_knobs() {
+  return k_knobs;
+}
+
+InferredTransparency::InferredTransparency(core::Context& ctx, const KnobValues& knobs)
+    : InferredTransparency(ctx, uint32_t(knob(knobs, k_knobs, "inferred-lighting-scale"))) {}
+
+InferredTransparency::InferredTransparency(core::Context& ctx, uint32_t lighting_scale)
+    : scale_(checked_scale(lighting_scale)),
       gbuffer_(ctx, TransparentGeometryDesc{"transparency.inferred.gbuffer",
                                             {ShaderId::inferred_gbuffer_plain_frag,
                                              ShaderId::inferred_gbuffer_atmosphere_frag,
@@ -308,7 +322,7 @@ bool InferredTransparency::after_frame() {
   };
   stats_.fragments = total(INFERRED_COUNTER_FRAGMENTS);
   stats_.lost = total(INFERRED_COUNTER_LOST);
-  stats_.borrowed = total(INFERRED_COUNTER_BORROWED);
+  stats_.figures["borrowed"] = double(total(INFERRED_COUNTER_BORROWED));
   stats_.memory_bytes = image_bytes_ + counters_.size();
   return false;  // nothing to grow: the slots are the technique's documented limit
 }
@@ -319,7 +333,7 @@ std::string InferredTransparency::summary() const {
   std::snprintf(line, sizeof line,
                 "%llu fragments, %llu lost (stipple slot taken by a nearer layer), %llu lit from the wider DSF "
                 "window, %.1f MiB",
-                (unsigned long long)t.fragments, (unsigned long long)t.lost, (unsigned long long)t.borrowed,
+                (unsigned long long)t.fragments, (unsigned long long)t.lost, (unsigned long long)t.figure("borrowed"),
                 double(t.memory_bytes) / (1024.0 * 1024.0));
   return line;
 }

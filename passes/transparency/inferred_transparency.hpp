@@ -20,7 +20,15 @@
 #include "engine/core/sampler.hpp"
 #include "passes/transparency/transparent_geometry.hpp"
 
+#include <span>
+
 namespace skyglass::passes {
+
+/// The inferred technique's knob:
+///   inferred-lighting-scale  output pixels per lighting texel and axis (1, 2 or 4): its
+///                            G-buffer and lighting run at 1, 1/2 or 1/4 of the output resolution
+/// Figure (TransparencyStats::figures): "borrowed", fragments lit from the wider DSF search window.
+std::span<const KnobSpec> inferred_knobs();
 
 class InferredTransparency final : public TransparencyNode {
  public:
@@ -28,8 +36,11 @@ class InferredTransparency final : public TransparencyNode {
   static constexpr VkFormat k_dsf_format = VK_FORMAT_R32G32_UINT;  ///< distance bits, id
   static constexpr VkFormat k_lighting_format = VK_FORMAT_R32G32B32A32_SFLOAT;  ///< intercept, slope
 
-  /// settings.inferred_lighting_scale: 1, 2 or 4 output pixels per lighting texel and axis.
-  InferredTransparency(core::Context& ctx, const TransparencySettings& settings);
+  /// `lighting_scale`: 1, 2 or 4 output pixels per lighting texel and axis
+  /// (std::invalid_argument for another).
+  InferredTransparency(core::Context& ctx, uint32_t lighting_scale);
+  /// From resolved knob values (technique_registry.hpp resolve_knobs).
+  InferredTransparency(core::Context& ctx, const KnobValues& knobs);
 
   rg::ImageHandle add(rg::RenderGraph& graph, const TransparencyInputs& in) override;
   bool after_frame() override;

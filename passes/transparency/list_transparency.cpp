@@ -61,6 +61,24 @@ ShaderId resolve_shader(bool reference, uint32_t list_depth) {
   throw std::invalid_argument("linked-list depth K must be 8, 16 or 32, got " + std::to_string(list_depth));
 }
 
+constexpr double k_depths[] = {8, 16, 32};
+constexpr double k_switch[] = {0, 1};
+constexpr KnobSpec k_depth{"list-depth", "fragments kept sorted per walk of a pixel's list (K)", 16, 8, 32, true,
+                           k_depths};
+constexpr KnobSpec k_rounds{
+    "list-rounds", "walks per pixel; fragments beyond K x rounds merge into a tail layer", 4, 1, 1024, true};
+constexpr KnobSpec k_initial{
+    "initial-nodes-per-pixel", "fragment pool nodes per pixel of the first frame", 4, 1.0 / 64.0, 1024, false};
+constexpr KnobSpec k_budget{
+    "pool-budget-bytes",       "most memory of the fragment pool (beyond it fragments are lost)",
+    double(uint64_t(1) << 30), 4096,
+    double(uint64_t(1) << 48), true};
+constexpr KnobSpec k_rerender{
+    "rerender-on-overflow", "1 renders a frame that overflowed the pool again", 1, 0, 1, true, k_switch};
+// The reference sorts every list completely: K and the rounds do not apply.
+constexpr KnobSpec k_list_knobs[] = {k_depth, k_rounds, k_initial, k_budget, k_rerender};
+constexpr KnobSpec k_reference_knobs[] = {k_initial, k_budget, k_rerender};
+
 std::vector<core::DescriptorBinding> insert_bindings() {
   constexpr VkShaderStageFlags fs = VK_SHADER_STAGE_FRAGMENT_BIT;
   return {{LIST_INSERT_BINDING_UNIFORMS, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, fs},
@@ -71,7 +89,25 @@ std::vector<core::DescriptorBinding> insert_bindings() {
 
 }  // namespace
 
-ListTransparency::ListTransparency(core::Context& ctx, bool reference, const TransparencySettings& settings)
+std::span<const KnobSpec> list_knobs(bool reference) {
+  if (reference) return k_reference_knobs;
+  return k_list_knobs;
+}
+
+ListSettings ListSettings::from(const KnobValues& knobs, bool reference) {
+  const std::span<const KnobSpec> specs = list_knobs(reference);
+  ListSettings s;
+  if (!reference) {
+    s.list_depth = uint32_t(knob(knobs, specs, "list-depth"));
+    s.list_rounds = uint32_t(knob(knobs, specs, "list-rounds"));
+  }
+  s.initial_nodes_per_pixel = knob(knobs, specs, "initial-nodes-per-pixel");
+  s.pool_budget_bytes = uint64_t(knob(knobs, specs, "pool-budget-bytes"));
+  s.rerender_on_overflow = knob(knobs, specs, "rerender-on-overflow") != 0.0;
+  return s;
+}
+
+ListTransparency::ListTransparency(core::Context& ctx, bool reference, const ListSettings& settings)
     : ctx_(ctx),
       reference_(reference),
       settings_(settings),
@@ -96,10 +132,11 @@ ListTransparency::ListTransparency(core::Context& ctx, bool reference, const Tra
     throw std::runtime_error("the " + std::string(reference ? "reference" : "linked-list") +
                              " transparency needs the bufferDeviceAddress feature, which device '" +
                              ctx.info().name + "' lacks; use --transparency wboit or forward");
-  if (settings.list_depth != 8 && settings.list_depth != 16 && settings.list_depth != 32)
-    throw std::invalid_argument("linked-list depth K must be 8, 16 or 32, got " + std::to_string(settings.list_depth));
-  if (settings.list_rounds < 1 || settings.list_rounds > 1024)
+  // ListSettings::from() gives checked values; these guard a hand-built ListSettings.
+  if (!reference && (settings.list_rounds < 1 || settings.list_rounds > 1024))
     throw std::invalid_argument("linked-list rounds must be in 1..1024, got " + std::to_string(settings.list_rounds));
+  if (!(settings.initial_nodes_per_pixel > 0.0) || settings.pool_budget_bytes < 4096)
+    throw std::invalid_argument("the fragment pool needs initial-nodes-per-pixel > 0 and a budget of >= 4096 bytes");
   // The resolve is a compute pass: llvmpipe 22.3 mis-executed every list walk
   // after the first one in a fragment shader (it stopped after one node), while
   // compute invocations walk the same lists correctly.
@@ -242,11 +279,12 @@ bool ListTransparency::after_frame() {
   const uint64_t rendered_capacity = pool_capacity_;
   stats_.fragments = requested;
   stats_.lost = requested > rendered_capacity ? requested - rendered_capacity : 0;
-  stats_.merged = counters[LIST_COUNTER_MERGED];
-  stats_.capacity_nodes = rendered_capacity;
-  stats_.pool_bytes = pool_.size();
   stats_.memory_bytes = pool_.size() + heads_.size() + counters_.size() + uniforms_.size() + occupied_.size();
-  stats_.occupancy = rendered_capacity ? double(std::min(requested, rendered_capacity)) / double(rendered_capacity) : 0.0;
+  stats_.figures["merged"] = double(counters[LIST_COUNTER_MERGED]);
+  stats_.figures["pool-nodes"] = double(rendered_capacity);
+  stats_.figures["pool-bytes"] = double(pool_.size());
+  stats_.figures["pool-occupancy"] =
+      rendered_capacity ? double(std::min(requested, rendered_capacity)) / double(rendered_capacity) : 0.0;
   const FragmentPoolDecision decision = sizer_->after_frame(requested);
   // The pool is resized in the next add(); a lost fragment makes this frame render again.
   if (decision.rerender && settings_.rerender_on_overflow) {
@@ -271,9 +309,9 @@ std::string ListTransparency::summary() const {
   char line[256];
   std::snprintf(line, sizeof line,
                 "%llu fragments, %llu lost, %llu merged beyond K, pool %llu nodes (%.1f MiB, %d %% used), %u render(s)",
-                (unsigned long long)t.fragments, (unsigned long long)t.lost, (unsigned long long)t.merged,
-                (unsigned long long)t.capacity_nodes, double(t.pool_bytes) / (1024.0 * 1024.0),
-                int(t.occupancy * 100.0 + 0.5), t.renders);
+                (unsigned long long)t.fragments, (unsigned long long)t.lost, (unsigned long long)t.figure("merged"),
+                (unsigned long long)t.figure("pool-nodes"), t.figure("pool-bytes") / (1024.0 * 1024.0),
+                int(t.figure("pool-occupancy") * 100.0 + 0.5), t.renders);
   return line;
 }
 

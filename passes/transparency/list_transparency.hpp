@@ -19,13 +19,38 @@
 #include "passes/transparency/transparent_geometry.hpp"
 
 #include <memory>
+#include <span>
 
 namespace skyglass::passes {
+
+/// The knobs of the linked list, or of the reference (`reference`: the last three
+/// only, as it sorts every list completely):
+///   list-depth               K, entries sorted per walk of a pixel's list: 8, 16 or 32
+///   list-rounds              walks per pixel; lists of up to K x rounds fragments are sorted
+///                            exactly, those behind merge into one counted tail layer
+///   initial-nodes-per-pixel  pool size of the first frame (then FragmentPoolSizer follows the frames)
+///   pool-budget-bytes        most memory the node pool may take; beyond it fragments are lost and counted
+///   rerender-on-overflow     1: render a frame whose fragments overflowed the pool again into a grown pool
+/// Figures (TransparencyStats::figures): "merged" (fragments in the tail layer),
+/// "pool-nodes" (capacity), "pool-bytes", "pool-occupancy" (stored nodes / capacity).
+std::span<const KnobSpec> list_knobs(bool reference);
+
+struct ListSettings {
+  uint32_t list_depth = 0;
+  uint32_t list_rounds = 0;
+  double initial_nodes_per_pixel = 0.0;
+  uint64_t pool_budget_bytes = 0;
+  bool rerender_on_overflow = false;
+
+  /// The settings of resolved knob values (technique_registry.hpp resolve_knobs);
+  /// the reference leaves list_depth and list_rounds 0.
+  static ListSettings from(const KnobValues& knobs, bool reference);
+};
 
 class ListTransparency final : public TransparencyNode {
  public:
   /// `reference` selects the exact oracle (fp32 nodes, unbounded sort).
-  ListTransparency(core::Context& ctx, bool reference, const TransparencySettings& settings);
+  ListTransparency(core::Context& ctx, bool reference, const ListSettings& settings);
 
   rg::ImageHandle add(rg::RenderGraph& graph, const TransparencyInputs& in) override;
   bool after_frame() override;
@@ -42,7 +67,7 @@ class ListTransparency final : public TransparencyNode {
 
   core::Context& ctx_;
   bool reference_;
-  TransparencySettings settings_;
+  ListSettings settings_;
   TransparentGeometry geometry_;
   core::PipelineLayout resolve_layout_;
   core::Pipeline resolve_;

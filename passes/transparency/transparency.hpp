@@ -6,14 +6,16 @@
 // (shaders/transparency/transparent_surface.glsl), so they differ only in how
 // they order and composite. A frame whose scene has no BLEND draw adds no
 // technique at all.
-#include "passes/draw_list.hpp"
 #include "engine/include/skyglass/enums.hpp"
+#include "passes/draw_list.hpp"
 #include "passes/lighting_environment.hpp"
+#include "passes/transparency/technique_knobs.hpp"
 #include "rendergraph/graph.hpp"
 
 #include <glm/glm.hpp>
 
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -28,43 +30,39 @@ std::string_view technique_name(Transparency t);
 /// The technique named `name`; nullopt for an unknown name.
 std::optional<Transparency> parse_technique(std::string_view name);
 
+/// Which technique draws BLEND materials, and its knobs. Each technique declares
+/// its own knobs (their names, defaults and ranges) in its file, registered with
+/// it in technique_registry.cpp; technique_registry.hpp lists and checks them.
 struct TransparencySettings {
   Transparency technique = Transparency::LinkedList;
-  /// Linked list: entries sorted per walk of a pixel's list (a register array of K).
-  uint32_t list_depth = 16;
-  /// Linked list: walks per pixel. Lists of up to list_depth * list_rounds fragments
-  /// are sorted exactly; the fragments behind those merge into one counted tail layer.
-  uint32_t list_rounds = 4;
-  /// Linked list / reference: pool size the first frame allocates, in nodes per pixel
-  /// (the pool then follows the frames' needs, see FragmentPoolSizer).
-  float initial_nodes_per_pixel = 4.0f;
-  /// Most memory the node pool may take; beyond it fragments are lost and counted.
-  uint64_t pool_budget_bytes = uint64_t(1) << 30;
-  /// Re-render a frame whose fragments overflowed the pool into a grown pool.
-  bool rerender_on_overflow = true;
-  /// Inferred: output pixels per lighting texel and axis (1, 2 or 4): its
-  /// G-buffer and lighting run at 1, 1/2 or 1/4 of the output resolution per axis.
-  uint32_t inferred_lighting_scale = 1;
+  /// Knob values by name ("list-depth" -> 16); a knob left out takes its default,
+  /// and knobs the technique does not declare are ignored (but must name a
+  /// registered knob and hold a value it allows).
+  KnobValues knobs;
 
   bool operator==(const TransparencySettings&) const = default;
 };
 
-/// What the technique did in the last frame (lists and inferred: the fragment figures).
+/// What the technique did in the last frame: the figures every technique has,
+/// and the technique's own ones by name.
 struct TransparencyStats {
   std::string technique;
-  uint64_t fragments = 0;        ///< visible transparent fragments (lists: insert pass; inferred: material pass)
+  /// Visible transparent fragments, for techniques that count them (lists: insert
+  /// pass; inferred: material pass); 0 for the others.
+  uint64_t fragments = 0;
   /// Fragments missing from the final image: lists, those that did not fit the pool;
   /// inferred, those whose surface lost its stipple slot to a nearer one (4th layer, shared slot).
   uint64_t lost = 0;
-  uint64_t borrowed = 0;         ///< inferred: fragments lit from the wider DSF search window
-  uint64_t merged = 0;           ///< fragments beyond the K nearest, merged into the tail layer
-  uint64_t capacity_nodes = 0;   ///< node pool capacity
-  uint64_t pool_bytes = 0;       ///< node pool memory
-  uint64_t memory_bytes = 0;     ///< all memory the technique owns (pool, heads, counters)
-  double occupancy = 0.0;        ///< stored nodes / capacity
-  uint32_t renders = 1;          ///< renders of this frame (> 1: the pool grew and the frame re-rendered)
+  uint64_t memory_bytes = 0;  ///< all memory the technique owns (pools, heads, counters, targets)
+  uint32_t renders = 1;       ///< renders of this frame (> 1: the technique asked to render it again)
+  /// The technique's own figures by name, as its file documents them (linked list:
+  /// "merged", "pool-nodes", "pool-bytes", "pool-occupancy"; inferred: "borrowed").
+  std::map<std::string, double, std::less<>> figures;
   /// The technique's own figures in one line for logs (TransparencyNode::summary()).
   std::string summary;
+
+  /// figures[name]; std::out_of_range naming the figure and the technique when it has none.
+  double figure(std::string_view name) const;
 };
 
 /// What a technique reads. Handles are of the frame's graph.

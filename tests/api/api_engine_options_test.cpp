@@ -106,10 +106,10 @@ TEST(ApiEngineOptions, SetOptionsRefusesDeviceChangesAndBadValuesAndChangesNothi
   EXPECT_TRUE(contains(device.what(), "EngineOptions.device")) << device.what();
 
   o = plain_options(16, 16);
-  o.transparency_options.list_depth = 7;
+  o.transparency_knobs["list-depth"] = 7;
   const Error depth = error_of([&] { engine.set_options(o); });
   EXPECT_EQ(depth.code(), ErrorCode::InvalidOptions);
-  EXPECT_TRUE(contains(depth.what(), "list_depth")) << depth.what();
+  EXPECT_TRUE(contains(depth.what(), "list-depth must be 8, 16 or 32, not 7")) << depth.what();
   EXPECT_EQ(engine.options().width, 64u);  // the refused options left the old ones
   EXPECT_EQ(engine.render(FrameRequest{}).width, 64u);
 

@@ -162,7 +162,7 @@ TEST(ApiRequest, EngineKnobsReachTheRenderConfig) {
   o.atmosphere.luts.wavelengths = 6;
   o.atmosphere.sky_skipping = false;
   o.atmosphere.split_lighting = false;
-  o.transparency_options = TransparencyOptions{32, 2};
+  o.transparency_knobs = {{"list-depth", 32}, {"inferred-lighting-scale", 2}};
   o.checks.frustum_culling = false;
   const renderer::RenderConfig c = api::config_of(o);
   EXPECT_EQ(c.luts.orders, 2u);
@@ -171,17 +171,24 @@ TEST(ApiRequest, EngineKnobsReachTheRenderConfig) {
   EXPECT_EQ(c.luts.single_segments, atmosphere::LutSettings::fast().single_segments);
   EXPECT_FALSE(c.skip_hidden_sky);
   EXPECT_FALSE(c.split_lighting);
-  EXPECT_EQ(c.transparency.list_depth, 32u);
-  EXPECT_EQ(c.transparency.inferred_lighting_scale, 2u);
+  EXPECT_EQ(c.transparency.knobs.at("list-depth"), 32.0);
+  EXPECT_EQ(c.transparency.knobs.at("inferred-lighting-scale"), 2.0);
   EXPECT_FALSE(c.frustum_culling);
   EXPECT_TRUE(c.gbuffer_material_variants);
   o.atmosphere.luts.wavelengths = 7;
   EXPECT_EQ(code_of([&] { api::config_of(o); }), ErrorCode::InvalidOptions);
   EXPECT_NE(message_of([&] { api::config_of(o); }).find("wavelengths"), std::string::npos);
   o.atmosphere.luts.wavelengths.reset();
-  o.transparency_options.inferred_lighting_scale = 3;
-  EXPECT_NE(message_of([&] { api::config_of(o); }).find("inferred_lighting_scale"), std::string::npos);
-  o.transparency_options.inferred_lighting_scale = 1;
+  o.transparency_knobs["inferred-lighting-scale"] = 3;  // a knob of another technique is still checked
+  EXPECT_NE(message_of([&] { api::config_of(o); }).find("inferred-lighting-scale must be 1, 2 or 4, not 3"),
+            std::string::npos);
+  o.transparency_knobs["inferred-lighting-scale"] = 1;
+  o.transparency_knobs["list-dpeth"] = 16;  // a misspelt knob names the real ones
+  EXPECT_NE(message_of([&] { api::config_of(o); })
+                .find("unknown transparency knob 'list-dpeth'; the knobs are "
+                      "list-depth, list-rounds"),
+            std::string::npos);
+  o.transparency_knobs.erase("list-dpeth");
   o.atmosphere.ground_altitude_m = 2e8;
   EXPECT_NE(message_of([&] { api::config_of(o); }).find("ground_altitude_m"), std::string::npos);
 }

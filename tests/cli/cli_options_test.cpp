@@ -57,6 +57,30 @@ TEST(CliOptions, SkySkippingIsOnOrOff) {
             std::string::npos);
 }
 
+// Every registered technique knob is a flag of its own name; values are checked
+// against the knob's spec, and the knobs given (only those) reach EngineOptions.
+TEST(CliOptions, TechniqueKnobsAreFlagsCheckedAgainstTheirSpec) {
+  const std::vector<std::string> base = {"render", "--scene", "a.glb", "--out", "o.exr"};
+  const auto with = [&](std::vector<std::string> extra) {
+    std::vector<std::string> args = base;
+    args.insert(args.end(), extra.begin(), extra.end());
+    return args;
+  };
+  EXPECT_TRUE(parse_options(base).transparency_knobs.empty());
+  const Options o = parse_options(with({"--list-depth", "32", "--inferred-lighting-scale", "2", "--list-rounds", "7"}));
+  EXPECT_EQ(o.transparency_knobs,
+            (std::map<std::string, double>{{"inferred-lighting-scale", 2}, {"list-depth", 32}, {"list-rounds", 7}}));
+  EXPECT_EQ(engine_options(o).transparency_knobs, o.transparency_knobs);
+  EXPECT_NE(rejection(with({"--list-depth", "12"})).find("--list-depth expects 8, 16 or 32, got 12"), std::string::npos)
+      << rejection(with({"--list-depth", "12"}));
+  EXPECT_NE(rejection(with({"--inferred-lighting-scale", "3"})).find("1, 2 or 4"), std::string::npos);
+  EXPECT_NE(rejection(with({"--list-rounds", "1.5"})).find("whole number"), std::string::npos);
+  EXPECT_NE(rejection(with({"--list-rounds", "0"})).find("--list-rounds"), std::string::npos);
+  EXPECT_NE(rejection(with({"--list-depthx", "8"})).find("unknown option '--list-depthx'"), std::string::npos);
+  for (const TransparencyKnob& k : transparency_knobs())
+    EXPECT_NE(usage().find("--" + k.name + " V"), std::string::npos) << k.name << " missing from the usage text";
+}
+
 TEST(CliOptions, RejectsBadArgumentsWithTheirName) {
   EXPECT_NE(rejection({}).find("missing command"), std::string::npos);
   EXPECT_NE(rejection({"paint"}).find("'paint'"), std::string::npos);

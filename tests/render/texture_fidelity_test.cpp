@@ -14,6 +14,7 @@
 #include "engine/renderer/renderer.hpp"
 #include "engine/scene/scene.hpp"
 #include "model_render.hpp"
+#include "passes/transparency/technique_registry.hpp"
 #include "tests/support/vulkan_test.hpp"
 
 #include <gtest/gtest.h>
@@ -26,6 +27,7 @@
 #include <cstdlib>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace skyglass {
 namespace {
@@ -235,6 +237,13 @@ scene::Scene checker_quad(bool blend) {
                          1.0f, blend);
 }
 
+// The G-buffer (nullopt) and every registered transparency technique.
+std::vector<std::optional<skyglass::Transparency>> gbuffer_and_every_technique() {
+  std::vector<std::optional<skyglass::Transparency>> paths{std::nullopt};
+  for (const passes::TechniqueEntry& e : passes::techniques()) paths.emplace_back(e.technique);
+  return paths;
+}
+
 class TechniqueTextureTest : public test::VulkanTest,
                              public ::testing::WithParamInterface<std::optional<skyglass::Transparency>> {};
 
@@ -291,12 +300,7 @@ TEST_F(TextureFidelityTest, AnisotropicFilteringOfMagnifiedEdges) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Paths, TechniqueTextureTest,
-                         ::testing::Values(std::nullopt, skyglass::Transparency::Forward,
-                                           skyglass::Transparency::Wboit,
-                                           skyglass::Transparency::LinkedList,
-                                           skyglass::Transparency::Reference,
-                                           skyglass::Transparency::Inferred),
+INSTANTIATE_TEST_SUITE_P(Paths, TechniqueTextureTest, ::testing::ValuesIn(gbuffer_and_every_technique()),
                          [](const auto& param) {
                            if (!param.param) return std::string("GBuffer");
                            std::string n(passes::technique_name(*param.param));

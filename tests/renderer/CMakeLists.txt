@@ -11,6 +11,10 @@ add_executable(renderer_tests
 target_link_libraries(renderer_tests PRIVATE skyglass_renderer GTest::gtest_main)
 skyglass_warnings(renderer_tests)
 target_compile_definitions(renderer_tests PRIVATE SKYGLASS_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")
+# The build's list of techniques (passes/transparency/CMakeLists.txt), which must match the registry.
+get_property(techniques GLOBAL PROPERTY SKYGLASS_TRANSPARENCY_TECHNIQUES)
+list(JOIN techniques "|" techniques)
+target_compile_definitions(renderer_tests PRIVATE SKYGLASS_BUILD_TECHNIQUES="${techniques}")
 find_program(SKYGLASS_DOT_EXECUTABLE dot)
 if(SKYGLASS_DOT_EXECUTABLE)
   target_compile_definitions(renderer_tests PRIVATE SKYGLASS_DOT_EXECUTABLE="${SKYGLASS_DOT_EXECUTABLE}")

@@ -6,6 +6,7 @@
 #include "engine/core/context.hpp"
 #include "engine/renderer/renderer.hpp"
 #include "engine/scene/scene.hpp"
+#include "passes/transparency/technique_registry.hpp"
 #include "rendergraph/compiled_graph.hpp"
 
 #include <gtest/gtest.h>
@@ -33,10 +34,13 @@ struct Lighting {
 constexpr Lighting k_lightings[] = {{"plain", LightingMode::Plain, SkyPath::Full},
                                     {"atmosphere-full", LightingMode::Atmosphere, SkyPath::Full},
                                     {"atmosphere-fast", LightingMode::Atmosphere, SkyPath::Fast}};
-constexpr skyglass::Transparency k_techniques[] = {
-    skyglass::Transparency::Forward, skyglass::Transparency::Wboit,
-    skyglass::Transparency::LinkedList, skyglass::Transparency::Reference,
-    skyglass::Transparency::Inferred};
+// Every registered technique (a new one is tested here once technique_passes names its passes).
+std::vector<skyglass::Transparency> registered_techniques() {
+  std::vector<skyglass::Transparency> all;
+  for (const passes::TechniqueEntry& e : passes::techniques()) all.push_back(e.technique);
+  return all;
+}
+const std::vector<skyglass::Transparency> k_techniques = registered_techniques();
 
 // The passes each technique adds; the last one writes the composited radiance.
 std::vector<std::string> technique_passes(skyglass::Transparency t) {
@@ -53,6 +57,7 @@ std::vector<std::string> technique_passes(skyglass::Transparency t) {
       return {"transparency.inferred.depth", "transparency.inferred.gbuffer", "transparency.inferred.lighting",
               "transparency.inferred.material"};
   }
+  ADD_FAILURE() << "technique_passes() does not list the passes of technique " << int(t);
   return {};
 }
 

@@ -1,7 +1,7 @@
-# Smoke tests of the transparency samples (samples/viewer): each technique
-# headless, and in a window on a virtual X server (xvfb-run), for 3 frames at
-# 320x180 with validation on.
-set(SKYGLASS_TESTED_SAMPLES forward wboit linked-list inferred)
+# Smoke tests of the transparency samples (samples/viewer): each registered
+# technique headless, and in a window on a virtual X server (xvfb-run), for 3
+# frames at 320x180 with validation on.
+get_property(SKYGLASS_TESTED_SAMPLES GLOBAL PROPERTY SKYGLASS_TRANSPARENCY_TECHNIQUES)
 
 add_executable(png_check png_check.cpp)
 skyglass_warnings(png_check)

@@ -4,6 +4,7 @@
 #include "model_render.hpp"
 
 #include "engine/scene/scene.hpp"
+#include "passes/transparency/technique_registry.hpp"
 #include "tests/support/vulkan_test.hpp"
 
 #include <gtest/gtest.h>
@@ -39,10 +40,8 @@ TEST_F(AlphaBlendMode, EveryTechniqueBlendsTheBlendBoxAndShowsNoRed) {
   ASSERT_TRUE(s.has_blend_materials());
 
   const ModelShot reference = shoot(ctx(), s, options(skyglass::Transparency::Reference));
-  for (skyglass::Transparency t : {skyglass::Transparency::Forward, skyglass::Transparency::Wboit,
-                                          skyglass::Transparency::LinkedList,
-                                          skyglass::Transparency::Reference,
-                                          skyglass::Transparency::Inferred}) {
+  for (const passes::TechniqueEntry& technique : passes::techniques()) {  // every registered technique
+    const skyglass::Transparency t = technique.technique;
     const ModelShot shot = shoot(ctx(), s, options(t));
     const ColourCounts c = count_colours(shot);
     EXPECT_EQ(c.red, 0u) << passes::technique_name(t);

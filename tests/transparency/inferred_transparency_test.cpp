@@ -7,6 +7,7 @@
 #include "plane_stack.hpp"
 
 #include "passes/transparency/inferred_transparency.hpp"
+#include "passes/transparency/technique_registry.hpp"
 #include "tests/support/vulkan_test.hpp"
 
 #include <gtest/gtest.h>
@@ -28,7 +29,7 @@ constexpr double k_kept_layers_bound = 1e-4;
 
 renderer::FrameSettings inferred_settings(uint32_t scale) {
   renderer::FrameSettings s = plain_settings(Transparency::Inferred);
-  s.transparency.inferred_lighting_scale = scale;
+  s.transparency.knobs["inferred-lighting-scale"] = scale;
   return s;
 }
 
@@ -121,7 +122,7 @@ TEST_F(InferredLighting, LitLayersStayWithinTheDocumentedBoundOfTheReference) {
   const renderer::Frame reference = r.render(stack_view(k_width, k_height), s);
   for (uint32_t scale : {1u, 2u, 4u}) {
     s.transparency.technique = Transparency::Inferred;
-    s.transparency.inferred_lighting_scale = scale;
+    s.transparency.knobs["inferred-lighting-scale"] = scale;
     const renderer::Frame f = r.render(stack_view(k_width, k_height), s);
     double sq = 0.0, ref_sq = 0.0, worst = 0.0;
     for (size_t i = 0; i < f.radiance.size(); ++i) {
@@ -148,10 +149,11 @@ TEST_F(InferredLighting, LitLayersStayWithinTheDocumentedBoundOfTheReference) {
 }
 
 TEST_F(InferredLighting, ALightingScaleOtherThan124IsRejected) {
+  EXPECT_THROW(passes::InferredTransparency(ctx(), 3u), std::invalid_argument);
   passes::TransparencySettings s;
   s.technique = Transparency::Inferred;
-  s.inferred_lighting_scale = 3;
-  EXPECT_THROW(passes::InferredTransparency(ctx(), s), std::invalid_argument);
+  s.knobs["inferred-lighting-scale"] = 3;
+  EXPECT_THROW(passes::make_transparency(ctx(), s), std::invalid_argument);
 }
 
 }  // namespace

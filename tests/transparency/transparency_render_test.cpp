@@ -83,7 +83,7 @@ TEST_F(TransparencyRender, LinkedListIsBitIdenticalOverDrawOrdersAndRuns) {
 TEST_F(TransparencyRender, OverflowRerendersIntoAGrownPoolWithoutLosingFragments) {
   for (Transparency t : {Transparency::LinkedList, Transparency::Reference}) {
     renderer::FrameSettings s = plain_settings(t);
-    s.transparency.initial_nodes_per_pixel = 1.0f;
+    s.transparency.knobs["initial-nodes-per-pixel"] = 1.0;
     renderer::Renderer r(ctx());
     const std::vector<Layer> layers = test_layers(16, 0.5f);
     const StackResult res = render_stack(r, layers, shuffled(16, 3), s);
@@ -101,12 +101,12 @@ TEST_F(TransparencyRender, OverflowRerendersIntoAGrownPoolWithoutLosingFragments
 // and nothing is written past the pool.
 TEST_F(TransparencyRender, ABudgetTooSmallReportsTheLostFragmentsAndStaysInBounds) {
   renderer::FrameSettings s = plain_settings(Transparency::LinkedList);
-  s.transparency.initial_nodes_per_pixel = 1.0f;
+  s.transparency.knobs["initial-nodes-per-pixel"] = 1.0;
   const uint64_t capacity = uint64_t(k_width) * k_height * 2;
-  s.transparency.pool_budget_bytes = capacity * 16;
+  s.transparency.knobs["pool-budget-bytes"] = double(capacity * 16);
   renderer::Renderer r(ctx());
   const StackResult res = render_stack(r, test_layers(8, 0.5f), shuffled(8, 5), s);
-  EXPECT_EQ(res.frame.transparency.capacity_nodes, capacity);
+  EXPECT_EQ(res.frame.transparency.figure("pool-nodes"), double(capacity));
   EXPECT_EQ(res.frame.transparency.fragments, 8u * k_width * k_height);
   EXPECT_EQ(res.frame.transparency.lost, 8u * k_width * k_height - capacity);
   for (float v : res.frame.radiance) ASSERT_TRUE(std::isfinite(v));
@@ -119,18 +119,18 @@ TEST_F(TransparencyRender, ABudgetTooSmallReportsTheLostFragmentsAndStaysInBound
 // to the documented merge computed on the CPU, and independent of the draw order.
 TEST_F(TransparencyRender, FragmentsBeyondTheSortLimitMergeCountedAndDeterministic) {
   renderer::FrameSettings s = plain_settings(Transparency::LinkedList);
-  s.transparency.list_depth = 8;
-  s.transparency.list_rounds = 1;
+  s.transparency.knobs["list-depth"] = 8;
+  s.transparency.knobs["list-rounds"] = 1;
   renderer::Renderer r(ctx());
   const std::vector<Layer> layers = test_layers(16, 0.5f);
   const StackResult a = render_stack(r, layers, shuffled(16, 8), s);
   const StackResult b = render_stack(r, layers, shuffled(16, 9), s);
-  EXPECT_EQ(a.frame.transparency.merged, 8u * k_width * k_height);
+  EXPECT_EQ(a.frame.transparency.figure("merged"), double(8u * k_width * k_height));
   EXPECT_EQ(std::memcmp(a.frame.radiance.data(), b.frame.radiance.data(), a.frame.radiance.size() * sizeof(float)), 0);
   EXPECT_LE(max_relative_error(a.frame, composite_with_tail(layers, 8)), 1e-3);
   EXPECT_GT(a.error, 1e-4);  // the merge is an approximation: exact output would mean nothing merged
   // With enough walks the same stack is exact again.
-  s.transparency.list_rounds = 2;
+  s.transparency.knobs["list-rounds"] = 2;
   EXPECT_LE(render_stack(r, layers, shuffled(16, 8), s).error, 1e-3);
 }
 

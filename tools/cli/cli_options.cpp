@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <sstream>
 
 namespace skyglass::cli {
 namespace {
@@ -63,21 +64,44 @@ std::array<uint32_t, 4> parse_size4(const std::string& flag, const std::string& 
   return {v[0], v[1], v[2], v[3]};
 }
 
+// One line per registered transparency knob: its flag, what it does, its values.
+std::string transparency_knob_usage() {
+  std::string text = "  technique knobs (render, stats, graph; each read by the techniques in brackets):\n";
+  for (const passes::RegisteredKnob& k : passes::registered_knobs()) {
+    std::ostringstream line;
+    line.precision(15);
+    line << "             [--" << k.spec.name << " V] " << k.spec.help << " [";
+    for (size_t i = 0; i < k.techniques.size(); ++i) line << (i ? ", " : "") << passes::technique_name(k.techniques[i]);
+    line << "]: " << passes::knob_allowed_text(k.spec) << ", default " << k.spec.default_value << "\n";
+    text += line.str();
+  }
+  return text;
+}
+
+// The registered knob whose flag is `flag` ("--list-depth"), or null.
+std::optional<passes::KnobSpec> knob_of_flag(const std::string& flag) {
+  if (flag.rfind("--", 0) != 0) return std::nullopt;
+  for (const passes::RegisteredKnob& k : passes::registered_knobs())
+    if (flag.compare(2, std::string::npos, k.spec.name) == 0) return k.spec;
+  return std::nullopt;
+}
+
 }  // namespace
 
 std::string usage() {
   return "usage:\n"
-         "  skyglass render --scene PATH.gltf|.glb|.json [--view NAME] --width W --height H --out FILE.exr [--png FILE.png]\n"
+         "  skyglass render --scene PATH.gltf|.glb|.json [--view NAME] --width W --height H --out FILE.exr [--png "
+         "FILE.png]\n"
          "                  [--camera N] [--exposure EV100|auto] [--timings [--frames N] [--camera-step DX,DY,DZ]]\n"
          "                  [--atmosphere on|off] [--frustum-culling on|off] [--gbuffer-variants on|off]\n"
-         "                  [--anisotropy N (1..16, 1 = off; default the device's: its maximum up to 16, 1 on lavapipe 22)]\n"
+         "                  [--anisotropy N (1..16, 1 = off; default the device's: its maximum up to 16, 1 on lavapipe "
+         "22)]\n"
          "                  [--sun-elevation DEG --sun-azimuth DEG |\n"
          "                   --time ISO8601 --lat DEG --lon DEG] [--visibility-km X] [--altitude-offset M]\n"
          "                  [--eye X,Y,Z --look-at X,Y,Z [--fov DEG]] [--orders N] [--lut-fp32] [--wavelengths N]\n"
          "                  [--transparency " +
          passes::technique_names("|") +
-         "] [--list-depth K]\n"
-         "                  [--inferred-lighting-scale 1|2|4]\n"
+         "] [technique knobs]\n"
          "                  [--sky-path full|fast [--sky-view-size W,H] [--froxels X,Y,Z] [--sky-skipping on|off]]\n"
          "                  [--lighting-draws split|single]\n"
          "  skyglass graph  --scene PATH.gltf|.glb --dot FILE.dot [--width W --height H]\n"
@@ -86,7 +110,8 @@ std::string usage() {
          "  skyglass stats  --scene PATH.gltf|.glb|.json [--view NAME] [--camera N] [--width W --height H]\n"
          "  LUT knobs: [--lut-preset default|fast] [--orders N | --adaptive EPS [--max-orders N]] [--lut-fp32]\n"
          "             [--scattering-size R,MU,MU_S,NU] [--density-size R,MU,MU_S,NU] [--density-directions N]\n"
-         "             [--segments SINGLE,MULTIPLE] [--wavelengths 3|6|9|..|30 (bands of 3 over 400-700 nm)]\n"
+         "             [--segments SINGLE,MULTIPLE] [--wavelengths 3|6|9|..|30 (bands of 3 over 400-700 nm)]\n" +
+         transparency_knob_usage() +
          "  (--scene FILE.json reads a scene file; --view NAME picks one of its views, default the first)\n"
          "  render, graph, sky, luts: [--lut-cache DIR|off] keeps the atmosphere tables on disk across runs\n"
          "             (default $SKYGLASS_LUT_CACHE, else $XDG_CACHE_HOME/skyglass/luts; docs/lut-cache.md)\n"
@@ -210,18 +235,14 @@ Options parse_options(const std::vector<std::string>& args) {
     else if (flag == "--froxels") {
       const std::vector<uint32_t> v = parse_uint_list(flag, value(), "X,Y,Z", 2, 256);
       o.froxels = std::array<uint32_t, 3>{v[0], v[1], v[2]};
-    }
-    else if (flag == "--list-depth") {
-      o.list_depth = parse_uint(flag, value(), 8, 32);
-      if (o.list_depth != 8 && o.list_depth != 16 && o.list_depth != 32)
-        throw UsageError("--list-depth expects 8, 16 or 32, got " + std::to_string(o.list_depth));
-    }
-    else if (flag == "--inferred-lighting-scale") {
-      o.inferred_lighting_scale = parse_uint(flag, value(), 1, 4);
-      if (o.inferred_lighting_scale == 3)
-        throw UsageError("--inferred-lighting-scale expects 1, 2 or 4 (output pixels per lighting texel), got 3");
-    }
-    else throw UsageError("unknown option '" + flag + "' for '" + o.command + "'");
+    } else if (const std::optional<passes::KnobSpec> knob = knob_of_flag(flag)) {
+      const double v = parse_number(flag, value(), knob->min, knob->max);
+      if (passes::knob_value_error(*knob, v).empty())
+        o.transparency_knobs[std::string(knob->name)] = v;
+      else
+        throw UsageError(flag + " expects " + passes::knob_allowed_text(*knob) + ", got " + args[i]);
+    } else
+      throw UsageError("unknown option '" + flag + "' for '" + o.command + "'");
   }
   if (o.adaptive_epsilon && o.orders) throw UsageError("give --orders N or --adaptive EPS, not both");
   if (o.max_orders && !o.adaptive_epsilon) throw UsageError("--max-orders needs --adaptive EPS");

@@ -3,6 +3,7 @@
 // tests can check every rejection without spawning a process.
 #include <array>
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -68,8 +69,9 @@ struct Options {
   std::string lut_preset = "default";                      ///< --lut-preset default|fast (the base the knobs modify)
   /// --transparency forward|wboit|linked-list|reference|inferred: how BLEND materials are drawn.
   std::string transparency = "linked-list";
-  uint32_t list_depth = 16;        ///< --list-depth K: linked-list fragments kept sorted per pixel
-  uint32_t inferred_lighting_scale = 1;  ///< --inferred-lighting-scale 1|2|4: output pixels per lighting texel
+  /// --<knob> V for each registered technique knob (--list-depth 32, --inferred-lighting-scale 2, ...):
+  /// the knobs given, by name (EngineOptions::transparency_knobs).
+  std::map<std::string, double> transparency_knobs;
   /// --sky-path full|fast: per-pixel Bruneton tables, or the per-frame sky-view
   /// LUT + aerial-perspective froxels (docs/fast-sky-path.md).
   std::string sky_path = "full";

@@ -27,8 +27,7 @@ EngineOptions engine_options(const Options& o) {
   const std::optional<Transparency> technique = transparency_from_name(o.transparency);
   if (!technique) throw std::invalid_argument("unknown transparency technique '" + o.transparency + "'");
   e.transparency = *technique;
-  e.transparency_options.list_depth = o.list_depth;
-  e.transparency_options.inferred_lighting_scale = o.inferred_lighting_scale;
+  e.transparency_knobs = o.transparency_knobs;
   e.texture_anisotropy = o.anisotropy;
   e.checks.frustum_culling = o.frustum_culling;
   e.checks.gbuffer_material_variants = o.gbuffer_variants;

@@ -15,6 +15,7 @@
 
 #include <array>
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -32,6 +33,19 @@ SKYGLASS_API const char* transparency_name(Transparency technique) noexcept;
 SKYGLASS_API std::optional<Transparency> transparency_from_name(const std::string& name);
 /// Every technique this build has, in the engine's registry order.
 SKYGLASS_API std::vector<Transparency> transparency_techniques();
+
+/// A knob of one or more transparency techniques (EngineOptions::transparency_knobs).
+struct TransparencyKnob {
+  std::string name;  ///< "list-depth", also the CLI flag --list-depth
+  std::string help;  ///< one line: what it does
+  double default_value = 0.0;
+  double min = 0.0, max = 0.0;           ///< inclusive
+  bool integer = false;                  ///< whole numbers only
+  std::vector<double> allowed;           ///< when not empty, the only values allowed
+  std::vector<Transparency> techniques;  ///< the techniques that read it
+};
+/// Every knob of every technique, in the engine's registry order.
+SKYGLASS_API std::vector<TransparencyKnob> transparency_knobs();
 
 /// Knobs of the atmosphere tables (Bruneton LUTs) on top of the preset that
 /// AtmosphereOptions::fast_luts picks; each unset knob keeps the preset's value.
@@ -86,14 +100,6 @@ struct AtmosphereOptions {
   bool split_lighting = true;
 };
 
-/// Knobs of the transparency techniques (each applies to its technique only).
-struct TransparencyOptions {
-  /// Linked list: fragments kept sorted per pixel walk: 8, 16 or 32.
-  uint32_t list_depth = 16;
-  /// Inferred: output pixels per lighting texel and axis: 1, 2 or 4.
-  uint32_t inferred_lighting_scale = 1;
-};
-
 /// Switches that exist to check a claim: with either off the image is the same
 /// and the frame slower. Tests and benchmarks turn them off; rigs leave them on.
 struct EquivalenceChecks {
@@ -112,7 +118,11 @@ struct SKYGLASS_API EngineOptions {
   uint32_t height = 720;
   /// How BLEND materials are drawn. Scenes without any pay nothing for it.
   Transparency transparency = Transparency::LinkedList;
-  TransparencyOptions transparency_options;
+  /// The techniques' knobs by name, e.g. {"list-depth", 32} or {"inferred-lighting-scale", 2};
+  /// transparency_knobs() lists them with their meaning, defaults and ranges. A knob left
+  /// out takes its default; a knob of another technique than `transparency` is ignored.
+  /// An unknown name or a value the knob does not allow fails with InvalidOptions.
+  std::map<std::string, double> transparency_knobs;
   AtmosphereOptions atmosphere;
   EquivalenceChecks checks;
   /// Anisotropic filtering of material textures: up to this many samples along a
@@ -306,18 +316,18 @@ struct FrameStats {
   uint64_t device_bytes_used = 0;           ///< all device memory the Engine's resources use
   bool has_transparency = false;            ///< the scene had BLEND draws, so a technique ran
   std::string transparency;                 ///< its name ("linked-list", ...)
-  uint64_t transparent_fragments = 0;       ///< linked list / reference: visible transparent fragments
+  uint64_t transparent_fragments = 0;       ///< visible transparent fragments (linked list, reference, inferred)
   /// Fragments missing from the image: linked list and reference, those over the
   /// pool's memory budget (0 normally); inferred, those whose stipple slot a
   /// nearer layer took.
   uint64_t transparent_fragments_lost = 0;
-  uint64_t transparent_fragments_merged = 0;    ///< linked list: beyond the sorted K, merged into a tail layer
-  uint64_t transparent_fragments_borrowed = 0;  ///< inferred: lit from the wider search window
-  uint64_t fragment_pool_nodes = 0;             ///< linked list / reference: node pool capacity
-  uint64_t fragment_pool_bytes = 0;
-  double fragment_pool_occupancy = 0.0;  ///< stored nodes / capacity
-  uint64_t transparency_bytes = 0;       ///< all memory the technique holds
-  uint32_t renders = 1;                  ///< > 1: the fragment pool grew and the frame was rendered again
+  uint64_t transparency_bytes = 0;  ///< all memory the technique holds
+  uint32_t renders = 1;             ///< > 1: the technique (a grown fragment pool) rendered the frame again
+  /// The technique's own figures by name. Linked list and reference: "merged"
+  /// (fragments beyond the sorted K x rounds, merged into a tail layer), "pool-nodes"
+  /// (node pool capacity), "pool-bytes", "pool-occupancy" (stored nodes / capacity);
+  /// inferred: "borrowed" (fragments lit from the wider search window).
+  std::map<std::string, double> transparency_figures;
   /// The technique's own figures in one line, for logs ("1234 fragments, 0 lost, ..."); empty for none.
   std::string transparency_summary;
 };
