@@ -78,7 +78,7 @@ ResourceState initial_state(const Work& w, const ResourceNode& r) {
     case Lifetime::Transient: return {};
     case Lifetime::Imported: return r.initial_state;
     case Lifetime::Persistent: {
-      const auto it = w.context.persistent.find(r.name);
+      const auto it = w.context.persistent.find(*r.persistent_id);
       if (it == w.context.persistent.end() || !it->second.contents_valid) return {};
       return it->second.state;
     }

@@ -17,7 +17,7 @@ namespace skyglass::rg::detail {
 
 void check_cached_passes(Work& w) {
   for (const PassNode& pass : w.graph.passes()) {
-    if (!pass.cached) continue;
+    if (!pass.cached()) continue;
     for (const AccessRecord& a : pass.accesses) {
       const ResourceNode& r = w.graph.resources()[a.resource];
       if (!a.write || r.lifetime == Lifetime::Persistent) continue;
@@ -38,18 +38,18 @@ void decide_cached(Work& w) {
   w.fate.assign(passes.size(), Fate::Executed);
   for (uint32_t p : w.topo) {  // upstream passes are decided first
     const PassNode& pass = passes[p];
-    if (!pass.cached) continue;
-    const auto key = w.context.last_cache_keys.find(pass.name);
+    if (!pass.cached()) continue;
+    const auto key = w.context.last_cache_keys.find(*pass.cache_id);
     bool skip = key != w.context.last_cache_keys.end() && key->second == pass.cache_key;
     for (const AccessRecord& a : pass.accesses) {
       if (!skip) break;
       const ResourceNode& r = resources[a.resource];
       if (a.write) {
-        const auto info = w.context.persistent.find(r.name);
+        const auto info = w.context.persistent.find(*r.persistent_id);
         skip = info != w.context.persistent.end() && info->second.contents_valid;
       } else if (a.version >= 1) {
         const uint32_t producer = r.producers[a.version - 1];
-        skip = !passes[producer].cached || w.fate[producer] == Fate::Skipped;
+        skip = !passes[producer].cached() || w.fate[producer] == Fate::Skipped;
       }
     }
     if (skip) w.fate[p] = Fate::Skipped;

@@ -1,6 +1,7 @@
 #pragma once
 // The compiler's output: plain data an executor turns into Vulkan commands, and
 // that tests inspect without a GPU.
+#include "rendergraph/persistent_id.hpp"
 #include "rendergraph/types.hpp"
 
 #include <cstdint>
@@ -81,8 +82,8 @@ struct CompileContext {
     ResourceState state;         ///< state the resource was left in last frame
     bool contents_valid = false; ///< false: never written, or its memory was recreated
   };
-  std::map<std::string, PersistentInfo, std::less<>> persistent;  ///< by resource name
-  std::map<std::string, uint64_t, std::less<>> last_cache_keys;   ///< by pass name
+  std::map<PersistentId, PersistentInfo> persistent;  ///< by ResourceNode::persistent_id
+  std::map<PersistentId, uint64_t> last_cache_keys;   ///< by PassNode::cache_id
 };
 
 struct CompiledGraph {

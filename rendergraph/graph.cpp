@@ -223,9 +223,17 @@ BufferHandle PassBuilder::write(BufferHandle h, Access access, Stage stages,
 
 void PassBuilder::set_side_effect() { graph_.passes_[pass_].side_effect = true; }
 
-void PassBuilder::set_cache_key(uint64_t key) {
-  graph_.passes_[pass_].cached = true;
-  graph_.passes_[pass_].cache_key = key;
+void PassBuilder::set_cache_key(const PersistentId& id, uint64_t key, SourceLocation where) {
+  PassNode& p = graph_.passes_[pass_];
+  for (const PassNode& other : graph_.passes_)
+    if (&other != &p && other.cache_id == id)
+      graph_.add_error(CompileErrorKind::DuplicateName, p.name, "", "",
+                       "pass " + quoted(p.name) + ": cache id " + quoted(id.name()) +
+                           " is already the cache id of pass " + quoted(other.name) +
+                           " — each cached pass needs its own",
+                       where);
+  p.cache_id = id;
+  p.cache_key = key;
 }
 
 void PassBuilder::run_after(std::string pass_name, SourceLocation where) {
@@ -304,14 +312,16 @@ ResourceNode buffer_node(std::string name, Lifetime lifetime, const BufferDesc& 
 
 }  // namespace
 
-ImageHandle RenderGraph::persistent_image(std::string name, const ImageDesc& desc,
-                                          SourceLocation where) {
-  return ImageHandle{add_resource(image_node(std::move(name), Lifetime::Persistent, desc, where)), 0};
+ImageHandle RenderGraph::persistent_image(const PersistentId& id, const ImageDesc& desc, SourceLocation where) {
+  ResourceNode node = image_node(id.name(), Lifetime::Persistent, desc, where);
+  node.persistent_id = id;
+  return ImageHandle{add_resource(std::move(node)), 0};
 }
 
-BufferHandle RenderGraph::persistent_buffer(std::string name, const BufferDesc& desc,
-                                            SourceLocation where) {
-  return BufferHandle{add_resource(buffer_node(std::move(name), Lifetime::Persistent, desc, where)), 0};
+BufferHandle RenderGraph::persistent_buffer(const PersistentId& id, const BufferDesc& desc, SourceLocation where) {
+  ResourceNode node = buffer_node(id.name(), Lifetime::Persistent, desc, where);
+  node.persistent_id = id;
+  return BufferHandle{add_resource(std::move(node)), 0};
 }
 
 ImageHandle RenderGraph::import_image(std::string name, const ImageDesc& desc, ResourceState initial,

@@ -5,6 +5,7 @@
 // setup runs immediately inside add_pass(); execute runs later in the executor.
 // This header is plain C++: PassContext is only declared here and defined by the
 // executor (rendergraph/executor.hpp), which is the layer that talks to Vulkan.
+#include "rendergraph/persistent_id.hpp"
 #include "rendergraph/types.hpp"
 
 #include <cstdint>
@@ -44,8 +45,11 @@ struct PassNode {
   std::vector<std::string> run_after;  ///< explicit ordering edges (by pass name)
   std::vector<SourceLocation> run_after_where;  ///< where each run_after() was declared (same index)
   bool side_effect = false;            ///< never culled (e.g. writes to host memory)
-  bool cached = false;                 ///< runs only when cache_key changes
+  /// Cached passes (set_cache_key): the identity under which the executor keeps
+  /// the pass's last key from frame to frame; the pass runs only when the key changes.
+  std::optional<PersistentId> cache_id;
   uint64_t cache_key = 0;
+  bool cached() const { return cache_id.has_value(); }
   /// conditional_on(): the buffer whose 32-bit value at condition_offset decides
   /// on the GPU whether the pass's draws and dispatches run (k_no_condition: always).
   uint32_t condition = k_no_condition;
@@ -62,6 +66,7 @@ struct ResourceNode {
   std::string name;
   ResourceKind kind = ResourceKind::Image;
   Lifetime lifetime = Lifetime::Transient;
+  std::optional<PersistentId> persistent_id;  ///< persistent resources: their identity across frames
   ImageDesc image;
   BufferDesc buffer;
   uint32_t version = 0;          ///< latest version (number of writes so far)
@@ -113,9 +118,10 @@ class PassBuilder {
 
   /// The pass must run even if nothing in the graph consumes its outputs.
   void set_side_effect();
-  /// The pass is cached: it runs only when `key` differs from the key of its last
-  /// execution (or its persistent outputs are not valid yet); otherwise it is absent.
-  void set_cache_key(uint64_t key);
+  /// The pass is cached: it runs only when `key` differs from the key its last
+  /// execution committed under `id` (or its persistent outputs are not valid yet);
+  /// otherwise it is absent. Two cached passes of one graph may not share an id.
+  void set_cache_key(const PersistentId& id, uint64_t key, SourceLocation where = SourceLocation::current());
   /// Explicit ordering edge for work the resources do not express.
   void run_after(std::string pass_name,
                  SourceLocation where = SourceLocation::current());
@@ -163,11 +169,12 @@ class RenderGraph {
     return *data;
   }
 
-  /// A resource that lives across frames (LUTs). Its contents and state are
-  /// tracked by the executor and passed back through the compile context.
-  ImageHandle persistent_image(std::string name, const ImageDesc& desc,
+  /// A resource that lives across frames (LUTs), found again by `id` (its name in
+  /// this frame is id.name()). Its contents and state are tracked by the executor
+  /// and passed back through the compile context.
+  ImageHandle persistent_image(const PersistentId& id, const ImageDesc& desc,
                                SourceLocation where = SourceLocation::current());
-  BufferHandle persistent_buffer(std::string name, const BufferDesc& desc,
+  BufferHandle persistent_buffer(const PersistentId& id, const BufferDesc& desc,
                                  SourceLocation where = SourceLocation::current());
 
   /// A resource owned outside the graph, in `initial` state on entry. If `final`

@@ -217,7 +217,7 @@ Frame Renderer::render(const scene::ViewSetup& view, const FrameSettings& s) {
   const passes::DrawList& opaque_draws = s.frustum_culling ? culled_draws : scene_->opaque_draws();
   const SkyClassificationFacts sky_facts{
       ctx_.features().conditional_rendering, previous_frame_saw_sky_,
-      executor_.pool().cache_key(passes::atmosphere::SkyViewNode::k_pass_name) != sky_view_key};
+      executor_.pool().cache_key(passes::atmosphere::SkyViewNode::cache_id()) != sky_view_key};
   const bool has_blend = !scene_->blend_draws().items.empty();
   const FrameShape shape = frame_shape(s, fast_sky, sky_facts, has_blend, sky_view_key,
                                        aerial_perspective_key);

@@ -34,8 +34,8 @@ AerialPerspectiveNode::Volume AerialPerspectiveNode::add(rg::RenderGraph& graph,
     glm::uvec3 size{0};
   };
   const rg::ImageDesc desc{size.x, size.y, size.z, 1, 1, k_fp32};
-  const rg::ImageHandle inscatter = graph.persistent_image("fast_sky.aerial_inscatter", desc);
-  const rg::ImageHandle transmittance = graph.persistent_image("fast_sky.aerial_transmittance", desc);
+  const rg::ImageHandle inscatter = graph.persistent_image(rg::PersistentId("fast_sky.aerial_inscatter"), desc);
+  const rg::ImageHandle transmittance = graph.persistent_image(rg::PersistentId("fast_sky.aerial_transmittance"), desc);
   const Data& data = graph.add_pass<Data>(
       "fast_sky.aerial_perspective", rg::PassType::Compute,
       [&](rg::PassBuilder& b, Data& d) {
@@ -44,7 +44,7 @@ AerialPerspectiveNode::Volume AerialPerspectiveNode::add(rg::RenderGraph& graph,
         d.out.inscatter = b.write(inscatter, rg::Access::StorageImageWrite, rg::Stage::Compute);
         d.out.transmittance = b.write(transmittance, rg::Access::StorageImageWrite, rg::Stage::Compute);
         d.size = size;
-        b.set_cache_key(cache_key);
+        b.set_cache_key(rg::PersistentId("fast_sky.aerial_perspective"), cache_key);
       },
       [this](const Data& d, rg::PassContext& pc) {
         pipeline_.bind(pc.cmd());

@@ -178,7 +178,7 @@ std::vector<CacheStage> AtmosphereLuts::cache_stages(uint32_t orders) const {
       multiple.tables = {n.irradiance()};
     } else {
       for (uint32_t k = 2; k <= orders; ++k)
-        for (const std::string& pass :
+        for (const rg::PersistentId& pass :
              {n.scattering_density_pass(k), n.indirect_irradiance_pass(k), n.multiple_scattering_pass(k)})
           multiple.passes.push_back(pass);
       multiple.tables = {n.scattering(), n.irradiance()};

@@ -49,12 +49,12 @@ struct LutHandles {
 /// passes' keys makes every pass of the group skip as if it had just run.
 struct CacheStage {
   std::string name;                  ///< "atmosphere.base", "atmosphere.band1.multiple", ...
-  std::vector<std::string> passes;   ///< the cached passes whose work the stage replaces
-  std::vector<std::string> tables;   ///< persistent images stored with their final contents
+  std::vector<rg::PersistentId> passes;  ///< the cached passes (by cache id) whose work the stage replaces
+  std::vector<rg::PersistentId> tables;  ///< persistent images stored with their final contents
   /// Persistent images only the stage's own passes read (deltas, density): a
   /// restored stage marks them valid with undefined contents, since a later rerun
   /// of the stage rewrites them before reading (ResourcePool::seed_scratch_image).
-  std::vector<std::string> scratch;
+  std::vector<rg::PersistentId> scratch;
 };
 
 class AtmosphereLuts {

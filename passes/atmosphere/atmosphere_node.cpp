@@ -16,8 +16,9 @@ core::PipelineLayout make_layout(core::Context& ctx, const std::string& name, co
   return core::PipelineLayout(ctx, name, std::move(bindings), push_bytes, VK_SHADER_STAGE_COMPUTE_BIT);
 }
 
-rg::BufferHandle declare_node_pass(rg::PassBuilder& b, const NodeInputs& in, uint64_t cache_key) {
-  b.set_cache_key(cache_key);
+rg::BufferHandle declare_node_pass(rg::PassBuilder& b, const NodeInputs& in, const rg::PersistentId& id,
+                                   uint64_t cache_key) {
+  b.set_cache_key(id, cache_key);
   return b.read(in.uniforms, rg::Access::UniformBuffer, rg::Stage::Compute);
 }
 

@@ -59,8 +59,10 @@ core::PipelineLayout make_layout(core::Context& ctx, const std::string& name, co
                                  uint32_t push_bytes = sizeof(gpu::AtmospherePrecomputeConstants));
 
 /// What every precomputation pass declares first in its setup: the uniforms
-/// (compute stage) and its cache key. Returns the uniforms' handle for execute.
-rg::BufferHandle declare_node_pass(rg::PassBuilder& b, const NodeInputs& in, uint64_t cache_key);
+/// (compute stage) and its cache key under cache id `id` (its PrecomputationNames
+/// pass id). Returns the uniforms' handle for execute.
+rg::BufferHandle declare_node_pass(rg::PassBuilder& b, const NodeInputs& in, const rg::PersistentId& id,
+                                   uint64_t cache_key);
 
 /// One precomputation dispatch, recorded in a pass's execute: the uniforms at
 /// ATMOSPHERE_NODE_BINDING_UNIFORMS, then the node's tables and buffers, then

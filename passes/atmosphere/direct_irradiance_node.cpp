@@ -28,10 +28,11 @@ rg::ImageHandle DirectIrradianceNode::add(rg::RenderGraph& graph, const NodeInpu
   const atmo::LutSettings& s = *in.settings;
   const rg::ImageHandle table =
       graph.persistent_image(in.names.direct_irradiance(), table2d(s.irradiance_width, s.irradiance_height));
+  const rg::PersistentId pass_id = in.names.direct_irradiance_pass();
   const Data& data = graph.add_pass<Data>(
-      in.names.direct_irradiance_pass(), rg::PassType::Compute,
+      pass_id.name(), rg::PassType::Compute,
       [&](rg::PassBuilder& b, Data& d) {
-        d.uniforms = declare_node_pass(b, in, cache_key);
+        d.uniforms = declare_node_pass(b, in, pass_id, cache_key);
         d.transmittance = b.read(transmittance, rg::Access::Sampled, rg::Stage::Compute);
         d.out = b.write(table, rg::Access::StorageImageWrite, rg::Stage::Compute);
         d.sampler = in.linear;

@@ -35,10 +35,11 @@ IndirectIrradiance IndirectIrradianceNode::add(rg::RenderGraph& graph, const Nod
       inputs.order == 2 ? graph.persistent_image(in.names.delta_irradiance(), desc) : inputs.previous_delta;
   const rg::ImageHandle irradiance =
       inputs.order == 2 ? graph.persistent_image(in.names.irradiance(), desc) : inputs.irradiance;
+  const rg::PersistentId pass_id = in.names.indirect_irradiance_pass(inputs.order);
   const Data& data = graph.add_pass<Data>(
-      in.names.indirect_irradiance_pass(inputs.order), rg::PassType::Compute,
+      pass_id.name(), rg::PassType::Compute,
       [&](rg::PassBuilder& b, Data& d) {
-        d.uniforms = declare_node_pass(b, in, cache_key);
+        d.uniforms = declare_node_pass(b, in, pass_id, cache_key);
         if (inputs.order == 2) {
           d.rayleigh = b.read(inputs.single_rayleigh, rg::Access::Sampled, rg::Stage::Compute);
           d.mie = b.read(inputs.single_mie, rg::Access::Sampled, rg::Stage::Compute);
@@ -80,11 +81,12 @@ rg::ImageHandle IndirectIrradianceNode::add_zero(rg::RenderGraph& graph, const N
   const atmo::LutSettings& s = *in.settings;
   const rg::ImageHandle irradiance =
       graph.persistent_image(in.names.irradiance(), table2d(s.irradiance_width, s.irradiance_height));
+  const rg::PersistentId pass_id = in.names.irradiance_zero_pass();
   const Data& data = graph.add_pass<Data>(
-      in.names.irradiance_zero_pass(), rg::PassType::Transfer,
+      pass_id.name(), rg::PassType::Transfer,
       [&](rg::PassBuilder& b, Data& d) {
         d.irradiance = b.write(irradiance, rg::Access::TransferDst);
-        b.set_cache_key(cache_key);
+        b.set_cache_key(pass_id, cache_key);
       },
       [](const Data& d, rg::PassContext& pc) {
         const VkClearColorValue zero{};

@@ -98,14 +98,15 @@ class Reader {
 };
 
 struct StoredTable {
-  std::string name;
+  std::string name;  ///< the expected table's id's name (parse checks it)
   rg::ImageDesc desc;
   std::span<const std::byte> texels;
 };
 
 // Empty string when the payload holds exactly `expected` (names and descriptions, in order).
 std::string parse(std::span<const std::byte> payload,
-                  const std::vector<std::pair<std::string, rg::ImageDesc>>& expected, std::vector<StoredTable>& out) {
+                  const std::vector<std::pair<rg::PersistentId, rg::ImageDesc>>& expected,
+                  std::vector<StoredTable>& out) {
   Reader r(payload);
   uint32_t version = 0, count = 0;
   if (!r.u32(version) || version != LutCache::k_payload_version)
@@ -113,7 +114,8 @@ std::string parse(std::span<const std::byte> payload,
            std::to_string(LutCache::k_payload_version);
   if (!r.u32(count) || count != expected.size())
     return "holds " + std::to_string(count) + " tables, expected " + std::to_string(expected.size());
-  for (const auto& [name, desc] : expected) {
+  for (const auto& [id, desc] : expected) {
+    const std::string& name = id.name();
     uint32_t length = 0, w = 0, h = 0, d = 0, format = 0;
     uint64_t bytes = 0;
     std::string stored;
@@ -133,17 +135,20 @@ std::string parse(std::span<const std::byte> payload,
   return {};
 }
 
+// The graph's cached passes and persistent resources by their cross-frame ids.
 struct GraphIndex {
-  std::map<std::string, uint32_t> passes, resources;
+  std::map<rg::PersistentId, uint32_t> passes, resources;
   explicit GraphIndex(const rg::RenderGraph& graph) {
-    for (uint32_t i = 0; i < graph.passes().size(); ++i) passes[graph.passes()[i].name] = i;
-    for (uint32_t i = 0; i < graph.resources().size(); ++i) resources[graph.resources()[i].name] = i;
+    for (uint32_t i = 0; i < graph.passes().size(); ++i)
+      if (graph.passes()[i].cache_id) passes.emplace(*graph.passes()[i].cache_id, i);
+    for (uint32_t i = 0; i < graph.resources().size(); ++i)
+      if (graph.resources()[i].persistent_id) resources.emplace(*graph.resources()[i].persistent_id, i);
   }
   bool has_all(const CacheStage& s) const {
-    for (const std::string& p : s.passes)
+    for (const rg::PersistentId& p : s.passes)
       if (!passes.count(p)) return false;
-    for (const auto* names : {&s.tables, &s.scratch})
-      for (const std::string& n : *names)
+    for (const auto* ids : {&s.tables, &s.scratch})
+      for (const rg::PersistentId& n : *ids)
         if (!resources.count(n)) return false;
     return true;
   }
@@ -151,7 +156,7 @@ struct GraphIndex {
 
 bool resident(const CacheStage& s, const rg::RenderGraph& graph, const GraphIndex& index,
               const rg::ResourcePool& pool) {
-  for (const std::string& p : s.passes)
+  for (const rg::PersistentId& p : s.passes)
     if (pool.cache_key(p) != graph.passes()[index.passes.at(p)].cache_key) return false;
   return true;
 }
@@ -170,9 +175,11 @@ std::string stage_file_name(uint64_t context_key, const CacheStage& stage, const
   atmo::Hasher h;
   h.add(context_key);
   add_string(h, stage.name);
-  for (const std::string& p : stage.passes) add_string(h, p).add(graph.passes()[index.passes.at(p)].cache_key);
-  for (const auto* names : {&stage.tables, &stage.scratch})
-    for (const std::string& n : *names) add_desc(add_string(h, n), graph.resources()[index.resources.at(n)].image);
+  for (const rg::PersistentId& p : stage.passes)
+    add_string(h, p.name()).add(graph.passes()[index.passes.at(p)].cache_key);
+  for (const auto* ids : {&stage.tables, &stage.scratch})
+    for (const rg::PersistentId& n : *ids)
+      add_desc(add_string(h, n.name()), graph.resources()[index.resources.at(n)].image);
   return stage.name + "-" + hex(h.value());
 }
 
@@ -236,7 +243,7 @@ std::vector<std::string> LutCache::restore(const AtmosphereLuts& luts, const rg:
   const GraphIndex index(graph);
   std::map<uint32_t, size_t> stage_of;  // pass index -> stage
   for (size_t i = 0; i < stages.size(); ++i)
-    for (const std::string& p : stages[i].passes)
+    for (const rg::PersistentId& p : stages[i].passes)
       if (index.passes.count(p)) stage_of[index.passes.at(p)] = i;
   std::vector<bool> in_place(stages.size(), false);
   std::vector<std::string> restored;
@@ -250,7 +257,7 @@ std::vector<std::string> LutCache::restore(const AtmosphereLuts& luts, const rg:
     // A stage whose inputs will be computed this frame runs again anyway (the
     // compiler reruns every cached pass downstream of one that runs).
     bool upstream = true;
-    for (const std::string& p : stage.passes)
+    for (const rg::PersistentId& p : stage.passes)
       for (const rg::AccessRecord& a : graph.passes()[index.passes.at(p)].accesses) {
         if (a.write || a.version == 0) continue;
         const auto producer = stage_of.find(graph.resources()[a.resource].producers[a.version - 1]);
@@ -261,8 +268,9 @@ std::vector<std::string> LutCache::restore(const AtmosphereLuts& luts, const rg:
     if (bad_.count(name)) continue;  // reported once; the stage recomputes and replaces it
     std::optional<std::vector<std::byte>> payload = files_.get(name);
     if (!payload) continue;
-    std::vector<std::pair<std::string, rg::ImageDesc>> expected;
-    for (const std::string& t : stage.tables) expected.emplace_back(t, graph.resources()[index.resources.at(t)].image);
+    std::vector<std::pair<rg::PersistentId, rg::ImageDesc>> expected;
+    for (const rg::PersistentId& t : stage.tables)
+      expected.emplace_back(t, graph.resources()[index.resources.at(t)].image);
     std::vector<StoredTable> tables;
     const std::string problem = parse(*payload, expected, tables);
     if (!problem.empty()) {
@@ -272,10 +280,11 @@ std::vector<std::string> LutCache::restore(const AtmosphereLuts& luts, const rg:
                    problem.c_str());
       continue;
     }
-    for (const StoredTable& t : tables) pool.seed_image(t.name, t.desc, k_table_usage, t.texels, k_restored_layout);
-    for (const std::string& s : stage.scratch)
+    for (size_t t = 0; t < tables.size(); ++t)  // parse() returned them in the order of stage.tables
+      pool.seed_image(stage.tables[t], tables[t].desc, k_table_usage, tables[t].texels, k_restored_layout);
+    for (const rg::PersistentId& s : stage.scratch)
       pool.seed_scratch_image(s, graph.resources()[index.resources.at(s)].image, k_table_usage);
-    for (const std::string& p : stage.passes) pool.seed_cache_key(p, graph.passes()[index.passes.at(p)].cache_key);
+    for (const rg::PersistentId& p : stage.passes) pool.seed_cache_key(p, graph.passes()[index.passes.at(p)].cache_key);
     in_place[i] = true;
     on_disk_.insert(name);
     restored.push_back(stage.name);
@@ -304,9 +313,10 @@ std::vector<std::string> LutCache::store(const AtmosphereLuts& luts, const rg::R
     w.u32(k_payload_version);
     w.u32(uint32_t(stage.tables.size()));
     bool complete = true;
-    for (const std::string& t : stage.tables) {
+    for (const rg::PersistentId& id : stage.tables) {
+      const std::string& t = id.name();
       rg::ResourceState state;
-      const core::Image* image = pool.persistent_image(t, &state);
+      const core::Image* image = pool.persistent_image(id, &state);
       if (!image || state.layout == VK_IMAGE_LAYOUT_UNDEFINED) {
         complete = false;
         break;

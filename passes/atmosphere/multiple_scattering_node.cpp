@@ -40,10 +40,11 @@ MultipleScattering MultipleScatteringNode::add(rg::RenderGraph& graph, const Nod
   const rg::ImageHandle scattering =
       inputs.order == 2 ? graph.persistent_image(in.names.scattering(), table4d(s.scattering, scattering_format(s)))
                         : inputs.scattering;
+  const rg::PersistentId pass_id = in.names.multiple_scattering_pass(inputs.order);
   const Data& data = graph.add_pass<Data>(
-      in.names.multiple_scattering_pass(inputs.order), rg::PassType::Compute,
+      pass_id.name(), rg::PassType::Compute,
       [&](rg::PassBuilder& b, Data& d) {
-        d.uniforms = declare_node_pass(b, in, cache_key);
+        d.uniforms = declare_node_pass(b, in, pass_id, cache_key);
         d.transmittance = b.read(inputs.transmittance, rg::Access::Sampled, rg::Stage::Compute);
         d.density = b.read(inputs.density, rg::Access::Sampled, rg::Stage::Compute);
         d.single_rayleigh = b.read(inputs.single_rayleigh, rg::Access::StorageImageRead, rg::Stage::Compute);

@@ -9,6 +9,8 @@
 // A precomputation is "atmosphere" (3 wavelengths), or "atmosphere.band<b>" for
 // each band of three wavelengths when more are sampled; then the spectral
 // projection writes the renderer's tables under the "atmosphere" names.
+#include "rendergraph/persistent_id.hpp"
+
 #include <cstdint>
 #include <string>
 #include <utility>
@@ -25,27 +27,30 @@ class PrecomputationNames {
   const std::string& prefix() const { return prefix_; }
 
   // Persistent tables.
-  std::string transmittance() const { return prefix_ + ".transmittance"; }
-  std::string direct_irradiance() const { return prefix_ + ".direct_irradiance"; }
-  std::string single_rayleigh() const { return prefix_ + ".single_rayleigh"; }
-  std::string single_mie() const { return prefix_ + ".single_mie"; }
-  std::string scattering_density() const { return prefix_ + ".scattering_density"; }
-  std::string delta_irradiance() const { return prefix_ + ".delta_irradiance"; }
-  std::string delta_multiple() const { return prefix_ + ".delta_multiple"; }
-  std::string scattering() const { return prefix_ + ".scattering"; }
-  std::string irradiance() const { return prefix_ + ".irradiance"; }
+  rg::PersistentId transmittance() const { return rg::PersistentId(prefix_ + ".transmittance"); }
+  rg::PersistentId direct_irradiance() const { return rg::PersistentId(prefix_ + ".direct_irradiance"); }
+  rg::PersistentId single_rayleigh() const { return rg::PersistentId(prefix_ + ".single_rayleigh"); }
+  rg::PersistentId single_mie() const { return rg::PersistentId(prefix_ + ".single_mie"); }
+  rg::PersistentId scattering_density() const { return rg::PersistentId(prefix_ + ".scattering_density"); }
+  rg::PersistentId delta_irradiance() const { return rg::PersistentId(prefix_ + ".delta_irradiance"); }
+  rg::PersistentId delta_multiple() const { return rg::PersistentId(prefix_ + ".delta_multiple"); }
+  rg::PersistentId scattering() const { return rg::PersistentId(prefix_ + ".scattering"); }
+  rg::PersistentId irradiance() const { return rg::PersistentId(prefix_ + ".irradiance"); }
 
   // Cached passes (order k >= 2 for the per-order steps).
-  std::string transmittance_pass() const { return prefix_ + ".transmittance"; }
-  std::string direct_irradiance_pass() const { return prefix_ + ".direct_irradiance"; }
-  std::string single_scattering_pass() const { return prefix_ + ".single_scattering"; }
-  std::string irradiance_zero_pass() const { return prefix_ + ".irradiance_zero"; }  ///< one order only
-  std::string scattering_density_pass(uint32_t k) const { return prefix_ + ".scattering_density." + std::to_string(k); }
-  std::string indirect_irradiance_pass(uint32_t k) const {
-    return prefix_ + ".indirect_irradiance." + std::to_string(k);
+  rg::PersistentId transmittance_pass() const { return rg::PersistentId(prefix_ + ".transmittance"); }
+  rg::PersistentId direct_irradiance_pass() const { return rg::PersistentId(prefix_ + ".direct_irradiance"); }
+  rg::PersistentId single_scattering_pass() const { return rg::PersistentId(prefix_ + ".single_scattering"); }
+  /// One order only.
+  rg::PersistentId irradiance_zero_pass() const { return rg::PersistentId(prefix_ + ".irradiance_zero"); }
+  rg::PersistentId scattering_density_pass(uint32_t k) const {
+    return rg::PersistentId(prefix_ + ".scattering_density." + std::to_string(k));
   }
-  std::string multiple_scattering_pass(uint32_t k) const {
-    return prefix_ + ".multiple_scattering." + std::to_string(k);
+  rg::PersistentId indirect_irradiance_pass(uint32_t k) const {
+    return rg::PersistentId(prefix_ + ".indirect_irradiance." + std::to_string(k));
+  }
+  rg::PersistentId multiple_scattering_pass(uint32_t k) const {
+    return rg::PersistentId(prefix_ + ".multiple_scattering." + std::to_string(k));
   }
 
   // Cache stages (lut_cache.hpp): single scattering, and the orders >= 2.
@@ -61,9 +66,11 @@ class PrecomputationNames {
 /// running sums, its pass per band and its cache stage. Its outputs are the
 /// whole-spectrum tables (PrecomputationNames{}.scattering(), ...).
 struct ProjectionNames {
-  static std::string sum_scattering() { return "atmosphere.spectral_sum.scattering"; }
-  static std::string sum_single_mie() { return "atmosphere.spectral_sum.single_mie"; }
-  static std::string pass(uint32_t band) { return "atmosphere.spectral_projection." + std::to_string(band); }
+  static rg::PersistentId sum_scattering() { return rg::PersistentId("atmosphere.spectral_sum.scattering"); }
+  static rg::PersistentId sum_single_mie() { return rg::PersistentId("atmosphere.spectral_sum.single_mie"); }
+  static rg::PersistentId pass(uint32_t band) {
+    return rg::PersistentId("atmosphere.spectral_projection." + std::to_string(band));
+  }
   static std::string stage() { return "atmosphere.projection"; }
   /// The stage of the bands' shared transmittance table.
   static std::string transmittance_stage() { return "atmosphere.transmittance"; }

@@ -35,10 +35,11 @@ rg::ImageHandle ScatteringDensityNode::add(rg::RenderGraph& graph, const NodeInp
   const rg::ImageHandle density = inputs.target.valid()
                                       ? inputs.target
                                       : graph.persistent_image(in.names.scattering_density(), table4d(grid, k_fp32));
+  const rg::PersistentId pass_id = in.names.scattering_density_pass(inputs.order);
   const Data& data = graph.add_pass<Data>(
-      in.names.scattering_density_pass(inputs.order), rg::PassType::Compute,
+      pass_id.name(), rg::PassType::Compute,
       [&](rg::PassBuilder& b, Data& d) {
-        d.uniforms = declare_node_pass(b, in, cache_key);
+        d.uniforms = declare_node_pass(b, in, pass_id, cache_key);
         d.transmittance = b.read(inputs.transmittance, rg::Access::Sampled, rg::Stage::Compute);
         if (inputs.order == 2) {
           d.rayleigh = b.read(inputs.single_rayleigh, rg::Access::Sampled, rg::Stage::Compute);

@@ -35,10 +35,11 @@ SingleScattering SingleScatteringNode::add(rg::RenderGraph& graph, const NodeInp
   const rg::ImageDesc desc = table4d(s.scattering, scattering_format(s));
   const rg::ImageHandle rayleigh = graph.persistent_image(in.names.single_rayleigh(), desc);
   const rg::ImageHandle mie = graph.persistent_image(in.names.single_mie(), desc);
+  const rg::PersistentId pass_id = in.names.single_scattering_pass();
   const Data& data = graph.add_pass<Data>(
-      in.names.single_scattering_pass(), rg::PassType::Compute,
+      pass_id.name(), rg::PassType::Compute,
       [&](rg::PassBuilder& b, Data& d) {
-        d.uniforms = declare_node_pass(b, in, cache_key);
+        d.uniforms = declare_node_pass(b, in, pass_id, cache_key);
         d.transmittance = b.read(transmittance, rg::Access::Sampled, rg::Stage::Compute);
         d.rayleigh = b.write(rayleigh, rg::Access::StorageImageWrite, rg::Stage::Compute);
         d.mie = b.write(mie, rg::Access::StorageImageWrite, rg::Stage::Compute);

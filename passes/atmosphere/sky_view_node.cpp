@@ -29,7 +29,7 @@ rg::ImageHandle SkyViewNode::add(rg::RenderGraph& graph, const LutHandles& luts,
     rg::ImageHandle out;
     uint32_t width = 0, height = 0;
   };
-  const rg::ImageHandle table = graph.persistent_image("fast_sky.sky_view", table2d(width, height));
+  const rg::ImageHandle table = graph.persistent_image(table_id(), table2d(width, height));
   const Data& data = graph.add_pass<Data>(
       k_pass_name, rg::PassType::Compute,
       [&](rg::PassBuilder& b, Data& d) {
@@ -38,7 +38,7 @@ rg::ImageHandle SkyViewNode::add(rg::RenderGraph& graph, const LutHandles& luts,
         d.out = b.write(table, rg::Access::StorageImageWrite, rg::Stage::Compute);
         d.width = width;
         d.height = height;
-        b.set_cache_key(cache_key);
+        b.set_cache_key(cache_id(), cache_key);
       },
       [this](const Data& d, rg::PassContext& pc) {
         pipeline_.bind(pc.cmd());

@@ -16,7 +16,10 @@ namespace skyglass::passes::atmosphere {
 
 class SkyViewNode {
  public:
-  static constexpr const char* k_pass_name = "fast_sky.sky_view";
+  static constexpr const char* k_pass_name = "fast_sky.sky_view";  ///< the pass's label (timings, dumps)
+  /// The table, and the pass's cache id, across frames.
+  static rg::PersistentId table_id() { return rg::PersistentId("fast_sky.sky_view"); }
+  static rg::PersistentId cache_id() { return rg::PersistentId("fast_sky.sky_view"); }
   explicit SkyViewNode(core::Context& ctx);
   /// `lighting` holds AtmosphericLightingUniforms; height must be even (one half per ray family).
   /// A valid `condition` makes the pass conditional on it (PassBuilder::conditional_on).

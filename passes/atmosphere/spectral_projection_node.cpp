@@ -106,10 +106,11 @@ ProjectedTables SpectralProjectionNode::add(rg::RenderGraph& graph, const NodeIn
     single_mie = graph.persistent_image(PrecomputationNames{}.single_mie(), table4d(s.scattering, scattering_format(s)));
   }
   const rg::Access sum_access = first ? rg::Access::StorageImageWrite : rg::Access::StorageImageReadWrite;
+  const rg::PersistentId pass_id = ProjectionNames::pass(band);
   const Data& data = graph.add_pass<Data>(
-      ProjectionNames::pass(band), rg::PassType::Compute,
+      pass_id.name(), rg::PassType::Compute,
       [&](rg::PassBuilder& b, Data& d) {
-        d.uniforms = declare_node_pass(b, in, cache_key);
+        d.uniforms = declare_node_pass(b, in, pass_id, cache_key);
         d.band_scattering = b.read(tables.scattering, rg::Access::StorageImageRead, rg::Stage::Compute);
         d.band_single_mie = b.read(tables.single_mie, rg::Access::StorageImageRead, rg::Stage::Compute);
         d.band_irradiance = b.read(tables.irradiance, rg::Access::StorageImageRead, rg::Stage::Compute);

@@ -24,10 +24,11 @@ rg::ImageHandle TransmittanceNode::add(rg::RenderGraph& graph, const NodeInputs&
   const atmo::LutSettings& s = *in.settings;
   const rg::ImageHandle table =
       graph.persistent_image(in.names.transmittance(), table2d(s.transmittance_width, s.transmittance_height));
+  const rg::PersistentId pass_id = in.names.transmittance_pass();
   const Data& data = graph.add_pass<Data>(
-      in.names.transmittance_pass(), rg::PassType::Compute,
+      pass_id.name(), rg::PassType::Compute,
       [&](rg::PassBuilder& b, Data& d) {
-        d.uniforms = declare_node_pass(b, in, cache_key);
+        d.uniforms = declare_node_pass(b, in, pass_id, cache_key);
         d.out = b.write(table, rg::Access::StorageImageWrite, rg::Stage::Compute);
         d.width = s.transmittance_width;
         d.height = s.transmittance_height;

@@ -142,7 +142,7 @@ void ResourcePool::realize(const RenderGraph& graph, const CompiledGraph& compil
       if (n.kind == ResourceKind::Image) images_[r.resource] = imported_image(n);
       else buffers_[r.resource] = imported_buffer(n);
     } else if (n.lifetime == Lifetime::Persistent && r.used) {
-      Persistent& p = persistent_[n.name];
+      Persistent& p = persistent_[*n.persistent_id];
       const bool fits = p.kind == n.kind &&
                         (n.kind == ResourceKind::Image
                              ? (p.image && p.image_desc == n.image && (p.image_usage & r.image_usage) == r.image_usage)
@@ -184,12 +184,12 @@ CompileContext ResourcePool::compile_context(const RenderGraph& graph) const {
   CompileContext c;
   for (const ResourceNode& n : graph.resources()) {
     if (n.lifetime != Lifetime::Persistent) continue;
-    auto it = persistent_.find(n.name);
+    auto it = persistent_.find(*n.persistent_id);
     if (it == persistent_.end()) continue;
     const Persistent& p = it->second;
     // A changed description means new memory next frame: its contents are gone.
     const bool same = p.kind == n.kind && (n.kind == ResourceKind::Image ? p.image_desc == n.image : p.buffer_desc == n.buffer);
-    c.persistent[n.name] = {p.state, same && p.contents_valid};
+    c.persistent.insert_or_assign(*n.persistent_id, CompileContext::PersistentInfo{p.state, same && p.contents_valid});
   }
   c.last_cache_keys = cache_keys_;
   return c;
@@ -202,7 +202,7 @@ void ResourcePool::commit_frame(const RenderGraph& graph, const CompiledGraph& c
     if (n.lifetime != Lifetime::Persistent || !r.used) continue;
     bool wrote = false;
     if (!executed_touches(graph, compiled, r.resource, &wrote, conditional)) continue;
-    Persistent& p = persistent_[n.name];
+    Persistent& p = persistent_[*n.persistent_id];
     p.state = r.final_state;
     if (wrote) {
       p.contents_valid = true;
@@ -211,47 +211,47 @@ void ResourcePool::commit_frame(const RenderGraph& graph, const CompiledGraph& c
   }
   for (const CompiledPass& cp : compiled.order) {
     const PassNode& pass = graph.passes()[cp.pass];
-    if (!pass.cached) continue;
+    if (!pass.cached()) continue;
     const auto outcome = conditional.find(cp.pass);
     if (outcome == conditional.end() || outcome->second == ConditionOutcome::Ran)
-      cache_keys_[pass.name] = pass.cache_key;
+      cache_keys_.insert_or_assign(*pass.cache_id, pass.cache_key);
     else if (outcome->second == ConditionOutcome::Unknown)
-      cache_keys_.erase(pass.name);  // its outputs may hold either key's contents
+      cache_keys_.erase(*pass.cache_id);  // its outputs may hold either key's contents
     // Discarded: the outputs still hold what the previous key made.
   }
 }
 
-ResourcePool::Persistent& ResourcePool::create_persistent_image(const std::string& name, const ImageDesc& desc,
+ResourcePool::Persistent& ResourcePool::create_persistent_image(const PersistentId& id, const ImageDesc& desc,
                                                                 VkImageUsageFlags usage) {
-  Persistent& p = persistent_[name];
+  Persistent& p = persistent_[id];
   p = Persistent{};
   p.kind = ResourceKind::Image;
   p.image_desc = desc;
   p.image_usage = usage | VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
   ResourceNode node;
-  node.name = name;
+  node.name = id.name();
   node.image = desc;
   p.image = std::make_unique<core::Image>(ctx_, image_info(node, p.image_usage));
   p.bytes = core::Image::requirements(ctx_, image_info(node, p.image_usage)).size;
   return p;
 }
 
-void ResourcePool::seed_image(const std::string& name, const ImageDesc& desc, VkImageUsageFlags usage,
+void ResourcePool::seed_image(const PersistentId& id, const ImageDesc& desc, VkImageUsageFlags usage,
                               std::span<const std::byte> texels, VkImageLayout layout) {
   const uint64_t expected =
       uint64_t(desc.width) * desc.height * desc.depth * desc.array_layers * core::format_texel_size(desc.format);
   if (desc.mip_levels != 1 || texels.size() != expected)
-    throw std::invalid_argument("seed_image('" + name + "'): " + std::to_string(texels.size()) +
+    throw std::invalid_argument("seed_image('" + id.name() + "'): " + std::to_string(texels.size()) +
                                 " bytes for an image of " + std::to_string(expected) + " (one mip level)");
-  Persistent& p = create_persistent_image(name, desc, usage);
+  Persistent& p = create_persistent_image(id, desc, usage);
   core::upload_image(ctx_, *p.image, texels, layout, false);
   // upload_image's last barrier makes the copy visible to every later command.
   p.state = ResourceState{VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE, layout};
   p.contents_valid = true;
 }
 
-void ResourcePool::seed_scratch_image(const std::string& name, const ImageDesc& desc, VkImageUsageFlags usage) {
-  Persistent& p = create_persistent_image(name, desc, usage);
+void ResourcePool::seed_scratch_image(const PersistentId& id, const ImageDesc& desc, VkImageUsageFlags usage) {
+  Persistent& p = create_persistent_image(id, desc, usage);
   p.state = ResourceState{VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE, VK_IMAGE_LAYOUT_UNDEFINED};
   p.contents_valid = true;
   p.contents_undefined = true;
@@ -267,7 +267,7 @@ void ResourcePool::check_undefined_reads(const RenderGraph& graph, const Compile
       const bool reads_before_frame =
           (!a.write && a.version == 0) || (a.write && a.version == 1 && reads_previous(a.access));
       if (!reads_before_frame) continue;
-      const auto it = persistent_.find(r.name);
+      const auto it = persistent_.find(*r.persistent_id);
       if (it != persistent_.end() && it->second.contents_undefined)
         throw std::logic_error("pass '" + graph.passes()[cp.pass].name + "' reads persistent image '" + r.name +
                                "', seeded as scratch with undefined contents: the passes that write it must run "
@@ -280,14 +280,14 @@ void ResourcePool::invalidate_persistent() {
   cache_keys_.clear();
 }
 
-const core::Image* ResourcePool::persistent_image(std::string_view name, ResourceState* state) const {
-  const auto it = persistent_.find(name);
+const core::Image* ResourcePool::persistent_image(const PersistentId& id, ResourceState* state) const {
+  const auto it = persistent_.find(id);
   if (it == persistent_.end() || !it->second.image) return nullptr;
   if (state != nullptr) *state = it->second.state;
   return it->second.image.get();
 }
 
-std::optional<uint64_t> ResourcePool::cache_key(std::string_view pass) const {
+std::optional<uint64_t> ResourcePool::cache_key(const PersistentId& pass) const {
   const auto it = cache_keys_.find(pass);
   if (it == cache_keys_.end()) return std::nullopt;
   return it->second;

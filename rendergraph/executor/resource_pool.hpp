@@ -48,25 +48,25 @@ class ResourcePool {
 
   // Seeding: contents made outside any frame (a disk cache of an earlier process),
   // so that the cached passes that would make them are skipped as if they had run.
-  /// Creates (or recreates) the persistent image `name` for `desc` with `usage`
+  /// Creates (or recreates) the persistent image `id` for `desc` with `usage`
   /// (plus sampled and transfer usage, as realize() gives every persistent image),
   /// uploads `texels` (mip 0, tightly packed), leaves it in `layout` and marks its
   /// contents valid. std::invalid_argument when the byte count does not match.
-  void seed_image(const std::string& name, const ImageDesc& desc, VkImageUsageFlags usage,
+  void seed_image(const PersistentId& id, const ImageDesc& desc, VkImageUsageFlags usage,
                   std::span<const std::byte> texels, VkImageLayout layout);
-  /// Creates the persistent image `name` and marks it valid with undefined
+  /// Creates the persistent image `id` and marks it valid with undefined
   /// contents: for scratch tables that only the seeded passes read, which are
   /// skipped together. An executed pass that reads it before writing it is a
   /// logic error (realize() throws naming both) rather than a silent wrong read.
-  void seed_scratch_image(const std::string& name, const ImageDesc& desc, VkImageUsageFlags usage);
-  /// Records `key` as the cached pass `pass`'s last key, as if it had run.
-  void seed_cache_key(const std::string& pass, uint64_t key) { cache_keys_[pass] = key; }
+  void seed_scratch_image(const PersistentId& id, const ImageDesc& desc, VkImageUsageFlags usage);
+  /// Records `key` as the last key of the cached pass with cache id `pass`, as if it had run.
+  void seed_cache_key(const PersistentId& pass, uint64_t key) { cache_keys_.insert_or_assign(pass, key); }
 
-  /// The persistent image called `name` and the state the last frame left it in
-  /// (null when there is none): for tests and debugging tools.
-  const core::Image* persistent_image(std::string_view name, ResourceState* state = nullptr) const;
-  /// The key the cached pass `pass` last committed (nullopt: none; it will run).
-  std::optional<uint64_t> cache_key(std::string_view pass) const;
+  /// The persistent image `id` and the state the last frame left it in (null when
+  /// there is none): for disk caches, tests and debugging tools.
+  const core::Image* persistent_image(const PersistentId& id, ResourceState* state = nullptr) const;
+  /// The key the cached pass with cache id `pass` last committed (nullopt: none; it will run).
+  std::optional<uint64_t> cache_key(const PersistentId& pass) const;
 
   const core::Image& image(uint32_t resource) const;
   const core::Buffer& buffer(uint32_t resource) const;
@@ -89,14 +89,14 @@ class ResourcePool {
     bool contents_undefined = false;  ///< seed_scratch_image: valid for skipping, never to be read
     uint64_t bytes = 0;
   };
-  Persistent& create_persistent_image(const std::string& name, const ImageDesc& desc, VkImageUsageFlags usage);
+  Persistent& create_persistent_image(const PersistentId& id, const ImageDesc& desc, VkImageUsageFlags usage);
   void check_undefined_reads(const RenderGraph& graph, const CompiledGraph& compiled) const;
   void realize_transients(const RenderGraph& graph, const CompiledGraph& compiled);
   void release_transients();
 
   core::Context& ctx_;
-  std::map<std::string, Persistent, std::less<>> persistent_;
-  std::map<std::string, uint64_t, std::less<>> cache_keys_;
+  std::map<PersistentId, Persistent> persistent_;
+  std::map<PersistentId, uint64_t> cache_keys_;
 
   // Transients of the current frame shape.
   std::string transient_signature_;

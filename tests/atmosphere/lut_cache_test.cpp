@@ -238,13 +238,13 @@ TEST_F(AtmosphereLutCacheTest, AnEntryWithTheWrongTablesIsRecomputedAndReplaced)
 TEST_F(AtmosphereLutCacheTest, ReadingSeededScratchIsALogicError) {
   rg::Executor executor(ctx());
   const rg::ImageDesc desc{4, 4, 1, 1, 1, VK_FORMAT_R32G32B32A32_SFLOAT};
-  executor.pool().seed_scratch_image("scratch", desc, VK_IMAGE_USAGE_STORAGE_BIT);
+  executor.pool().seed_scratch_image(rg::PersistentId("scratch"), desc, VK_IMAGE_USAGE_STORAGE_BIT);
   EXPECT_THROW(
-      executor.pool().seed_image("table", desc, VK_IMAGE_USAGE_STORAGE_BIT, std::vector<std::byte>(4 * 4 * 16 - 1),
-                                 VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL),
+      executor.pool().seed_image(rg::PersistentId("table"), desc, VK_IMAGE_USAGE_STORAGE_BIT,
+                                 std::vector<std::byte>(4 * 4 * 16 - 1), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL),
       std::invalid_argument);
   rg::RenderGraph graph;
-  const rg::ImageHandle scratch = graph.persistent_image("scratch", desc);
+  const rg::ImageHandle scratch = graph.persistent_image(rg::PersistentId("scratch"), desc);
   struct Data {
     rg::ImageHandle in;
   };

@@ -85,7 +85,7 @@ TEST_F(GraphImportsTest, AnImportWithoutAnObjectIsRefusedNamingIt) {
 
 TEST_F(GraphImportsTest, OnlyImportsCanBeBound) {
   rg::RenderGraph graph;
-  const rg::BufferHandle persistent = graph.persistent_buffer("table", rg::BufferDesc{64});
+  const rg::BufferHandle persistent = graph.persistent_buffer(rg::PersistentId("table"), rg::BufferDesc{64});
   EXPECT_THROW(graph.bind_import(persistent.index, this), std::logic_error);
   EXPECT_THROW(graph.bind_import(7, this), std::logic_error);
 }

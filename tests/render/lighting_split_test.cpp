@@ -146,7 +146,8 @@ class LightingSplitGraphTest : public test::VulkanTest {
         [](const NoData&, rg::PassContext&) {});
     const auto buffer = [&](const char* name) { return g.import_buffer(name, rg::BufferDesc{256}, {}); };
     const auto lut = [&](const char* name, uint32_t depth) {
-      return g.persistent_image(name, rg::ImageDesc{8, 8, depth, 1, 1, VK_FORMAT_R32G32B32A32_SFLOAT});
+      return g.persistent_image(rg::PersistentId(name),
+                                rg::ImageDesc{8, 8, depth, 1, 1, VK_FORMAT_R32G32B32A32_SFLOAT});
     };
     passes::LightingEnvironment env;
     env.atmosphere = true;

@@ -101,7 +101,7 @@ class SkySkippingTest : public test::VulkanTest {
   /// The sky-view table's texels as the last frame left them.
   std::vector<std::byte> sky_view_texels(const renderer::Renderer& r) {
     rg::ResourceState state;
-    const core::Image* image = r.resources().persistent_image(SkyViewNode::k_pass_name, &state);
+    const core::Image* image = r.resources().persistent_image(SkyViewNode::table_id(), &state);
     EXPECT_NE(image, nullptr);
     return image ? core::read_image(ctx(), *image, state.layout) : std::vector<std::byte>{};
   }
@@ -122,7 +122,7 @@ TEST_F(SkySkippingTest, UnderARoofTheSkyViewIsDiscardedOnTheGpu) {
   const std::vector<std::byte> texels = sky_view_texels(*skipping_);
   const std::vector<std::byte> forced_texels = sky_view_texels(*forced_);
   EXPECT_EQ(texels, forced_texels);
-  const std::optional<uint64_t> key = skipping_->resources().cache_key(SkyViewNode::k_pass_name);
+  const std::optional<uint64_t> key = skipping_->resources().cache_key(SkyViewNode::cache_id());
   ASSERT_TRUE(key.has_value());
 
   // 3: inside, 1 m up (a new table key): classified; the predicate reads 0 and the
@@ -139,7 +139,7 @@ TEST_F(SkySkippingTest, UnderARoofTheSkyViewIsDiscardedOnTheGpu) {
   // The forced renderer did write it: the check above could fail.
   EXPECT_NE(sky_view_texels(*forced_), forced_texels);
   // Discarded: the table still holds frame 2's contents, so frame 2's key stays.
-  EXPECT_EQ(skipping_->resources().cache_key(SkyViewNode::k_pass_name), key);
+  EXPECT_EQ(skipping_->resources().cache_key(SkyViewNode::cache_id()), key);
 }
 
 TEST_F(SkySkippingTest, ACameraThatSeesTheSkyGetsPredicateOneAndTheSameImage) {
@@ -149,8 +149,8 @@ TEST_F(SkySkippingTest, ACameraThatSeesTheSkyGetsPredicateOneAndTheSameImage) {
   ASSERT_NE(condition, nullptr);
   EXPECT_EQ(condition->predicate, 1u);
   EXPECT_EQ(condition->outcome, rg::ConditionOutcome::Ran);
-  EXPECT_EQ(skipping_->resources().cache_key(SkyViewNode::k_pass_name),
-            forced_->resources().cache_key(SkyViewNode::k_pass_name));
+  EXPECT_EQ(skipping_->resources().cache_key(SkyViewNode::cache_id()),
+            forced_->resources().cache_key(SkyViewNode::cache_id()));
   // The last frame showed the sky: no classification, and the unchanged table stays cached.
   const renderer::Frame again = render_both(k_outside);
   EXPECT_FALSE(again.sky_classified);

@@ -20,7 +20,7 @@ using passes::atmosphere::AtmosphereLuts;
 using passes::atmosphere::CacheStage;
 
 struct Declared {
-  std::set<std::string> passes, resources;
+  std::set<rg::PersistentId> passes, resources;  ///< cache ids and persistent ids
 };
 
 Declared declare(AtmosphereLuts& luts, atmosphere::LutSettings settings) {
@@ -28,8 +28,10 @@ Declared declare(AtmosphereLuts& luts, atmosphere::LutSettings settings) {
   rg::RenderGraph graph;
   luts.add(graph, settings.orders);
   Declared d;
-  for (const auto& p : graph.passes()) d.passes.insert(p.name);
-  for (const auto& r : graph.resources()) d.resources.insert(r.name);
+  for (const auto& p : graph.passes())
+    if (p.cache_id) d.passes.insert(*p.cache_id);
+  for (const auto& r : graph.resources())
+    if (r.persistent_id) d.resources.insert(*r.persistent_id);
   return d;
 }
 
@@ -38,9 +40,11 @@ void expect_stages_match(const std::vector<CacheStage>& stages, const Declared& 
   for (const CacheStage& s : stages) {
     EXPECT_TRUE(stage_names.insert(s.name).second) << "two stages called " << s.name;
     EXPECT_FALSE(s.passes.empty()) << s.name;
-    for (const std::string& p : s.passes) EXPECT_TRUE(d.passes.count(p)) << s.name << " names pass " << p;
-    for (const auto* names : {&s.tables, &s.scratch})
-      for (const std::string& t : *names) EXPECT_TRUE(d.resources.count(t)) << s.name << " names table " << t;
+    for (const rg::PersistentId& p : s.passes)
+      EXPECT_TRUE(d.passes.count(p)) << s.name << " names cached pass " << p.name();
+    for (const auto* ids : {&s.tables, &s.scratch})
+      for (const rg::PersistentId& t : *ids)
+        EXPECT_TRUE(d.resources.count(t)) << s.name << " names persistent table " << t.name();
   }
 }
 

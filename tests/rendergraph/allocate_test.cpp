@@ -126,7 +126,7 @@ TEST(RgAllocate, BuffersAliasWithAHandoffBarrier) {
 
 TEST(RgAllocate, PersistentAndImportedResourcesAreNeverAliased) {
   RenderGraph g;
-  const ImageHandle lut = g.persistent_image("lut", image2d(8, 8, VK_FORMAT_R8G8B8A8_UNORM));
+  const ImageHandle lut = g.persistent_image(PersistentId("lut"), image2d(8, 8, VK_FORMAT_R8G8B8A8_UNORM));
   const ImageHandle out = g.import_image("out", image2d(8, 8, VK_FORMAT_R8G8B8A8_UNORM), ResourceState{});
   add(g, "p1", PassType::Compute, [&](PassBuilder& b) { (void)b.write(lut, Access::StorageImageWrite); });
   add(g, "p2", PassType::Compute, [&](PassBuilder& b) { (void)b.write(out, Access::StorageImageWrite); });

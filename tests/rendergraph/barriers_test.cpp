@@ -301,12 +301,12 @@ TEST(RgBarriers, PersistentStateComesFromTheContext) {
   const ResourceState last_frame{kFragment, kSampled, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
   for (const bool valid : {true, false}) {
     RenderGraph g;
-    const ImageHandle lut = g.persistent_image("lut", kImg);
+    const ImageHandle lut = g.persistent_image(PersistentId("lut"), kImg);
     add(g, "bake", PassType::Compute, [&](PassBuilder& b) {
       (void)b.write(lut, Access::StorageImageWrite);
     });
     CompileContext ctx;
-    ctx.persistent["lut"] = {last_frame, valid};
+    ctx.persistent[PersistentId("lut")] = {last_frame, valid};
     const CompiledGraph c = compile_ok(g, ctx);
     const auto b = barrier(g, c, "bake", "lut");
     ASSERT_TRUE(b);

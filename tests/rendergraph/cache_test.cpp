@@ -6,7 +6,7 @@ namespace {
 
 // lut.noise (transient noise) -> lut (cached, persistent "lut") -> consumer (side effect)
 void declare(RenderGraph& g, uint64_t key) {
-  const ImageHandle lut = g.persistent_image("lut", image2d(64, 64, VK_FORMAT_R16G16B16A16_SFLOAT));
+  const ImageHandle lut = g.persistent_image(PersistentId("lut"), image2d(64, 64, VK_FORMAT_R16G16B16A16_SFLOAT));
   ImageHandle noise, lut_v1;
   add(g, "lut.noise", PassType::Compute, [&](PassBuilder& b) {
     noise = b.write(b.create_image("noise", image2d(64, 64, VK_FORMAT_R8_UNORM)), Access::StorageImageWrite);
@@ -14,7 +14,7 @@ void declare(RenderGraph& g, uint64_t key) {
   add(g, "lut", PassType::Compute, [&](PassBuilder& b) {
     b.read(noise, Access::Sampled);
     lut_v1 = b.write(lut, Access::StorageImageWrite);
-    b.set_cache_key(key);
+    b.set_cache_key(PersistentId("lut"), key);
   });
   add(g, "consumer", PassType::Graphics, [&](PassBuilder& b) {
     b.read(lut_v1, Access::Sampled);
@@ -26,10 +26,10 @@ void declare(RenderGraph& g, uint64_t key) {
 CompileContext next_frame(const RenderGraph& g, const CompiledGraph& c, bool valid = true) {
   CompileContext ctx;
   for (const PassNode& p : g.passes())
-    if (p.cached) ctx.last_cache_keys[p.name] = p.cache_key;
+    if (p.cached()) ctx.last_cache_keys[*p.cache_id] = p.cache_key;
   for (const CompiledResource& r : c.resources)
     if (g.resources()[r.resource].lifetime == Lifetime::Persistent)
-      ctx.persistent[g.resources()[r.resource].name] = {r.final_state, valid};
+      ctx.persistent[*g.resources()[r.resource].persistent_id] = {r.final_state, valid};
   return ctx;
 }
 
@@ -58,7 +58,7 @@ TEST(RgCache, SkippedWhenKeySameAndContentsValid) {
   // The LUT is already in the consumer's read layout: no barrier, no error.
   EXPECT_TRUE(find_pass(g, c, "consumer")->barriers.empty());
   EXPECT_TRUE(res(g, c, "lut").used);
-  EXPECT_EQ(res(g, c, "lut").final_state, ctx.persistent.at("lut").state);
+  EXPECT_EQ(res(g, c, "lut").final_state, ctx.persistent.at(PersistentId("lut")).state);
   // Creation flags stay stable while the writer is skipped.
   EXPECT_EQ(res(g, c, "lut").image_usage,
             static_cast<VkImageUsageFlags>(VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_SAMPLED_BIT));
@@ -98,7 +98,7 @@ TEST(RgCache, RunsWhenContentsAreInvalid) {
 
 TEST(RgCache, RunsWhenThePersistentOutputIsUnknown) {
   CompileContext ctx;
-  ctx.last_cache_keys["lut"] = 1;  // key known, but no record of the LUT's memory
+  ctx.last_cache_keys[PersistentId("lut")] = 1;  // key known, but no record of the LUT's memory
   RenderGraph g;
   declare(g, 1);
   const CompiledGraph c = compile_ok(g, ctx);
@@ -107,17 +107,17 @@ TEST(RgCache, RunsWhenThePersistentOutputIsUnknown) {
 
 // lut.a -> lut.b (both cached) -> consumer
 void declare_two(RenderGraph& g, uint64_t key_a, uint64_t key_b) {
-  const ImageHandle a = g.persistent_image("a", image2d(8, 8, VK_FORMAT_R16G16B16A16_SFLOAT));
-  const ImageHandle b = g.persistent_image("b", image2d(8, 8, VK_FORMAT_R16G16B16A16_SFLOAT));
+  const ImageHandle a = g.persistent_image(PersistentId("a"), image2d(8, 8, VK_FORMAT_R16G16B16A16_SFLOAT));
+  const ImageHandle b = g.persistent_image(PersistentId("b"), image2d(8, 8, VK_FORMAT_R16G16B16A16_SFLOAT));
   ImageHandle a1, b1;
   add(g, "lut.a", PassType::Compute, [&](PassBuilder& pb) {
     a1 = pb.write(a, Access::StorageImageWrite);
-    pb.set_cache_key(key_a);
+    pb.set_cache_key(PersistentId("lut.a"), key_a);
   });
   add(g, "lut.b", PassType::Compute, [&](PassBuilder& pb) {
     pb.read(a1, Access::Sampled);
     b1 = pb.write(b, Access::StorageImageWrite);
-    pb.set_cache_key(key_b);
+    pb.set_cache_key(PersistentId("lut.b"), key_b);
   });
   add(g, "consumer", PassType::Graphics, [&](PassBuilder& pb) {
     pb.read(b1, Access::Sampled);
@@ -151,6 +151,68 @@ TEST(RgCache, RerunningAnUpstreamCachedPassRerunsItsCachedConsumers) {
     EXPECT_EQ(names_of(g, c.skipped_cached), (std::vector<std::string>{"lut.a"}));
     EXPECT_FALSE(barrier(g, c, "lut.b", "a"));  // a is already SHADER_READ_ONLY, read in compute before
   }
+}
+
+// Across frames a cached pass is found by its cache id, not by its label: a
+// context that knows the pass's name but not its id does not skip it.
+TEST(RgCache, TheCacheIdNotThePassNameCarriesTheKeyAcrossFrames) {
+  const auto declare_bake = [](RenderGraph& g) {
+    const ImageHandle lut =
+        g.persistent_image(PersistentId("tables.lut"), image2d(8, 8, VK_FORMAT_R16G16B16A16_SFLOAT));
+    ImageHandle lut_v1;
+    add(g, "bake", PassType::Compute, [&](PassBuilder& b) {
+      lut_v1 = b.write(lut, Access::StorageImageWrite);
+      b.set_cache_key(PersistentId("tables.bake"), 5);
+    });
+    add(g, "consumer", PassType::Graphics, [&](PassBuilder& b) {
+      b.read(lut_v1, Access::Sampled);
+      b.set_side_effect();
+    });
+  };
+  RenderGraph first;
+  declare_bake(first);
+  const CompiledGraph c1 = compile_ok(first);
+  const ResourceState left = res(first, c1, "tables.lut").final_state;
+
+  CompileContext by_label;
+  by_label.last_cache_keys[PersistentId("bake")] = 5;
+  by_label.persistent[PersistentId("tables.lut")] = {left, true};
+  RenderGraph g1;
+  declare_bake(g1);
+  EXPECT_EQ(order_names(g1, compile_ok(g1, by_label)), (std::vector<std::string>{"bake", "consumer"}));
+
+  CompileContext by_id = next_frame(first, c1);
+  EXPECT_EQ(by_id.last_cache_keys.count(PersistentId("tables.bake")), 1u);
+  RenderGraph g2;
+  declare_bake(g2);
+  EXPECT_EQ(order_names(g2, compile_ok(g2, by_id)), (std::vector<std::string>{"consumer"}));
+}
+
+TEST(RgCache, TwoCachedPassesMayNotShareACacheId) {
+  RenderGraph g;
+  const ImageHandle a = g.persistent_image(PersistentId("a"), image2d(8, 8, VK_FORMAT_R16G16B16A16_SFLOAT));
+  const ImageHandle b = g.persistent_image(PersistentId("b"), image2d(8, 8, VK_FORMAT_R16G16B16A16_SFLOAT));
+  add(g, "lut.a", PassType::Compute, [&](PassBuilder& pb) {
+    (void)pb.write(a, Access::StorageImageWrite);
+    pb.set_cache_key(PersistentId("lut"), 1);
+    pb.set_side_effect();
+  });
+  add(g, "lut.b", PassType::Compute, [&](PassBuilder& pb) {
+    (void)pb.write(b, Access::StorageImageWrite);
+    pb.set_cache_key(PersistentId("lut"), 2);
+    pb.set_side_effect();
+  });
+  ASSERT_EQ(g.declaration_errors().size(), 1u);
+  EXPECT_EQ(g.declaration_errors()[0].kind, CompileErrorKind::DuplicateName);
+  EXPECT_NE(g.declaration_errors()[0].message.find("cache id 'lut' is already the cache id of pass 'lut.a'"),
+            std::string::npos)
+      << g.declaration_errors()[0].message;
+}
+
+TEST(RgCache, APersistentIdHasAName) {
+  EXPECT_THROW(PersistentId(""), std::invalid_argument);
+  EXPECT_EQ(PersistentId("x").name(), "x");
+  EXPECT_LT(PersistentId("a"), PersistentId("b"));
 }
 
 }  // namespace

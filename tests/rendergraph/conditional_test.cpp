@@ -23,7 +23,8 @@ struct SkyShape {
 
 // gbuffer -> sky_visibility (depth -> predicate) -> sky_view (cached, if predicate) -> lighting
 void declare(RenderGraph& g, const SkyShape& shape) {
-  const ImageHandle table = g.persistent_image("sky_view", image2d(32, 16, VK_FORMAT_R32G32B32A32_SFLOAT));
+  const ImageHandle table =
+      g.persistent_image(PersistentId("sky_view"), image2d(32, 16, VK_FORMAT_R32G32B32A32_SFLOAT));
   const ImageHandle hdr = g.import_image("hdr", image2d(16, 16, VK_FORMAT_R16G16B16A16_SFLOAT), {});
   BufferHandle predicate;
   if (shape.imported_predicate) predicate = g.import_buffer("sky_visible", BufferDesc{4}, kHostWritten, k_host_read);
@@ -39,7 +40,7 @@ void declare(RenderGraph& g, const SkyShape& shape) {
   add(g, "sky_view", PassType::Compute, [&](PassBuilder& b) {
     b.conditional_on(predicate);
     table_v1 = b.write(table, Access::StorageImageWrite);
-    b.set_cache_key(shape.sky_view_key);
+    b.set_cache_key(PersistentId("sky_view"), shape.sky_view_key);
   });
   add(g, "lighting", PassType::Graphics, [&](PassBuilder& b) {
     b.read(depth, Access::Sampled);
@@ -88,8 +89,8 @@ TEST(RgConditional, ThePredicateWriterIsCulledWithASkippedConditionalPass) {
   EXPECT_EQ(order_names(first, c1), (std::vector<std::string>{"gbuffer", "sky_visibility", "sky_view", "lighting"}));
 
   CompileContext next;
-  next.last_cache_keys["sky_view"] = shape.sky_view_key;
-  next.persistent["sky_view"] = {res(first, c1, "sky_view").final_state, true};
+  next.last_cache_keys[PersistentId("sky_view")] = shape.sky_view_key;
+  next.persistent[PersistentId("sky_view")] = {res(first, c1, "sky_view").final_state, true};
   RenderGraph g;
   declare(g, shape);
   const CompiledGraph c = compile_ok(g, next);

@@ -56,7 +56,7 @@ TEST(RgCull, ChainFeedingNothingIsCulledWhole) {
 TEST(RgCull, WritersOfImportedAndPersistentResourcesAreRoots) {
   RenderGraph g;
   const ImageHandle out = g.import_image("swapchain", kImg, ResourceState{});
-  const BufferHandle history = g.persistent_buffer("history", BufferDesc{256});
+  const BufferHandle history = g.persistent_buffer(PersistentId("history"), BufferDesc{256});
   add(g, "present", PassType::Graphics, [&](PassBuilder& b) {
     (void)b.write(out, Access::ColorAttachmentWrite);
   });

@@ -41,7 +41,7 @@ TEST(RgDeclare, GraphLevelResourcesAndLookups) {
   const ResourceState initial{VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE, VK_IMAGE_LAYOUT_UNDEFINED};
   const ResourceState present{VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE, VK_IMAGE_LAYOUT_PRESENT_SRC_KHR};
   const ImageHandle sc = g.import_image("swapchain", image2d(4, 4, VK_FORMAT_B8G8R8A8_SRGB), initial, present);
-  const BufferHandle lut = g.persistent_buffer("lut", BufferDesc{64});
+  const BufferHandle lut = g.persistent_buffer(PersistentId("lut"), BufferDesc{64});
   EXPECT_EQ(g.find_resource("swapchain"), sc.index);
   EXPECT_EQ(g.find_resource("lut"), lut.index);
   EXPECT_EQ(g.find_resource("nope"), ImageHandle::k_invalid);
@@ -61,10 +61,11 @@ TEST(RgDeclare, GraphLevelResourcesAndLookups) {
 TEST(RgDeclare, CacheKeyAndSideEffectAreRecorded) {
   RenderGraph g;
   add(g, "lut", PassType::Compute, [&](PassBuilder& b) {
-    b.set_cache_key(42);
+    b.set_cache_key(PersistentId("lut"), 42);
     b.set_side_effect();
   });
-  EXPECT_TRUE(g.passes()[0].cached);
+  EXPECT_TRUE(g.passes()[0].cached());
+  EXPECT_EQ(g.passes()[0].cache_id, PersistentId("lut"));
   EXPECT_EQ(g.passes()[0].cache_key, 42u);
   EXPECT_TRUE(g.passes()[0].side_effect);
 }

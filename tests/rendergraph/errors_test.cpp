@@ -180,7 +180,7 @@ TEST(RgErrors, CachedPassWritingATransient) {
     const ImageHandle h = b.create_image("lut.scratch", kImg);
     line = __LINE__ + 1;
     (void)b.write(h, Access::StorageImageWrite);
-    b.set_cache_key(7);
+    b.set_cache_key(PersistentId("lut"), 7);
     b.set_side_effect();
   });
   const CompileError e = single_error(g);

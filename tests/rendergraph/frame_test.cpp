@@ -61,10 +61,10 @@ void expect_barriers(const RenderGraph& g, const CompiledGraph& c, std::string_v
 
 CompileContext second_frame_context(const RenderGraph& g, const CompiledGraph& c) {
   CompileContext ctx;
-  ctx.last_cache_keys["atmosphere.transmittance"] = k_transmittance_key;
-  ctx.last_cache_keys["atmosphere.scattering"] = k_scattering_key;
+  ctx.last_cache_keys[PersistentId("atmosphere.transmittance")] = k_transmittance_key;
+  ctx.last_cache_keys[PersistentId("atmosphere.scattering")] = k_scattering_key;
   for (const char* name : {"atmosphere.transmittance", "atmosphere.scattering"})
-    ctx.persistent[name] = {res(g, c, name).final_state, true};
+    ctx.persistent[PersistentId(name)] = {res(g, c, name).final_state, true};
   return ctx;
 }
 
@@ -168,7 +168,8 @@ TEST(RgFrame, SecondFrameSkipsTheUnchangedAtmosphere) {
   EXPECT_FALSE(barrier(g, c, "lighting", "atmosphere.transmittance"));
   EXPECT_FALSE(barrier(g, c, "lighting", "atmosphere.scattering"));
   EXPECT_EQ(find_pass(g, c, "lighting")->barriers.size(), 5u);  // 4 G-buffer targets + hdr
-  EXPECT_EQ(res(g, c, "atmosphere.scattering").final_state, ctx.persistent.at("atmosphere.scattering").state);
+  EXPECT_EQ(res(g, c, "atmosphere.scattering").final_state,
+            ctx.persistent.at(PersistentId("atmosphere.scattering")).state);
   EXPECT_EQ(res(g, c, "atmosphere.transmittance").first_use, 1u);
 }
 

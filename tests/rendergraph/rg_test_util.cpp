@@ -66,70 +66,90 @@ void declare_frame_like_graph(RenderGraph& g, unsigned seed) {
     std::function<void()> declare;
   };
   std::vector<Step> steps = {
-      /*0*/ {{}, [&] { h.transmittance = g.persistent_image("atmosphere.transmittance",
-                                                            image2d(256, 64, VK_FORMAT_R32G32B32A32_SFLOAT)); }},
-      /*1*/ {{}, [&] {
-               ImageDesc d = image2d(256, 128, VK_FORMAT_R16G16B16A16_SFLOAT);
-               d.depth = 32;
-               h.scattering = g.persistent_image("atmosphere.scattering", d);
+      /*0*/ {{},
+             [&] {
+               h.transmittance = g.persistent_image(PersistentId("atmosphere.transmittance"),
+                                                    image2d(256, 64, VK_FORMAT_R32G32B32A32_SFLOAT));
              }},
-      /*2*/ {{}, [&] { h.readback = g.import_buffer("output.readback", BufferDesc{640 * 480 * 12},
-                                                    k_host_read, k_host_read); }},
-      /*3*/ {{0}, [&] {
-               add(g, "atmosphere.transmittance", PassType::Compute, [&](PassBuilder& b) {
-                 h.transmittance = b.write(h.transmittance, Access::StorageImageWrite);
-                 b.set_cache_key(k_transmittance_key);
-               });
-             }},
-      /*4*/ {{1, 3}, [&] {
-               add(g, "atmosphere.scattering", PassType::Compute, [&](PassBuilder& b) {
-                 b.read(h.transmittance, Access::Sampled, Stage::Compute);
-                 h.scattering = b.write(h.scattering, Access::StorageImageWrite);
-                 b.set_cache_key(k_scattering_key);
-               });
-             }},
-      /*5*/ {{}, [&] {
-               add(g, "gbuffer", PassType::Graphics, [&](PassBuilder& b) {
-                 h.depth = b.write(b.create_image("gbuffer.depth", with_format(VK_FORMAT_D32_SFLOAT)),
-                                   Access::DepthAttachmentWrite);
-                 h.albedo = b.write(b.create_image("gbuffer.albedo", screen), Access::ColorAttachmentWrite);
-                 h.normal = b.write(b.create_image("gbuffer.normal", with_format(VK_FORMAT_R16G16B16A16_SFLOAT)),
-                                    Access::ColorAttachmentWrite);
-                 h.material = b.write(b.create_image("gbuffer.material", screen), Access::ColorAttachmentWrite);
-               });
-             }},
-      /*6*/ {{4, 5}, [&] {
-               add(g, "lighting", PassType::Graphics, [&](PassBuilder& b) {
-                 b.read(h.albedo, Access::Sampled, Stage::Fragment);
-                 b.read(h.normal, Access::Sampled, Stage::Fragment);
-                 b.read(h.material, Access::Sampled, Stage::Fragment);
-                 b.read(h.depth, Access::Sampled, Stage::Fragment);
-                 b.read(h.transmittance, Access::Sampled, Stage::Fragment);
-                 b.read(h.scattering, Access::Sampled, Stage::Fragment);
-                 h.hdr = b.write(b.create_image("hdr", with_format(VK_FORMAT_R16G16B16A16_SFLOAT)),
-                                 Access::ColorAttachmentWrite);
-               });
-             }},
-      /*7*/ {{6}, [&] {
-               add(g, "tonemap", PassType::Graphics, [&](PassBuilder& b) {
-                 b.read(h.hdr, Access::Sampled);
-                 h.ldr = b.write(b.create_image("ldr", screen), Access::ColorAttachmentWrite);
-               });
-             }},
-      /*8*/ {{6}, [&] {
-               add(g, "debug.overlay", PassType::Graphics, [&](PassBuilder& b) {
-                 b.read(h.hdr, Access::Sampled);
-                 (void)b.write(b.create_image("debug.overlay", screen), Access::ColorAttachmentWrite);
-               });
-             }},
-      /*9*/ {{2, 6, 7}, [&] {
-               add(g, "readback", PassType::Transfer, [&](PassBuilder& b) {
-                 b.read(h.hdr, Access::TransferSrc);
-                 b.read(h.ldr, Access::TransferSrc);
-                 h.readback = b.write(h.readback, Access::TransferDst);
-                 b.set_side_effect();
-               });
-             }},
+      /*1*/
+      {{},
+       [&] {
+         ImageDesc d = image2d(256, 128, VK_FORMAT_R16G16B16A16_SFLOAT);
+         d.depth = 32;
+         h.scattering = g.persistent_image(PersistentId("atmosphere.scattering"), d);
+       }},
+      /*2*/
+      {{},
+       [&] { h.readback = g.import_buffer("output.readback", BufferDesc{640 * 480 * 12}, k_host_read, k_host_read); }},
+      /*3*/
+      {{0},
+       [&] {
+         add(g, "atmosphere.transmittance", PassType::Compute, [&](PassBuilder& b) {
+           h.transmittance = b.write(h.transmittance, Access::StorageImageWrite);
+           b.set_cache_key(PersistentId("atmosphere.transmittance"), k_transmittance_key);
+         });
+       }},
+      /*4*/
+      {{1, 3},
+       [&] {
+         add(g, "atmosphere.scattering", PassType::Compute, [&](PassBuilder& b) {
+           b.read(h.transmittance, Access::Sampled, Stage::Compute);
+           h.scattering = b.write(h.scattering, Access::StorageImageWrite);
+           b.set_cache_key(PersistentId("atmosphere.scattering"), k_scattering_key);
+         });
+       }},
+      /*5*/
+      {{},
+       [&] {
+         add(g, "gbuffer", PassType::Graphics, [&](PassBuilder& b) {
+           h.depth = b.write(b.create_image("gbuffer.depth", with_format(VK_FORMAT_D32_SFLOAT)),
+                             Access::DepthAttachmentWrite);
+           h.albedo = b.write(b.create_image("gbuffer.albedo", screen), Access::ColorAttachmentWrite);
+           h.normal = b.write(b.create_image("gbuffer.normal", with_format(VK_FORMAT_R16G16B16A16_SFLOAT)),
+                              Access::ColorAttachmentWrite);
+           h.material = b.write(b.create_image("gbuffer.material", screen), Access::ColorAttachmentWrite);
+         });
+       }},
+      /*6*/
+      {{4, 5},
+       [&] {
+         add(g, "lighting", PassType::Graphics, [&](PassBuilder& b) {
+           b.read(h.albedo, Access::Sampled, Stage::Fragment);
+           b.read(h.normal, Access::Sampled, Stage::Fragment);
+           b.read(h.material, Access::Sampled, Stage::Fragment);
+           b.read(h.depth, Access::Sampled, Stage::Fragment);
+           b.read(h.transmittance, Access::Sampled, Stage::Fragment);
+           b.read(h.scattering, Access::Sampled, Stage::Fragment);
+           h.hdr =
+               b.write(b.create_image("hdr", with_format(VK_FORMAT_R16G16B16A16_SFLOAT)), Access::ColorAttachmentWrite);
+         });
+       }},
+      /*7*/
+      {{6},
+       [&] {
+         add(g, "tonemap", PassType::Graphics, [&](PassBuilder& b) {
+           b.read(h.hdr, Access::Sampled);
+           h.ldr = b.write(b.create_image("ldr", screen), Access::ColorAttachmentWrite);
+         });
+       }},
+      /*8*/
+      {{6},
+       [&] {
+         add(g, "debug.overlay", PassType::Graphics, [&](PassBuilder& b) {
+           b.read(h.hdr, Access::Sampled);
+           (void)b.write(b.create_image("debug.overlay", screen), Access::ColorAttachmentWrite);
+         });
+       }},
+      /*9*/
+      {{2, 6, 7},
+       [&] {
+         add(g, "readback", PassType::Transfer, [&](PassBuilder& b) {
+           b.read(h.hdr, Access::TransferSrc);
+           b.read(h.ldr, Access::TransferSrc);
+           h.readback = b.write(h.readback, Access::TransferDst);
+           b.set_side_effect();
+         });
+       }},
   };
   // A random linear extension of the "after" order (seed 0: declaration order as listed).
   std::mt19937 rng(seed);
