@@ -5,6 +5,8 @@ skyglass_library(skyglass_passes STATIC
   readback_node.cpp
   exposure_node.cpp
   lens_warp_node.cpp
+  shadow_cascades.cpp
+  shadow_map_node.cpp
 )
 target_link_libraries(skyglass_passes PUBLIC skyglass_rendergraph_executor skyglass_core skyglass_scene skyglass_shaders glm::glm)
 

@@ -22,7 +22,8 @@ using shaders::ShaderId;
 // Every input of the lighting environment; the fast sky path's tables are
 // present only in the fast layout.
 constexpr LightingInput k_inputs = LightingInput::Uniforms | LightingInput::Transmittance | LightingInput::Scattering |
-                                   LightingInput::Irradiance | LightingInput::SkyView | LightingInput::AerialFroxels;
+                                   LightingInput::Irradiance | LightingInput::SkyView | LightingInput::AerialFroxels |
+                                   LightingInput::Shadow;
 
 // One lighting pipeline. The split draws (`compare` other than ALWAYS) test a
 // fragment depth of 1 (the viewport's depth range is [1, 1]) against the G-buffer

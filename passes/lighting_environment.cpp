@@ -32,7 +32,7 @@ constexpr InputBinding k_tables[] = {
 }  // namespace
 
 LightingInput LightingLayout::present() const {
-  LightingInput p = inputs & LightingInput::Uniforms;
+  LightingInput p = inputs & (LightingInput::Uniforms | LightingInput::Shadow);
   if (!atmosphere) return p;
   const LightingInput tables = inputs & k_atmosphere_inputs;
   return p | (fast ? tables
@@ -49,6 +49,11 @@ std::vector<core::DescriptorBinding> LightingLayout::bindings(VkShaderStageFlags
   }
   for (const InputBinding& t : k_tables)
     if (has_input(p, t.input)) b.push_back({t.binding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, stages});
+  if (has_input(p, LightingInput::Shadow)) {
+    b.push_back({LIGHTING_ENV_BINDING_SHADOW, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, stages});
+    b.push_back({LIGHTING_ENV_BINDING_SHADOW_MAP, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, stages});
+    b.push_back({LIGHTING_ENV_BINDING_SHADOW_DEPTH, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, stages});
+  }
   return b;
 }
 
@@ -70,6 +75,10 @@ LightingEnvironment LightingEnvironment::read(rg::PassBuilder& b, LightingInput 
   if (has_input(p, LightingInput::AerialFroxels)) {
     sampled(e.fast_sky.aerial_inscatter);
     sampled(e.fast_sky.aerial_transmittance);
+  }
+  if (has_input(p, LightingInput::Shadow)) {
+    e.shadow.uniforms = b.read(shadow.uniforms, rg::Access::UniformBuffer, stages);
+    sampled(e.shadow.map);
   }
   return e;
 }
@@ -93,6 +102,12 @@ void LightingEnvironment::write(core::DescriptorWriter& writer, const rg::PassCo
   if (has_input(p, LightingInput::AerialFroxels)) {
     table(LIGHTING_ENV_BINDING_AERIAL_INSCATTER, fast_sky.aerial_inscatter);
     table(LIGHTING_ENV_BINDING_AERIAL_TRANSMITTANCE, fast_sky.aerial_transmittance);
+  }
+  if (has_input(p, LightingInput::Shadow)) {
+    writer.buffer(LIGHTING_ENV_BINDING_SHADOW, pc.buffer(shadow.uniforms).handle());
+    const core::Image& map = pc.image(shadow.map);
+    writer.image(LIGHTING_ENV_BINDING_SHADOW_MAP, map.view(), pc.layout(shadow.map), shadow.compare);
+    writer.image(LIGHTING_ENV_BINDING_SHADOW_DEPTH, map.view(), pc.layout(shadow.map), shadow.depth);
   }
 }
 

@@ -37,6 +37,7 @@ enum class LightingInput : uint8_t {
   Scattering = 8,      ///< LUTs: scattering and single Mie (sky and aerial perspective, full path)
   SkyView = 16,        ///< fast path: the sky-view table
   AerialFroxels = 32,  ///< fast path: the aerial-perspective froxels
+  Shadow = 64,         ///< every mode: the sun's shadow map and its uniforms
 };
 constexpr LightingInput operator|(LightingInput a, LightingInput b) {
   return static_cast<LightingInput>(static_cast<uint8_t>(a) | static_cast<uint8_t>(b));
@@ -63,6 +64,17 @@ struct LightingLayout {
   std::vector<core::DescriptorBinding> bindings(VkShaderStageFlags stages = VK_SHADER_STAGE_FRAGMENT_BIT) const;
 };
 
+/// The sun's shadow as the lighting reads it: ShadowUniforms and the cascade
+/// atlas (D32), a comparison sampler that filters it and a plain one for PCSS's
+/// blocker search. A frame without shadows has a 1x1 atlas and uniforms of 0
+/// cascades, so the shaders need no variant and every lookup returns 1.
+struct ShadowHandles {
+  rg::BufferHandle uniforms;
+  rg::ImageHandle map;
+  VkSampler compare = VK_NULL_HANDLE;
+  VkSampler depth = VK_NULL_HANDLE;
+};
+
 struct LightingEnvironment {
   /// PlainLightingUniforms, or AtmosphericLightingUniforms when `atmosphere`.
   rg::BufferHandle uniforms;
@@ -73,6 +85,7 @@ struct LightingEnvironment {
   VkSampler lut_sampler = VK_NULL_HANDLE;
   /// Atmosphere on the fast sky path: the per-frame tables (invalid: full path).
   atmosphere::FastSkyHandles fast_sky;
+  ShadowHandles shadow;
 
   bool fast() const { return atmosphere && fast_sky.valid(); }
   /// Declares the reads of `inputs` in `stages` of the pass being set up and returns

@@ -17,7 +17,7 @@ namespace skyglass::passes {
 namespace {
 
 // Plain lighting reads the sun and ambient of the environment's uniforms.
-constexpr LightingInput k_inputs = LightingInput::Uniforms;
+constexpr LightingInput k_inputs = LightingInput::Uniforms | LightingInput::Shadow;
 
 }  // namespace
 

@@ -9,6 +9,8 @@ skyglass_shader(
   tonemap.frag
   exposure.comp
   lens_warp.comp
+  shadow_caster.vert
+  shadow_caster.frag
 )
 
 # Deferred atmospheric lighting, full and fast sky path. The pass draws either once

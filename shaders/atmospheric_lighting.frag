@@ -29,6 +29,7 @@ layout(set = 0, binding = OPAQUE_LIGHTING_BINDING_CAMERA) uniform Camera { Camer
 #define LIGHTING_READS_TRANSMITTANCE
 #define LIGHTING_READS_SCATTERING
 #define LIGHTING_READS_IRRADIANCE
+#define LIGHTING_READS_SHADOW
 #ifdef ATMOSPHERE_FAST_SKY
 #define LIGHTING_READS_SKY_VIEW
 #define LIGHTING_READS_AERIAL_FROXELS
@@ -55,8 +56,12 @@ layout(location = 0) in vec2 in_uv;
 layout(location = 0) out vec4 out_radiance;  // RGBA32F spectral radiance
 layout(location = 1) out float out_distance; // R32F metres; +inf for sky
 
-vec3 shade_surface(vec3 p_km, vec3 n, vec3 v, vec3 albedo, float metallic, float roughness, float occlusion) {
-  return atmosphere_surface_radiance(p_km, n, v, lighting.sun_direction.xyz, albedo, metallic, roughness, occlusion);
+// `sun_visibility`: the sun's shadow (1 = lit).
+vec3 shade_surface(vec3 p_km, vec3 n, vec3 v, vec3 albedo, float metallic, float roughness, float occlusion,
+                   float sun_visibility) {
+  vec3 sun = lighting.sun_direction.xyz;
+  return atmosphere_surface_radiance_given(p_km, n, v, sun, albedo, metallic, roughness, occlusion,
+                                           atmosphere_sun_transmittance(transmittance_lut, p_km, sun) * sun_visibility);
 }
 
 // The sun disc with Neckel & Labs-style limb darkening (u = 0.6, linear law).
@@ -136,6 +141,7 @@ void main() {
 
   vec3 albedo = texelFetch(gbuffer_albedo, pixel, 0).rgb;
   vec3 n = normalize(texelFetch(gbuffer_normal, pixel, 0).xyz);
+  sun_transmittance *= background ? 1.0 : sun_shadow(world, n);
   vec4 material = texelFetch(gbuffer_material, pixel, 0);  // metallic, roughness, occlusion, unlit
   vec3 emitted = texelFetch(gbuffer_emissive, pixel, 0).rgb;
   vec3 surface = atmosphere_surface_radiance_given(point_km, n, v, sun, albedo, material.x, material.y, material.z,
@@ -184,7 +190,8 @@ void main() {
   vec3 n = normalize(background ? end_km : gbuffer_normal_value);
   vec4 material = background ? vec4(0.0, 1.0, 1.0, 0.0) : gbuffer_material_value;
   vec3 emitted = background ? vec3(0.0) : gbuffer_emitted_value;
-  vec3 surface = shade_surface(end_km, n, background ? -view_ray : v, albedo, material.x, material.y, material.z);
+  vec3 surface = shade_surface(end_km, n, background ? -view_ray : v, albedo, material.x, material.y, material.z,
+                               background ? 1.0 : sun_shadow(world, n));
   surface = surface * (1.0 - material.w) + emitted;
 
   vec3 transmittance;

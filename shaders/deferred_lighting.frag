@@ -8,6 +8,7 @@
 #include "common/brdf.glsl"
 #include "common/plain_lighting.glsl"
 
+#define LIGHTING_READS_SHADOW
 #include "common/lighting_environment.glsl"
 
 layout(set = 0, binding = OPAQUE_LIGHTING_BINDING_CAMERA) uniform Camera { CameraUniforms camera; };
@@ -40,7 +41,9 @@ void main() {
   vec3 n = normalize(texelFetch(gbuffer_normal, pixel, 0).xyz);
   vec4 material = texelFetch(gbuffer_material, pixel, 0);  // metallic, roughness, occlusion, unlit
   vec3 v = to_camera / max(distance_m, 1e-6);
-  vec3 radiance = plain_surface_radiance(lighting, albedo, n, v, material.x, material.y, material.z);
+  vec3 world = camera.position.xyz - to_camera;
+  vec3 radiance =
+      plain_surface_radiance(lighting, albedo, n, v, material.x, material.y, material.z, sun_shadow(world, n));
   // Unlit surfaces (KHR_materials_unlit) carry their colour in the emissive target.
   radiance = radiance * (1.0 - material.w) + texelFetch(gbuffer_emissive, pixel, 0).rgb;
 

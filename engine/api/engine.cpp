@@ -236,6 +236,7 @@ struct Engine::Impl {
     s.transient_bytes = f.stats.transient_bytes;
     s.persistent_bytes = f.stats.persistent_bytes;
     s.device_bytes_used = context->memory().stats().used_bytes;
+    s.shadow_cascades = f.shadow_cascades;
     s.has_transparency = f.has_transparency;
     if (f.has_transparency) {
       s.transparency = f.transparency.technique;

@@ -2,6 +2,7 @@
 
 #include "engine/atmosphere/atmosphere_overrides.hpp"
 #include "engine/sun/solar_position.hpp"
+#include "passes/shadow_cascades.hpp"
 #include "passes/transparency/technique_registry.hpp"
 #include "skyglass/error.hpp"
 
@@ -207,6 +208,22 @@ renderer::RenderConfig config_of(const EngineOptions& o) {
     bad(std::string("EngineOptions.transparency_knobs: ") + e.what());
   }
 
+  const ShadowOptions& sh = o.shadows;
+  const auto in_range = [](double v, double lo, double hi) { return std::isfinite(v) && v >= lo && v <= hi; };
+  if (sh.cascades < 1 || sh.cascades > SHADOW_MAX_CASCADES)
+    bad("EngineOptions.shadows.cascades must be 1..4, not " + std::to_string(sh.cascades));
+  if (sh.resolution < 256 || sh.resolution > 8192)
+    bad("EngineOptions.shadows.resolution must be 256..8192 texels, not " + std::to_string(sh.resolution));
+  if (int(sh.filter) < 0 || int(sh.filter) > 2) bad("EngineOptions.shadows.filter must be Hard, Pcf or Pcss");
+  if (!in_range(sh.max_distance_m, 1.0, 1e5))
+    bad("EngineOptions.shadows.max_distance_m must be 1..100000 m, not " + std::to_string(sh.max_distance_m));
+  if (!in_range(sh.split_lambda, 0.0, 1.0)) bad("EngineOptions.shadows.split_lambda must be 0..1");
+  if (!in_range(sh.normal_offset_texels, 0.0, 16.0) || !in_range(sh.depth_bias_texels, 0.0, 16.0))
+    bad("EngineOptions.shadows.normal_offset_texels and depth_bias_texels must be 0..16");
+  if (!in_range(sh.pcf_radius_texels, 0.5, 16.0)) bad("EngineOptions.shadows.pcf_radius_texels must be 0.5..16");
+  if (!in_range(sh.pcss_max_radius_texels, 1.0, 64.0))
+    bad("EngineOptions.shadows.pcss_max_radius_texels must be 1..64");
+
   renderer::RenderConfig c;
   c.width = o.width;
   c.height = o.height;
@@ -224,6 +241,16 @@ renderer::RenderConfig config_of(const EngineOptions& o) {
   c.gbuffer_material_variants = o.checks.gbuffer_material_variants;
   c.transparency.technique = o.transparency;
   c.transparency.knobs = knobs;
+  c.shadows.enabled = sh.enabled;
+  c.shadows.cascades = sh.cascades;
+  c.shadows.resolution = sh.resolution;
+  c.shadows.filter = sh.filter;
+  c.shadows.max_distance_m = float(sh.max_distance_m);
+  c.shadows.split_lambda = float(sh.split_lambda);
+  c.shadows.normal_offset_texels = float(sh.normal_offset_texels);
+  c.shadows.depth_bias_texels = float(sh.depth_bias_texels);
+  c.shadows.pcf_radius_texels = float(sh.pcf_radius_texels);
+  c.shadows.pcss_max_radius_texels = float(sh.pcss_max_radius_texels);
   return c;
 }
 

@@ -42,6 +42,25 @@ Sampler::Sampler(Context& ctx, VkFilter mag, VkFilter min, VkSamplerMipmapMode m
   count_created(ObjectKind::Sampler);
 }
 
+Sampler Sampler::comparison(Context& ctx, VkFilter filter) {
+  Sampler s;
+  s.device_ = ctx.device();
+  VkSamplerCreateInfo info{};
+  info.sType = VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO;
+  info.magFilter = filter;
+  info.minFilter = filter;
+  info.mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST;
+  info.addressModeU = info.addressModeV = info.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
+  info.maxLod = 0.0f;
+  info.compareEnable = VK_TRUE;
+  info.compareOp = VK_COMPARE_OP_LESS_OR_EQUAL;
+  info.borderColor = VK_BORDER_COLOR_FLOAT_OPAQUE_WHITE;
+  if (!ctx.has_device()) return s;  // NoDevice: a description
+  vk_check(vkCreateSampler(s.device_, &info, nullptr, &s.sampler_), "vkCreateSampler");
+  count_created(ObjectKind::Sampler);
+  return s;
+}
+
 float effective_anisotropy(const Context& ctx, float requested) {
   if (!ctx.features().sampler_anisotropy || !(requested > 1.0f)) return 1.0f;  // NaN too
   return std::min({requested, 16.0f, ctx.limits().maxSamplerAnisotropy});

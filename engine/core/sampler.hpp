@@ -17,6 +17,10 @@ class Sampler {
   Sampler(Context& ctx, VkFilter mag, VkFilter min, VkSamplerMipmapMode mipmap,
           VkSamplerAddressMode u, VkSamplerAddressMode v, VkSamplerAddressMode w,
           float max_lod = VK_LOD_CLAMP_NONE, float max_anisotropy = 1.0f);
+  /// A depth-comparison sampler (shadow maps: sampler2DShadow) with `filter`,
+  /// clamp to edge and one mip level; a lookup returns 1 where the reference
+  /// depth is <= the stored one.
+  static Sampler comparison(Context& ctx, VkFilter filter);
   ~Sampler();
   Sampler(Sampler&& other) noexcept;
   Sampler& operator=(Sampler&& other) noexcept;

@@ -15,6 +15,8 @@ constexpr rg::ResourceState k_host_written{VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCE
 constexpr rg::ResourceState k_uploaded{VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE, VK_IMAGE_LAYOUT_UNDEFINED};
 constexpr rg::ResourceState k_host_read{VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT,
                                         VK_IMAGE_LAYOUT_UNDEFINED};
+constexpr rg::ResourceState k_stand_in_state{VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE,
+                                             VK_IMAGE_LAYOUT_DEPTH_READ_ONLY_OPTIMAL};
 
 }  // namespace
 
@@ -39,10 +41,28 @@ void add_gbuffer(rg::RenderGraph& graph, FrameBlackboard& board, const FrameCont
   board.put(frame.nodes.gbuffer.add(graph, in));
 }
 
+void add_shadows(rg::RenderGraph& graph, FrameBlackboard& board, const FrameContext& frame) {
+  const ShadowResources& r = frame.resources.shadow;
+  passes::ShadowHandles shadow;
+  shadow.uniforms = rg::import_buffer(graph, r.uniforms, k_host_written);
+  shadow.compare = r.compare;
+  shadow.depth = r.depth;
+  if (frame.shape.shadows) {
+    const SceneInputs& scene = board.get<SceneInputs>();
+    shadow.map = frame.nodes.shadow_map.add(graph, {shadow.uniforms, scene.vertices, scene.indices, scene.materials,
+                                                    &r.casters, &r.cascades, r.resolution});
+  } else {
+    // Uploaded once in the read layout; its uniforms say 0 cascades, so no lookup reads it.
+    shadow.map = rg::import_image(graph, r.stand_in, k_stand_in_state);
+  }
+  board.put(shadow);
+}
+
 void add_lighting_environment(rg::RenderGraph& graph, FrameBlackboard& board, const FrameContext& frame) {
   const FrameShape& shape = frame.shape;
   const FrameNodes& nodes = frame.nodes;
   passes::LightingEnvironment env;
+  env.shadow = board.get<passes::ShadowHandles>();
   if (shape.lighting != LightingMode::Atmosphere) {
     env.uniforms = rg::import_buffer(graph, frame.resources.plain_lighting, k_host_written);
     board.put(env);
@@ -138,6 +158,7 @@ FrameBlackboard compose_frame(rg::RenderGraph& graph, const FrameContext& frame)
   FrameBlackboard board;
   add_scene_inputs(graph, board, frame);
   add_gbuffer(graph, board, frame);
+  add_shadows(graph, board, frame);
   add_lighting_environment(graph, board, frame);
   add_opaque_lighting(graph, board, frame);
   add_transparency(graph, board, frame);

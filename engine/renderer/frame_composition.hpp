@@ -5,6 +5,7 @@
 //
 //   add_scene_inputs          -> SceneInputs
 //   add_gbuffer               -> passes::GbufferOutputs
+//   add_shadows               -> passes::ShadowHandles (a 1x1 stand-in without shadows)
 //   add_lighting_environment  -> passes::LightingEnvironment (LUTs, fast-sky tables),
 //                                AtmosphereTablePasses
 //   add_opaque_lighting       -> passes::FrameImages
@@ -29,6 +30,7 @@
 #include "passes/lens_warp_node.hpp"
 #include "passes/plain_lighting_node.hpp"
 #include "passes/readback_node.hpp"
+#include "passes/shadow_map_node.hpp"
 #include "passes/tonemap_node.hpp"
 #include "passes/transparency/transparency.hpp"
 #include "rendergraph/graph.hpp"
@@ -51,6 +53,17 @@ struct FrameNodes {
   const passes::ExposureNode& exposure;
   const passes::TonemapNode& tonemap;
   const passes::ReadbackNode& readback;
+  const passes::ShadowMapNode& shadow_map;
+};
+
+/// The sun's shadow as a frame imports it (owned by the renderer).
+struct ShadowResources {
+  const core::Buffer& uniforms;            ///< ShadowUniforms of `cascades`
+  const core::Image& stand_in;             ///< 1x1 D32 atlas for frames without shadows
+  const passes::ShadowCascades& cascades;  ///< this frame's
+  const passes::DrawList& casters;         ///< every opaque and MASK draw (not frustum-culled)
+  VkSampler compare = VK_NULL_HANDLE, depth = VK_NULL_HANDLE;
+  uint32_t resolution = 0;
 };
 
 /// The resources a frame imports (owned by the renderer, alive until it executed).
@@ -65,6 +78,7 @@ struct FrameResources {
   const core::Buffer& readback_distance;
   const core::Buffer& readback_ldr;
   glm::vec3 camera_position{0.0f};  ///< world metres
+  ShadowResources shadow;
 };
 
 /// One composition's inputs: what the frame holds, and what it is built from.
@@ -93,6 +107,7 @@ struct AtmosphereTablePasses {
 
 void add_scene_inputs(rg::RenderGraph& graph, FrameBlackboard& board, const FrameContext& frame);
 void add_gbuffer(rg::RenderGraph& graph, FrameBlackboard& board, const FrameContext& frame);
+void add_shadows(rg::RenderGraph& graph, FrameBlackboard& board, const FrameContext& frame);
 void add_lighting_environment(rg::RenderGraph& graph, FrameBlackboard& board, const FrameContext& frame);
 void add_opaque_lighting(rg::RenderGraph& graph, FrameBlackboard& board, const FrameContext& frame);
 void add_transparency(rg::RenderGraph& graph, FrameBlackboard& board, const FrameContext& frame);

@@ -5,6 +5,7 @@
 #include "engine/atmosphere/lut_settings.hpp"
 #include "engine/include/skyglass/enums.hpp"
 #include "passes/exposure_node.hpp"
+#include "passes/shadow_cascades.hpp"
 #include "passes/transparency/transparency.hpp"
 
 #include <glm/glm.hpp>
@@ -74,6 +75,8 @@ struct RenderConfig {
   bool gbuffer_material_variants = true;
   /// How BLEND materials are drawn; a scene without any adds no transparency pass.
   passes::TransparencySettings transparency;
+  /// The sun's cascaded shadow map (off: no shadow pass, every surface sunlit).
+  passes::ShadowSettings shadows;
 };
 
 /// What each frame brings (FrameRequest, with the scene file's defaults): the

@@ -20,6 +20,7 @@ struct FrameShape {
   bool fast_sky = false;      ///< the atmosphere's fast sky path lights this frame
   bool classify_sky = false;  ///< the sky view is conditional on a GPU proof of background pixels
   bool transparency = false;  ///< the scene has BLEND draws: a transparency technique runs
+  bool shadows = false;       ///< at least one shadow cascade is drawn (passes/shadow_cascades.hpp)
   bool lens_warp = false;
   bool split_lighting = true;
   bool material_variants = true;

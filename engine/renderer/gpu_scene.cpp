@@ -145,6 +145,7 @@ GpuScene::GpuScene(core::Context& ctx, const scene::Scene& scene, const TextureF
     // OPAQUE and MASK go through the G-buffer; BLEND (and transmission, see
     // scene::Material::transmission) is left for the transparency nodes.
     (m.alpha_mode == scene::AlphaMode::Blend ? blend_ : opaque_).items.push_back(item);
+    if (m.alpha_mode != scene::AlphaMode::Blend) caster_bounds_.extend(item.world_bounds);
   }
 }
 

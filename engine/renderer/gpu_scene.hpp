@@ -45,6 +45,8 @@ class GpuScene {
   const passes::DrawList& opaque_draws() const { return opaque_; }
   /// BLEND draws (including transmission materials), for a transparency pass.
   const passes::DrawList& blend_draws() const { return blend_; }
+  /// World bounds of the opaque and MASK draws: what casts the sun's shadow.
+  const scene::Aabb& caster_bounds() const { return caster_bounds_; }
   uint64_t bytes() const { return bytes_; }
   /// The anisotropy trilinear material samplers got on this device (1 = off).
   float max_anisotropy() const { return samplers_.back()->max_anisotropy(); }
@@ -63,6 +65,7 @@ class GpuScene {
   std::vector<std::unique_ptr<core::Sampler>> samplers_;  // scene samplers, then the default
   passes::DrawList opaque_;
   passes::DrawList blend_;
+  scene::Aabb caster_bounds_;
   uint64_t bytes_ = 0;
 };
 

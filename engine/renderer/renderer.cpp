@@ -5,19 +5,51 @@
 
 #include "engine/atmosphere/gpu_uniforms.hpp"
 #include "engine/core/context.hpp"
-#include "shaders/shared/gpu_types.hpp"
-#include "shaders/shared/lighting_types.hpp"
+#include "engine/core/transfer.hpp"
 #include "passes/atmosphere/frame_blocks.hpp"
 #include "passes/transparency/technique_registry.hpp"
 #include "rendergraph/executor/imports.hpp"
+#include "shaders/shared/gpu_types.hpp"
+#include "shaders/shared/lighting_types.hpp"
 
 #include <algorithm>
 #include <cmath>
 
 #include <cstring>
+#include <span>
 #include <stdexcept>
 
 namespace skyglass::renderer {
+namespace {
+
+// The camera of `c` as the shadow cascades need it: the image corners' rays
+// from its clip-to-world-offset matrix (any projection: off-centre, wide).
+passes::ShadowCamera shadow_camera(const gpu::CameraUniforms& c) {
+  passes::ShadowCamera s;
+  s.position = glm::vec3(c.position);
+  s.forward = -glm::normalize(glm::vec3(c.view[0][2], c.view[1][2], c.view[2][2]));
+  const glm::vec2 corners[4] = {{-1.0f, -1.0f}, {1.0f, -1.0f}, {-1.0f, 1.0f}, {1.0f, 1.0f}};
+  for (int k = 0; k < 4; ++k) {
+    const glm::vec4 h = c.inverse_view_projection_from_camera * glm::vec4(corners[k], 0.5f, 1.0f);
+    const glm::vec3 ray = glm::vec3(h) / h.w;
+    s.corner_rays[k] = ray / glm::dot(ray, s.forward);
+  }
+  return s;
+}
+
+// The camera a graph dump assumes (it has no view): at the scene's centre, level,
+// looking down -Z with a 60 degree square view.
+passes::ShadowCamera overview_shadow_camera(const scene::Aabb& bounds) {
+  passes::ShadowCamera s;
+  s.position = bounds.center();
+  s.forward = glm::vec3(0.0f, 0.0f, -1.0f);
+  const float t = std::tan(glm::radians(30.0f));
+  const glm::vec2 corners[4] = {{-t, -t}, {t, -t}, {-t, t}, {t, t}};
+  for (int k = 0; k < 4; ++k) s.corner_rays[k] = glm::vec3(corners[k], -1.0f);
+  return s;
+}
+
+}  // namespace
 
 Renderer::Renderer(core::Context& ctx)
     : ctx_(ctx),
@@ -38,7 +70,31 @@ Renderer::Renderer(core::Context& ctx)
                     core::MemoryUsage::Upload, "lighting"),
       atmospheric_lighting_ubo_(ctx, sizeof(gpu::AtmosphericLightingUniforms),
                                 VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT | passes::k_atmosphere_frame_block_usage,
-                                core::MemoryUsage::Upload, "atmospheric_lighting") {}
+                                core::MemoryUsage::Upload, "atmospheric_lighting"),
+      shadow_map_(ctx),
+      shadow_ubo_(ctx, sizeof(gpu::ShadowUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, core::MemoryUsage::Upload,
+                  "shadow"),
+      no_shadow_map_(
+          ctx, core::ImageCreateInfo{1, 1, 1, 1, 1, passes::ShadowMapNode::k_format,
+                                     VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT, "shadow.none"}),
+      shadow_compare_(core::Sampler::comparison(ctx, VK_FILTER_LINEAR)),
+      shadow_depth_(ctx, VK_FILTER_NEAREST, VK_FILTER_NEAREST, VK_SAMPLER_MIPMAP_MODE_NEAREST,
+                    VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE, VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE,
+                    VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE, 0.0f) {
+  if (ctx.has_device()) {
+    const float far = 1.0f;
+    core::upload_image(ctx, no_shadow_map_, std::as_bytes(std::span(&far, 1)), VK_IMAGE_LAYOUT_DEPTH_READ_ONLY_OPTIMAL,
+                       false);
+  }
+}
+
+passes::ShadowCascades Renderer::prepare_shadows(const FrameSettings& s, const passes::ShadowCamera& camera) {
+  const float tan_sun = float(std::tan(s.atmosphere.sun_angular_radius));
+  const passes::ShadowCascades cascades = passes::fit_cascades(
+      s.shadows, camera, glm::normalize(s.sun_direction), scene_ ? scene_->caster_bounds() : scene::Aabb{}, tan_sun);
+  std::memcpy(shadow_ubo_.mapped(), &cascades.uniforms, sizeof(cascades.uniforms));
+  return cascades;
+}
 
 void Renderer::configure_atmosphere(const FrameSettings& s) {
   // Re-upload only when something the tables depend on changed: the cached LUT
@@ -154,14 +210,32 @@ void Renderer::ensure_transparency(const passes::TransparencySettings& t) {
 }
 
 FrameContext Renderer::frame_context(const FrameShape& shape, const passes::DrawList& opaque_draws,
-                                    const glm::vec3& camera_position) const {
-  const FrameNodes nodes{gbuffer_,     lighting_,          atmospheric_lighting_, luts_,      sky_visibility_,
-                         sky_view_,    aerial_perspective_, shape.transparency ? transparency_.get() : nullptr,
-                         lens_warp_,   exposure_,          tonemap_,              readback_};
-  const FrameResources resources{camera_ubo_,        lighting_ubo_,      atmospheric_lighting_ubo_,
-                                 *scene_,            opaque_draws,       lens_map_,
-                                 readback_radiance_, readback_distance_, readback_ldr_,
-                                 camera_position};
+                                     const glm::vec3& camera_position, const passes::ShadowCascades& cascades,
+                                     const FrameSettings& settings) const {
+  const FrameNodes nodes{gbuffer_,
+                         lighting_,
+                         atmospheric_lighting_,
+                         luts_,
+                         sky_visibility_,
+                         sky_view_,
+                         aerial_perspective_,
+                         shape.transparency ? transparency_.get() : nullptr,
+                         lens_warp_,
+                         exposure_,
+                         tonemap_,
+                         readback_,
+                         shadow_map_};
+  const ShadowResources shadow{shadow_ubo_,
+                               no_shadow_map_,
+                               cascades,
+                               scene_->opaque_draws(),
+                               shadow_compare_.handle(),
+                               shadow_depth_.handle(),
+                               settings.shadows.resolution};
+  const FrameResources resources{
+      camera_ubo_, lighting_ubo_,      atmospheric_lighting_ubo_, *scene_,       opaque_draws,
+      lens_map_,   readback_radiance_, readback_distance_,        readback_ldr_, camera_position,
+      shadow};
   return FrameContext{shape, nodes, resources};
 }
 
@@ -219,8 +293,9 @@ Frame Renderer::render(const scene::ViewSetup& view, const FrameSettings& s) {
       ctx_.features().conditional_rendering, previous_frame_saw_sky_,
       executor_.pool().cache_key(passes::atmosphere::SkyViewNode::cache_id()) != sky_view_key};
   const bool has_blend = !scene_->blend_draws().items.empty();
-  const FrameShape shape = frame_shape(s, fast_sky, sky_facts, has_blend, sky_view_key,
-                                       aerial_perspective_key);
+  FrameShape shape = frame_shape(s, fast_sky, sky_facts, has_blend, sky_view_key, aerial_perspective_key);
+  const passes::ShadowCascades cascades = prepare_shadows(s, shadow_camera(camera));
+  shape.shadows = cascades.drawn_count() > 0;
   Frame frame;
   frame.sky_classified = shape.classify_sky;
   frame.opaque_draws = uint32_t(scene_->opaque_draws().items.size());
@@ -228,11 +303,12 @@ Frame Renderer::render(const scene::ViewSetup& view, const FrameSettings& s) {
   frame.fast_sky = shape.fast_sky;
   frame.fast_sky_far_m = shape.fast_sky ? fast_sky_far_m : 0.0f;
   frame.has_transparency = shape.transparency;
+  frame.shadow_cascades = cascades.drawn_count();
   if (frame.has_transparency) {
     ensure_transparency(s.transparency);
     transparency_->begin_frame();
   }
-  const FrameContext context = frame_context(shape, opaque_draws, view.position);
+  const FrameContext context = frame_context(shape, opaque_draws, view.position, cascades, s);
   // A linked-list frame whose fragments overflowed the pool is rendered again
   // into the grown pool (same inputs, so the same image with every fragment).
   for (uint32_t attempt = 0;; ++attempt) {
@@ -293,9 +369,13 @@ rg::CompiledGraph Renderer::first_frame_graph(const FrameSettings& settings, rg:
   const bool fast_sky = settings.lighting == LightingMode::Atmosphere && settings.sky_path == SkyPath::Fast;
   const SkyClassificationFacts first_frame{ctx_.features().conditional_rendering, false, true};
   const bool has_blend = !scene_->blend_draws().items.empty();
-  const FrameShape shape = frame_shape(settings, fast_sky, first_frame, has_blend);
+  FrameShape shape = frame_shape(settings, fast_sky, first_frame, has_blend);
   if (has_blend) ensure_transparency(settings.transparency);
-  compose_frame(graph, frame_context(shape, scene_->opaque_draws(), glm::vec3(0.0f)));
+  // The dump's camera: at the scene's centre, level, looking down -Z with a 60 degree view.
+  const passes::ShadowCamera camera = overview_shadow_camera(scene_bounds_);
+  const passes::ShadowCascades cascades = prepare_shadows(settings, camera);
+  shape.shadows = cascades.drawn_count() > 0;
+  compose_frame(graph, frame_context(shape, scene_->opaque_draws(), camera.position, cascades, settings));
   // Tables on disk count as computed: the dump shows their passes skipped.
   if (lut_cache_ && settings.lighting == LightingMode::Atmosphere)
     lut_cache_->restore(luts_, graph, executor_.pool(), luts_.resolved_orders());

@@ -4,6 +4,8 @@
 // returns the frame in host memory.
 #include "engine/atmosphere/cache_keys.hpp"
 #include "engine/core/buffer.hpp"
+#include "engine/core/image.hpp"
+#include "engine/core/sampler.hpp"
 #include "engine/renderer/frame_composition.hpp"
 #include "engine/renderer/frame_settings.hpp"
 #include "engine/renderer/gpu_scene.hpp"
@@ -19,6 +21,7 @@
 #include "passes/lens_warp_node.hpp"
 #include "passes/plain_lighting_node.hpp"
 #include "passes/readback_node.hpp"
+#include "passes/shadow_map_node.hpp"
 #include "passes/tonemap_node.hpp"
 #include "passes/transparency/transparency.hpp"
 #include "rendergraph/compiled_graph.hpp"
@@ -54,6 +57,7 @@ struct Frame {
   /// the sky-view table was conditional on it; stats.conditional says what it decided).
   bool sky_classified = false;
   passes::TransparencyStats transparency;
+  uint32_t shadow_cascades = 0;  ///< shadow cascades drawn (0: no shadow pass ran)
   /// Atmosphere tables this frame took from the disk cache instead of computing
   /// them, and those it computed and wrote there (cache stage names).
   std::vector<std::string> lut_stages_restored, lut_stages_stored;
@@ -104,7 +108,10 @@ class Renderer {
                         uint64_t& aerial_perspective_key) const;
   /// Lends this renderer's nodes and resources to one composition of `shape`.
   FrameContext frame_context(const FrameShape& shape, const passes::DrawList& opaque_draws,
-                             const glm::vec3& camera_position) const;
+                             const glm::vec3& camera_position, const passes::ShadowCascades& cascades,
+                             const FrameSettings& settings) const;
+  /// This frame's cascades for `camera`, uploaded to the shadow uniforms.
+  passes::ShadowCascades prepare_shadows(const FrameSettings& settings, const passes::ShadowCamera& camera);
 
   core::Context& ctx_;
   passes::GbufferNode gbuffer_;
@@ -137,6 +144,10 @@ class Renderer {
   core::Buffer lens_map_;
   const std::vector<glm::vec2>* lens_map_source_ = nullptr;  // the map lens_map_ holds
   std::shared_ptr<const std::vector<glm::vec2>> lens_map_keep_;
+  passes::ShadowMapNode shadow_map_;
+  core::Buffer shadow_ubo_;
+  core::Image no_shadow_map_;  // the 1x1 stand-in of frames without shadows
+  core::Sampler shadow_compare_, shadow_depth_;
 };
 
 }  // namespace skyglass::renderer

@@ -52,8 +52,9 @@ std::vector<core::DescriptorBinding> material_bindings() {
 
 // What the lighting pass reads of the environment: the full-path tables (inferred
 // lighting has no fast-path variant).
-constexpr LightingInput k_lighting_inputs =
-    LightingInput::Uniforms | LightingInput::Transmittance | LightingInput::Scattering | LightingInput::Irradiance;
+constexpr LightingInput k_lighting_inputs = LightingInput::Uniforms | LightingInput::Transmittance |
+                                            LightingInput::Scattering | LightingInput::Irradiance |
+                                            LightingInput::Shadow;
 
 // INFERRED_LIGHTING_BINDING_* (camera, inferred G-buffer, depth) and the environment's.
 std::vector<core::DescriptorBinding> lighting_bindings(bool atmosphere) {

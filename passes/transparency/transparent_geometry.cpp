@@ -21,7 +21,7 @@ constexpr VkShaderStageFlags k_fragment = VK_SHADER_STAGE_FRAGMENT_BIT;
 // What a transparent surface reads of the environment: aerial perspective from
 // the froxels on the fast sky path, else from the scattering tables.
 LightingInput inputs(bool fast) {
-  return LightingInput::Uniforms | LightingInput::Transmittance | LightingInput::Irradiance |
+  return LightingInput::Uniforms | LightingInput::Shadow | LightingInput::Transmittance | LightingInput::Irradiance |
          (fast ? LightingInput::AerialFroxels : LightingInput::Scattering);
 }
 

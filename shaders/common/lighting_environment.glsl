@@ -10,6 +10,9 @@
 //   single Mie), LIGHTING_READS_IRRADIANCE, LIGHTING_READS_SKY_VIEW,
 //   LIGHTING_READS_AERIAL_FROXELS (inscatter and transmittance): the tables read
 //                               (atmosphere only)
+//   LIGHTING_READS_SHADOW       the sun's shadow (every mode): `shadow`,
+//                               `shadow_map` (comparison) and `shadow_depth`,
+//                               and sun_shadow() (common/sun_shadow.glsl)
 #ifndef SKYGLASS_LIGHTING_ENVIRONMENT_GLSL
 #define SKYGLASS_LIGHTING_ENVIRONMENT_GLSL
 
@@ -39,6 +42,14 @@ layout(set = 0, binding = LIGHTING_ENV_BINDING_AERIAL_TRANSMITTANCE) uniform sam
 #endif
 #else
 layout(set = 0, binding = LIGHTING_ENV_BINDING_LIGHTING) uniform Lighting { PlainLightingUniforms lighting; };
+#endif
+
+#ifdef LIGHTING_READS_SHADOW
+#include "shared/shadow_types.h"
+layout(set = 0, binding = LIGHTING_ENV_BINDING_SHADOW) uniform Shadow { ShadowUniforms shadow; };
+layout(set = 0, binding = LIGHTING_ENV_BINDING_SHADOW_MAP) uniform sampler2DShadow shadow_map;
+layout(set = 0, binding = LIGHTING_ENV_BINDING_SHADOW_DEPTH) uniform sampler2D shadow_depth;
+#include "common/sun_shadow.glsl"
 #endif
 
 #endif

@@ -31,6 +31,11 @@
 #define LIGHTING_ENV_BINDING_SKY_VIEW 30  // fast sky path only, from here on
 #define LIGHTING_ENV_BINDING_AERIAL_INSCATTER 31
 #define LIGHTING_ENV_BINDING_AERIAL_TRANSMITTANCE 32
+// Every lighting mode, from here on: the sun's shadow (ShadowUniforms, uniform), and the
+// cascade atlas through a comparison sampler (filtering) and a plain one (PCSS blocker search).
+#define LIGHTING_ENV_BINDING_SHADOW 33
+#define LIGHTING_ENV_BINDING_SHADOW_MAP 34
+#define LIGHTING_ENV_BINDING_SHADOW_DEPTH 35
 
 // Deferred opaque lighting, plain and atmospheric (deferred_lighting.frag,
 // atmospheric_lighting.frag; passes/plain_lighting_node.cpp,
@@ -66,6 +71,12 @@
 #define INFERRED_LIGHTING_BINDING_EMISSIVE 4
 #define INFERRED_LIGHTING_BINDING_DSF 5
 #define INFERRED_LIGHTING_BINDING_DEPTH 6  // the downsampled opaque depth
+
+// The sun's shadow map (shadow_caster.vert/.frag; passes/shadow_map_node.cpp): the
+// cascades' uniforms and the scene's materials and base colour texture (MASK cut-outs).
+#define SHADOW_CASTER_BINDING_SHADOW 0     // ShadowUniforms (uniform)
+#define SHADOW_CASTER_BINDING_MATERIALS 1  // MaterialData[] (storage)
+#define SHADOW_CASTER_BINDING_BASE_COLOR 2
 
 // Exposure (exposure.comp; passes/exposure_node.cpp) and tone mapping
 // (tonemap.frag; passes/tonemap_node.cpp) share the exposure buffer.

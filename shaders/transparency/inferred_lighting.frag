@@ -24,6 +24,7 @@ layout(set = 0, binding = INFERRED_LIGHTING_BINDING_EMISSIVE) uniform sampler2D 
 layout(set = 0, binding = INFERRED_LIGHTING_BINDING_DSF) uniform usampler2D gbuffer_dsf;
 layout(set = 0, binding = INFERRED_LIGHTING_BINDING_DEPTH) uniform sampler2D gbuffer_depth;
 
+#define LIGHTING_READS_SHADOW
 #ifdef TRANSPARENCY_ATMOSPHERE
 #define LIGHTING_ATMOSPHERE
 #define LIGHTING_READS_TRANSMITTANCE

@@ -7,7 +7,8 @@
 // which evaluates the parts per G-buffer texel instead of per fragment.
 // Before including: `camera` (CameraUniforms), `lighting` (PlainLightingUniforms,
 // or AtmosphericLightingUniforms with TRANSPARENCY_ATMOSPHERE, whose LUT samplers
-// and functions must be included too) and common/brdf.glsl.
+// and functions must be included too), the sun's shadow (LIGHTING_READS_SHADOW)
+// and common/brdf.glsl.
 #ifndef SKYGLASS_SURFACE_RADIANCE_GLSL
 #define SKYGLASS_SURFACE_RADIANCE_GLSL
 
@@ -17,10 +18,12 @@ vec3 reflected_surface_radiance(vec3 world, vec3 n, vec3 albedo, float metallic,
   vec3 v = to_camera / max(length(to_camera), 1e-6);
 #ifdef TRANSPARENCY_ATMOSPHERE
   vec3 point_km = atmosphere_point_km(lighting.camera_km.xyz, camera.position.xyz, world);
-  return atmosphere_surface_radiance(point_km, n, v, lighting.sun_direction.xyz, albedo, metallic, roughness,
-                                     occlusion);
+  vec3 sun = lighting.sun_direction.xyz;
+  return atmosphere_surface_radiance_given(point_km, n, v, sun, albedo, metallic, roughness, occlusion,
+                                           atmosphere_sun_transmittance(transmittance_lut, point_km, sun) *
+                                               sun_shadow(world, n));
 #else
-  return plain_surface_radiance(lighting, albedo, n, v, metallic, roughness, occlusion);
+  return plain_surface_radiance(lighting, albedo, n, v, metallic, roughness, occlusion, sun_shadow(world, n));
 #endif
 }
 

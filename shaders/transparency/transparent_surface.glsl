@@ -29,6 +29,7 @@ layout(set = 0, binding = SCENE_BINDING_TEXTURES + MATERIAL_SLOT_OCCLUSION) unif
 layout(set = 0, binding = SCENE_BINDING_TEXTURES + MATERIAL_SLOT_EMISSIVE) uniform sampler2D emissive_texture;
 layout(push_constant) uniform Push { DrawConstants draw; };
 
+#define LIGHTING_READS_SHADOW
 #ifdef TRANSPARENCY_ATMOSPHERE
 #define LIGHTING_ATMOSPHERE
 #define LIGHTING_READS_TRANSMITTANCE

@@ -191,6 +191,22 @@ TEST(ApiRequest, EngineKnobsReachTheRenderConfig) {
   o.transparency_knobs.erase("list-dpeth");
   o.atmosphere.ground_altitude_m = 2e8;
   EXPECT_NE(message_of([&] { api::config_of(o); }).find("ground_altitude_m"), std::string::npos);
+  o.atmosphere.ground_altitude_m = 0.0;
+  o.shadows.cascades = 5;
+  EXPECT_NE(message_of([&] { api::config_of(o); }).find("shadows.cascades must be 1..4, not 5"), std::string::npos);
+  o.shadows.cascades = 2;
+  o.shadows.resolution = 100;
+  EXPECT_NE(message_of([&] { api::config_of(o); }).find("shadows.resolution"), std::string::npos);
+  o.shadows.resolution = 1024;
+  o.shadows.max_distance_m = std::nan("");
+  EXPECT_NE(message_of([&] { api::config_of(o); }).find("max_distance_m"), std::string::npos);
+  o.shadows.max_distance_m = 60.0;
+  o.shadows.enabled = true;
+  const renderer::RenderConfig shadowed = api::config_of(o);
+  EXPECT_TRUE(shadowed.shadows.enabled);
+  EXPECT_EQ(shadowed.shadows.cascades, 2u);
+  EXPECT_EQ(shadowed.shadows.resolution, 1024u);
+  EXPECT_FLOAT_EQ(shadowed.shadows.max_distance_m, 60.0f);
 }
 
 TEST(ApiRequest, LutOptionsRoundTripEveryTableSetting) {

@@ -81,6 +81,28 @@ TEST(CliOptions, TechniqueKnobsAreFlagsCheckedAgainstTheirSpec) {
     EXPECT_NE(usage().find("--" + k.name + " V"), std::string::npos) << k.name << " missing from the usage text";
 }
 
+TEST(CliOptions, ShadowFlagsReachTheEngineOptionsAndBadValuesNameTheFlag) {
+  const std::vector<std::string> base = {"render", "--scene", "a.glb", "--out", "o.exr"};
+  const auto with = [&](std::vector<std::string> extra) {
+    std::vector<std::string> args = base;
+    args.insert(args.end(), extra.begin(), extra.end());
+    return args;
+  };
+  EXPECT_FALSE(engine_options(parse_options(base)).shadows.enabled);
+  const EngineOptions e =
+      engine_options(parse_options(with({"--shadows", "on", "--shadow-cascades", "3", "--shadow-resolution", "1024",
+                                         "--shadow-filter", "pcf", "--shadow-distance", "80"})));
+  EXPECT_TRUE(e.shadows.enabled);
+  EXPECT_EQ(e.shadows.cascades, 3u);
+  EXPECT_EQ(e.shadows.resolution, 1024u);
+  EXPECT_EQ(e.shadows.filter, ShadowFilter::Pcf);
+  EXPECT_DOUBLE_EQ(e.shadows.max_distance_m, 80.0);
+  EXPECT_NE(rejection(with({"--shadows", "maybe"})).find("--shadows"), std::string::npos);
+  EXPECT_NE(rejection(with({"--shadow-cascades", "5"})).find("--shadow-cascades"), std::string::npos);
+  EXPECT_NE(rejection(with({"--shadow-resolution", "100"})).find("--shadow-resolution"), std::string::npos);
+  EXPECT_NE(rejection(with({"--shadow-filter", "soft"})).find("hard, pcf or pcss"), std::string::npos);
+}
+
 TEST(CliOptions, RejectsBadArgumentsWithTheirName) {
   EXPECT_NE(rejection({}).find("missing command"), std::string::npos);
   EXPECT_NE(rejection({"paint"}).find("'paint'"), std::string::npos);

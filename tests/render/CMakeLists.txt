@@ -1,7 +1,8 @@
 # Rendering on lavapipe with validation and synchronization validation on.
 add_executable(render_tests box_render_test.cpp frame_graph_test.cpp ray_box.cpp atmosphere_render_test.cpp
   atmosphere_render_support.cpp fast_sky_test.cpp sky_skipping_test.cpp outdoor_scene.cpp golden_image_test.cpp
-  memory_exhaustion_test.cpp frustum_culling_test.cpp lighting_split_test.cpp large_ground_test.cpp)
+  memory_exhaustion_test.cpp frustum_culling_test.cpp lighting_split_test.cpp large_ground_test.cpp
+  shadow_render_test.cpp)
 skyglass_warnings(render_tests)
 target_link_libraries(render_tests PRIVATE skyglass_renderer skyglass_sun skyglass_io skyglass_test_support GTest::gtest_main)
 target_compile_definitions(render_tests PRIVATE SKYGLASS_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets"

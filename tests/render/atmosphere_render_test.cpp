@@ -27,7 +27,7 @@ class AtmosphereRenderTest : public test::VulkanTest {};
 // orbit, looking up, along the horizon and down, the sun from noon to
 // astronomical twilight, three hazes, for each of `table_formats` (fp32 scattering or not).
 void expect_extremes_finite_and_non_negative(core::Context& ctx, skyglass::SkyPath path,
-                                             std::initializer_list<bool> table_formats) {
+                                             std::initializer_list<bool> table_formats, bool shadows = false) {
   const scene::Scene s = test::outdoor_scene(20000.0f, {{50.0f, 20.0f, 10.0f, glm::vec3(0.5f)}});
   renderer::Renderer r(ctx);
   r.load_scene(s);
@@ -41,6 +41,8 @@ void expect_extremes_finite_and_non_negative(core::Context& ctx, skyglass::SkyPa
       renderer::FrameSettings settings = atmosphere_settings(16, 9, fp32);
       settings.sky_path = path;
       settings.atmosphere = atmosphere::with_visibility_km(atmosphere::earth(), visibility);
+      settings.shadows.enabled = shadows;
+      settings.shadows.resolution = 512;  // the matrix checks values, not shadow detail
       for (float altitude : altitudes)
         for (float pitch : pitches)
           for (float sun : suns) {
@@ -52,8 +54,11 @@ void expect_extremes_finite_and_non_negative(core::Context& ctx, skyglass::SkyPa
               if (!std::isfinite(v) || v < 0.0f) ++bad_values;
           }
     }
-  std::printf("extremes (lighting, %s sky path): %zu configurations (%zu on the fast path), %zu non-finite or negative values\n",
-              path == skyglass::SkyPath::Fast ? "fast" : "full", configurations, fast_frames, bad_values);
+  std::printf(
+      "extremes (lighting, %s sky path%s): %zu configurations (%zu on the fast path), %zu non-finite or "
+      "negative values\n",
+      path == skyglass::SkyPath::Fast ? "fast" : "full", shadows ? ", shadows on" : "", configurations, fast_frames,
+      bad_values);
   EXPECT_GE(configurations, 200u);
   EXPECT_EQ(bad_values, 0u);
   // The fast path serves every camera inside the atmosphere (4 of the 6 altitudes), the full one none.
@@ -68,6 +73,13 @@ TEST_F(AtmosphereRenderTest, ExtremesMatrixIsFiniteAndNonNegative) {
 // on fp16 scattering tables (the format with less headroom) to keep the suite short.
 TEST_F(AtmosphereRenderTest, FastSkyExtremesMatrixIsFiniteAndNonNegative) {
   expect_extremes_finite_and_non_negative(ctx(), skyglass::SkyPath::Fast, {false});
+}
+
+// The same matrix with the sun's shadow on (PCSS), on both sky paths: the wall
+// shadows the ground at every sun above the horizon.
+TEST_F(AtmosphereRenderTest, ShadowedExtremesMatrixIsFiniteAndNonNegative) {
+  expect_extremes_finite_and_non_negative(ctx(), skyglass::SkyPath::Full, {false}, true);
+  expect_extremes_finite_and_non_negative(ctx(), skyglass::SkyPath::Fast, {false}, true);
 }
 
 TEST_F(AtmosphereRenderTest, SkyColourFollowsTheSun) {

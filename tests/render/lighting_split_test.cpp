@@ -157,6 +157,8 @@ class LightingSplitGraphTest : public test::VulkanTest {
     env.luts.scattering = lut("scattering", 8);
     env.luts.single_mie = lut("single_mie", 8);
     env.luts.irradiance = lut("irradiance", 1);
+    env.shadow.uniforms = buffer("shadow");
+    env.shadow.map = g.import_image("shadow.none", rg::ImageDesc{1, 1, 1, 1, 1, VK_FORMAT_D32_SFLOAT}, {});
     const passes::FrameImages out = pass_->add(g, gb, buffer("camera"), env, 16, 9, split);
     g.add_pass<NoData>(
         "consumer", rg::PassType::Graphics,

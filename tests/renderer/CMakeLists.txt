@@ -7,6 +7,7 @@ add_executable(renderer_tests
   no_device_context_test.cpp
   technique_registry_test.cpp
   atmosphere_cache_stages_test.cpp
+  shadow_cascades_test.cpp
 )
 target_link_libraries(renderer_tests PRIVATE skyglass_renderer GTest::gtest_main)
 skyglass_warnings(renderer_tests)

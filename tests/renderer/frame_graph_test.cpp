@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -188,6 +189,45 @@ TEST_F(FrameGraphTest, TheFastPathProvesSkyVisibilityBeforeTheSkyView) {
   FrameSettings forced = settings(k_lightings[2], skyglass::Transparency::Forward, false);
   forced.skip_hidden_sky = false;
   EXPECT_FALSE(compile(*opaque_, forced).runs("sky_visibility"));
+}
+
+// The sun's shadow is modelled only when it can fall: with shadows on and the
+// sun up, cascade passes run before every node that lights a surface and each of
+// those reads the atlas; with the sun 5 degrees down, or shadows off, no shadow
+// pass is in the graph (the lighting reads a 1x1 stand-in).
+TEST_F(FrameGraphTest, ShadowPassesRunOnlyWithShadowsOnAndTheSunUp) {
+  const auto reads = [](const Compiled& c, std::string_view pass, std::string_view resource) {
+    const rg::RenderGraph& g = *c.graph;
+    const uint32_t r = g.find_resource(resource);
+    for (const rg::AccessRecord& a : g.passes()[g.find_pass(pass)].accesses)
+      if (a.resource == r && !a.write) return true;
+    return false;
+  };
+  for (const Lighting& l : k_lightings) {
+    SCOPED_TRACE(l.name);
+    for (Renderer* r : {opaque_.get(), transparent_.get()}) {
+      FrameSettings s = settings(l, skyglass::Transparency::LinkedList, false);
+      s.shadows.enabled = true;
+      s.sun_direction = glm::normalize(glm::vec3(0.3f, 0.8f, 0.4f));
+      const Compiled lit = compile(*r, s);
+      ASSERT_TRUE(lit.runs("shadow.cascade0"));
+      EXPECT_LT(lit.position("shadow.cascade0"), lit.position("lighting"));
+      EXPECT_TRUE(reads(lit, "lighting", "shadow.atlas"));
+      if (r == transparent_.get()) {
+        EXPECT_TRUE(reads(lit, "list.insert", "shadow.atlas"));
+      }
+
+      s.sun_direction = glm::normalize(glm::vec3(0.0f, -std::sin(glm::radians(5.0f)), 1.0f));
+      const Compiled night = compile(*r, s);
+      EXPECT_FALSE(night.any_runs_with_prefix("shadow."));
+      EXPECT_EQ(night.graph->find_resource("shadow.atlas"), rg::ImageHandle::k_invalid);
+      EXPECT_TRUE(reads(night, "lighting", "shadow.none"));
+
+      s.sun_direction = glm::normalize(glm::vec3(0.3f, 0.8f, 0.4f));
+      s.shadows.enabled = false;
+      EXPECT_FALSE(compile(*r, s).any_runs_with_prefix("shadow."));
+    }
+  }
 }
 
 // The barriers the compiler derives for the real frame: the G-buffer depth is

@@ -104,6 +104,8 @@ std::string usage() {
          "] [technique knobs]\n"
          "                  [--sky-path full|fast [--sky-view-size W,H] [--froxels X,Y,Z] [--sky-skipping on|off]]\n"
          "                  [--lighting-draws split|single]\n"
+         "                  [--shadows on|off [--shadow-cascades 1..4] [--shadow-resolution 256..8192]\n"
+         "                   [--shadow-filter hard|pcf|pcss] [--shadow-distance M]]\n"
          "  skyglass graph  --scene PATH.gltf|.glb --dot FILE.dot [--width W --height H]\n"
          "  skyglass sky    --in QUERIES.csv --out RESULT.csv [LUT knobs] [--visibility-km X]\n"
          "  skyglass luts   --out DIR | --into-cache [LUT knobs] [--visibility-km X]   (EXR tables + per-step times)\n"
@@ -208,31 +210,40 @@ Options parse_options(const std::vector<std::string>& args) {
       if (!passes::parse_technique(o.transparency))
         throw UsageError("--transparency expects one of " + passes::technique_names(", ") + ", got '" +
                          o.transparency + "'");
-    }
-    else if (flag == "--sky-path") {
+    } else if (flag == "--shadows") {
+      const std::string v = value();
+      if (v != "on" && v != "off") throw UsageError("--shadows expects on or off, got '" + v + "'");
+      o.shadows = v == "on";
+    } else if (flag == "--shadow-cascades")
+      o.shadow_cascades = parse_uint(flag, value(), 1, 4);
+    else if (flag == "--shadow-resolution")
+      o.shadow_resolution = parse_uint(flag, value(), 256, 8192);
+    else if (flag == "--shadow-distance")
+      o.shadow_distance_m = parse_number(flag, value(), 1.0, 1e5);
+    else if (flag == "--shadow-filter") {
+      o.shadow_filter = value();
+      if (*o.shadow_filter != "hard" && *o.shadow_filter != "pcf" && *o.shadow_filter != "pcss")
+        throw UsageError("--shadow-filter expects hard, pcf or pcss, got '" + *o.shadow_filter + "'");
+    } else if (flag == "--sky-path") {
       o.sky_path = value();
       if (o.sky_path != "full" && o.sky_path != "fast")
         throw UsageError("--sky-path expects full or fast, got '" + o.sky_path + "'");
-    }
-    else if (flag == "--sky-view-size") {
+    } else if (flag == "--sky-view-size") {
       const std::vector<uint32_t> v = parse_uint_list(flag, value(), "W,H", 2, 4096);
       if (v[1] % 2 != 0 || v[1] < 4)
         throw UsageError("--sky-view-size W,H needs an even H >= 4 (one half per ray family), got " +
                          std::to_string(v[1]));
       o.sky_view_size = std::array<uint32_t, 2>{v[0], v[1]};
-    }
-    else if (flag == "--sky-skipping") {
+    } else if (flag == "--sky-skipping") {
       const std::string v = value();
       if (v != "on" && v != "off") throw UsageError("--sky-skipping expects on or off, got '" + v + "'");
       o.sky_skipping = v == "on";
-    }
-    else if (flag == "--lighting-draws") {
+    } else if (flag == "--lighting-draws") {
       const std::string v = value();
       if (v != "split" && v != "single")
         throw UsageError("--lighting-draws expects split or single, got '" + v + "'");
       o.split_lighting = v == "split";
-    }
-    else if (flag == "--froxels") {
+    } else if (flag == "--froxels") {
       const std::vector<uint32_t> v = parse_uint_list(flag, value(), "X,Y,Z", 2, 256);
       o.froxels = std::array<uint32_t, 3>{v[0], v[1], v[2]};
     } else if (const std::optional<passes::KnobSpec> knob = knob_of_flag(flag)) {

@@ -72,6 +72,12 @@ struct Options {
   /// --<knob> V for each registered technique knob (--list-depth 32, --inferred-lighting-scale 2, ...):
   /// the knobs given, by name (EngineOptions::transparency_knobs).
   std::map<std::string, double> transparency_knobs;
+  // The sun's shadow (EngineOptions::shadows): --shadows on|off, --shadow-cascades N,
+  // --shadow-resolution N, --shadow-filter hard|pcf|pcss, --shadow-distance M.
+  bool shadows = false;
+  std::optional<uint32_t> shadow_cascades, shadow_resolution;
+  std::optional<std::string> shadow_filter;
+  std::optional<double> shadow_distance_m;
   /// --sky-path full|fast: per-pixel Bruneton tables, or the per-frame sky-view
   /// LUT + aerial-perspective froxels (docs/fast-sky-path.md).
   std::string sky_path = "full";

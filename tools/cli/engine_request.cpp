@@ -28,6 +28,14 @@ EngineOptions engine_options(const Options& o) {
   if (!technique) throw std::invalid_argument("unknown transparency technique '" + o.transparency + "'");
   e.transparency = *technique;
   e.transparency_knobs = o.transparency_knobs;
+  e.shadows.enabled = o.shadows;
+  if (o.shadow_cascades) e.shadows.cascades = *o.shadow_cascades;
+  if (o.shadow_resolution) e.shadows.resolution = *o.shadow_resolution;
+  if (o.shadow_distance_m) e.shadows.max_distance_m = *o.shadow_distance_m;
+  if (o.shadow_filter)
+    e.shadows.filter = *o.shadow_filter == "hard"  ? ShadowFilter::Hard
+                       : *o.shadow_filter == "pcf" ? ShadowFilter::Pcf
+                                                   : ShadowFilter::Pcss;
   e.texture_anisotropy = o.anisotropy;
   e.checks.frustum_culling = o.frustum_culling;
   e.checks.gbuffer_material_variants = o.gbuffer_variants;

@@ -21,6 +21,13 @@ enum class SkyPath {
          ///< the full path while the camera is above the top of the atmosphere
 };
 
+/// How the sun's shadow map is filtered (docs/shadows.md).
+enum class ShadowFilter {
+  Hard,  ///< one depth comparison at the nearest texel
+  Pcf,   ///< a fixed kernel of filtered comparisons (soft by a texel or two)
+  Pcss,  ///< a kernel sized by the receiver-occluder distance and the sun's angular size
+};
+
 /// How the exposure multiplier of a frame is chosen.
 enum class ExposureMode {
   Auto,        ///< from the frame's average log luminance

@@ -100,6 +100,25 @@ struct AtmosphereOptions {
   bool split_lighting = true;
 };
 
+/// The sun's cascaded shadow map (docs/shadows.md). Opaque and MASK surfaces cast
+/// (MASK with its cut-out); BLEND surfaces receive but cast none. The shadow
+/// darkens the sun's direct light only, on opaque pixels and on every
+/// transparency technique's fragments; sky light is unaffected.
+struct ShadowOptions {
+  /// Off by default for now: with it on, every image with sunlit geometry changes.
+  bool enabled = false;
+  uint32_t cascades = 4;       ///< 1..4
+  uint32_t resolution = 2048;  ///< texels per cascade side: 256..8192
+  ShadowFilter filter = ShadowFilter::Pcss;
+  /// Surfaces farther than this along the view are unshadowed: 1..100000 m.
+  double max_distance_m = 150.0;
+  double split_lambda = 0.75;          ///< cascade splits, 0 uniform .. 1 logarithmic
+  double normal_offset_texels = 0.5;   ///< 0..16: lookups leave the surface along its normal (no acne)
+  double depth_bias_texels = 1.0;      ///< 0..16
+  double pcf_radius_texels = 1.5;      ///< pcf: 0.5..16
+  double pcss_max_radius_texels = 12;  ///< pcss: the widest penumbra, 1..64
+};
+
 /// Switches that exist to check a claim: with either off the image is the same
 /// and the frame slower. Tests and benchmarks turn them off; rigs leave them on.
 struct EquivalenceChecks {
@@ -124,6 +143,7 @@ struct SKYGLASS_API EngineOptions {
   /// An unknown name or a value the knob does not allow fails with InvalidOptions.
   std::map<std::string, double> transparency_knobs;
   AtmosphereOptions atmosphere;
+  ShadowOptions shadows;
   EquivalenceChecks checks;
   /// Anisotropic filtering of material textures: up to this many samples along a
   /// footprint's long axis, 1 = off; clamped to the device's maximum (and 16).
@@ -314,6 +334,7 @@ struct FrameStats {
   uint64_t transient_bytes = 0;             ///< per-frame render targets
   uint64_t persistent_bytes = 0;            ///< tables and history kept across frames
   uint64_t device_bytes_used = 0;           ///< all device memory the Engine's resources use
+  uint32_t shadow_cascades = 0;             ///< sun shadow cascades drawn (0: no shadow pass ran)
   bool has_transparency = false;            ///< the scene had BLEND draws, so a technique ran
   std::string transparency;                 ///< its name ("linked-list", ...)
   uint64_t transparent_fragments = 0;       ///< visible transparent fragments (linked list, reference, inferred)
