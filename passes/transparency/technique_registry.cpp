@@ -87,7 +87,10 @@ std::vector<RegisteredKnob> registered_knobs() {
 
 KnobValues resolve_knobs(Transparency technique, const KnobValues& given) {
   const std::vector<RegisteredKnob> known = registered_knobs();
-  for (const auto& [name, value] : given) {
+  for (const auto& entry : given) {
+    // Not a structured binding: clang 14 cannot capture one in the lambda below.
+    const std::string& name = entry.first;
+    const double value = entry.second;
     const auto k =
         std::find_if(known.begin(), known.end(), [&](const RegisteredKnob& r) { return r.spec.name == name; });
     if (k == known.end()) {
